@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.22)
+project(natgrad VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Verified policy-gradient estimators (Peters, Vijayakumar & Schaal)")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(natgradDependencies)
+
+set(NATGRAD_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(NATGRAD_TOP_LEVEL ON)
+endif()
+option(NATGRAD_BUILD_TESTS "Build natgrad's tests" ${NATGRAD_TOP_LEVEL})
+option(NATGRAD_BUILD_BENCHMARKS "Build natgrad's Google Benchmarks" ${NATGRAD_TOP_LEVEL})
+
+# Compiler warnings for natgrad's own targets only.
+add_library(natgrad_warnings INTERFACE)
+target_compile_options(natgrad_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(src/natgrad/model)
+add_subdirectory(reference)
+add_subdirectory(src/natgrad)
+add_subdirectory(src/cli)
+
+if(NATGRAD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(verify)
+  add_subdirectory(properties)
+endif()
+if(NATGRAD_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+include(natgradInstall)

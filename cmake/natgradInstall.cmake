@@ -1,0 +1,22 @@
+# Installs natgrad's libraries, headers and an exported CMake package (natgradConfig.cmake).
+include(CMakePackageConfigHelpers)
+set(NATGRAD_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/natgrad")
+
+install(TARGETS natgrad_model natgrad_reference natgrad_core natgrad_warnings
+        EXPORT natgradTargets
+        ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+        LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+        INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+install(TARGETS natgrad RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(DIRECTORY src/natgrad/ reference/natgrad/
+        DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/natgrad"
+        FILES_MATCHING PATTERN "*.h")
+install(EXPORT natgradTargets NAMESPACE natgrad:: DESTINATION "${NATGRAD_CMAKE_DIR}")
+
+configure_package_config_file(cmake/natgradConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/natgradConfig.cmake" INSTALL_DESTINATION "${NATGRAD_CMAKE_DIR}")
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/natgradConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/natgradConfig.cmake"
+              "${PROJECT_BINARY_DIR}/natgradConfigVersion.cmake"
+        DESTINATION "${NATGRAD_CMAKE_DIR}")

@@ -1,0 +1,60 @@
+#include "natgrad/reference/finite_horizon_lq_reference.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "natgrad/reference/lq_quantities.h"
+
+namespace natgrad::reference {
+
+FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& system,
+                                                   const GaussianLinearPolicy& policy,
+                                                   int horizon)
+    : policy_(policy), horizon_(horizon) {
+  if (horizon < 0) {
+    throw std::invalid_argument("horizon N must be >= 0, got " + std::to_string(horizon));
+  }
+  const ClosedLoop loop(system, policy);
+  const double g = system.gamma();
+  const Eigen::Index n = system.state_dim();
+
+  // Forward: X_t, t = 0 … N.
+  std::vector<Eigen::MatrixXd> X(static_cast<std::size_t>(horizon) + 1);
+  X[0] = loop.initial_moment;
+  for (int t = 0; t < horizon; ++t) {
+    X[t + 1] = loop.A_K * X[t] * loop.A_K.transpose() + loop.W;
+  }
+
+  // Backward: P_t and c_t from P_{N+1} = 0, c_{N+1} = 0, accumulating the γ^t-weighted
+  // sensitivities of step t with P_{t+1} on the way.
+  std::vector<double> discount(static_cast<std::size_t>(horizon) + 1, 1.0);
+  for (int t = 1; t <= horizon; ++t) discount[t] = discount[t - 1] * g;
+
+  Eigen::MatrixXd P_next = Eigen::MatrixXd::Zero(n, n);
+  double c_next = 0.0;
+  Eigen::MatrixXd dJ_dK = Eigen::MatrixXd::Zero(system.action_dim(), n);
+  Eigen::VectorXd dJ_dsigma2 = Eigen::VectorXd::Zero(system.action_dim());
+  summed_moment_ = Eigen::MatrixXd::Zero(n, n);
+  J_ = 0.0;
+  for (int t = horizon; t >= 0; --t) {
+    dJ_dK += discount[t] * GainSensitivity(system, policy.K(), loop, P_next) * X[t];
+    dJ_dsigma2 += discount[t] * ExplorationSensitivity(system, P_next);
+    summed_moment_ += X[t];
+    J_ += discount[t] * (loop.stage_cost.cwiseProduct(X[t]).sum() + loop.exploration_cost);
+    const double c = loop.exploration_cost + g * (P_next.cwiseProduct(loop.W).sum() + c_next);
+    Eigen::MatrixXd P = loop.stage_cost + g * loop.A_K.transpose() * P_next * loop.A_K;
+    P_next = 0.5 * (P + P.transpose());
+    c_next = c;
+  }
+  P0_ = P_next;
+  c0_ = c_next;
+  gradient_ = ThetaGradient(policy, dJ_dK, dJ_dsigma2);
+  fisher_ = FisherFromStateMoment(policy, summed_moment_, horizon + 1.0);
+}
+
+Eigen::VectorXd FiniteHorizonLqReference::NaturalGradient() const {
+  return SolveFisher(policy_, summed_moment_, horizon_ + 1.0, gradient_);
+}
+
+}  // namespace natgrad::reference

@@ -1,0 +1,103 @@
+#include "natgrad/reference/lq_quantities.h"
+
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "natgrad/model/matrix_checks.h"
+
+namespace natgrad::reference {
+namespace {
+
+constexpr double kSingularPivot = 1e-13;  // relative LDLT pivot below which M is singular
+
+}  // namespace
+
+ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const Eigen::MatrixXd& K,
+                       const Eigen::VectorXd& sigma_in)
+    : sigma(sigma_in) {
+  if (K.rows() != s.action_dim() || K.cols() != s.state_dim()) {
+    throw std::invalid_argument("policy K must be " + std::to_string(s.action_dim()) + "x" +
+                                std::to_string(s.state_dim()) + " to match the system, got " +
+                                std::to_string(K.rows()) + "x" + std::to_string(K.cols()));
+  }
+  if (sigma.size() != s.action_dim()) {
+    throw std::invalid_argument("sigma must have " + std::to_string(s.action_dim()) +
+                                " entries, got " + std::to_string(sigma.size()));
+  }
+  const Eigen::VectorXd variance = sigma.cwiseAbs2();
+  A_K = s.A() + s.B() * K;
+  stage_cost = s.Q() + K.transpose() * s.R() * K;
+  stage_cost = 0.5 * (stage_cost + stage_cost.transpose()).eval();
+  W = s.B() * variance.asDiagonal() * s.B().transpose() + s.SigmaT();
+  W = 0.5 * (W + W.transpose()).eval();
+  initial_moment = s.Sigma0() + s.mu0() * s.mu0().transpose();
+  exploration_cost = s.R().diagonal().dot(variance);
+}
+
+Eigen::MatrixXd GainSensitivity(const LinearQuadraticSystem& s, const Eigen::MatrixXd& K,
+                                const ClosedLoop& loop, const Eigen::MatrixXd& P_next) {
+  return 2.0 * (s.R() * K + s.gamma() * s.B().transpose() * P_next * loop.A_K);
+}
+
+Eigen::VectorXd ExplorationSensitivity(const LinearQuadraticSystem& s,
+                                       const Eigen::MatrixXd& P_next) {
+  return (s.R() + s.gamma() * s.B().transpose() * P_next * s.B()).diagonal();
+}
+
+Eigen::VectorXd ThetaGradient(const GaussianLinearPolicy& policy, const Eigen::MatrixXd& dJ_dK,
+                              const Eigen::VectorXd& dJ_dsigma2) {
+  const Eigen::Index n = policy.state_dim();
+  const Eigen::VectorXd sigma = policy.Sigma();
+  const Eigen::VectorXd dsigma = policy.SigmaDerivative();
+  Eigen::VectorXd g(policy.ParameterCount());
+  for (Eigen::Index i = 0; i < policy.action_dim(); ++i) {
+    g.segment(GaussianLinearPolicy::GainIndex(i, 0, n), n) = dJ_dK.row(i).transpose();
+    g(policy.EtaIndex(i)) = dJ_dsigma2(i) * 2.0 * sigma(i) * dsigma(i);
+  }
+  return g;
+}
+
+Eigen::MatrixXd FisherFromStateMoment(const GaussianLinearPolicy& policy,
+                                      const Eigen::MatrixXd& M, double count) {
+  const Eigen::Index n = policy.state_dim();
+  const Eigen::VectorXd sigma = policy.Sigma();
+  const Eigen::VectorXd dsigma = policy.SigmaDerivative();
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(policy.ParameterCount(), policy.ParameterCount());
+  for (Eigen::Index i = 0; i < policy.action_dim(); ++i) {
+    const Eigen::Index k = GaussianLinearPolicy::GainIndex(i, 0, n);
+    F.block(k, k, n, n) = M / (sigma(i) * sigma(i));
+    const double ratio = dsigma(i) / sigma(i);
+    F(policy.EtaIndex(i), policy.EtaIndex(i)) = count * 2.0 * ratio * ratio;
+  }
+  return F;
+}
+
+Eigen::VectorXd SolveFisher(const GaussianLinearPolicy& policy, const Eigen::MatrixXd& M,
+                            double count, const Eigen::VectorXd& g) {
+  const Eigen::Index n = policy.state_dim();
+  const Eigen::VectorXd sigma = policy.Sigma();
+  const Eigen::VectorXd dsigma = policy.SigmaDerivative();
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
+  const double pivot_floor = kSingularPivot * ldlt.vectorD().cwiseAbs().maxCoeff();
+  if (ldlt.info() != Eigen::Success || ldlt.vectorD().minCoeff() <= pivot_floor) {
+    throw std::invalid_argument("Fisher matrix is singular: the state second moment has "
+                                "smallest LDLT pivot " + FormatNumber(ldlt.vectorD().minCoeff()));
+  }
+  Eigen::VectorXd d(g.size());
+  for (Eigen::Index i = 0; i < policy.action_dim(); ++i) {
+    const Eigen::Index k = GaussianLinearPolicy::GainIndex(i, 0, n);
+    d.segment(k, n) = sigma(i) * sigma(i) * ldlt.solve(g.segment(k, n));
+    if (dsigma(i) == 0.0) {
+      throw std::invalid_argument("Fisher matrix is singular in eta_" + std::to_string(i) +
+                                  " = " + FormatNumber(policy.eta()(i)) +
+                                  ": dsigma/deta underflows to 0");
+    }
+    const double ratio = dsigma(i) / sigma(i);
+    d(policy.EtaIndex(i)) = g(policy.EtaIndex(i)) / (count * 2.0 * ratio) / ratio;  // no ratio² underflow
+  }
+  return d;
+}
+
+}  // namespace natgrad::reference

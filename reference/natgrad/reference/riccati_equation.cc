@@ -1,0 +1,117 @@
+#include "natgrad/reference/riccati_equation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "natgrad/reference/stein_equation.h"
+
+extern "C" {
+// LAPACK: ordered real generalised Schur decomposition (column-major, Fortran calling
+// convention with hidden string lengths).
+using LapackSelect = int (*)(const double*, const double*, const double*);
+void dgges_(const char* jobvsl, const char* jobvsr, const char* sort, LapackSelect selctg,
+            const int* n, double* a, const int* lda, double* b, const int* ldb, int* sdim,
+            double* alphar, double* alphai, double* beta, double* vsl, const int* ldvsl,
+            double* vsr, const int* ldvsr, double* work, const int* lwork, int* bwork,
+            int* info, std::size_t, std::size_t, std::size_t);
+}
+
+namespace natgrad::reference {
+namespace {
+
+// Selects the generalised eigenvalues λ = (αr + iαi)/β inside the unit circle.
+int InsideUnitCircle(const double* alphar, const double* alphai, const double* beta) {
+  return std::hypot(*alphar, *alphai) < std::abs(*beta) ? 1 : 0;
+}
+
+// The gain K = −γ(R + γBᵀPB)⁻¹BᵀPA of a value matrix P.
+Eigen::MatrixXd GreedyGain(const LinearQuadraticSystem& s, const Eigen::MatrixXd& P) {
+  const double g = s.gamma();
+  const Eigen::MatrixXd H = s.R() + g * s.B().transpose() * P * s.B();
+  return -g * H.ldlt().solve(s.B().transpose() * P * s.A());
+}
+
+Eigen::MatrixXd SchurSolution(const LinearQuadraticSystem& s) {
+  const int n = static_cast<int>(s.state_dim());
+  const double root_gamma = std::sqrt(s.gamma());
+  const Eigen::MatrixXd Ahat = root_gamma * s.A();
+  const Eigen::MatrixXd Bhat = root_gamma * s.B();
+  const Eigen::MatrixXd G = Bhat * s.R().ldlt().solve(Bhat.transpose());
+
+  const int two_n = 2 * n;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(two_n, two_n);
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(two_n, two_n);
+  M.topLeftCorner(n, n) = Ahat;
+  M.bottomLeftCorner(n, n) = -s.Q();
+  M.bottomRightCorner(n, n).setIdentity();
+  L.topLeftCorner(n, n).setIdentity();
+  L.topRightCorner(n, n) = G;
+  L.bottomRightCorner(n, n) = Ahat.transpose();
+
+  int sdim = 0, info = 0, lwork = -1;
+  std::vector<double> alphar(two_n), alphai(two_n), beta(two_n);
+  std::vector<int> bwork(two_n);
+  Eigen::MatrixXd VSL(two_n, two_n), VSR(two_n, two_n);
+  double work_query = 0.0;
+  const auto call = [&](double* work) {
+    dgges_("N", "V", "S", &InsideUnitCircle, &two_n, M.data(), &two_n, L.data(), &two_n, &sdim,
+           alphar.data(), alphai.data(), beta.data(), VSL.data(), &two_n, VSR.data(), &two_n,
+           work, &lwork, bwork.data(), &info, 1, 1, 1);
+  };
+  call(&work_query);
+  lwork = static_cast<int>(work_query);
+  std::vector<double> work(static_cast<std::size_t>(std::max(lwork, 1)));
+  call(work.data());
+  if (info != 0 && info != two_n + 2) {
+    throw std::invalid_argument("Riccati: the generalised Schur decomposition failed (dgges "
+                                "info = " + std::to_string(info) + ")");
+  }
+  if (sdim != n) {
+    throw std::invalid_argument(
+        "Riccati: (sqrt(gamma)·A, sqrt(gamma)·B) has no stabilising solution: the symplectic "
+        "pencil has " + std::to_string(sdim) + " eigenvalues inside the unit circle, needs " +
+        std::to_string(n) + " (an unstabilisable or undetectable mode on or outside it)");
+  }
+  const Eigen::MatrixXd U1 = VSR.topLeftCorner(n, n);
+  const Eigen::MatrixXd U2 = VSR.bottomLeftCorner(n, n);
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(U1.transpose());
+  if (!lu.isInvertible()) {
+    throw std::invalid_argument("Riccati: the stable deflating subspace is not a graph "
+                                "(U1 singular), no stabilising solution");
+  }
+  // P = U₂U₁⁻¹, i.e. U₁ᵀPᵀ = U₂ᵀ.
+  const Eigen::MatrixXd P = lu.solve(U2.transpose()).transpose();
+  return 0.5 * (P + P.transpose());
+}
+
+}  // namespace
+
+Eigen::MatrixXd DiscountedRiccatiResidual(const LinearQuadraticSystem& s,
+                                          const Eigen::MatrixXd& P) {
+  const double g = s.gamma();
+  const Eigen::MatrixXd BtPA = s.B().transpose() * P * s.A();
+  const Eigen::MatrixXd H = s.R() + g * s.B().transpose() * P * s.B();
+  return s.Q() + g * s.A().transpose() * P * s.A() -
+         g * g * BtPA.transpose() * H.ldlt().solve(BtPA) - P;
+}
+
+RiccatiSolution SolveDiscountedRiccati(const LinearQuadraticSystem& s) {
+  Eigen::MatrixXd K = GreedyGain(s, SchurSolution(s));
+  // Hewer step: P = value matrix of K, from (√γ(A + BK))ᵀ P (√γ(A + BK)) + Q + KᵀRK = P.
+  const Eigen::MatrixXd closed_loop = std::sqrt(s.gamma()) * (s.A() + s.B() * K);
+  const Eigen::MatrixXd stage = s.Q() + K.transpose() * s.R() * K;
+  SteinSolution value = SolveStein(closed_loop.transpose(), 0.5 * (stage + stage.transpose()));
+  K = GreedyGain(s, value.X);
+  const double radius = SpectralRadius(std::sqrt(s.gamma()) * (s.A() + s.B() * K));
+  const double residual =
+      DiscountedRiccatiResidual(s, value.X).norm() / std::max(value.X.norm(), 1e-300);
+  return {std::move(value.X), std::move(K), radius, residual};
+}
+
+}  // namespace natgrad::reference

@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# The README's test command: set up, build, then the default (label `fast`) test run.
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+"$repo/scripts/setup.sh"
+ctest --test-dir "$repo/build" --label-regex fast --output-on-failure --parallel "$(nproc)"

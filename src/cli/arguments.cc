@@ -1,0 +1,78 @@
+#include "arguments.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+namespace natgrad::cli {
+namespace {
+
+double ParseNumber(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
+    throw std::invalid_argument(flag + ": must be a finite number, got '" + text + "'");
+  }
+  return v;
+}
+
+}  // namespace
+
+Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::string>& valued,
+                     const std::set<std::string>& switches) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& flag = args[i];
+    if (values_.count(flag)) throw std::invalid_argument(flag + ": given more than once");
+    if (switches.count(flag)) {
+      values_[flag] = "";
+    } else if (valued.count(flag)) {
+      if (i + 1 >= args.size()) throw std::invalid_argument(flag + ": needs a value");
+      values_[flag] = args[++i];
+    } else {
+      throw std::invalid_argument("unknown argument '" + flag + "' (see --help)");
+    }
+  }
+}
+
+std::optional<std::string> Arguments::Text(const std::string& flag) const {
+  const auto it = values_.find(flag);
+  if (it == values_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<double> Arguments::Number(const std::string& flag) const {
+  const auto text = Text(flag);
+  if (!text) return std::nullopt;
+  return ParseNumber(flag, *text);
+}
+
+std::optional<long long> Arguments::Integer(const std::string& flag) const {
+  const auto text = Text(flag);
+  if (!text) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text->c_str(), &end, 10);
+  if (text->empty() || end != text->c_str() + text->size() || errno == ERANGE) {
+    throw std::invalid_argument(flag + ": must be an integer, got '" + *text + "'");
+  }
+  return v;
+}
+
+std::optional<Eigen::VectorXd> Arguments::NumberList(const std::string& flag) const {
+  const auto text = Text(flag);
+  if (!text) return std::nullopt;
+  std::vector<double> values;
+  std::stringstream stream(*text);
+  std::string item;
+  while (std::getline(stream, item, ',')) values.push_back(ParseNumber(flag, item));
+  if (values.empty() || text->back() == ',') {
+    throw std::invalid_argument(flag + ": must be a comma-separated list of numbers, got '" +
+                                *text + "'");
+  }
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), values.size());
+}
+
+}  // namespace natgrad::cli

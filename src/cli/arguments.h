@@ -1,0 +1,38 @@
+// Command-line argument parsing for the natgrad program: --flag VALUE pairs and bare --flags,
+// with values parsed strictly. Every error is a std::invalid_argument naming the flag, the
+// value and the rule; main() turns it into exit code 2.
+#ifndef NATGRAD_CLI_ARGUMENTS_H_
+#define NATGRAD_CLI_ARGUMENTS_H_
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace natgrad::cli {
+
+class Arguments {
+ public:
+  // Splits `args` into flags; `valued` take a value, `switches` take none.
+  // @throws std::invalid_argument for an unknown flag, a repeated flag, a missing value or a
+  //   positional argument.
+  Arguments(const std::vector<std::string>& args, const std::set<std::string>& valued,
+            const std::set<std::string>& switches);
+
+  bool Has(const std::string& flag) const { return values_.count(flag) > 0; }
+  std::optional<std::string> Text(const std::string& flag) const;
+  std::optional<double> Number(const std::string& flag) const;
+  std::optional<long long> Integer(const std::string& flag) const;
+  // A comma-separated list of numbers, "v1,v2,...".
+  std::optional<Eigen::VectorXd> NumberList(const std::string& flag) const;
+
+ private:
+  std::map<std::string, std::string> values_;
+};
+
+}  // namespace natgrad::cli
+
+#endif  // NATGRAD_CLI_ARGUMENTS_H_

@@ -1,0 +1,177 @@
+#include "reference_lq_command.h"
+
+#include <cmath>
+#include <iomanip>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+#include <variant>
+
+#include "arguments.h"
+#include "natgrad/io/json_writer.h"
+#include "natgrad/io/system_file.h"
+#include "natgrad/model/cart_pole.h"
+#include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/reference/discounted_lq_reference.h"
+#include "natgrad/reference/finite_horizon_lq_reference.h"
+#include "natgrad/reference/riccati_equation.h"
+#include "natgrad/reference/stein_equation.h"
+
+namespace natgrad::cli {
+
+const char kReferenceLqUsage[] =
+    "usage: natgrad reference lq [--system FILE.json] [--theta v1,v2,...] [--gamma G]\n"
+    "                            [--horizon N] [--json]\n"
+    "Closed-form J, grad J, Fisher F, natural gradient, compatible w, P and the optimal gain\n"
+    "of a Gaussian linear policy u ~ N(Kx, diag(sigma^2)), sigma = sigma_min + 1/(1+exp(eta)),\n"
+    "theta = [K row-major; eta], on an LQ system. Default: the paper's cart-pole with\n"
+    "gamma = 0.95 and theta = 10,15,-90,-25,0; for a system file, K = 0 and eta = 0.\n"
+    "--horizon N gives the finite-horizon J_N = E[sum_{t=0}^N gamma^t c_t] instead.\n"
+    "See docs/cli.md for every output key.\n";
+
+namespace {
+
+using Field = std::variant<std::nullptr_t, double, long long, std::string, Eigen::VectorXd,
+                           Eigen::MatrixXd>;
+using Fields = std::vector<std::pair<std::string, Field>>;
+
+struct Problem {
+  std::string name;
+  LinearQuadraticSystem system;
+  double sigma_min;
+  Eigen::VectorXd default_theta;
+};
+
+Problem LoadProblem(const Arguments& arguments) {
+  const std::optional<double> gamma = arguments.Number("--gamma");
+  if (const auto path = arguments.Text("--system")) {
+    SystemFile file = ReadSystemFile(*path);
+    const Eigen::Index n = file.system.state_dim(), m = file.system.action_dim();
+    return {*path, gamma ? file.system.WithGamma(*gamma) : file.system, file.sigma_min,
+            Eigen::VectorXd::Zero(m * n + m)};
+  }
+  // The centre of the paper's initial policies, K = [10, 15, −90, −25], and η = 0 (σ = 0.6).
+  Eigen::VectorXd theta(5);
+  theta << 10, 15, -90, -25, 0;
+  return {"cartpole", CartPole(gamma.value_or(kCartPoleDefaultGamma)), kPaperSigmaMin, theta};
+}
+
+void AddOptimalGain(const LinearQuadraticSystem& system, double sigma_min, Fields& fields) {
+  if (!(system.gamma() < 1.0)) {
+    fields.emplace_back("K_opt", nullptr);
+    fields.emplace_back("J_opt", nullptr);
+    return;
+  }
+  const reference::RiccatiSolution riccati = reference::SolveDiscountedRiccati(system);
+  fields.emplace_back("K_opt", riccati.K);
+  // The cost of K* at the smallest exploration the policy allows, σ = σ_min (η → ∞).
+  fields.emplace_back(
+      "J_opt", reference::DiscountedCost(
+                   system, riccati.K, Eigen::VectorXd::Constant(system.action_dim(), sigma_min)));
+  fields.emplace_back("riccati_residual", riccati.relative_residual);
+}
+
+void AddInfiniteHorizon(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
+                        Fields& fields) {
+  const reference::DiscountedLqReference ref(system, policy);
+  fields.emplace_back("J", ref.J());
+  fields.emplace_back("grad", ref.Gradient());
+  fields.emplace_back("fisher", ref.Fisher());
+  fields.emplace_back("natural_gradient", ref.NaturalGradient());
+  fields.emplace_back("compatible_w", ref.CompatibleWeights());
+  fields.emplace_back("P", ref.P());
+  fields.emplace_back("value_constant", ref.value_constant());
+  fields.emplace_back("lyapunov_residual", std::max(ref.value_residual(), ref.moment_residual()));
+}
+
+void AddFiniteHorizon(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
+                      long long horizon, Fields& fields) {
+  if (horizon < 0 || horizon > 10'000'000) {
+    throw std::invalid_argument("--horizon: must be an integer in [0, 10000000], got " +
+                                std::to_string(horizon));
+  }
+  const reference::FiniteHorizonLqReference ref(system, policy, static_cast<int>(horizon));
+  fields.emplace_back("J", ref.J());
+  fields.emplace_back("grad", ref.Gradient());
+  fields.emplace_back("fisher", ref.Fisher());
+  fields.emplace_back("natural_gradient", ref.NaturalGradient());
+  fields.emplace_back("P", ref.P0());
+  fields.emplace_back("value_constant", ref.value_constant0());
+}
+
+void WriteJson(const Fields& fields, std::ostream& out) {
+  JsonWriter json(out);
+  json.BeginObject();
+  for (const auto& [key, field] : fields) {
+    json.Key(key);
+    std::visit(
+        [&json](const auto& v) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::nullptr_t>) {
+            json.Null();
+          } else {
+            json.Value(v);
+          }
+        },
+        field);
+  }
+  json.EndObject();
+}
+
+void WriteText(const Fields& fields, std::ostream& out) {
+  const Eigen::IOFormat matrix(Eigen::StreamPrecision, 0, "  ", "\n", "    ", "", "", "");
+  out << std::setprecision(10);
+  for (const auto& [key, field] : fields) {
+    out << key << ":";
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, std::nullptr_t>) {
+            out << " null\n";
+          } else if constexpr (std::is_same_v<T, Eigen::VectorXd>) {
+            out << " " << v.transpose().format(Eigen::IOFormat(10, 0, "  ")) << "\n";
+          } else if constexpr (std::is_same_v<T, Eigen::MatrixXd>) {
+            out << "\n" << v.format(matrix) << "\n";
+          } else {
+            out << " " << v << "\n";
+          }
+        },
+        field);
+  }
+}
+
+}  // namespace
+
+void RunReferenceLq(const std::vector<std::string>& args, std::ostream& out) {
+  const Arguments arguments(args, {"--system", "--theta", "--gamma", "--horizon"}, {"--json"});
+  const Problem problem = LoadProblem(arguments);
+  const LinearQuadraticSystem& system = problem.system;
+  const Eigen::VectorXd theta = arguments.NumberList("--theta").value_or(problem.default_theta);
+  const GaussianLinearPolicy policy = GaussianLinearPolicy::FromTheta(
+      theta, system.state_dim(), system.action_dim(), problem.sigma_min);
+  const std::optional<long long> horizon = arguments.Integer("--horizon");
+
+  const double rho = reference::SpectralRadius(system.A() + system.B() * policy.K());
+  Fields fields = {{"system", problem.name},
+                   {"gamma", system.gamma()},
+                   {"sigma_min", problem.sigma_min},
+                   {"theta", theta},
+                   {"K", policy.K()},
+                   {"sigma", policy.Sigma()},
+                   {"horizon", horizon ? Field(*horizon) : Field(nullptr)},
+                   {"spectral_radius", rho},
+                   {"discounted_radius", std::sqrt(system.gamma()) * rho}};
+  if (horizon) {
+    AddFiniteHorizon(system, policy, *horizon, fields);
+  } else {
+    AddInfiniteHorizon(system, policy, fields);
+  }
+  AddOptimalGain(system, problem.sigma_min, fields);
+
+  if (arguments.Has("--json")) {
+    WriteJson(fields, out);
+  } else {
+    WriteText(fields, out);
+  }
+}
+
+}  // namespace natgrad::cli

@@ -1,0 +1,14 @@
+add_library(natgrad_core
+  rollout/random_stream.cc
+  rollout/gaussian_vector.cc
+  rollout/episode.cc
+  io/json_writer.cc
+  io/system_file.cc)
+add_library(natgrad::core ALIAS natgrad_core)
+set_target_properties(natgrad_core PROPERTIES EXPORT_NAME core)
+target_compile_features(natgrad_core PUBLIC cxx_std_20)
+target_include_directories(natgrad_core PUBLIC
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_link_libraries(natgrad_core
+  PUBLIC natgrad::model natgrad::reference Boost::headers
+  PRIVATE natgrad_warnings)

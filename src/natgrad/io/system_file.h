@@ -1,0 +1,26 @@
+// Reads an LQ system file (docs/system-file.md): a JSON object with the keys
+// A, B, Q, R, Sigma0, SigmaT (matrices as arrays of rows), mu0 (an array), gamma and
+// sigma_min (numbers). Every key is required and no other key is allowed.
+#ifndef NATGRAD_IO_SYSTEM_FILE_H_
+#define NATGRAD_IO_SYSTEM_FILE_H_
+
+#include <istream>
+#include <string>
+
+#include "natgrad/model/linear_quadratic_system.h"
+
+namespace natgrad {
+
+struct SystemFile {
+  LinearQuadraticSystem system;
+  double sigma_min;  // σ_min of the policy σ = σ_min + 1/(1 + exp(η))
+};
+
+// @throws std::invalid_argument "<source>: <field>: <rule>" for malformed JSON, a missing or
+//   unknown key, a non-numeric entry, ragged rows, or any rule of LinearQuadraticSystem.
+SystemFile ParseSystemFile(std::istream& in, const std::string& source);
+SystemFile ReadSystemFile(const std::string& path);
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_IO_SYSTEM_FILE_H_

@@ -1,0 +1,67 @@
+// The paper's Gaussian linear policy (section 4.1), for any state dimension n and action
+// dimension m:
+//
+//   π(u|x) = N(u | Kx, diag(σ²)),   σ_i = σ_min + 1/(1 + exp(η_i)),
+//   θ = [vec K; η],  vec K row-major: θ_{i·n+j} = K_ij (i < m, j < n), then θ_{m·n+i} = η_i.
+//
+// σ_i runs from σ_min (η_i → +∞) to σ_min + 1 (η_i → −∞). Immutable.
+#ifndef NATGRAD_MODEL_GAUSSIAN_LINEAR_POLICY_H_
+#define NATGRAD_MODEL_GAUSSIAN_LINEAR_POLICY_H_
+
+#include <Eigen/Core>
+
+namespace natgrad {
+
+class GaussianLinearPolicy {
+ public:
+  // @throws std::invalid_argument if K or η has non-finite entries, η.size() ≠ K.rows(), K is
+  //   empty, or σ_min is not finite and > 0.
+  GaussianLinearPolicy(Eigen::MatrixXd K, Eigen::VectorXd eta, double sigma_min);
+
+  // θ = [vec K (row-major); η] for an n-state, m-action policy.
+  // @throws std::invalid_argument if θ.size() ≠ m·n + m, or as the constructor.
+  static GaussianLinearPolicy FromTheta(const Eigen::VectorXd& theta, Eigen::Index state_dim,
+                                        Eigen::Index action_dim, double sigma_min);
+
+  Eigen::VectorXd Theta() const;
+  Eigen::Index ParameterCount() const { return K_.size() + eta_.size(); }
+  Eigen::Index state_dim() const { return K_.cols(); }
+  Eigen::Index action_dim() const { return K_.rows(); }
+  static Eigen::Index GainIndex(Eigen::Index i, Eigen::Index j, Eigen::Index state_dim) {
+    return i * state_dim + j;
+  }
+  Eigen::Index EtaIndex(Eigen::Index i) const { return K_.size() + i; }
+
+  const Eigen::MatrixXd& K() const { return K_; }
+  const Eigen::VectorXd& eta() const { return eta_; }
+  double sigma_min() const { return sigma_min_; }
+
+  // σ(η), dσ/dη = −s(1−s) and d²σ/dη² = s(1−s)(1−2s), with s = 1/(1+exp(η)) evaluated
+  // without overflow for any finite η.
+  Eigen::VectorXd Sigma() const;
+  Eigen::VectorXd SigmaDerivative() const;
+  Eigen::VectorXd SigmaSecondDerivative() const;
+
+  // The mean action Kx, and the action Kx + σ∘ε for standard normal noise ε.
+  Eigen::VectorXd Mean(const Eigen::VectorXd& x) const;
+  Eigen::VectorXd Action(const Eigen::VectorXd& x, const Eigen::VectorXd& epsilon) const;
+
+  // log π(u|x), including the −(m/2)·log 2π constant.
+  double LogDensity(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const;
+  // ∇_θ log π(u|x): ∂/∂K_ij = e_i x_j/σ_i², ∂/∂η_i = (e_i²/σ_i³ − 1/σ_i)·σ_i', e = u − Kx.
+  Eigen::VectorXd Score(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const;
+  // ∇²_θ log π(u|x) (docs/derivations.md, "Policy").
+  Eigen::MatrixXd ScoreHessian(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const;
+  // Point Fisher matrix F(θ, x) = ∫ π ∇log π ∇log πᵀ du (eq. 19), in closed form:
+  // block-diagonal, xxᵀ/σ_i² for row i of K and 2(σ_i'/σ_i)² for η_i.
+  Eigen::MatrixXd PointFisher(const Eigen::VectorXd& x) const;
+
+ private:
+  Eigen::MatrixXd K_;
+  Eigen::VectorXd eta_;
+  double sigma_min_;
+};
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_MODEL_GAUSSIAN_LINEAR_POLICY_H_

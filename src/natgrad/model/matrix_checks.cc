@@ -1,0 +1,90 @@
+#include "natgrad/model/matrix_checks.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+
+namespace natgrad {
+namespace {
+
+constexpr double kSymmetryTolerance = 1e-10;      // relative; well above round-off of inputs
+constexpr double kSemidefiniteTolerance = 1e-10;  // relative; eigen-solver round-off
+constexpr double kDefiniteMargin = 1e-12;         // relative; below it R⁻¹ is meaningless
+
+double Scale(const Eigen::MatrixXd& M) {
+  return std::max(1.0, M.size() == 0 ? 0.0 : M.cwiseAbs().maxCoeff());
+}
+
+double SmallestEigenvalue(const Eigen::MatrixXd& M) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(M, Eigen::EigenvaluesOnly);
+  return eig.eigenvalues()(0);
+}
+
+[[noreturn]] void Fail(const std::string& field, const std::string& rule,
+                       const Eigen::MatrixXd& M) {
+  throw std::invalid_argument(field + " " + rule + " (got " + FormatMatrix(M) + ")");
+}
+
+}  // namespace
+
+std::string FormatNumber(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+std::string FormatMatrix(const Eigen::MatrixXd& M) {
+  std::ostringstream out;
+  out.precision(6);
+  out << '[';
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    if (i > 0) out << "; ";
+    for (Eigen::Index j = 0; j < M.cols(); ++j) out << (j > 0 ? ", " : "") << M(i, j);
+  }
+  out << ']';
+  return out.str();
+}
+
+void RequireShape(const std::string& field, const Eigen::MatrixXd& M, Eigen::Index rows,
+                  Eigen::Index cols) {
+  if (M.rows() != rows || M.cols() != cols) {
+    throw std::invalid_argument(field + " must be " + std::to_string(rows) + "x" +
+                                std::to_string(cols) + ", got " + std::to_string(M.rows()) +
+                                "x" + std::to_string(M.cols()));
+  }
+}
+
+void RequireFinite(const std::string& field, const Eigen::MatrixXd& M) {
+  if (!M.allFinite()) Fail(field, "must have finite entries", M);
+}
+
+void RequireSymmetric(const std::string& field, const Eigen::MatrixXd& M) {
+  RequireFinite(field, M);
+  if ((M - M.transpose()).cwiseAbs().maxCoeff() > kSymmetryTolerance * Scale(M)) {
+    Fail(field, "must be symmetric", M);
+  }
+}
+
+void RequirePositiveSemidefinite(const std::string& field, const Eigen::MatrixXd& M) {
+  RequireSymmetric(field, M);
+  const double lambda_min = SmallestEigenvalue(M);
+  if (lambda_min < -kSemidefiniteTolerance * Scale(M)) {
+    Fail(field, "must be positive semi-definite, smallest eigenvalue " +
+                    FormatNumber(lambda_min),
+         M);
+  }
+}
+
+void RequirePositiveDefinite(const std::string& field, const Eigen::MatrixXd& M) {
+  RequireSymmetric(field, M);
+  const double lambda_min = SmallestEigenvalue(M);
+  if (lambda_min <= kDefiniteMargin * Scale(M)) {
+    Fail(field, "must be positive definite, smallest eigenvalue " + FormatNumber(lambda_min),
+         M);
+  }
+}
+
+}  // namespace natgrad

@@ -1,0 +1,31 @@
+// Validation helpers shared by the model constructors: each throws std::invalid_argument
+// whose message names the field and the rule it broke, with the offending value.
+#ifndef NATGRAD_MODEL_MATRIX_CHECKS_H_
+#define NATGRAD_MODEL_MATRIX_CHECKS_H_
+
+#include <string>
+
+#include <Eigen/Core>
+
+namespace natgrad {
+
+// Renders a number with 6 significant digits (%.6g), for error messages.
+std::string FormatNumber(double v);
+// Renders a matrix on one line, rows separated by ';', for error messages.
+std::string FormatMatrix(const Eigen::MatrixXd& M);
+
+// @throws std::invalid_argument unless M is rows×cols.
+void RequireShape(const std::string& field, const Eigen::MatrixXd& M, Eigen::Index rows,
+                  Eigen::Index cols);
+// @throws std::invalid_argument if any entry is NaN or infinite.
+void RequireFinite(const std::string& field, const Eigen::MatrixXd& M);
+// @throws std::invalid_argument unless |M − Mᵀ| ≤ 1e-10·max(1, max|M|) entrywise.
+void RequireSymmetric(const std::string& field, const Eigen::MatrixXd& M);
+// Symmetric, and its smallest eigenvalue ≥ −1e-10·max(1, max|M|) (semi-definite) or
+// > 1e-12·max(1, max|M|) (definite). @throws std::invalid_argument otherwise.
+void RequirePositiveSemidefinite(const std::string& field, const Eigen::MatrixXd& M);
+void RequirePositiveDefinite(const std::string& field, const Eigen::MatrixXd& M);
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_MODEL_MATRIX_CHECKS_H_

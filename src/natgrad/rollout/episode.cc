@@ -1,0 +1,49 @@
+#include "natgrad/rollout/episode.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace natgrad {
+
+double Episode::DiscountedCost(double gamma) const {
+  double total = 0.0, discount = 1.0;
+  for (double c : costs) {
+    total += discount * c;
+    discount *= gamma;
+  }
+  return total;
+}
+
+EpisodeSampler::EpisodeSampler(const LinearQuadraticSystem& system,
+                               const GaussianLinearPolicy& policy)
+    : system_(system),
+      policy_(policy),
+      start_(system.mu0(), system.Sigma0()),
+      transition_noise_(Eigen::VectorXd::Zero(system.state_dim()), system.SigmaT()) {
+  if (policy.state_dim() != system.state_dim() || policy.action_dim() != system.action_dim()) {
+    throw std::invalid_argument("policy and system dimensions differ");
+  }
+}
+
+Episode EpisodeSampler::Sample(int horizon, RandomEngine& engine) const {
+  if (horizon < 0) {
+    throw std::invalid_argument("horizon N must be >= 0, got " + std::to_string(horizon));
+  }
+  Episode episode;
+  episode.states.reserve(horizon + 2);
+  episode.actions.reserve(horizon + 1);
+  episode.costs.reserve(horizon + 1);
+  episode.states.push_back(start_.Draw(engine));
+  for (int t = 0; t <= horizon; ++t) {
+    const Eigen::VectorXd& x = episode.states.back();
+    Eigen::VectorXd u =
+        policy_.Action(x, StandardNormalVector(system_.action_dim(), engine));
+    episode.costs.push_back(system_.Cost(x, u));
+    Eigen::VectorXd next = system_.A() * x + system_.B() * u + transition_noise_.Draw(engine);
+    episode.actions.push_back(std::move(u));
+    episode.states.push_back(std::move(next));
+  }
+  return episode;
+}
+
+}  // namespace natgrad

@@ -1,0 +1,42 @@
+// Episodes of a Gaussian linear policy on an LQ system, without resets (the closed forms of
+// reference/ assume none): x_0 ~ p(x_0), u_t ~ π(·|x_t), x_{t+1} = Ax_t + Bu_t + w_t.
+#ifndef NATGRAD_ROLLOUT_EPISODE_H_
+#define NATGRAD_ROLLOUT_EPISODE_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/model/linear_quadratic_system.h"
+#include "natgrad/rollout/gaussian_vector.h"
+#include "natgrad/rollout/random_stream.h"
+
+namespace natgrad {
+
+struct Episode {
+  std::vector<Eigen::VectorXd> states;   // x_0 … x_{N+1}
+  std::vector<Eigen::VectorXd> actions;  // u_0 … u_N
+  std::vector<double> costs;             // c_0 … c_N
+
+  // Σ_{t=0}^{N} γ^t c_t.
+  double DiscountedCost(double gamma) const;
+};
+
+class EpisodeSampler {
+ public:
+  // @throws std::invalid_argument if the policy's dimensions differ from the system's.
+  EpisodeSampler(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy);
+
+  // An episode with costs c_0 … c_N. @throws std::invalid_argument if N < 0.
+  Episode Sample(int horizon, RandomEngine& engine) const;
+
+ private:
+  LinearQuadraticSystem system_;
+  GaussianLinearPolicy policy_;
+  GaussianVector start_, transition_noise_;
+};
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_ROLLOUT_EPISODE_H_
