@@ -1,1 +1,31 @@
-# placeholder
+add_library(natgrad_verify
+  natgrad/verify/richardson_gradient.cc
+  natgrad/verify/random_lq_problem.cc)
+add_library(natgrad::verify ALIAS natgrad_verify)
+target_compile_features(natgrad_verify PUBLIC cxx_std_20)
+target_include_directories(natgrad_verify PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(natgrad_verify PUBLIC natgrad::core PRIVATE natgrad_warnings)
+
+find_package(GTest 1.12 REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest executable per unit; all are in the default `fast` label.
+set(NATGRAD_UNIT_TESTS
+  matrix_checks linear_quadratic_system cart_pole gaussian_linear_policy stein_equation
+  riccati_equation discounted_lq_reference finite_horizon_lq_reference random_stream episode
+  monte_carlo_cost json_writer system_file richardson_gradient)
+foreach(unit IN LISTS NATGRAD_UNIT_TESTS)
+  add_executable(${unit}_test tests/${unit}_test.cc)
+  target_link_libraries(${unit}_test PRIVATE natgrad::verify GTest::gtest_main natgrad_warnings)
+  target_include_directories(${unit}_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests")
+  gtest_discover_tests(${unit}_test PROPERTIES LABELS fast
+                       WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+endforeach()
+
+add_test(NAME cli_exit_codes
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh" "$<TARGET_FILE:natgrad>"
+                 "${PROJECT_SOURCE_DIR}")
+add_test(NAME installed_package_consumer
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tests/install_consumer_test.sh"
+                 "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/docs/examples/consumer")
+set_tests_properties(cli_exit_codes installed_package_consumer PROPERTIES LABELS fast)
