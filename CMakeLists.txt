@@ -28,6 +28,8 @@ add_subdirectory(src/cli)
 
 if(NATGRAD_BUILD_TESTS)
   enable_testing()
+  find_package(GTest 1.12 REQUIRED)
+  include(GoogleTest)
   add_subdirectory(verify)
   add_subdirectory(properties)
 endif()

@@ -1,1 +1,16 @@
-# placeholder
+find_package(rapidcheck REQUIRED)
+
+# RapidCheck's seed and case count are fixed here so that CI replays the same cases;
+# override with RC_PARAMS in the environment of a direct run.
+set(NATGRAD_RC_PARAMS "seed=20261214 max_success=200")
+
+foreach(property closed_form_gradient stein_equation)
+  add_executable(${property}_property ${property}_property.cc)
+  target_link_libraries(${property}_property
+    PRIVATE natgrad::verify rapidcheck_gtest rapidcheck GTest::gtest_main natgrad_warnings)
+  target_include_directories(${property}_property PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  # One CTest test per property program (gtest_discover_tests cannot give two labels).
+  add_test(NAME ${property}_property COMMAND ${property}_property)
+  set_tests_properties(${property}_property PROPERTIES
+    LABELS "fast;property" ENVIRONMENT "RC_PARAMS=${NATGRAD_RC_PARAMS}")
+endforeach()

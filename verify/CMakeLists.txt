@@ -6,9 +6,6 @@ target_compile_features(natgrad_verify PUBLIC cxx_std_20)
 target_include_directories(natgrad_verify PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(natgrad_verify PUBLIC natgrad::core PRIVATE natgrad_warnings)
 
-find_package(GTest 1.12 REQUIRED)
-include(GoogleTest)
-
 # One GoogleTest executable per unit; all are in the default `fast` label.
 set(NATGRAD_UNIT_TESTS
   matrix_checks linear_quadratic_system cart_pole gaussian_linear_policy stein_equation

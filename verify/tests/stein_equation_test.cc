@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "natgrad/rollout/random_stream.h"
+#include "natgrad/verify/kronecker_stein.h"
 #include "natgrad/verify/random_lq_problem.h"
-#include "support/kronecker_oracle.h"
 #include "support/matrix_expect.h"
 
 namespace natgrad::reference {
@@ -32,7 +32,7 @@ TEST(SteinEquation, AgreesWithKroneckerOracleOnSmallSystems) {
     const Eigen::MatrixXd F = RandomMatrixWithRadius(n, 0.95, engine);
     const Eigen::MatrixXd C = verify::RandomSpd(n, engine);
     const SteinSolution solution = SolveStein(F, C);
-    EXPECT_MATRICES_NEAR(solution.X, testing::KroneckerStein(F, C), kOracleTolerance);
+    EXPECT_MATRICES_NEAR(solution.X, verify::KroneckerStein(F, C), kOracleTolerance);
     EXPECT_LT(solution.relative_residual, kResidualTolerance) << "n = " << n;
     EXPECT_NEAR(solution.spectral_radius, 0.95, 1e-12);
   }
@@ -50,7 +50,7 @@ TEST(SteinEquation, HandlesComplexEigenvaluePairs) {
   const Eigen::MatrixXd F = V * D * V.inverse();
   const Eigen::MatrixXd C = Eigen::Vector3d(1, 2, 3).asDiagonal();
   const SteinSolution solution = SolveStein(F, C);
-  EXPECT_MATRICES_NEAR(solution.X, testing::KroneckerStein(F, C), kOracleTolerance);
+  EXPECT_MATRICES_NEAR(solution.X, verify::KroneckerStein(F, C), kOracleTolerance);
   EXPECT_LT(solution.relative_residual, kResidualTolerance);
 }
 

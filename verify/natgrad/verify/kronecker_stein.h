@@ -1,11 +1,11 @@
 // Test oracle for small n only: the Stein equation X = F X Fᵀ + C as the n²×n² linear
-// system (I − F ⊗ F) vec X = vec C, solved densely.
-#ifndef NATGRAD_VERIFY_TESTS_SUPPORT_KRONECKER_ORACLE_H_
-#define NATGRAD_VERIFY_TESTS_SUPPORT_KRONECKER_ORACLE_H_
+// system (I − F ⊗ F) vec X = vec C, solved densely (O(n⁶): never use it beyond n ≈ 10).
+#ifndef NATGRAD_VERIFY_KRONECKER_STEIN_H_
+#define NATGRAD_VERIFY_KRONECKER_STEIN_H_
 
 #include <Eigen/Dense>
 
-namespace natgrad::testing {
+namespace natgrad::verify {
 
 inline Eigen::MatrixXd KroneckerStein(const Eigen::MatrixXd& F, const Eigen::MatrixXd& C) {
   const Eigen::Index n = F.rows();
@@ -18,6 +18,6 @@ inline Eigen::MatrixXd KroneckerStein(const Eigen::MatrixXd& F, const Eigen::Mat
   return Eigen::Map<const Eigen::MatrixXd>(x.data(), n, n);
 }
 
-}  // namespace natgrad::testing
+}  // namespace natgrad::verify
 
-#endif  // NATGRAD_VERIFY_TESTS_SUPPORT_KRONECKER_ORACLE_H_
+#endif  // NATGRAD_VERIFY_KRONECKER_STEIN_H_
