@@ -65,8 +65,7 @@ BENCHMARK(BM_HumanoidRiccati)->Unit(benchmark::kMillisecond);
 
 void BM_CartPoleReference(benchmark::State& state) {
   const LinearQuadraticSystem system = CartPole();
-  const GaussianLinearPolicy policy(Eigen::RowVector4d(10, 15, -90, -25),
-                                    Eigen::VectorXd::Zero(1), kPaperSigmaMin);
+  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   for (auto _ : state) {
     const reference::DiscountedLqReference ref(system, policy);
     benchmark::DoNotOptimize(ref.NaturalGradient().data());

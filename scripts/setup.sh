@@ -20,5 +20,6 @@ if ((${#missing[@]})); then
     "${missing[@]}" >/dev/null
 fi
 
-cmake -S "$repo" -B "$repo/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$repo/build" --parallel "$(nproc)"
+cmake -S "$repo" -B "$repo/build" -DCMAKE_BUILD_TYPE=Release >&2
+# Build progress goes to stderr so that stdout carries only the commands' results.
+cmake --build "$repo/build" --parallel "$(nproc)" >&2

@@ -50,10 +50,8 @@ Problem LoadProblem(const Arguments& arguments) {
     return {*path, gamma ? file.system.WithGamma(*gamma) : file.system, file.sigma_min,
             Eigen::VectorXd::Zero(m * n + m)};
   }
-  // The centre of the paper's initial policies, K = [10, 15, −90, −25], and η = 0 (σ = 0.6).
-  Eigen::VectorXd theta(5);
-  theta << 10, 15, -90, -25, 0;
-  return {"cartpole", CartPole(gamma.value_or(kCartPoleDefaultGamma)), kPaperSigmaMin, theta};
+  return {"cartpole", CartPole(gamma.value_or(kCartPoleDefaultGamma)), kPaperSigmaMin,
+          CartPoleCentrePolicy().Theta()};
 }
 
 void AddOptimalGain(const LinearQuadraticSystem& system, double sigma_min, Fields& fields) {

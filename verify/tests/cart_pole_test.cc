@@ -27,6 +27,14 @@ TEST(CartPole, MatchesSection41) {
   EXPECT_DOUBLE_EQ(s.gamma(), 0.95);
 }
 
+TEST(CartPole, CentrePolicyIsTheMiddleOfThePapersInitialPolicies) {
+  // Provenance: K from [10 ± 400, 15 ± 400, −90 ± 400, −25 ± 400], σ from 0.5 ± 0.4 … the
+  // default takes the K centre and η = 0, i.e. σ = 0.1 + 0.5.
+  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
+  EXPECT_EQ(policy.Theta(), (Eigen::VectorXd(5) << 10, 15, -90, -25, 0).finished());
+  EXPECT_DOUBLE_EQ(policy.Sigma()(0), 0.6);
+}
+
 TEST(CartPole, AcceptableRegionIsSixtyDegreesAndThreeMetresWide) {
   const CartPoleAcceptableRegion region;
   EXPECT_TRUE(region.Contains(Eigen::Vector4d(1.5, 10, std::numbers::pi / 6, -10)));

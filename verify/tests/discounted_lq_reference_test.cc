@@ -20,11 +20,6 @@ constexpr double kGradientTolerance = 1e-6;
 // Two closed-form routes to the same number differ only by round-off of O(n³) solves.
 constexpr double kRoundOff = 1e-10;
 
-GaussianLinearPolicy PaperCentrePolicy() {
-  // Provenance: the centre of the paper's initial policies, K = [10, 15, −90, −25], η = 0.
-  return GaussianLinearPolicy(Eigen::RowVector4d(10, 15, -90, -25), Eigen::VectorXd::Zero(1),
-                              kPaperSigmaMin);
-}
 
 double ClosedFormJ(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
                    const Eigen::VectorXd& theta) {
@@ -44,7 +39,7 @@ void ExpectGradientMatchesRichardson(const LinearQuadraticSystem& system,
 }
 
 TEST(DiscountedLqReference, GradientMatchesRichardsonOnTheCartPole) {
-  for (double gamma : {0.95, 0.99}) ExpectGradientMatchesRichardson(CartPole(gamma), PaperCentrePolicy());
+  for (double gamma : {0.95, 0.99}) ExpectGradientMatchesRichardson(CartPole(gamma), CartPoleCentrePolicy());
 }
 
 TEST(DiscountedLqReference, GradientMatchesRichardsonOnRandomSystems) {
@@ -66,7 +61,7 @@ TEST(DiscountedLqReference, GradientMatchesRichardsonOnRandomSystems) {
 TEST(DiscountedLqReference, CostAgreesWithTheDiscountedStateMomentRoute) {
   // J = tr(P M_0) + c (value route) = tr((Q + KᵀRK) S) + tr(RΣ_σ)/(1 − γ) (moment route).
   const LinearQuadraticSystem system = CartPole();
-  const DiscountedLqReference ref(system, PaperCentrePolicy());
+  const DiscountedLqReference ref(system, CartPoleCentrePolicy());
   const ClosedLoop& loop = ref.closed_loop();
   const double gamma = system.gamma();
   const double moment_route =
@@ -80,17 +75,17 @@ TEST(DiscountedLqReference, CostAgreesWithTheDiscountedStateMomentRoute) {
 TEST(DiscountedLqReference, ValueIsTheActionAverageOfQ) {
   // Eq. 4, V(x) = E_u[Q(x, u)]: Q is quadratic in u, so the two sigma points Kx ± σ
   // integrate it exactly against N(Kx, σ²).
-  const DiscountedLqReference ref(CartPole(), PaperCentrePolicy());
+  const DiscountedLqReference ref(CartPole(), CartPoleCentrePolicy());
   const Eigen::Vector4d x(0.3, -0.2, 0.1, 0.4);
-  const Eigen::VectorXd mean = PaperCentrePolicy().Mean(x);
-  const Eigen::VectorXd spread = PaperCentrePolicy().Sigma();
+  const Eigen::VectorXd mean = CartPoleCentrePolicy().Mean(x);
+  const Eigen::VectorXd spread = CartPoleCentrePolicy().Sigma();
   const double average = 0.5 * (ref.Q(x, mean + spread) + ref.Q(x, mean - spread));
   EXPECT_NEAR(ref.V(x), average, kRoundOff * std::abs(ref.V(x)));
 }
 
 TEST(DiscountedLqReference, CompatibleFunctionRepresentsTheAdvantageExactly) {
   // Eq. 13–17 with one action: A^π(x, u) = ∇log π(u|x)ᵀ w with w = (1−γ)F⁻¹∇J.
-  const GaussianLinearPolicy policy = PaperCentrePolicy();
+  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   const DiscountedLqReference ref(CartPole(), policy);
   const Eigen::VectorXd w = ref.CompatibleWeights();
   for (const double u : {-3.0, 0.5, 7.0}) {
@@ -124,7 +119,7 @@ TEST(DiscountedLqReference, FisherIsTheAverageOfPointFishers) {
   // the first two moments of d^π: with x ~ N(m, Σ_d − mmᵀ), the points m ± √n·L e_i
   // reproduce them exactly.
   const LinearQuadraticSystem system = CartPole();
-  const GaussianLinearPolicy policy = PaperCentrePolicy();
+  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   const DiscountedLqReference ref(system, policy);
   const Eigen::MatrixXd second = ref.StateSecondMoment();
   const Eigen::VectorXd mean = ref.StateMean();
@@ -153,7 +148,7 @@ TEST(DiscountedLqReference, RefusesAPolicyWhoseCostDoesNotExist) {
 }
 
 TEST(DiscountedLqReference, RefusesGammaOne) {
-  EXPECT_THROW(DiscountedLqReference(CartPole(1.0), PaperCentrePolicy()), std::invalid_argument);
+  EXPECT_THROW(DiscountedLqReference(CartPole(1.0), CartPoleCentrePolicy()), std::invalid_argument);
 }
 
 TEST(DiscountedLqReference, RefusesMismatchedDimensions) {

@@ -7,14 +7,10 @@
 namespace natgrad {
 namespace {
 
-GaussianLinearPolicy PaperCentrePolicy() {
-  return GaussianLinearPolicy(Eigen::RowVector4d(10, 15, -90, -25), Eigen::VectorXd::Zero(1),
-                              kPaperSigmaMin);
-}
 
 TEST(EpisodeSampler, EpisodeHasNPlusOneStepsAndConsistentCosts) {
   const LinearQuadraticSystem system = CartPole();
-  const EpisodeSampler sampler(system, PaperCentrePolicy());
+  const EpisodeSampler sampler(system, CartPoleCentrePolicy());
   RandomEngine engine = RandomStream(1, 0);
   const Episode e = sampler.Sample(5, engine);
   ASSERT_EQ(e.states.size(), 7u);
@@ -27,7 +23,7 @@ TEST(EpisodeSampler, EpisodeHasNPlusOneStepsAndConsistentCosts) {
 }
 
 TEST(EpisodeSampler, SameStreamGivesTheSameEpisode) {
-  const EpisodeSampler sampler(CartPole(), PaperCentrePolicy());
+  const EpisodeSampler sampler(CartPole(), CartPoleCentrePolicy());
   RandomEngine a = RandomStream(9, 2), b = RandomStream(9, 2);
   const Episode first = sampler.Sample(50, a), second = sampler.Sample(50, b);
   EXPECT_EQ(first.costs, second.costs);
@@ -37,7 +33,7 @@ TEST(EpisodeSampler, RefusesMismatchedPolicyAndNegativeHorizon) {
   EXPECT_THROW(EpisodeSampler(CartPole(), GaussianLinearPolicy(Eigen::RowVector2d(1, 2),
                                                                Eigen::VectorXd::Zero(1), 0.1)),
                std::invalid_argument);
-  const EpisodeSampler sampler(CartPole(), PaperCentrePolicy());
+  const EpisodeSampler sampler(CartPole(), CartPoleCentrePolicy());
   RandomEngine engine = RandomStream(1, 0);
   EXPECT_THROW(sampler.Sample(-1, engine), std::invalid_argument);
 }

@@ -17,10 +17,6 @@ namespace {
 constexpr double kGradientTolerance = 1e-6;  // the bound against Richardson FD
 constexpr double kRoundOff = 1e-10;          // two closed-form routes, O(N·n³) flops each
 
-GaussianLinearPolicy PaperCentrePolicy() {
-  return GaussianLinearPolicy(Eigen::RowVector4d(10, 15, -90, -25), Eigen::VectorXd::Zero(1),
-                              kPaperSigmaMin);
-}
 
 void ExpectGradientMatchesRichardson(const LinearQuadraticSystem& system,
                                      const GaussianLinearPolicy& policy, int horizon) {
@@ -41,7 +37,7 @@ void ExpectGradientMatchesRichardson(const LinearQuadraticSystem& system,
 TEST(FiniteHorizonLqReference, GradientMatchesRichardsonOnTheCartPole) {
   // Provenance: 2 s of cart-pole (N = 120) at γ = 1 and γ = 0.95.
   for (double gamma : {1.0, 0.95}) {
-    ExpectGradientMatchesRichardson(CartPole(gamma), PaperCentrePolicy(), 120);
+    ExpectGradientMatchesRichardson(CartPole(gamma), CartPoleCentrePolicy(), 120);
   }
 }
 
@@ -66,7 +62,7 @@ TEST(FiniteHorizonLqReference, GradientMatchesRichardsonOnRandomSystems) {
 TEST(FiniteHorizonLqReference, ForwardCostAgreesWithCostToGo) {
   // J_N by the forward moment sum and by tr(P_0 X_0) + c_0 from the backward recursion.
   const LinearQuadraticSystem system = CartPole(0.98);
-  const FiniteHorizonLqReference ref(system, PaperCentrePolicy(), 300);
+  const FiniteHorizonLqReference ref(system, CartPoleCentrePolicy(), 300);
   const double backward =
       ref.P0().cwiseProduct(system.Sigma0() + system.mu0() * system.mu0().transpose()).sum() +
       ref.value_constant0();
@@ -76,7 +72,7 @@ TEST(FiniteHorizonLqReference, ForwardCostAgreesWithCostToGo) {
 TEST(FiniteHorizonLqReference, HorizonZeroIsOneExpectedCost) {
   // J_0 = E[c_0] = tr((Q + KᵀRK)Σ_0) + R σ² with μ_0 = 0.
   const LinearQuadraticSystem system = CartPole();
-  const GaussianLinearPolicy policy = PaperCentrePolicy();
+  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   const Eigen::MatrixXd K = policy.K();
   const double sigma = policy.Sigma()(0);
   const double expected = ((system.Q() + K.transpose() * system.R() * K) * system.Sigma0()).trace() +
@@ -89,8 +85,8 @@ TEST(FiniteHorizonLqReference, LongHorizonConvergesToTheDiscountedReference) {
   // must reproduce the infinite-horizon J and ∇J. (The summed Fisher weighs steps equally,
   // unlike d^π, so it has no infinite-horizon counterpart to compare with.)
   const LinearQuadraticSystem system = CartPole();
-  const FiniteHorizonLqReference finite(system, PaperCentrePolicy(), 2000);
-  const DiscountedLqReference infinite(system, PaperCentrePolicy());
+  const FiniteHorizonLqReference finite(system, CartPoleCentrePolicy(), 2000);
+  const DiscountedLqReference infinite(system, CartPoleCentrePolicy());
   EXPECT_NEAR(finite.J(), infinite.J(), kRoundOff * infinite.J());
   EXPECT_MATRICES_NEAR(finite.Gradient(), infinite.Gradient(), kRoundOff);
 }
@@ -98,7 +94,7 @@ TEST(FiniteHorizonLqReference, LongHorizonConvergesToTheDiscountedReference) {
 TEST(FiniteHorizonLqReference, SummedFisherIsTheSumOfPointFishers) {
   // F_N = Σ_t E[F(θ, x_t)]; with μ_0 = 0 each x_t is N(0, X_t), and F(θ, x) is quadratic in
   // x, so E[F(θ, x_t)] = F evaluated on X_t: summing over t gives blocks Σ_t X_t/σ².
-  const GaussianLinearPolicy policy = PaperCentrePolicy();
+  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   const FiniteHorizonLqReference ref(CartPole(), policy, 10);
   const double sigma = policy.Sigma()(0);
   EXPECT_MATRICES_NEAR(ref.Fisher().topLeftCorner(4, 4),
@@ -109,7 +105,7 @@ TEST(FiniteHorizonLqReference, SummedFisherIsTheSumOfPointFishers) {
 }
 
 TEST(FiniteHorizonLqReference, RefusesANegativeHorizon) {
-  EXPECT_THROW(FiniteHorizonLqReference(CartPole(), PaperCentrePolicy(), -1),
+  EXPECT_THROW(FiniteHorizonLqReference(CartPole(), CartPoleCentrePolicy(), -1),
                std::invalid_argument);
 }
 

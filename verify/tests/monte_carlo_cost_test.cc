@@ -44,14 +44,10 @@ Estimate MonteCarloCost(const LinearQuadraticSystem& system, const GaussianLinea
   return {mean, std::sqrt(variance / kEpisodes)};
 }
 
-GaussianLinearPolicy PaperCentrePolicy() {
-  return GaussianLinearPolicy(Eigen::RowVector4d(10, 15, -90, -25), Eigen::VectorXd::Zero(1),
-                              kPaperSigmaMin);
-}
 
 TEST(MonteCarloCost, ClosedFormJLiesWithinTheStandardError) {
   const LinearQuadraticSystem system = CartPole();
-  const GaussianLinearPolicy policy = PaperCentrePolicy();
+  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   const Estimate mc = MonteCarloCost(system, policy);
   const double J_N = reference::FiniteHorizonLqReference(system, policy, kHorizon).J();
   const double J = reference::DiscountedLqReference(system, policy).J();
@@ -66,7 +62,7 @@ TEST(MonteCarloCost, ClosedFormJLiesWithinTheStandardError) {
 TEST(MonteCarloCost, NegativeControlRejectsAWrongDiscount) {
   // Inject a known bug: the closed form evaluated at γ = 0.96 instead of 0.95. The test above
   // must have the power to reject it at the same sample size.
-  const GaussianLinearPolicy policy = PaperCentrePolicy();
+  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   const Estimate mc = MonteCarloCost(CartPole(), policy);
   const double wrong = reference::DiscountedLqReference(CartPole(0.96), policy).J();
   EXPECT_GT(std::abs(mc.mean - wrong) / mc.standard_error, kCriticalZ)

@@ -6,9 +6,8 @@
 #include "natgrad/reference/discounted_lq_reference.h"
 
 int main() {
-  const natgrad::GaussianLinearPolicy policy(Eigen::RowVector4d(10, 15, -90, -25),
-                                             Eigen::VectorXd::Zero(1), natgrad::kPaperSigmaMin);
-  const natgrad::reference::DiscountedLqReference reference(natgrad::CartPole(), policy);
+  const natgrad::reference::DiscountedLqReference reference(natgrad::CartPole(),
+                                                            natgrad::CartPoleCentrePolicy());
   std::cout << "J = " << reference.J() << "\ngrad J = " << reference.Gradient().transpose()
             << "\n";
 }

@@ -19,6 +19,11 @@ LinearQuadraticSystem CartPole(double gamma) {
                                gamma);
 }
 
+GaussianLinearPolicy CartPoleCentrePolicy() {
+  return GaussianLinearPolicy(Eigen::RowVector4d(10, 15, -90, -25), Eigen::VectorXd::Zero(1),
+                              kPaperSigmaMin);
+}
+
 bool CartPoleAcceptableRegion::Contains(const Eigen::VectorXd& x) const {
   return std::abs(x(0)) <= max_abs_position && std::abs(x(2)) <= max_abs_angle;
 }

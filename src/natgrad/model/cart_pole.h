@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "natgrad/model/gaussian_linear_policy.h"
 #include "natgrad/model/linear_quadratic_system.h"
 
 namespace natgrad {
@@ -20,6 +21,10 @@ inline constexpr double kPaperSigmaMin = 0.1;            // σ = 0.1 + 1/(1 + ex
 
 // @throws std::invalid_argument if γ ∉ (0, 1].
 LinearQuadraticSystem CartPole(double gamma = kCartPoleDefaultGamma);
+
+// The centre of the paper's 100 initial policies, K = [10, 15, −90, −25] with η = 0
+// (σ = σ_min + 0.5 = 0.6): natgrad's default cart-pole policy.
+GaussianLinearPolicy CartPoleCentrePolicy();
 
 // The acceptable region |α| ≤ π/6, |x| ≤ 1.5 m; a simulated pole leaving it is reset to a new
 // start state drawn from p(x_0).
