@@ -2,6 +2,20 @@ add_library(natgrad_core
   rollout/random_stream.cc
   rollout/gaussian_vector.cc
   rollout/episode.cc
+  rollout/transition_stream.cc
+  estimators/regularised_solve.cc
+  estimators/score_sums.cc
+  estimators/likelihood_ratio.cc
+  estimators/episodic_nac.cc
+  estimators/quadratic_features.cc
+  estimators/lstdq_critic.cc
+  estimators/all_action.cc
+  estimators/finite_difference.cc
+  learners/trace.cc
+  learners/step_rule.cc
+  learners/angle_window.cc
+  learners/nac_learner.cc
+  learners/true_gradient_learner.cc
   io/json_writer.cc
   io/system_file.cc)
 add_library(natgrad::core ALIAS natgrad_core)

@@ -33,14 +33,23 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
 
   Eigen::MatrixXd P_next = Eigen::MatrixXd::Zero(n, n);
   double c_next = 0.0;
-  Eigen::MatrixXd dJ_dK = Eigen::MatrixXd::Zero(system.action_dim(), n);
-  Eigen::VectorXd dJ_dsigma2 = Eigen::VectorXd::Zero(system.action_dim());
-  summed_moment_ = Eigen::MatrixXd::Zero(n, n);
+  const Eigen::Index m = system.action_dim();
+  Eigen::MatrixXd dJ_dK = Eigen::MatrixXd::Zero(m, n), episodic_dK = dJ_dK;
+  Eigen::VectorXd dJ_dsigma2 = Eigen::VectorXd::Zero(m), episodic_dsigma2 = dJ_dsigma2;
+  summed_moment_ = episodic_moment_ = Eigen::MatrixXd::Zero(n, n);
   J_ = 0.0;
   for (int t = horizon; t >= 0; --t) {
-    dJ_dK += discount[t] * GainSensitivity(system, policy.K(), loop, P_next) * X[t];
-    dJ_dsigma2 += discount[t] * ExplorationSensitivity(system, P_next);
+    // ∂_t J / γ^t: the sensitivity of step t's action through the cost-to-go from t.
+    const Eigen::MatrixXd step_dK = GainSensitivity(system, policy.K(), loop, P_next) * X[t];
+    const Eigen::VectorXd step_dsigma2 = ExplorationSensitivity(system, P_next);
+    const double episodic = discount[t] * discount[t];
+    dJ_dK += discount[t] * step_dK;
+    dJ_dsigma2 += discount[t] * step_dsigma2;
+    episodic_dK += episodic * step_dK;
+    episodic_dsigma2 += episodic * step_dsigma2;
     summed_moment_ += X[t];
+    episodic_moment_ += episodic * X[t];
+    episodic_weight_ += episodic;
     J_ += discount[t] * (loop.stage_cost.cwiseProduct(X[t]).sum() + loop.exploration_cost);
     const double c = loop.exploration_cost + g * (P_next.cwiseProduct(loop.W).sum() + c_next);
     Eigen::MatrixXd P = loop.stage_cost + g * loop.A_K.transpose() * P_next * loop.A_K;
@@ -50,11 +59,16 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
   P0_ = P_next;
   c0_ = c_next;
   gradient_ = ThetaGradient(policy, dJ_dK, dJ_dsigma2);
+  episodic_gradient_ = ThetaGradient(policy, episodic_dK, episodic_dsigma2);
   fisher_ = FisherFromStateMoment(policy, summed_moment_, horizon + 1.0);
 }
 
 Eigen::VectorXd FiniteHorizonLqReference::NaturalGradient() const {
   return SolveFisher(policy_, summed_moment_, horizon_ + 1.0, gradient_);
+}
+
+Eigen::VectorXd FiniteHorizonLqReference::EpisodicNacLimit() const {
+  return SolveFisher(policy_, episodic_moment_, episodic_weight_, episodic_gradient_);
 }
 
 }  // namespace natgrad::reference

@@ -33,6 +33,12 @@ class FiniteHorizonLqReference {
   const Eigen::MatrixXd& Fisher() const { return fisher_; }
   // F_N⁻¹∇J_N. @throws std::invalid_argument if F_N is singular.
   Eigen::VectorXd NaturalGradient() const;
+  // The limit of Table 2's eNAC w as episodes → ∞ (docs/estimators.md): with
+  // ψ = Σ_t γ^t∇log π_t, E[ψψᵀ] = Σ_t γ^{2t}E[F(θ, x_t)] and E[ψ·Σ_t γ^t c_t] =
+  // Σ_t γ^{2t}·∂_t J, ∂_t J the gradient of E[Σ_{τ≥t} γ^{τ−t}c_τ] through step t's action;
+  // so w → (Σ_t γ^{2t}F_t)⁻¹ Σ_t γ^{2t}∂_t J. Equal to NaturalGradient() when γ = 1.
+  // @throws std::invalid_argument if that weighted Fisher matrix is singular.
+  Eigen::VectorXd EpisodicNacLimit() const;
   // Cost-to-go at t = 0: J_N = tr(P_0 X_0) + c_0 (an independent route to J_N).
   const Eigen::MatrixXd& P0() const { return P0_; }
   double value_constant0() const { return c0_; }
@@ -45,6 +51,9 @@ class FiniteHorizonLqReference {
   double J_ = 0.0, c0_ = 0.0;
   Eigen::VectorXd gradient_;
   Eigen::MatrixXd fisher_, P0_, summed_moment_;
+  Eigen::VectorXd episodic_gradient_;  // Σ_t γ^{2t}∂_t J
+  Eigen::MatrixXd episodic_moment_;    // Σ_t γ^{2t}X_t
+  double episodic_weight_ = 0.0;       // Σ_t γ^{2t}
 };
 
 }  // namespace natgrad::reference

@@ -26,14 +26,24 @@ EpisodeSampler::EpisodeSampler(const LinearQuadraticSystem& system,
 }
 
 Episode EpisodeSampler::Sample(int horizon, RandomEngine& engine) const {
+  return SampleFrom(start_.Draw(engine), horizon, engine);
+}
+
+Episode EpisodeSampler::SampleFrom(const Eigen::VectorXd& x0, int horizon,
+                                   RandomEngine& engine) const {
   if (horizon < 0) {
     throw std::invalid_argument("horizon N must be >= 0, got " + std::to_string(horizon));
+  }
+  if (x0.size() != system_.state_dim()) {
+    throw std::invalid_argument("start state x0 must have length " +
+                                std::to_string(system_.state_dim()) + ", got " +
+                                std::to_string(x0.size()));
   }
   Episode episode;
   episode.states.reserve(horizon + 2);
   episode.actions.reserve(horizon + 1);
   episode.costs.reserve(horizon + 1);
-  episode.states.push_back(start_.Draw(engine));
+  episode.states.push_back(x0);
   for (int t = 0; t <= horizon; ++t) {
     const Eigen::VectorXd& x = episode.states.back();
     Eigen::VectorXd u =

@@ -1,5 +1,5 @@
 // Episodes of a Gaussian linear policy on an LQ system, without resets (the closed forms of
-// reference/ assume none): x_0 ~ p(x_0), u_t ~ π(·|x_t), x_{t+1} = Ax_t + Bu_t + w_t.
+// reference/ assume none): x_0 ~ p(x_0) or fixed, u_t ~ π(·|x_t), x_{t+1} = Ax_t + Bu_t + w_t.
 #ifndef NATGRAD_ROLLOUT_EPISODE_H_
 #define NATGRAD_ROLLOUT_EPISODE_H_
 
@@ -28,8 +28,12 @@ class EpisodeSampler {
   // @throws std::invalid_argument if the policy's dimensions differ from the system's.
   EpisodeSampler(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy);
 
-  // An episode with costs c_0 … c_N. @throws std::invalid_argument if N < 0.
+  // An episode with costs c_0 … c_N from x_0 ~ N(μ_0, Σ_0).
+  // @throws std::invalid_argument if N < 0.
   Episode Sample(int horizon, RandomEngine& engine) const;
+  // The same from a fixed start state x_0. @throws std::invalid_argument if N < 0 or x_0 has
+  //   the wrong size.
+  Episode SampleFrom(const Eigen::VectorXd& x0, int horizon, RandomEngine& engine) const;
 
  private:
   LinearQuadraticSystem system_;

@@ -1,0 +1,71 @@
+#include "natgrad/estimators/episodic_nac.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "natgrad/estimators/score_sums.h"
+#include "natgrad/model/matrix_checks.h"
+
+namespace natgrad {
+
+EpisodicNacCritic::EpisodicNacCritic(Eigen::Index parameter_count, Baseline baseline)
+    : baseline_(baseline) {
+  if (parameter_count < 1) {
+    throw std::invalid_argument("eNAC needs at least one policy parameter, got " +
+                                std::to_string(parameter_count));
+  }
+  const Eigen::Index d = parameter_count + (baseline == Baseline::kOptimal ? 1 : 0);
+  A_ = Eigen::MatrixXd::Zero(d, d);
+  b_ = Eigen::VectorXd::Zero(d);
+}
+
+void EpisodicNacCritic::Add(const Episode& episode, const GaussianLinearPolicy& policy,
+                            double gamma) {
+  const Eigen::Index p = policy.ParameterCount();
+  if (p + (baseline_ == Baseline::kOptimal ? 1 : 0) != A_.rows()) {
+    throw std::invalid_argument("eNAC critic built for another parameter count than " +
+                                std::to_string(p));
+  }
+  const EpisodeScores scored = ScoreEpisode(episode, policy, gamma);
+  Eigen::VectorXd phi(A_.rows());
+  double discount = 1.0;
+  phi.head(p).setZero();
+  for (Eigen::Index t = 0; t < scored.scores.cols(); ++t, discount *= gamma) {
+    phi.head(p) += discount * scored.scores.col(t);
+  }
+  if (baseline_ == Baseline::kOptimal) phi(p) = 1.0;
+  A_.noalias() += phi * phi.transpose();
+  b_ += phi * scored.discounted_costs.sum();
+  episodes_ += 1.0;
+}
+
+void EpisodicNacCritic::Forget(double beta) {
+  if (!(beta >= 0.0 && beta <= 1.0)) {
+    throw std::invalid_argument("forgetting factor beta must lie in [0, 1], got " +
+                                FormatNumber(beta));
+  }
+  A_ *= beta;
+  b_ *= beta;
+  episodes_ *= beta;
+}
+
+EpisodicNacSolution EpisodicNacCritic::Solve() const {
+  if (episodes_ == 0.0) throw std::invalid_argument("eNAC critic has no episodes to solve");
+  const RegularisedSolution solution = RegularisedSolve(A_, b_);
+  const Eigen::Index p = A_.rows() - (baseline_ == Baseline::kOptimal ? 1 : 0);
+  return {solution.x.head(p), baseline_ == Baseline::kOptimal ? solution.x(p) : 0.0,
+          {.samples = static_cast<Eigen::Index>(std::lround(episodes_)),
+           .condition_number = solution.condition_number,
+           .regularisation = solution.regularisation}};
+}
+
+EpisodicNacSolution EstimateEpisodicNac(const std::vector<Episode>& episodes,
+                                        const GaussianLinearPolicy& policy, double gamma,
+                                        Baseline baseline) {
+  EpisodicNacCritic critic(policy.ParameterCount(), baseline);
+  for (const Episode& e : episodes) critic.Add(e, policy, gamma);
+  return critic.Solve();
+}
+
+}  // namespace natgrad

@@ -1,0 +1,60 @@
+// The episodic Natural Actor-Critic's critic (Table 2, steps 4.1–4.3 and 5.2): per episode
+//
+//   φ̂_e = [Σ_{t=0}^{N} γ^t ∇log π(u_t|x_t); 1],  r_e = Σ_t γ^t c_t,
+//   A ← A + φ̂_e φ̂_eᵀ,  b ← b + φ̂_e r_e,   [w; v] = A⁻¹b,   after an actor step A ← βA, b ← βb.
+//
+// (The paper orders φ̂ as [1, ∇log πᵀ]ᵀ; the order does not change the solution.) v estimates
+// V^π(x_0), the optimal constant baseline. Without the constant (Baseline::kNone) it regresses
+// on the score sums alone. What w estimates (docs/estimators.md): with γ = 1 the natural
+// gradient F_N⁻¹∇J_N of the finite horizon; with γ < 1 the limit
+// FiniteHorizonLqReference::EpisodicNacLimit(), (Σ_t γ^{2t}F_t)⁻¹ Σ_t γ^{2t}∇_t J.
+#ifndef NATGRAD_ESTIMATORS_EPISODIC_NAC_H_
+#define NATGRAD_ESTIMATORS_EPISODIC_NAC_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/estimators/regularised_solve.h"
+#include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/rollout/episode.h"
+
+namespace natgrad {
+
+struct EpisodicNacSolution {
+  Eigen::VectorXd w;  // the natural-gradient estimate (of the cost: step θ ← θ − αw)
+  double v;           // V^π(x_0) estimate (0 without the constant)
+  SolveDiagnostics diagnostics;
+};
+
+class EpisodicNacCritic {
+ public:
+  // @throws std::invalid_argument if parameter_count < 1.
+  EpisodicNacCritic(Eigen::Index parameter_count, Baseline baseline);
+
+  // Steps 4.1–4.2 for one episode of `policy`. @throws std::invalid_argument if the policy
+  //   does not fit the episode or has another parameter count.
+  void Add(const Episode& episode, const GaussianLinearPolicy& policy, double gamma);
+  // Step 5.2: A ← βA, b ← βb. @throws std::invalid_argument unless β ∈ [0, 1].
+  void Forget(double beta);
+  // Step 4.3, by RegularisedSolve. @throws std::invalid_argument before the first episode.
+  EpisodicNacSolution Solve() const;
+
+  double effective_episodes() const { return episodes_; }
+
+ private:
+  Baseline baseline_;
+  Eigen::MatrixXd A_;
+  Eigen::VectorXd b_;
+  double episodes_ = 0.0;
+};
+
+// Table 2 over a batch of episodes of one policy.
+EpisodicNacSolution EstimateEpisodicNac(const std::vector<Episode>& episodes,
+                                        const GaussianLinearPolicy& policy, double gamma,
+                                        Baseline baseline);
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_ESTIMATORS_EPISODIC_NAC_H_

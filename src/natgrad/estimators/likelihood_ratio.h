@@ -1,0 +1,38 @@
+// The likelihood-ratio ('vanilla') estimators of ∇_θ J_N(θ), J_N = E[Σ_{t=0}^{N} γ^t c_t],
+// from episodes of one policy (section 2.2):
+//
+//   episodic REINFORCE (Williams 1992):  ĝ = (1/M) Σ_e (Σ_t ∇log π_{e,t}) ⊙ (R_e − b),
+//       R_e = Σ_t γ^t c_{e,t}, with b = 0 or the variance-minimising per-component baseline
+//       b_k = Σ_e ψ_{e,k}² R_e / Σ_e ψ_{e,k}², ψ_e = Σ_t ∇log π_{e,t};
+//   GPOMDP / policy-gradient theorem (eq. 12):  ĝ = (1/M) Σ_e Σ_t ψ_{e,t} ⊙ (γ^t c_{e,t} − b_t),
+//       ψ_{e,t} = Σ_{τ≤t} ∇log π_{e,τ}, with b_t = 0 or b_{t,k} = Σ_e ψ_{e,t,k}² γ^t c_{e,t} /
+//       Σ_e ψ_{e,t,k}² (Peters & Schaal 2008).
+//
+// Both are unbiased without a baseline; the optimal baselines are estimated from the same
+// episodes, which adds a bias of order 1/M (docs/estimators.md).
+#ifndef NATGRAD_ESTIMATORS_LIKELIHOOD_RATIO_H_
+#define NATGRAD_ESTIMATORS_LIKELIHOOD_RATIO_H_
+
+#include <vector>
+
+#include "natgrad/estimators/gradient_estimate.h"
+#include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/rollout/episode.h"
+
+namespace natgrad {
+
+enum class Baseline { kNone, kOptimal };
+
+// ∇_θ J_N by episodic REINFORCE. @throws std::invalid_argument as ScoreEpisodes.
+GradientEstimate EstimateReinforce(const std::vector<Episode>& episodes,
+                                   const GaussianLinearPolicy& policy, double gamma,
+                                   Baseline baseline);
+
+// ∇_θ J_N by GPOMDP. @throws std::invalid_argument as ScoreEpisodes.
+GradientEstimate EstimateGpomdp(const std::vector<Episode>& episodes,
+                                const GaussianLinearPolicy& policy, double gamma,
+                                Baseline baseline);
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_ESTIMATORS_LIKELIHOOD_RATIO_H_

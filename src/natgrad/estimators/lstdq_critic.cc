@@ -1,0 +1,132 @@
+#include "natgrad/estimators/lstdq_critic.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "natgrad/model/matrix_checks.h"
+
+namespace natgrad {
+namespace {
+
+// Below this |1 + dᵀA⁻¹z| the Sherman–Morrison step is ill-conditioned: re-invert instead.
+constexpr double kMinShermanMorrisonDenominator = 1e-8;
+// LU's reciprocal condition estimate below which A counts as singular (≈ 1e4·ε).
+constexpr double kMinReciprocalCondition = 1e-12;
+
+}  // namespace
+
+LstdqCritic::LstdqCritic(Eigen::Index value_features, Eigen::Index parameter_count,
+                         LstdqOptions options)
+    : value_features_(value_features), options_(options) {
+  if (value_features < 1 || parameter_count < 1) {
+    throw std::invalid_argument("LSTD-Q needs >= 1 value feature and >= 1 policy parameter");
+  }
+  if (!(options.gamma > 0.0 && options.gamma <= 1.0)) {
+    throw std::invalid_argument("LSTD-Q gamma must lie in (0, 1], got " +
+                                FormatNumber(options.gamma));
+  }
+  if (!(options.lambda >= 0.0 && options.lambda <= 1.0)) {
+    throw std::invalid_argument("LSTD-Q lambda must lie in [0, 1], got " +
+                                FormatNumber(options.lambda));
+  }
+  if (options.refresh_interval < 1) {
+    throw std::invalid_argument("LSTD-Q needs refresh_interval >= 1");
+  }
+  const Eigen::Index d = value_features + parameter_count;
+  A_ = A_inverse_ = Eigen::MatrixXd::Zero(d, d);
+  b_ = z_ = solution_ = Eigen::VectorXd::Zero(d);
+}
+
+void LstdqCritic::Update(const Eigen::VectorXd& phi, const Eigen::VectorXd& score, double cost,
+                         const Eigen::VectorXd& phi_next) {
+  const Eigen::Index d = A_.rows();
+  if (phi.size() != value_features_ || phi_next.size() != value_features_ ||
+      score.size() != d - value_features_) {
+    throw std::invalid_argument("LSTD-Q update: expected " + std::to_string(value_features_) +
+                                " value features and " + std::to_string(d - value_features_) +
+                                " score entries");
+  }
+  if (!phi.allFinite() || !score.allFinite() || !phi_next.allFinite() || !std::isfinite(cost)) {
+    throw std::invalid_argument("LSTD-Q update: non-finite transition");
+  }
+  // Step 4.1: φ̂ and the difference d = φ̂ − γφ̃.
+  Eigen::VectorXd phi_hat(d);
+  phi_hat << phi, score;
+  Eigen::VectorXd difference = phi_hat;
+  difference.head(value_features_) -= options_.gamma * phi_next;
+  // Step 4.2.
+  z_ = options_.lambda * z_ + phi_hat;
+  A_.noalias() += z_ * difference.transpose();
+  b_ += cost * z_;
+  ++transitions_;
+  ++since_restart_;
+  // Step 4.3.
+  if (!has_inverse_) {
+    if (since_restart_ >= d) Refresh();
+  } else if (options_.rank_one) {
+    UpdateInverse(difference);
+  }
+  UpdateSolution();
+}
+
+void LstdqCritic::UpdateInverse(const Eigen::VectorXd& difference) {
+  const Eigen::VectorXd Ainv_z = A_inverse_ * z_;
+  const Eigen::RowVectorXd dT_Ainv = difference.transpose() * A_inverse_;
+  const double denominator = 1.0 + dT_Ainv.dot(z_);
+  if (std::abs(denominator) < kMinShermanMorrisonDenominator ||
+      ++since_refresh_ >= options_.refresh_interval) {
+    Refresh();
+  } else {
+    A_inverse_.noalias() -= (Ainv_z / denominator) * dT_Ainv;
+  }
+}
+
+void LstdqCritic::Refresh() {
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A_);
+  has_inverse_ = lu.rcond() > kMinReciprocalCondition;
+  if (has_inverse_) A_inverse_ = lu.inverse();
+  since_refresh_ = 0;
+}
+
+void LstdqCritic::UpdateSolution() {
+  if (!has_inverse_) {
+    solution_.setZero();
+  } else if (options_.rank_one) {
+    solution_.noalias() = A_inverse_ * b_;
+  } else {
+    solution_ = A_.partialPivLu().solve(b_);
+  }
+}
+
+void LstdqCritic::Forget(double beta) {
+  if (!(beta >= 0.0 && beta <= 1.0)) {
+    throw std::invalid_argument("forgetting factor beta must lie in [0, 1], got " +
+                                FormatNumber(beta));
+  }
+  z_ *= beta;
+  b_ *= beta;
+  A_ *= beta;
+  if (beta == 0.0) {
+    has_inverse_ = false;
+    since_restart_ = 0;
+  } else {
+    A_inverse_ /= beta;
+  }
+  UpdateSolution();
+}
+
+SolveDiagnostics LstdqCritic::Diagnostics() const {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A_);
+  const Eigen::VectorXd& s = svd.singularValues();
+  return {.samples = transitions_,
+          .condition_number = s(s.size() - 1) > 0.0 ? s(0) / s(s.size() - 1)
+                                                     : std::numeric_limits<double>::infinity(),
+          .regularisation = 0.0};
+}
+
+}  // namespace natgrad

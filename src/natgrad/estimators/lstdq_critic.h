@@ -1,0 +1,70 @@
+// The critic of the Natural Actor-Critic with LSTD-Q(λ) (Table 1, steps 4.1–4.3 and 5.2):
+//
+//   φ̂_t = [φ(x_t); ∇log π(u_t|x_t)],  φ̃_t = [φ(x_{t+1}); 0]                       (eq. 29)
+//   z ← λz + φ̂_t,  A ← A + z(φ̂_t − γφ̃_t)ᵀ,  b ← b + z c_t,  [v; w] = A⁻¹b,
+//   after an actor step z ← βz, A ← βA, b ← βb.
+//
+// A starts at 0 as in the paper, so no prior biases the solution. Until A is invertible (at
+// the earliest after d transitions; checked by LU, reciprocal condition > kMinReciprocalCondition)
+// v and w are 0. From then on A⁻¹ is kept current by the Sherman–Morrison formula for the
+// rank-one update z(φ̂ − γφ̃)ᵀ, O(d²) per transition in d = dim φ̂, and re-inverted from A
+// (O(d³)) every `refresh_interval` transitions, or when the update is ill-conditioned, to stop
+// round-off drift. `rank_one = false` solves A x = b afresh every step, O(d³): the naive
+// reference the benchmark compares against.
+#ifndef NATGRAD_ESTIMATORS_LSTDQ_CRITIC_H_
+#define NATGRAD_ESTIMATORS_LSTDQ_CRITIC_H_
+
+#include <Eigen/Core>
+
+#include "natgrad/estimators/regularised_solve.h"
+
+namespace natgrad {
+
+struct LstdqOptions {
+  double gamma = 0.95;
+  double lambda = 0.0;  // eligibility rate λ ∈ [0, 1]
+  bool rank_one = true;
+  long long refresh_interval = 4096;
+};
+
+class LstdqCritic {
+ public:
+  // @throws std::invalid_argument if a dimension is < 1, γ ∉ (0, 1], λ ∉ [0, 1] or
+  //   refresh_interval < 1.
+  LstdqCritic(Eigen::Index value_features, Eigen::Index parameter_count, LstdqOptions options);
+
+  // One transition: φ(x_t), ∇log π(u_t|x_t), c_t, φ(x_{t+1}).
+  // @throws std::invalid_argument if a vector has the wrong size or is not finite.
+  void Update(const Eigen::VectorXd& phi, const Eigen::VectorXd& score, double cost,
+              const Eigen::VectorXd& phi_next);
+  // z ← 0: the trajectory was broken (a reset to a new start state).
+  void ResetTrace() { z_.setZero(); }
+  // Step 5.2 (β = 0 restarts from A = 0). @throws std::invalid_argument unless β ∈ [0, 1].
+  void Forget(double beta);
+
+  // The current critic: V^π(x) ≈ φ(x)ᵀv, A^π(x, u) ≈ ∇log πᵀw; w is the compatible
+  // weight vector, (1−γ)F⁻¹∇J in the limit (docs/conventions.md). Both 0 while A is singular.
+  bool solved() const { return has_inverse_; }
+  Eigen::VectorXd v() const { return solution_.head(value_features_); }
+  Eigen::VectorXd w() const { return solution_.tail(solution_.size() - value_features_); }
+  // The condition number of A (by SVD, O(d³): call it for diagnostics, not every step);
+  // regularisation is always 0 (none is applied).
+  SolveDiagnostics Diagnostics() const;
+  long long transitions() const { return transitions_; }
+
+ private:
+  void UpdateInverse(const Eigen::VectorXd& difference);  // Sherman–Morrison or Refresh
+  void Refresh();                                          // A⁻¹ from A by LU, if invertible
+  void UpdateSolution();                                   // [v; w] = A⁻¹b
+
+  Eigen::Index value_features_;
+  LstdqOptions options_;
+  Eigen::MatrixXd A_, A_inverse_;
+  Eigen::VectorXd b_, z_, solution_;
+  long long transitions_ = 0, since_refresh_ = 0, since_restart_ = 0;
+  bool has_inverse_ = false;
+};
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_ESTIMATORS_LSTDQ_CRITIC_H_

@@ -1,0 +1,35 @@
+#include "natgrad/estimators/score_sums.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace natgrad {
+
+EpisodeScores ScoreEpisode(const Episode& e, const GaussianLinearPolicy& policy, double gamma) {
+  const Eigen::Index steps = static_cast<Eigen::Index>(e.costs.size());
+  EpisodeScores s{Eigen::MatrixXd(policy.ParameterCount(), steps), Eigen::VectorXd(steps)};
+  double discount = 1.0;
+  for (Eigen::Index t = 0; t < steps; ++t, discount *= gamma) {
+    s.scores.col(t) = policy.Score(e.states[t], e.actions[t]);
+    s.discounted_costs(t) = discount * e.costs[t];
+  }
+  return s;
+}
+
+std::vector<EpisodeScores> ScoreEpisodes(const std::vector<Episode>& episodes,
+                                         const GaussianLinearPolicy& policy, double gamma) {
+  if (episodes.empty()) throw std::invalid_argument("an estimator needs at least one episode");
+  const std::size_t steps = episodes.front().costs.size();
+  std::vector<EpisodeScores> result;
+  result.reserve(episodes.size());
+  for (const Episode& e : episodes) {
+    if (e.costs.size() != steps) {
+      throw std::invalid_argument("episodes must share one horizon: " + std::to_string(steps) +
+                                  " and " + std::to_string(e.costs.size()) + " steps");
+    }
+    result.push_back(ScoreEpisode(e, policy, gamma));
+  }
+  return result;
+}
+
+}  // namespace natgrad

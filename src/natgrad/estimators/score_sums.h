@@ -1,0 +1,31 @@
+// Per-episode score sums shared by the likelihood-ratio estimators:
+// ∇log π_t = ∇_θ log π(u_t|x_t) and discounted costs γ^t c_t of each episode.
+#ifndef NATGRAD_ESTIMATORS_SCORE_SUMS_H_
+#define NATGRAD_ESTIMATORS_SCORE_SUMS_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/rollout/episode.h"
+
+namespace natgrad {
+
+struct EpisodeScores {
+  Eigen::MatrixXd scores;           // column t: ∇log π(u_t|x_t), t = 0 … N
+  Eigen::VectorXd discounted_costs;  // γ^t c_t
+};
+
+// @throws std::invalid_argument if the policy does not fit the episode's states and actions.
+EpisodeScores ScoreEpisode(const Episode& episode, const GaussianLinearPolicy& policy,
+                           double gamma);
+
+// @throws std::invalid_argument if `episodes` is empty, the episodes differ in length, or the
+//   policy does not fit their states and actions.
+std::vector<EpisodeScores> ScoreEpisodes(const std::vector<Episode>& episodes,
+                                         const GaussianLinearPolicy& policy, double gamma);
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_ESTIMATORS_SCORE_SUMS_H_

@@ -1,0 +1,58 @@
+#include "natgrad/learners/nac_learner.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "natgrad/estimators/all_action.h"
+#include "natgrad/estimators/lstdq_critic.h"
+#include "natgrad/estimators/quadratic_features.h"
+#include "natgrad/learners/angle_window.h"
+
+namespace natgrad {
+
+NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
+              TransitionStream::Region inside, const NacOptions& options, RandomEngine engine) {
+  if (options.min_transitions < 1 || options.max_transitions < 0) {
+    throw std::invalid_argument("NAC needs min_transitions >= 1 and max_transitions >= 0");
+  }
+  const Eigen::Index n = system.state_dim();
+  LstdqCritic critic(QuadraticFeatureCount(n), initial.ParameterCount(),
+                     {.gamma = system.gamma(), .lambda = options.lambda});
+  AngleWindow window(options.window, options.epsilon);
+  TransitionStream stream(system, std::move(inside), std::move(engine));
+  GaussianLinearPolicy policy = initial;
+  std::vector<Eigen::VectorXd> states;  // visited since the last update, for F̂
+
+  NacRun run;
+  const auto record = [&](long long update) {
+    run.trace.push_back({update, stream.steps(),
+                         static_cast<double>(stream.steps()) * options.seconds_per_transition,
+                         policy.Theta(), ClosedFormCostOrInfinity(system, policy)});
+  };
+  record(0);
+  long long update = 0;
+  while (stream.steps() < options.max_transitions) {
+    const Transition t = stream.Next(policy);
+    critic.Update(QuadraticFeatures(t.x), policy.Score(t.x, t.u), t.cost,
+                  QuadraticFeatures(t.x_next));
+    if (t.reset) critic.ResetTrace();
+    states.push_back(t.x);
+    const Eigen::VectorXd w = critic.w();
+    if (!window.Converged(w) || static_cast<int>(states.size()) < options.min_transitions) {
+      continue;
+    }
+    const Eigen::MatrixXd fisher =
+        AllActionFisher(states, Eigen::VectorXd::Ones(states.size()), policy);
+    policy = GaussianLinearPolicy::FromTheta(
+        policy.Theta() - StepFor(options.step, policy, w, fisher), n, system.action_dim(),
+        policy.sigma_min());
+    critic.Forget(options.beta);
+    window.Clear();
+    states.clear();
+    record(++update);
+  }
+  run.resets = stream.resets();
+  return run;
+}
+
+}  // namespace natgrad

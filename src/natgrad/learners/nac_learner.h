@@ -1,0 +1,43 @@
+// The Natural Actor-Critic with LSTD-Q(λ) (Table 1) on a continuing stream of transitions:
+// the critic (LstdqCritic, basis φ = QuadraticFeatures) takes every transition; when the
+// natural gradient has converged over a window, ∠(w_{t+1}, w_{t−τ}) ≤ ε for all τ ∈ [0, h],
+// the actor steps θ ← θ − Δθ(w) (StepRule, with the all-action Fisher estimate of the states
+// seen since the last update) and the critic forgets with β.
+#ifndef NATGRAD_LEARNERS_NAC_LEARNER_H_
+#define NATGRAD_LEARNERS_NAC_LEARNER_H_
+
+#include <numbers>
+
+#include "natgrad/learners/step_rule.h"
+#include "natgrad/learners/trace.h"
+#include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/model/linear_quadratic_system.h"
+#include "natgrad/rollout/random_stream.h"
+#include "natgrad/rollout/transition_stream.h"
+
+namespace natgrad {
+
+struct NacOptions {
+  double lambda = 0.0;                        // eligibility rate λ of LSTD-Q(λ)
+  double beta = 0.0;                          // forgetting factor β after an actor step
+  double epsilon = std::numbers::pi / 180.0;  // angle threshold ε (the paper's 1°)
+  int window = 50;                            // h
+  int min_transitions = 100;                  // per update, so that A is well determined
+  StepRule step;
+  long long max_transitions = 36'000;         // 10 simulated minutes of the cart-pole
+  double seconds_per_transition = 1.0 / 60.0;
+};
+
+struct NacRun {
+  Trace trace;
+  long long resets = 0;  // how often the stream left the acceptable region
+};
+
+// @throws std::invalid_argument for options out of range (ε ≤ 0, h < 0, β ∉ [0, 1], …) or a
+//   policy that does not fit the system.
+NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
+              TransitionStream::Region inside, const NacOptions& options, RandomEngine engine);
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_LEARNERS_NAC_LEARNER_H_
