@@ -10,10 +10,12 @@ target_link_libraries(natgrad_verify PUBLIC natgrad::core PRIVATE natgrad_warnin
 set(NATGRAD_UNIT_TESTS
   matrix_checks linear_quadratic_system cart_pole gaussian_linear_policy stein_equation
   riccati_equation discounted_lq_reference finite_horizon_lq_reference random_stream episode
-  monte_carlo_cost json_writer system_file richardson_gradient)
+  monte_carlo_cost json_writer system_file richardson_gradient lstdq_critic
+  likelihood_ratio episodic_nac step_rule angle_window learners)
 foreach(unit IN LISTS NATGRAD_UNIT_TESTS)
   add_executable(${unit}_test tests/${unit}_test.cc)
-  target_link_libraries(${unit}_test PRIVATE natgrad::verify GTest::gtest_main natgrad_warnings)
+  target_link_libraries(${unit}_test
+    PRIVATE natgrad::verify GTest::gtest_main OpenMP::OpenMP_CXX natgrad_warnings)
   target_include_directories(${unit}_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests")
   gtest_discover_tests(${unit}_test PROPERTIES LABELS fast
                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")

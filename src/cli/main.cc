@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "learn_command.h"
 #include "reference_lq_command.h"
 
 namespace {
@@ -14,23 +15,35 @@ namespace {
 constexpr char kUsage[] =
     "usage: natgrad <command> [options]\n"
     "commands:\n"
-    "  reference lq   closed-form references of an LQ system and a Gaussian policy\n"
-    "Run 'natgrad reference lq --help' for the options.\n";
+    "  reference lq     closed-form references of an LQ system and a Gaussian policy\n"
+    "  learn cartpole   the paper's cart-pole experiment with one learning method\n"
+    "Run 'natgrad <command> --help' for the options.\n";
 
 int Run(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << kUsage;
     return args.empty() ? 2 : 0;
   }
-  if (args.size() >= 2 && args[0] == "reference" && args[1] == "lq") {
+  using Command = void (*)(const std::vector<std::string>&, std::ostream&);
+  struct Entry {
+    const char* group;
+    const char* name;
+    Command run;
+    const char* usage;
+  };
+  const Entry commands[] = {
+      {"reference", "lq", natgrad::cli::RunReferenceLq, natgrad::cli::kReferenceLqUsage},
+      {"learn", "cartpole", natgrad::cli::RunLearnCartPole, natgrad::cli::kLearnUsage}};
+  for (const Entry& c : commands) {
+    if (args.size() < 2 || args[0] != c.group || args[1] != c.name) continue;
     const std::vector<std::string> rest(args.begin() + 2, args.end());
     if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
-      std::cout << natgrad::cli::kReferenceLqUsage;
+      std::cout << c.usage;
       return 0;
     }
     // Buffer the output so that an error leaves nothing half-written on stdout.
     std::ostringstream out;
-    natgrad::cli::RunReferenceLq(rest, out);
+    c.run(rest, out);
     std::cout << out.str();
     return 0;
   }

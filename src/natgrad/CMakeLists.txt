@@ -16,6 +16,8 @@ add_library(natgrad_core
   learners/angle_window.cc
   learners/nac_learner.cc
   learners/true_gradient_learner.cc
+  learners/episodic_learner.cc
+  learners/cart_pole_experiment.cc
   io/json_writer.cc
   io/system_file.cc)
 add_library(natgrad::core ALIAS natgrad_core)
@@ -25,4 +27,4 @@ target_include_directories(natgrad_core PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(natgrad_core
   PUBLIC natgrad::model natgrad::reference Boost::headers
-  PRIVATE natgrad_warnings)
+  PRIVATE OpenMP::OpenMP_CXX natgrad_warnings)

@@ -8,6 +8,18 @@
 namespace natgrad {
 namespace {
 
+TEST(JsonWriter, WritesArraysOfObjectsAndEmptyContainers) {
+  std::ostringstream out;
+  JsonWriter json(out);
+  json.BeginObject().Key("list").BeginArray();
+  json.BeginObject().Key("a").Value(1).EndObject();
+  json.BeginObject().EndObject();
+  json.EndArray().Key("none").BeginArray().EndArray().EndObject();
+  EXPECT_EQ(out.str(),
+            "{\n  \"list\": [\n    {\n      \"a\": 1\n    },\n    {}\n  ],\n"
+            "  \"none\": []\n}\n");
+}
+
 TEST(JsonWriter, WritesNestedObjectsNumbersAndMatrices) {
   std::ostringstream out;
   JsonWriter json(out);

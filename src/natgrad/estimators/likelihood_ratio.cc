@@ -1,26 +1,36 @@
 #include "natgrad/estimators/likelihood_ratio.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "natgrad/estimators/score_sums.h"
 
 namespace natgrad {
 namespace {
 
-// (1/M) Σ_e ψ_e ⊙ (r_e − b) with b = 0 or b_k = Σ ψ_k² r / Σ ψ_k² (0 where Σ ψ_k² = 0).
+// (1/M) Σ_e ψ_e ⊙ (r_e − b_e) with b_e = 0 or the leave-one-out optimal baseline
+// b_{e,k} = Σ_{e'≠e} ψ_{e',k}² r_{e'} / Σ_{e'≠e} ψ_{e',k}² (0 where that sum is 0). Leaving
+// episode e out makes b_e independent of it, so the estimate stays exactly unbiased.
 // Columns of `psi` are the episodes' ψ_e, `r` their returns.
 Eigen::VectorXd BaselinedAverage(const Eigen::MatrixXd& psi, const Eigen::VectorXd& r,
                                  Baseline baseline) {
   const Eigen::Index M = psi.cols();
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(psi.rows());
-  if (baseline == Baseline::kOptimal) {
-    const Eigen::MatrixXd psi2 = psi.cwiseAbs2();
-    const Eigen::VectorXd denominator = psi2.rowwise().sum();
-    b = (psi2 * r).cwiseQuotient(denominator).unaryExpr(
-        [](double v) { return std::isfinite(v) ? v : 0.0; });
+  if (baseline == Baseline::kNone) return psi * r / static_cast<double>(M);
+  if (M < 2) {
+    throw std::invalid_argument("the leave-one-out optimal baseline needs >= 2 episodes, got " +
+                                std::to_string(M));
   }
-  // Σ_e ψ_{e,k}(r_e − b_k) = (ψ r)_k − b_k Σ_e ψ_{e,k}.
-  return (psi * r - b.cwiseProduct(psi.rowwise().sum())) / static_cast<double>(M);
+  const Eigen::MatrixXd psi2 = psi.cwiseAbs2();
+  const Eigen::VectorXd numerator = psi2 * r, denominator = psi2.rowwise().sum();
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(psi.rows());
+  for (Eigen::Index e = 0; e < M; ++e) {
+    const Eigen::VectorXd b = (numerator - r(e) * psi2.col(e))
+                                  .cwiseQuotient(denominator - psi2.col(e))
+                                  .unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+    sum += psi.col(e).cwiseProduct(Eigen::VectorXd::Constant(psi.rows(), r(e)) - b);
+  }
+  return sum / static_cast<double>(M);
 }
 
 }  // namespace

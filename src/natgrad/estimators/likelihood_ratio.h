@@ -3,13 +3,15 @@
 //
 //   episodic REINFORCE (Williams 1992):  ĝ = (1/M) Σ_e (Σ_t ∇log π_{e,t}) ⊙ (R_e − b),
 //       R_e = Σ_t γ^t c_{e,t}, with b = 0 or the variance-minimising per-component baseline
-//       b_k = Σ_e ψ_{e,k}² R_e / Σ_e ψ_{e,k}², ψ_e = Σ_t ∇log π_{e,t};
+//       b_k = E[ψ_k² R]/E[ψ_k²], ψ_e = Σ_t ∇log π_{e,t};
 //   GPOMDP / policy-gradient theorem (eq. 12):  ĝ = (1/M) Σ_e Σ_t ψ_{e,t} ⊙ (γ^t c_{e,t} − b_t),
-//       ψ_{e,t} = Σ_{τ≤t} ∇log π_{e,τ}, with b_t = 0 or b_{t,k} = Σ_e ψ_{e,t,k}² γ^t c_{e,t} /
-//       Σ_e ψ_{e,t,k}² (Peters & Schaal 2008).
+//       ψ_{e,t} = Σ_{τ≤t} ∇log π_{e,τ}, with b_t = 0 or b_{t,k} = E[ψ_{t,k}² γ^t c_t]/E[ψ_{t,k}²]
+//       (Peters & Schaal 2008).
 //
-// Both are unbiased without a baseline; the optimal baselines are estimated from the same
-// episodes, which adds a bias of order 1/M (docs/estimators.md).
+// The optimal baselines are estimated leave-one-out: episode e's baseline comes from the
+// other M − 1 episodes, so it is independent of e and every estimate stays exactly unbiased
+// (the plain same-sample estimate is biased by O(1/M): measured −17 % and −23 % on two
+// components at M = 20 in verify/tests/likelihood_ratio_test.cc before this rule). kOptimal needs M ≥ 2.
 #ifndef NATGRAD_ESTIMATORS_LIKELIHOOD_RATIO_H_
 #define NATGRAD_ESTIMATORS_LIKELIHOOD_RATIO_H_
 
@@ -23,7 +25,8 @@ namespace natgrad {
 
 enum class Baseline { kNone, kOptimal };
 
-// ∇_θ J_N by episodic REINFORCE. @throws std::invalid_argument as ScoreEpisodes.
+// ∇_θ J_N by episodic REINFORCE. @throws std::invalid_argument as ScoreEpisodes, or for
+//   kOptimal with fewer than 2 episodes.
 GradientEstimate EstimateReinforce(const std::vector<Episode>& episodes,
                                    const GaussianLinearPolicy& policy, double gamma,
                                    Baseline baseline);

@@ -15,7 +15,7 @@ namespace {
 
 // Below this |1 + dᵀA⁻¹z| the Sherman–Morrison step is ill-conditioned: re-invert instead.
 constexpr double kMinShermanMorrisonDenominator = 1e-8;
-// LU's reciprocal condition estimate below which A counts as singular (≈ 1e4·ε).
+// LU's reciprocal condition estimate of the equilibrated A below which A counts as singular.
 constexpr double kMinReciprocalCondition = 1e-12;
 
 }  // namespace
@@ -78,7 +78,10 @@ void LstdqCritic::UpdateInverse(const Eigen::VectorXd& difference) {
   const Eigen::VectorXd Ainv_z = A_inverse_ * z_;
   const Eigen::RowVectorXd dT_Ainv = difference.transpose() * A_inverse_;
   const double denominator = 1.0 + dT_Ainv.dot(z_);
-  if (std::abs(denominator) < kMinShermanMorrisonDenominator ||
+  // Early inverses come from a barely invertible A; re-inverting at every power of two of the
+  // transitions since the restart keeps their round-off from propagating (O(d³ log t) in all).
+  const bool power_of_two = (since_restart_ & (since_restart_ - 1)) == 0;
+  if (std::abs(denominator) < kMinShermanMorrisonDenominator || power_of_two ||
       ++since_refresh_ >= options_.refresh_interval) {
     Refresh();
   } else {
@@ -87,9 +90,20 @@ void LstdqCritic::UpdateInverse(const Eigen::VectorXd& difference) {
 }
 
 void LstdqCritic::Refresh() {
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A_);
-  has_inverse_ = lu.rcond() > kMinReciprocalCondition;
-  if (has_inverse_) A_inverse_ = lu.inverse();
+  // Equilibrate first (rows, then columns, to unit max-norm), so that the singularity test
+  // does not depend on the features' scales: A = D_r⁻¹ Â D_c⁻¹, A⁻¹ = D_c Â⁻¹ D_r.
+  const Eigen::VectorXd row_scale = A_.cwiseAbs().rowwise().maxCoeff().cwiseInverse();
+  const Eigen::MatrixXd row_scaled = row_scale.asDiagonal() * A_;
+  const Eigen::VectorXd column_scale =
+      row_scaled.cwiseAbs().colwise().maxCoeff().transpose().cwiseInverse();
+  has_inverse_ = row_scale.allFinite() && column_scale.allFinite();
+  if (has_inverse_) {
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(row_scaled * column_scale.asDiagonal());
+    has_inverse_ = lu.rcond() > kMinReciprocalCondition;
+    if (has_inverse_) {
+      A_inverse_ = column_scale.asDiagonal() * lu.inverse() * row_scale.asDiagonal();
+    }
+  }
   since_refresh_ = 0;
 }
 

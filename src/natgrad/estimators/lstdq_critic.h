@@ -5,11 +5,13 @@
 //   after an actor step z ← βz, A ← βA, b ← βb.
 //
 // A starts at 0 as in the paper, so no prior biases the solution. Until A is invertible (at
-// the earliest after d transitions; checked by LU, reciprocal condition > kMinReciprocalCondition)
+// the earliest after d transitions; checked by LU of the row- and column-equilibrated A, so
+// that badly scaled features do not count as singular)
 // v and w are 0. From then on A⁻¹ is kept current by the Sherman–Morrison formula for the
 // rank-one update z(φ̂ − γφ̃)ᵀ, O(d²) per transition in d = dim φ̂, and re-inverted from A
-// (O(d³)) every `refresh_interval` transitions, or when the update is ill-conditioned, to stop
-// round-off drift. `rank_one = false` solves A x = b afresh every step, O(d³): the naive
+// (O(d³)) at every power of two of the transitions since the restart, every
+// `refresh_interval` transitions, and when the update is ill-conditioned, to stop round-off
+// drift. `rank_one = false` solves A x = b afresh every step, O(d³): the naive
 // reference the benchmark compares against.
 #ifndef NATGRAD_ESTIMATORS_LSTDQ_CRITIC_H_
 #define NATGRAD_ESTIMATORS_LSTDQ_CRITIC_H_

@@ -12,53 +12,88 @@ std::string JsonWriter::Number(double v) const {
   return buffer;
 }
 
-void JsonWriter::Raw(std::string_view text) { out_ << text; }
+void JsonWriter::NewLine() { out_ << '\n' << std::string(2 * levels_.size(), ' '); }
+
+void JsonWriter::BeforeValue() {
+  if (after_key_) {
+    after_key_ = false;
+  } else if (!levels_.empty() && levels_.back().is_array) {
+    if (!levels_.back().empty) out_ << ',';
+    levels_.back().empty = false;
+    NewLine();
+  }
+}
+
+void JsonWriter::Open(char bracket, bool is_array) {
+  BeforeValue();
+  out_ << bracket;
+  levels_.push_back({is_array});
+}
+
+void JsonWriter::Close(char bracket) {
+  const bool empty = levels_.back().empty;
+  levels_.pop_back();
+  if (!empty) NewLine();
+  out_ << bracket;
+  if (levels_.empty()) out_ << '\n';
+}
 
 JsonWriter& JsonWriter::BeginObject() {
-  Raw("{");
-  first_in_object_.push_back(true);
+  Open('{', false);
   return *this;
 }
 
 JsonWriter& JsonWriter::EndObject() {
-  const bool empty = first_in_object_.back();
-  first_in_object_.pop_back();
-  if (!empty) out_ << '\n' << std::string(2 * first_in_object_.size(), ' ');
-  out_ << '}';
-  if (first_in_object_.empty()) out_ << '\n';
+  Close('}');
+  return *this;
+}
+
+JsonWriter& JsonWriter::BeginArray() {
+  Open('[', true);
+  return *this;
+}
+
+JsonWriter& JsonWriter::EndArray() {
+  Close(']');
   return *this;
 }
 
 JsonWriter& JsonWriter::Key(std::string_view key) {
-  if (!first_in_object_.back()) out_ << ',';
-  first_in_object_.back() = false;
-  out_ << '\n' << std::string(2 * first_in_object_.size(), ' ');
+  if (!levels_.back().empty) out_ << ',';
+  levels_.back().empty = false;
+  NewLine();
   Value(key);
   out_ << ": ";
+  after_key_ = true;
   return *this;
 }
 
 JsonWriter& JsonWriter::Null() {
-  Raw("null");
+  BeforeValue();
+  out_ << "null";
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(double v) {
-  Raw(Number(v));
+  BeforeValue();
+  out_ << Number(v);
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(long long v) {
-  Raw(std::to_string(v));
+  BeforeValue();
+  out_ << v;
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(bool v) {
-  Raw(v ? "true" : "false");
+  BeforeValue();
+  out_ << (v ? "true" : "false");
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(std::string_view v) {
+  BeforeValue();
   out_ << '"';
   for (const char c : v) {
     switch (c) {
@@ -81,6 +116,7 @@ JsonWriter& JsonWriter::Value(std::string_view v) {
 }
 
 JsonWriter& JsonWriter::Value(const Eigen::VectorXd& v) {
+  BeforeValue();
   out_ << '[';
   for (Eigen::Index i = 0; i < v.size(); ++i) out_ << (i > 0 ? ", " : "") << Number(v(i));
   out_ << ']';
@@ -88,6 +124,7 @@ JsonWriter& JsonWriter::Value(const Eigen::VectorXd& v) {
 }
 
 JsonWriter& JsonWriter::Value(const Eigen::MatrixXd& M) {
+  BeforeValue();
   out_ << '[';
   for (Eigen::Index i = 0; i < M.rows(); ++i) {
     out_ << (i > 0 ? ", " : "") << '[';

@@ -1,7 +1,7 @@
-// A small streaming JSON writer for the CLI's --json output: objects (possibly nested) are
-// indented one key a line, arrays of numbers stay on one line; the caller pairs every Key with
-// one Value or BeginObject, and Begin with End; numbers are printed with 17 significant digits
-// (round-trip exact), non-finite numbers as null.
+// A small streaming JSON writer for the CLI's --json output: objects and arrays of objects are
+// indented one entry a line, arrays of numbers (vectors, matrices) stay on one line; numbers
+// are printed with 17 significant digits (round-trip exact), non-finite numbers as null.
+// The caller pairs every Key with one value (or Begin…), and every Begin with its End.
 #ifndef NATGRAD_IO_JSON_WRITER_H_
 #define NATGRAD_IO_JSON_WRITER_H_
 
@@ -20,6 +20,8 @@ class JsonWriter {
 
   JsonWriter& BeginObject();
   JsonWriter& EndObject();
+  JsonWriter& BeginArray();
+  JsonWriter& EndArray();
   JsonWriter& Key(std::string_view key);
   JsonWriter& Null();
   JsonWriter& Value(double v);
@@ -32,11 +34,19 @@ class JsonWriter {
   JsonWriter& Value(const Eigen::MatrixXd& M);  // [[row 0], [row 1], ...]
 
  private:
-  void Raw(std::string_view text);
+  struct Level {
+    bool is_array;
+    bool empty = true;
+  };
+  void BeforeValue();  // the comma and line break of an array element
+  void Open(char bracket, bool is_array);
+  void Close(char bracket);
+  void NewLine();
   std::string Number(double v) const;
 
   std::ostream& out_;
-  std::vector<bool> first_in_object_;
+  std::vector<Level> levels_;
+  bool after_key_ = false;
 };
 
 }  // namespace natgrad

@@ -21,9 +21,12 @@ struct NacOptions {
   double lambda = 0.0;                        // eligibility rate λ of LSTD-Q(λ)
   double beta = 0.0;                          // forgetting factor β after an actor step
   double epsilon = std::numbers::pi / 180.0;  // angle threshold ε (the paper's 1°)
-  int window = 50;                            // h
-  int min_transitions = 100;                  // per update, so that A is well determined
-  StepRule step;
+  int window = 10;                            // h
+  int min_transitions = 30;                   // per update, so that A is determined (d = 16)
+  // θ ← θ − 500·w, at most Fisher length 2: chosen on the noise-free cart-pole, where the
+  // critic is exact (docs/learners.md); 500 ≈ the policy-iteration step 1/(2σ²(R + γBᵀPB))
+  // at σ = σ_min.
+  StepRule step{StepRule::Kind::kFixed, 50.0, 1.0, 2.0};
   long long max_transitions = 36'000;         // 10 simulated minutes of the cart-pole
   double seconds_per_transition = 1.0 / 60.0;
 };

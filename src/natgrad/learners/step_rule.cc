@@ -14,18 +14,27 @@ Eigen::VectorXd StepFor(const StepRule& rule, const GaussianLinearPolicy& policy
       !(rule.max_eta_step > 0.0)) {
     throw std::invalid_argument("step rule: direction size or step size invalid");
   }
-  Eigen::VectorXd step = rule.size * direction;
-  if (rule.kind == StepRule::Kind::kFisherNormalised) {
-    const double metric = direction.dot(fisher * direction);
+  const auto fisher_length = [&](const Eigen::VectorXd& v) {
+    const double metric = v.dot(fisher * v);
     if (!(metric > 0.0)) {
-      throw std::invalid_argument("Fisher-normalised step needs dᵀFd > 0, got " +
+      throw std::invalid_argument("a Fisher-metric step needs dᵀFd > 0, got " +
                                   FormatNumber(metric));
     }
-    step /= std::sqrt(metric);
-  }
+    return std::sqrt(metric);
+  };
+  Eigen::VectorXd step = rule.size * direction;
+  if (rule.kind == StepRule::Kind::kFisherNormalised) step /= fisher_length(direction);
   for (Eigen::Index i = 0; i < policy.action_dim(); ++i) {
     double& eta_step = step(policy.EtaIndex(i));
     eta_step = std::clamp(eta_step, -rule.max_eta_step, rule.max_eta_step);
+    const double eta = policy.eta()(i);
+    eta_step = eta - std::clamp(eta - eta_step, -kMaxAbsEta, kMaxAbsEta);
+  }
+  // The trust region comes after the η guard, so that a saturated σ (whose natural step is
+  // huge but clamped) does not use up the step length of K.
+  if (rule.max_fisher_length > 0.0) {
+    const double length = fisher_length(step);
+    if (length > rule.max_fisher_length) step *= rule.max_fisher_length / length;
   }
   return step;
 }

@@ -6,8 +6,12 @@
 //                      (Amari 1998; Peters & Schaal 2008), with F the all-action estimate
 //                      of eq. 18 or the closed form.
 //
-// Either way, each η_i moves by at most `max_eta_step`: F_ηη = 2(σ'/σ)² vanishes as σ
-// saturates, so an unguarded natural step in η can be arbitrarily large (docs/learners.md).
+// Then each η_i moves by at most `max_eta_step` and stays within ±kMaxAbsEta; last, if
+// max_fisher_length > 0, a step longer than that in the Fisher metric is shortened to it
+// (a trust region: a bounded step far from the optimum, α·d near it, where a fixed length
+// would oscillate). The η guard exists because F_ηη = 2(σ'/σ)² vanishes as σ saturates, so an unguarded natural step in η
+// can be arbitrarily large (η → ±10³⁴ was seen) and F_ηη underflows (docs/learners.md).
+// In the result the η clamp applies to θ − Δθ.
 #ifndef NATGRAD_LEARNERS_STEP_RULE_H_
 #define NATGRAD_LEARNERS_STEP_RULE_H_
 
@@ -17,15 +21,20 @@
 
 namespace natgrad {
 
+// Beyond |η| = 30, σ is within 1e-13 of σ_min or σ_min + 1: J cannot tell the difference,
+// while F_ηη = 2(σ'/σ)² ≥ 1e-27 stays representable.
+inline constexpr double kMaxAbsEta = 30.0;
+
 struct StepRule {
   enum class Kind { kFixed, kFisherNormalised };
   Kind kind = Kind::kFisherNormalised;
-  double size = 0.5;          // α or ε
-  double max_eta_step = 1.0;  // bound on each |Δη_i|
+  double size = 0.5;               // α or ε
+  double max_eta_step = 1.0;       // bound on each |Δη_i|
+  double max_fisher_length = 0.0;  // bound on √(ΔθᵀFΔθ); 0 for none
 };
 
 // Δθ for direction d. @throws std::invalid_argument if sizes differ, the size is not > 0, or a
-//   normalised step meets dᵀFd ≤ 0.
+//   Fisher length is needed and dᵀFd ≤ 0.
 Eigen::VectorXd StepFor(const StepRule& rule, const GaussianLinearPolicy& policy,
                         const Eigen::VectorXd& direction, const Eigen::MatrixXd& fisher);
 

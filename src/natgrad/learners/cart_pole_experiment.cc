@@ -1,0 +1,210 @@
+#include "natgrad/learners/cart_pole_experiment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <stdexcept>
+
+#include <boost/random/uniform_real_distribution.hpp>
+
+#include "natgrad/learners/true_gradient_learner.h"
+#include "natgrad/model/cart_pole.h"
+#include "natgrad/model/matrix_checks.h"
+#include "natgrad/reference/discounted_lq_reference.h"
+#include "natgrad/reference/riccati_equation.h"
+
+namespace natgrad {
+namespace {
+
+constexpr double kWithin = 1.01;             // "within 1 % of the optimum"
+constexpr double kReportMinutes = 10.0;      // the paper's ten minutes
+constexpr double kSecondsPerStep = kCartPoleTimeStep;
+
+struct MethodName {
+  CartPoleMethod method;
+  const char* name;
+};
+constexpr MethodName kMethodNames[] = {
+    {CartPoleMethod::kNac, "nac"},         {CartPoleMethod::kVanilla, "vanilla"},
+    {CartPoleMethod::kNatural, "natural"}, {CartPoleMethod::kEnac, "enac"},
+    {CartPoleMethod::kReinforce, "reinforce"}, {CartPoleMethod::kGpomdp, "gpomdp"}};
+
+double Median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// Update times every `interval` transitions up to `minutes`.
+std::vector<long long> Schedule(long long interval, double minutes) {
+  std::vector<long long> samples;
+  const long long total = std::llround(minutes * 60.0 / kSecondsPerStep);
+  for (long long s = interval; s <= total; s += interval) samples.push_back(s);
+  return samples;
+}
+
+// Runs `run(i)` for every policy in parallel; each run depends on i alone. An exception
+// cannot leave an OpenMP loop: the one of the lowest index is kept and rethrown after it.
+template <typename Run>
+std::vector<Trace> ForEachPolicy(int count, Run run) {
+  std::vector<Trace> traces(count);
+  std::vector<std::exception_ptr> errors(count);
+#pragma omp parallel for schedule(dynamic)
+  for (int i = 0; i < count; ++i) {
+    try {
+      traces[i] = run(i);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  return traces;
+}
+
+// Minutes to 1 % (∞ if never) of each trace.
+std::vector<double> MinutesToOptimum(const std::vector<Trace>& traces, double J_opt) {
+  std::vector<double> minutes;
+  for (const Trace& t : traces) {
+    minutes.push_back(
+        MinutesToReach(t, kWithin * J_opt).value_or(std::numeric_limits<double>::infinity()));
+  }
+  return minutes;
+}
+
+}  // namespace
+
+CartPoleMethod ParseCartPoleMethod(const std::string& name) {
+  for (const MethodName& m : kMethodNames) {
+    if (name == m.name) return m.method;
+  }
+  throw std::invalid_argument("--method: must be one of nac, vanilla, natural, enac, reinforce, "
+                              "gpomdp; got '" + name + "'");
+}
+
+std::string CartPoleMethodName(CartPoleMethod method) {
+  for (const MethodName& m : kMethodNames) {
+    if (method == m.method) return m.name;
+  }
+  return "unknown";
+}
+
+std::vector<GaussianLinearPolicy> DrawPaperInitialPolicies(const LinearQuadraticSystem& system,
+                                                           int count, std::uint64_t seed) {
+  if (count < 1) throw std::invalid_argument("--policies: must be >= 1, got " + std::to_string(count));
+  const Eigen::RowVector4d centre(10, 15, -90, -25);
+  std::vector<GaussianLinearPolicy> policies;
+  RandomEngine engine = RandomStream(seed, 0xC0FFEE);  // the draw's own stream
+  boost::random::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (long long attempt = 0; static_cast<int>(policies.size()) < count; ++attempt) {
+    if (attempt > 1'000'000) throw std::invalid_argument("no stable initial policy found");
+    Eigen::RowVector4d K;
+    for (int j = 0; j < 4; ++j) K(j) = centre(j) + 400.0 * unit(engine);
+    const double sigma = 0.5 + 0.4 * unit(engine);
+    const double s = sigma - kPaperSigmaMin;  // = 1/(1 + exp(η))
+    const GaussianLinearPolicy policy(K, Eigen::VectorXd::Constant(1, std::log(1.0 / s - 1.0)),
+                                      kPaperSigmaMin);
+    if (std::isfinite(ClosedFormCostOrInfinity(system, policy))) policies.push_back(policy);
+  }
+  return policies;
+}
+
+std::optional<double> MinutesToReach(const Trace& trace, double target) {
+  for (const TracePoint& p : trace) {
+    if (p.J <= target) return p.seconds / 60.0;
+  }
+  return std::nullopt;
+}
+
+CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
+  if (!(o.minutes > 0.0) || o.update_interval < 1) {
+    throw std::invalid_argument("--minutes must be > 0 and the update interval >= 1");
+  }
+  if (!(o.noise_scale >= 0.0)) {
+    throw std::invalid_argument("--noise-scale: must be >= 0, got " + FormatNumber(o.noise_scale));
+  }
+  const LinearQuadraticSystem paper = CartPole(o.gamma);
+  const LinearQuadraticSystem system(paper.A(), paper.B(), paper.Q(), paper.R(), paper.Sigma0(),
+                                     o.noise_scale * paper.SigmaT(), paper.mu0(), o.gamma);
+  const reference::RiccatiSolution optimum = reference::SolveDiscountedRiccati(system);
+  CartPoleExperiment result;
+  result.summary.J_opt = reference::DiscountedCost(system, optimum.K,
+                                                   Eigen::VectorXd::Constant(1, kPaperSigmaMin));
+  result.initial = DrawPaperInitialPolicies(system, o.policies, o.seed);
+  const auto& initial = result.initial;
+  const long long transitions = std::llround(o.minutes * 60.0 / kSecondsPerStep);
+
+  switch (o.method) {
+    case CartPoleMethod::kNac: {
+      NacOptions nac = o.nac;
+      nac.max_transitions = transitions;
+      nac.seconds_per_transition = kSecondsPerStep;
+      const CartPoleAcceptableRegion region;
+      result.traces = ForEachPolicy(o.policies, [&](int i) {
+        return RunNac(system, initial[i], [region](const Eigen::VectorXd& x) {
+          return region.Contains(x);
+        }, nac, RandomStream(o.seed, i)).trace;
+      });
+      break;
+    }
+    case CartPoleMethod::kNatural:
+      result.traces = ForEachPolicy(o.policies, [&](int i) {
+        return RunTrueGradient(system, initial[i], TrueGradient::kNatural, o.natural_step,
+                               Schedule(o.update_interval, o.minutes), kSecondsPerStep);
+      });
+      break;
+    case CartPoleMethod::kVanilla: {
+      double best_minutes = std::numeric_limits<double>::infinity();
+      double best_final = best_minutes;
+      for (double alpha : o.vanilla_grid) {
+        const StepRule step{StepRule::Kind::kFixed, alpha, 1.0};
+        std::vector<Trace> traces = ForEachPolicy(o.policies, [&](int i) {
+          return RunTrueGradient(system, initial[i], TrueGradient::kVanilla, step,
+                                 Schedule(o.update_interval, o.minutes), kSecondsPerStep);
+        });
+        std::vector<double> finals;
+        for (const Trace& t : traces) finals.push_back(t.back().J);
+        const double minutes = Median(MinutesToOptimum(traces, result.summary.J_opt));
+        const double final_J = Median(finals);
+        if (minutes < best_minutes || (minutes == best_minutes && final_J < best_final)) {
+          best_minutes = minutes;
+          best_final = final_J;
+          result.traces = std::move(traces);
+          result.summary.vanilla_step = alpha;
+        }
+      }
+      break;
+    }
+    case CartPoleMethod::kEnac:
+    case CartPoleMethod::kReinforce:
+    case CartPoleMethod::kGpomdp: {
+      EpisodicOptions episodic = o.episodic;
+      const long long per_update =
+          static_cast<long long>(episodic.horizon + 1) * episodic.episodes_per_update;
+      episodic.updates = static_cast<int>(transitions / per_update);
+      episodic.seconds_per_step = kSecondsPerStep;
+      episodic.step = o.method == CartPoleMethod::kEnac ? o.nac.step : o.likelihood_ratio_step;
+      const EpisodicMethod method = o.method == CartPoleMethod::kEnac ? EpisodicMethod::kEnac
+                                    : o.method == CartPoleMethod::kReinforce
+                                        ? EpisodicMethod::kReinforce
+                                        : EpisodicMethod::kGpomdp;
+      result.traces = ForEachPolicy(o.policies, [&](int i) {
+        return RunEpisodic(system, initial[i], method, episodic, RandomStream(o.seed, i)());
+      });
+      break;
+    }
+  }
+
+  const std::vector<double> minutes = MinutesToOptimum(result.traces, result.summary.J_opt);
+  const auto within = std::count_if(minutes.begin(), minutes.end(),
+                                    [](double m) { return m <= kReportMinutes; });
+  result.summary.fraction_within_1pct_10min =
+      static_cast<double>(within) / static_cast<double>(minutes.size());
+  const double median = Median(minutes);
+  if (std::isfinite(median)) result.summary.median_minutes_to_1pct = median;
+  return result;
+}
+
+}  // namespace natgrad

@@ -1,0 +1,74 @@
+// The paper's experiment 4.1: 100 initial policies drawn uniformly from
+// K ∈ [10 ± 400, 15 ± 400, −90 ± 400, −25 ± 400], σ ∈ 0.5 ± 0.4 (η = log(1/(σ − σ_min) − 1)),
+// rejecting those whose J does not exist (√γ·ρ(A+BK) ≥ 1, the correct condition); each is
+// then improved by one method, and the summary says how fast they get within 1 % of
+// J* = J(K*, σ_min). Runs are independent and parallel (OpenMP); policy i draws from
+// RandomStream(seed, i) alone, so the result does not depend on the number of threads.
+#ifndef NATGRAD_LEARNERS_CART_POLE_EXPERIMENT_H_
+#define NATGRAD_LEARNERS_CART_POLE_EXPERIMENT_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "natgrad/learners/episodic_learner.h"
+#include "natgrad/learners/nac_learner.h"
+#include "natgrad/learners/trace.h"
+
+namespace natgrad {
+
+enum class CartPoleMethod { kNac, kVanilla, kNatural, kEnac, kReinforce, kGpomdp };
+
+// "nac", "vanilla", … @throws std::invalid_argument naming the accepted names.
+CartPoleMethod ParseCartPoleMethod(const std::string& name);
+std::string CartPoleMethodName(CartPoleMethod method);
+
+struct CartPoleExperimentOptions {
+  CartPoleMethod method = CartPoleMethod::kNac;
+  double gamma = 0.95;
+  double noise_scale = 1.0;  // Σ_T = noise_scale · 0.01Σ_0 (1: the paper; 0: deterministic)
+  int policies = 100;
+  std::uint64_t seed = 1;
+  double minutes = 10.0;          // simulated time per policy
+  NacOptions nac;                 // kNac (max_transitions is set from `minutes`)
+  // kVanilla, kNatural: transitions between updates (0.5 s, NAC's minimum), and the natural
+  // gradient's step rule (NAC's: the true natural gradient is NAC with an exact critic).
+  long long update_interval = 30;
+  StepRule natural_step = NacOptions().step;
+  // kVanilla: fixed steps α tried, the best (fewest minutes to 1 %, then lowest final J, as a
+  // median over the policies) is used.
+  std::vector<double> vanilla_grid = {1e-3, 3e-3, 1e-2, 3e-2, 1e-1, 3e-1, 1.0, 3.0};
+  // kEnac, kReinforce, kGpomdp (updates set from `minutes`): 5 episodes of 1 s per update;
+  // eNAC steps as NAC does, REINFORCE and GPOMDP with the vanilla grid's best α = 1, both
+  // inside the same Fisher trust region of length 2.
+  EpisodicOptions episodic;
+  StepRule likelihood_ratio_step{StepRule::Kind::kFixed, 1.0, 1.0, 2.0};
+};
+
+struct CartPoleSummary {
+  double J_opt;                                 // J(K*, σ_min)
+  double fraction_within_1pct_10min;            // share of policies with J ≤ 1.01·J* by 10 min
+  std::optional<double> median_minutes_to_1pct;  // over all policies; none if the median never gets there
+  double vanilla_step = 0.0;                    // the chosen α (kVanilla only)
+};
+
+struct CartPoleExperiment {
+  std::vector<GaussianLinearPolicy> initial;
+  std::vector<Trace> traces;
+  CartPoleSummary summary;
+};
+
+// @throws std::invalid_argument if count < 1 or no stable policy is found in 10⁶ draws.
+std::vector<GaussianLinearPolicy> DrawPaperInitialPolicies(const LinearQuadraticSystem& system,
+                                                           int count, std::uint64_t seed);
+
+// The first simulated minute at which J ≤ target, if any.
+std::optional<double> MinutesToReach(const Trace& trace, double target);
+
+// @throws std::invalid_argument for options out of range.
+CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& options);
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_LEARNERS_CART_POLE_EXPERIMENT_H_

@@ -1,0 +1,52 @@
+#include "natgrad/learners/episodic_learner.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "natgrad/estimators/all_action.h"
+#include "natgrad/estimators/episodic_nac.h"
+#include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/rollout/episode.h"
+
+namespace natgrad {
+
+Trace RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
+                  EpisodicMethod method, const EpisodicOptions& options, std::uint64_t seed) {
+  if (options.horizon < 0 || options.episodes_per_update < 2 || options.updates < 0) {
+    throw std::invalid_argument("episodic learner needs horizon >= 0, >= 2 episodes per update "
+                                "and updates >= 0");
+  }
+  GaussianLinearPolicy policy = initial;
+  EpisodicNacCritic critic(policy.ParameterCount(), Baseline::kOptimal);
+  const long long steps_per_episode = options.horizon + 1;
+  Trace trace{{0, 0, 0.0, policy.Theta(), ClosedFormCostOrInfinity(system, policy)}};
+  std::uint64_t episode_index = 0;
+  for (int update = 1; update <= options.updates; ++update) {
+    const EpisodeSampler sampler(system, policy);
+    std::vector<Episode> episodes;
+    for (int e = 0; e < options.episodes_per_update; ++e) {
+      RandomEngine engine = RandomStream(seed, episode_index++);
+      episodes.push_back(sampler.Sample(options.horizon, engine));
+    }
+    Eigen::VectorXd direction;
+    if (method == EpisodicMethod::kEnac) {
+      for (const Episode& e : episodes) critic.Add(e, policy, system.gamma());
+      direction = critic.Solve().w;
+      critic.Forget(options.beta);
+    } else if (method == EpisodicMethod::kReinforce) {
+      direction = EstimateReinforce(episodes, policy, system.gamma(), Baseline::kOptimal).gradient;
+    } else {
+      direction = EstimateGpomdp(episodes, policy, system.gamma(), Baseline::kOptimal).gradient;
+    }
+    const Eigen::MatrixXd fisher = AllActionFisher(episodes, policy, system.gamma());
+    policy = GaussianLinearPolicy::FromTheta(
+        policy.Theta() - StepFor(options.step, policy, direction, fisher), system.state_dim(),
+        system.action_dim(), policy.sigma_min());
+    const long long samples = static_cast<long long>(episode_index) * steps_per_episode;
+    trace.push_back({update, samples, static_cast<double>(samples) * options.seconds_per_step,
+                     policy.Theta(), ClosedFormCostOrInfinity(system, policy)});
+  }
+  return trace;
+}
+
+}  // namespace natgrad

@@ -1,0 +1,34 @@
+// Episodic actor loops: each update samples `episodes_per_update` episodes of N + 1 steps from
+// p(x_0) with the current policy, estimates a direction and steps θ ← θ − Δθ (StepRule):
+//
+//   kEnac:      Table 2's natural gradient w (EpisodicNacCritic, forgetting β after each step);
+//               the Fisher-normalised step uses the all-action F̂ of the update's episodes;
+//   kReinforce: episodic REINFORCE's ∇J_N; kGpomdp: GPOMDP's ∇J_N; both with the optimal
+//               baseline, and their Fisher-normalised step uses the same F̂.
+#ifndef NATGRAD_LEARNERS_EPISODIC_LEARNER_H_
+#define NATGRAD_LEARNERS_EPISODIC_LEARNER_H_
+
+#include "natgrad/learners/step_rule.h"
+#include "natgrad/learners/trace.h"
+#include "natgrad/rollout/random_stream.h"
+
+namespace natgrad {
+
+enum class EpisodicMethod { kEnac, kReinforce, kGpomdp };
+
+struct EpisodicOptions {
+  int horizon = 59;              // N: costs c_0 … c_N (1 s of cart-pole)
+  int episodes_per_update = 5;
+  int updates = 100;
+  double beta = 0.0;             // eNAC's forgetting factor
+  StepRule step;
+  double seconds_per_step = 1.0 / 60.0;
+};
+
+// @throws std::invalid_argument for options out of range or a policy that does not fit.
+Trace RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
+                  EpisodicMethod method, const EpisodicOptions& options, std::uint64_t seed);
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_LEARNERS_EPISODIC_LEARNER_H_

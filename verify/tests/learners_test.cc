@@ -1,0 +1,90 @@
+// The learners and the cart-pole experiment: small, fast versions of the paper's runs.
+#include <cmath>
+#include <set>
+
+#include <omp.h>
+
+#include <gtest/gtest.h>
+
+#include "natgrad/learners/cart_pole_experiment.h"
+#include "natgrad/learners/true_gradient_learner.h"
+#include "natgrad/model/cart_pole.h"
+#include "natgrad/reference/discounted_lq_reference.h"
+#include "natgrad/reference/riccati_equation.h"
+#include "natgrad/reference/stein_equation.h"
+#include "support/noise_free.h"
+
+namespace natgrad {
+namespace {
+
+TEST(CartPoleExperiment, InitialPoliciesFollowThePapersDrawAndAreStable) {
+  const LinearQuadraticSystem system = CartPole(0.95);
+  const std::vector<GaussianLinearPolicy> policies = DrawPaperInitialPolicies(system, 50, 3);
+  ASSERT_EQ(policies.size(), 50u);
+  const Eigen::RowVector4d centre(10, 15, -90, -25);
+  for (const GaussianLinearPolicy& p : policies) {
+    EXPECT_LE((p.K() - centre).cwiseAbs().maxCoeff(), 400.0);
+    EXPECT_GE(p.Sigma()(0), 0.1);
+    EXPECT_LE(p.Sigma()(0), 0.9);
+    EXPECT_LT(std::sqrt(0.95) * reference::SpectralRadius(system.A() + system.B() * p.K()), 1.0);
+  }
+  // Reproducible from the seed alone.
+  EXPECT_EQ(DrawPaperInitialPolicies(system, 50, 3)[17].Theta(), policies[17].Theta());
+}
+
+TEST(TrueGradientLearner, NaturalGradientReachesTheRiccatiOptimum) {
+  // Provenance: the centre policy at γ = 0.99, NAC's step rule, 2 000 updates.
+  const LinearQuadraticSystem system = CartPole(0.99);
+  const reference::RiccatiSolution optimum = reference::SolveDiscountedRiccati(system);
+  const std::vector<long long> schedule = [] {
+    std::vector<long long> s;
+    for (long long k = 1; k <= 2000; ++k) s.push_back(30 * k);
+    return s;
+  }();
+  const Trace trace = RunTrueGradient(system, CartPoleCentrePolicy(), TrueGradient::kNatural,
+                                      NacOptions().step, schedule, kCartPoleTimeStep);
+  // It converges (no limit cycle): over the last 1 000 updates J stays within 1e-6 of J*,
+  // and K within 0.1 % of K*.
+  const double J_opt = reference::DiscountedCost(system, optimum.K,
+                                                 Eigen::VectorXd::Constant(1, kPaperSigmaMin));
+  for (std::size_t k = trace.size() - 1000; k < trace.size(); ++k) {
+    ASSERT_LT(trace[k].J, (1.0 + 1e-6) * J_opt) << "update " << k;
+  }
+  const Eigen::VectorXd K = trace.back().theta.head(4);
+  EXPECT_LT((K.transpose() - optimum.K).norm(), 1e-3 * optimum.K.norm());
+}
+
+TEST(NacLearner, ReachesTheOptimumWhenTheCriticIsExact) {
+  // With deterministic transitions LSTD-Q is exact (lstdq_critic_test), so NAC must behave as
+  // the true natural gradient: 10 policies, 10 simulated minutes, at least 8 within 1 %.
+  CartPoleExperimentOptions options;
+  options.gamma = 0.99;
+  options.noise_scale = 0.0;
+  options.policies = 10;
+  const CartPoleExperiment e = RunCartPoleExperiment(options);
+  EXPECT_GE(e.summary.fraction_within_1pct_10min, 0.8);
+}
+
+TEST(CartPoleExperiment, SameSeedGivesTheSameTracesWhateverTheThreadCount) {
+  CartPoleExperimentOptions options;
+  options.policies = 4;
+  options.minutes = 1.0;
+  const CartPoleExperiment parallel = RunCartPoleExperiment(options);
+  omp_set_num_threads(1);
+  const CartPoleExperiment serial = RunCartPoleExperiment(options);
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_EQ(parallel.traces[i].size(), serial.traces[i].size());
+    EXPECT_EQ(parallel.traces[i].back().theta, serial.traces[i].back().theta);
+    EXPECT_EQ(parallel.traces[i].back().J, serial.traces[i].back().J);
+  }
+}
+
+TEST(CartPoleExperiment, MethodNamesRoundTripAndBadNamesAreRefused) {
+  for (const char* name : {"nac", "vanilla", "natural", "enac", "reinforce", "gpomdp"}) {
+    EXPECT_EQ(CartPoleMethodName(ParseCartPoleMethod(name)), name);
+  }
+  EXPECT_THROW(ParseCartPoleMethod("sarsa"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace natgrad
