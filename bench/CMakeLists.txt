@@ -1,4 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(reference_benchmark reference_benchmark.cc)
-target_link_libraries(reference_benchmark
-  PRIVATE natgrad::verify benchmark::benchmark_main natgrad_warnings)
+foreach(program reference_benchmark sampling_benchmark)
+  add_executable(${program} ${program}.cc)
+  target_link_libraries(${program} PRIVATE natgrad::verify benchmark::benchmark_main natgrad_warnings)
+endforeach()
