@@ -42,7 +42,28 @@ expect 2 '--gamma: needs a value' reference lq --gamma
 expect 2 'cannot open the system file' reference lq --system /nonexistent.json
 expect 2 'unknown command' frobnicate
 
+expect 0 'within 1% of J\* by 10 minutes' learn cartpole --method natural --policies 2 --minutes 0.5
+expect 0 '"fraction_within_1pct_10min"' learn cartpole --method nac --policies 2 --minutes 0.2 --json
+expect 0 '"vanilla_step": 1' learn cartpole --method vanilla --policies 2 --minutes 0.2 --json
+expect 0 'usage: natgrad learn cartpole' learn cartpole --help
+expect 2 '--method: required' learn cartpole --policies 2
+expect 2 '--method: must be one of nac, vanilla, natural, enac, reinforce, gpomdp; got .sarsa' learn cartpole --method sarsa
+expect 2 '--policies: must be in \[1, 100000\], got 0' learn cartpole --method nac --policies 0
+expect 2 '--gamma: must lie in \(0, 1\) for the cart-pole experiment, got 1' learn cartpole --method nac --gamma 1
+expect 2 '--minutes: must lie in \(0, 10000\], got -1' learn cartpole --method nac --minutes -1
+expect 2 '--noise-scale: must be >= 0, got -1' learn cartpole --method nac --noise-scale -1 --policies 1
+
 bad=$(mktemp -d)
+out_dir=$(mktemp -d)
+expect 0 'method natural' learn cartpole --method natural --policies 3 --minutes 0.2 --out "$out_dir/traces.csv"
+if ! head -1 "$out_dir/traces.csv" | grep -q '^method,policy,update,samples,minutes,J,K1,K2,K3,K4,eta$'; then
+  echo "FAIL: traces.csv header"; failures=$((failures + 1))
+fi
+if [[ $(ls "$out_dir" | wc -l) -ne 1 ]]; then
+  echo "FAIL: a temporary file was left beside traces.csv: $(ls "$out_dir")"; failures=$((failures + 1))
+fi
+expect 2 'cannot write the output file' learn cartpole --method natural --policies 1 --minutes 0.1 --out /nonexistent/dir/t.csv
+rm -rf "$out_dir"
 printf '{"A": [[1]]' >"$bad/malformed.json"
 expect 2 'malformed.json: malformed JSON at line' reference lq --system "$bad/malformed.json"
 sed 's/"gamma": 0.95,//' "$source_dir/docs/examples/cartpole.json" >"$bad/no_gamma.json"
