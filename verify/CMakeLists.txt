@@ -12,7 +12,7 @@ set(NATGRAD_UNIT_TESTS
   riccati_equation discounted_lq_reference finite_horizon_lq_reference random_stream episode
   monte_carlo_cost json_writer system_file richardson_gradient lstdq_critic
   likelihood_ratio episodic_nac step_rule angle_window learners regularised_solve
-  transition_stream all_action finite_difference)
+  transition_stream all_action finite_difference sparse_solve)
 foreach(unit IN LISTS NATGRAD_UNIT_TESTS)
   add_executable(${unit}_test tests/${unit}_test.cc)
   target_link_libraries(${unit}_test

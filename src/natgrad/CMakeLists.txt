@@ -11,6 +11,7 @@ add_library(natgrad_core
   estimators/lstdq_critic.cc
   estimators/all_action.cc
   estimators/finite_difference.cc
+  estimators/sparse_solve.cc
   learners/trace.cc
   learners/step_rule.cc
   learners/angle_window.cc
@@ -27,4 +28,4 @@ target_include_directories(natgrad_core PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(natgrad_core
   PUBLIC natgrad::model natgrad::reference Boost::headers
-  PRIVATE OpenMP::OpenMP_CXX natgrad_warnings)
+  PRIVATE OpenMP::OpenMP_CXX SuiteSparse::CHOLMOD natgrad_warnings)
