@@ -11,6 +11,8 @@
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/verify/random_lq_problem.h"
 
+#include "support/seed.h"
+
 namespace natgrad {
 namespace {
 
@@ -22,10 +24,7 @@ constexpr int kEpisodesPerBatch = 20;
 constexpr int kHorizon = 10;
 constexpr double kGamma = 0.9;
 
-std::uint64_t Seed() {
-  const char* text = std::getenv("NATGRAD_SEED");
-  return text ? std::strtoull(text, nullptr, 10) : 61;
-}
+std::uint64_t Seed() { return testing::SeedFromEnvironment(61); }
 
 struct Problem {
   verify::RandomLqProblem lq;

@@ -11,20 +11,19 @@
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/rollout/episode.h"
 
+#include "support/seed.h"
+
 namespace natgrad {
 namespace {
 
 // Two-sided z-test at false-failure rate 1e-4 per assertion: |z| ≤ 3.891.
 constexpr double kCriticalZ = 3.891;
 constexpr int kEpisodes = 4000;
-// γ = 0.95: the tail after N = 700 steps is γ^701·J/(1-γ)-bounded, below 1e-14·J; the exact
-// truncation J − J_N is subtracted anyway, from the finite-horizon closed form.
+// γ = 0.95: Monte Carlo estimates J_N for N = 700 and is compared with J_N's closed form;
+// J − J_N is below 1e-12·J (asserted), so this checks the infinite-horizon J as well.
 constexpr int kHorizon = 700;
 
-std::uint64_t Seed() {
-  const char* text = std::getenv("NATGRAD_SEED");
-  return text ? std::strtoull(text, nullptr, 10) : 2026;
-}
+std::uint64_t Seed() { return testing::SeedFromEnvironment(2026); }
 
 struct Estimate {
   double mean, standard_error;

@@ -41,10 +41,7 @@ void EpisodicNacCritic::Add(const Episode& episode, const GaussianLinearPolicy& 
 }
 
 void EpisodicNacCritic::Forget(double beta) {
-  if (!(beta >= 0.0 && beta <= 1.0)) {
-    throw std::invalid_argument("forgetting factor beta must lie in [0, 1], got " +
-                                FormatNumber(beta));
-  }
+  RequireInClosedInterval("forgetting factor beta", beta, 0.0, 1.0);
   A_ *= beta;
   b_ *= beta;
   episodes_ *= beta;

@@ -30,10 +30,7 @@ LstdqCritic::LstdqCritic(Eigen::Index value_features, Eigen::Index parameter_cou
     throw std::invalid_argument("LSTD-Q gamma must lie in (0, 1], got " +
                                 FormatNumber(options.gamma));
   }
-  if (!(options.lambda >= 0.0 && options.lambda <= 1.0)) {
-    throw std::invalid_argument("LSTD-Q lambda must lie in [0, 1], got " +
-                                FormatNumber(options.lambda));
-  }
+  RequireInClosedInterval("LSTD-Q lambda", options.lambda, 0.0, 1.0);
   if (options.refresh_interval < 1) {
     throw std::invalid_argument("LSTD-Q needs refresh_interval >= 1");
   }
@@ -118,10 +115,7 @@ void LstdqCritic::UpdateSolution() {
 }
 
 void LstdqCritic::Forget(double beta) {
-  if (!(beta >= 0.0 && beta <= 1.0)) {
-    throw std::invalid_argument("forgetting factor beta must lie in [0, 1], got " +
-                                FormatNumber(beta));
-  }
+  RequireInClosedInterval("forgetting factor beta", beta, 0.0, 1.0);
   z_ *= beta;
   b_ *= beta;
   A_ *= beta;

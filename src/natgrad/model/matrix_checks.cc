@@ -48,6 +48,13 @@ std::string FormatMatrix(const Eigen::MatrixXd& M) {
   return out.str();
 }
 
+void RequireInClosedInterval(const std::string& field, double value, double low, double high) {
+  if (!(value >= low && value <= high)) {
+    throw std::invalid_argument(field + " must lie in [" + FormatNumber(low) + ", " +
+                                FormatNumber(high) + "], got " + FormatNumber(value));
+  }
+}
+
 void RequireShape(const std::string& field, const Eigen::MatrixXd& M, Eigen::Index rows,
                   Eigen::Index cols) {
   if (M.rows() != rows || M.cols() != cols) {

@@ -14,6 +14,8 @@ std::string FormatNumber(double v);
 // Renders a matrix on one line, rows separated by ';', for error messages.
 std::string FormatMatrix(const Eigen::MatrixXd& M);
 
+// @throws std::invalid_argument "<field> must lie in [low, high], got <value>" otherwise.
+void RequireInClosedInterval(const std::string& field, double value, double low, double high);
 // @throws std::invalid_argument unless M is rows×cols.
 void RequireShape(const std::string& field, const Eigen::MatrixXd& M, Eigen::Index rows,
                   Eigen::Index cols);
