@@ -1,10 +1,13 @@
 add_library(natgrad_verify
   natgrad/verify/richardson_gradient.cc
-  natgrad/verify/random_lq_problem.cc)
+  natgrad/verify/random_lq_problem.cc
+  natgrad/verify/mean_tests.cc
+  natgrad/verify/sample_size.cc
+  natgrad/verify/check_unbiased.cc)
 add_library(natgrad::verify ALIAS natgrad_verify)
 target_compile_features(natgrad_verify PUBLIC cxx_std_20)
 target_include_directories(natgrad_verify PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(natgrad_verify PUBLIC natgrad::core PRIVATE natgrad_warnings)
+target_link_libraries(natgrad_verify PUBLIC natgrad::core Boost::headers PRIVATE natgrad_warnings)
 
 # One GoogleTest executable per unit; all are in the default `fast` label.
 set(NATGRAD_UNIT_TESTS
@@ -12,7 +15,7 @@ set(NATGRAD_UNIT_TESTS
   riccati_equation discounted_lq_reference finite_horizon_lq_reference random_stream episode
   monte_carlo_cost json_writer system_file richardson_gradient lstdq_critic
   likelihood_ratio episodic_nac step_rule angle_window learners regularised_solve
-  transition_stream all_action finite_difference sparse_solve)
+  transition_stream all_action finite_difference sparse_solve mean_tests sample_size)
 foreach(unit IN LISTS NATGRAD_UNIT_TESTS)
   add_executable(${unit}_test tests/${unit}_test.cc)
   target_link_libraries(${unit}_test
@@ -21,6 +24,23 @@ foreach(unit IN LISTS NATGRAD_UNIT_TESTS)
   gtest_discover_tests(${unit}_test PROPERTIES LABELS fast
                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# Statistical suites: one CTest test per program, labelled `fast` and `statistical`;
+# calibration repeats tests over many seeds and is kept out of the default run.
+foreach(unit check_unbiased calibration)
+  add_executable(${unit}_test tests/${unit}_test.cc)
+  target_link_libraries(${unit}_test PRIVATE natgrad::verify GTest::gtest_main natgrad_warnings)
+  target_include_directories(${unit}_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests")
+  add_test(NAME ${unit} COMMAND ${unit}_test)
+endforeach()
+set_tests_properties(check_unbiased PROPERTIES LABELS "fast;statistical")
+set_tests_properties(calibration PROPERTIES LABELS "calibration")
+
+# The documented example of checking a user's own estimator (docs/verification.md).
+add_executable(custom_estimator_example "${PROJECT_SOURCE_DIR}/docs/examples/custom_estimator/main.cc")
+target_link_libraries(custom_estimator_example PRIVATE natgrad::verify natgrad_warnings)
+add_test(NAME custom_estimator_example COMMAND custom_estimator_example)
+set_tests_properties(custom_estimator_example PROPERTIES LABELS "fast;statistical")
 
 add_test(NAME cli_exit_codes
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh" "$<TARGET_FILE:natgrad>"

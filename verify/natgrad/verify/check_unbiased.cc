@@ -1,0 +1,113 @@
+#include "natgrad/verify/check_unbiased.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "natgrad/reference/finite_horizon_lq_reference.h"
+
+namespace natgrad::verify {
+namespace {
+
+void RequireOptions(const UnbiasedCheckOptions& o) {
+  if (o.batches < 2 || o.episodes_per_batch < 1) {
+    throw std::invalid_argument("unbiasedness check needs >= 2 batches of >= 1 episode, got " +
+                                std::to_string(o.batches) + " of " +
+                                std::to_string(o.episodes_per_batch));
+  }
+}
+
+std::vector<Episode> Batch(const EpisodeSampler& sampler, const EpisodicLqProblem& p,
+                           const UnbiasedCheckOptions& o, int batch) {
+  std::vector<Episode> episodes;
+  for (int e = 0; e < o.episodes_per_batch; ++e) {
+    RandomEngine engine = RandomStream(o.seed, static_cast<std::uint64_t>(batch) *
+                                                   o.episodes_per_batch + e);
+    episodes.push_back(sampler.Sample(p.horizon, engine));
+  }
+  return episodes;
+}
+
+void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size, const char* what) {
+  if (estimate.size() != size || !estimate.allFinite()) {
+    throw std::invalid_argument(std::string(what) + " estimate must be finite with " +
+                                std::to_string(size) + " entries, got " +
+                                std::to_string(estimate.size()));
+  }
+}
+
+Eigen::VectorXd UpperTriangle(const Eigen::MatrixXd& M) {
+  Eigen::VectorXd v(M.rows() * (M.rows() + 1) / 2);
+  Eigen::Index k = 0;
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    for (Eigen::Index j = i; j < M.cols(); ++j) v(k++) = M(i, j);
+  }
+  return v;
+}
+
+}  // namespace
+
+MeanTestResult CheckUnbiased(const EpisodicGradientEstimator& estimator,
+                             const EpisodicLqProblem& p, const UnbiasedCheckOptions& o) {
+  RequireOptions(o);
+  const EpisodeSampler sampler(p.system, p.policy);
+  const Eigen::VectorXd target =
+      reference::FiniteHorizonLqReference(p.system, p.policy, p.horizon).Gradient();
+  Eigen::MatrixXd estimates(o.batches, target.size());
+  for (int b = 0; b < o.batches; ++b) {
+    const Eigen::VectorXd g = estimator(Batch(sampler, p, o, b), p.policy, p.system.gamma());
+    RequireEstimate(g, target.size(), "gradient");
+    estimates.row(b) = g.transpose();
+  }
+  MeanTestResult result = HotellingT2Test(estimates, target, o.false_failure_rate);
+  result.seed = o.seed;
+  return result;
+}
+
+MeanTestResult CheckFisherUnbiased(const EpisodicFisherEstimator& estimator,
+                                   const EpisodicLqProblem& p, const UnbiasedCheckOptions& o) {
+  RequireOptions(o);
+  const EpisodeSampler sampler(p.system, p.policy);
+  const Eigen::VectorXd target = UpperTriangle(
+      reference::FiniteHorizonLqReference(p.system, p.policy, p.horizon).Fisher());
+  Eigen::MatrixXd estimates(o.batches, target.size());
+  for (int b = 0; b < o.batches; ++b) {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(target.size());
+    for (const Episode& e : Batch(sampler, p, o, b)) {
+      const Eigen::MatrixXd F = estimator(e, p.policy);
+      RequireEstimate(F.reshaped(), p.policy.ParameterCount() * p.policy.ParameterCount(),
+                      "Fisher");
+      sum += UpperTriangle(F);
+    }
+    estimates.row(b) = sum.transpose() / o.episodes_per_batch;
+  }
+  // Entries that do not vary are deterministic: compare them exactly; test the others.
+  std::vector<Eigen::Index> random;
+  bool deterministic_match = true;
+  for (Eigen::Index k = 0; k < target.size(); ++k) {
+    const auto column = estimates.col(k);
+    if (column.maxCoeff() > column.minCoeff()) {
+      random.push_back(k);
+    } else {
+      deterministic_match = deterministic_match &&
+                            std::abs(column(0) - target(k)) <= 1e-10 * std::max(1.0, std::abs(target(k)));
+    }
+  }
+  Eigen::MatrixXd tested(o.batches, static_cast<Eigen::Index>(random.size()));
+  Eigen::VectorXd tested_target(static_cast<Eigen::Index>(random.size()));
+  for (std::size_t k = 0; k < random.size(); ++k) {
+    tested.col(k) = estimates.col(random[k]);
+    tested_target(k) = target(random[k]);
+  }
+  MeanTestResult result = HotellingT2Test(tested, tested_target, o.false_failure_rate);
+  result.seed = o.seed;
+  if (!deterministic_match) {
+    result.rejected = true;
+    result.p_value = 0.0;
+    result.test += " (a deterministic entry differs from the closed form)";
+  }
+  return result;
+}
+
+}  // namespace natgrad::verify

@@ -1,0 +1,56 @@
+// Point the harness at an estimator: CheckUnbiased draws independent batches of episodes of an
+// LQ problem, applies the estimator to each batch, and tests the mean of the batch estimates
+// against the closed-form ∇J_N with Hotelling's T² (docs/verification.md shows how to wire in
+// an estimator of your own). CheckFisherUnbiased does the same for a per-episode estimate of
+// the summed Fisher matrix F_N = Σ_t E[F(θ, x_t)].
+#ifndef NATGRAD_VERIFY_CHECK_UNBIASED_H_
+#define NATGRAD_VERIFY_CHECK_UNBIASED_H_
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/model/linear_quadratic_system.h"
+#include "natgrad/rollout/episode.h"
+#include "natgrad/verify/mean_tests.h"
+
+namespace natgrad::verify {
+
+struct EpisodicLqProblem {
+  LinearQuadraticSystem system;
+  GaussianLinearPolicy policy;
+  int horizon;  // N: episodes have costs c_0 … c_N
+};
+
+struct UnbiasedCheckOptions {
+  int batches = 200;            // n of the T² test
+  int episodes_per_batch = 20;  // what one call of the estimator sees
+  double false_failure_rate = 1e-4;
+  std::uint64_t seed = 1;       // batch b, episode e draws from RandomStream(seed, b·M + e)
+};
+
+// Maps one batch of episodes of `policy` (discount γ) to an estimate of ∇_θ J_N.
+using EpisodicGradientEstimator = std::function<Eigen::VectorXd(
+    const std::vector<Episode>&, const GaussianLinearPolicy&, double gamma)>;
+// Maps one episode to an estimate of F_N.
+using EpisodicFisherEstimator =
+    std::function<Eigen::MatrixXd(const Episode&, const GaussianLinearPolicy&)>;
+
+// @throws std::invalid_argument for options out of range or an estimate of the wrong size or
+//   not finite.
+MeanTestResult CheckUnbiased(const EpisodicGradientEstimator& estimator,
+                             const EpisodicLqProblem& problem, const UnbiasedCheckOptions& options);
+
+// The upper triangle of the estimates is tested; entries with zero variance across the
+// batches (deterministic ones, such as F_ηη) must equal the closed form to 1e-10 relative,
+// or the result is rejected with p = 0.
+MeanTestResult CheckFisherUnbiased(const EpisodicFisherEstimator& estimator,
+                                   const EpisodicLqProblem& problem,
+                                   const UnbiasedCheckOptions& options);
+
+}  // namespace natgrad::verify
+
+#endif  // NATGRAD_VERIFY_CHECK_UNBIASED_H_

@@ -1,0 +1,119 @@
+// The harness against natgrad's own estimators, and its power: each family of test rejects a
+// known bug at the fixed seed (negative controls). Seeds: NATGRAD_SEED overrides 121.
+#include "natgrad/verify/check_unbiased.h"
+
+#include <gtest/gtest.h>
+
+#include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/estimators/score_sums.h"
+#include "natgrad/verify/random_lq_problem.h"
+#include "natgrad/verify/sample_size.h"
+#include "support/seed.h"
+
+namespace natgrad::verify {
+namespace {
+
+// This file makes 5 assertions that a correct estimator passes; they share 1e-4 of the
+// suite's budget (kSuiteFalseFailureRate = 1e-3), 2e-5 each.
+const double kRate = BonferroniRate(1e-4, 5);
+
+EpisodicLqProblem Problem() {
+  // Provenance: a random 3-state, 1-action system (radius 0.8, γ = 0.9, μ_0 ≠ 0), N = 10.
+  RandomEngine engine = RandomStream(120, 0);
+  RandomLqProblem p =
+      DrawRandomLqProblem({.state_dim = 3, .action_dim = 1, .gamma = 0.9}, engine);
+  return {std::move(p.system), std::move(p.policy), 10};
+}
+
+UnbiasedCheckOptions Options() {
+  return {.batches = 200, .episodes_per_batch = 20, .false_failure_rate = kRate,
+          .seed = testing::SeedFromEnvironment(121)};
+}
+
+// GPOMDP as natgrad implements it, and with the cost-to-go off by one step: the score sum up
+// to t paired with c_{t+1} instead of c_t (the bug of negative control 2).
+Eigen::VectorXd ShiftedGpomdp(const std::vector<Episode>& episodes,
+                              const GaussianLinearPolicy& policy, double gamma) {
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(policy.ParameterCount());
+  for (const EpisodeScores& s : ScoreEpisodes(episodes, policy, gamma)) {
+    Eigen::VectorXd running = Eigen::VectorXd::Zero(policy.ParameterCount());
+    for (Eigen::Index t = 0; t + 1 < s.discounted_costs.size(); ++t) {
+      running += s.scores.col(t);
+      g += running * s.discounted_costs(t + 1);
+    }
+  }
+  return g / static_cast<double>(episodes.size());
+}
+
+// Σ_t F(θ, x_t): the unbiased per-episode estimate of F_N.
+Eigen::MatrixXd SummedPointFisher(const Episode& e, const GaussianLinearPolicy& policy) {
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(policy.ParameterCount(), policy.ParameterCount());
+  for (std::size_t t = 0; t < e.costs.size(); ++t) F += policy.PointFisher(e.states[t]);
+  return F;
+}
+
+TEST(CheckUnbiased, AcceptsReinforceAndGpomdp) {
+  const EpisodicLqProblem problem = Problem();
+  for (Baseline b : {Baseline::kNone, Baseline::kOptimal}) {
+    const MeanTestResult reinforce = CheckUnbiased(
+        [b](const auto& e, const auto& p, double g) { return EstimateReinforce(e, p, g, b).gradient; },
+        problem, Options());
+    EXPECT_FALSE(reinforce.rejected) << reinforce.Describe();
+  }
+  const MeanTestResult gpomdp = CheckUnbiased(
+      [](const auto& e, const auto& p, double g) {
+        return EstimateGpomdp(e, p, g, Baseline::kOptimal).gradient;
+      },
+      problem, Options());
+  EXPECT_FALSE(gpomdp.rejected) << gpomdp.Describe();
+}
+
+TEST(CheckUnbiased, AcceptsTheSummedPointFisher) {
+  const MeanTestResult r = CheckFisherUnbiased(&SummedPointFisher, Problem(), Options());
+  EXPECT_FALSE(r.rejected) << r.Describe();
+}
+
+TEST(CheckUnbiased, NegativeControlMissingDiscount) {
+  const MeanTestResult r = CheckUnbiased(
+      [](const auto& e, const auto& p, double) {
+        return EstimateGpomdp(e, p, 1.0, Baseline::kOptimal).gradient;
+      },
+      Problem(), Options());
+  EXPECT_TRUE(r.rejected) << r.Describe();
+}
+
+TEST(CheckUnbiased, NegativeControlCostToGoOffByOneStep) {
+  const MeanTestResult r = CheckUnbiased(&ShiftedGpomdp, Problem(), Options());
+  EXPECT_TRUE(r.rejected) << r.Describe();
+}
+
+TEST(CheckUnbiased, NegativeControlWrongSignOfTheEtaScore) {
+  // Flipping ∂log π/∂η flips the η component of every likelihood-ratio term.
+  const MeanTestResult r = CheckUnbiased(
+      [](const auto& e, const auto& p, double g) {
+        Eigen::VectorXd estimate = EstimateReinforce(e, p, g, Baseline::kOptimal).gradient;
+        estimate(p.EtaIndex(0)) *= -1.0;
+        return estimate;
+      },
+      Problem(), Options());
+  EXPECT_TRUE(r.rejected) << r.Describe();
+}
+
+TEST(CheckUnbiased, NegativeControlFisherFromTheOuterProductOfSums) {
+  // (Σ_t x_t)(Σ_t x_t)ᵀ/σ² in place of Σ_t x_t x_tᵀ/σ² for the gain block.
+  const MeanTestResult r = CheckFisherUnbiased(
+      [](const Episode& e, const GaussianLinearPolicy& policy) {
+        Eigen::MatrixXd F = SummedPointFisher(e, policy);
+        Eigen::VectorXd sum = Eigen::VectorXd::Zero(policy.state_dim());
+        for (std::size_t t = 0; t < e.costs.size(); ++t) sum += e.states[t];
+        const double sigma = policy.Sigma()(0);
+        F.topLeftCorner(policy.state_dim(), policy.state_dim()) =
+            sum * sum.transpose() / (sigma * sigma);
+        return F;
+      },
+      Problem(), Options());
+  EXPECT_TRUE(r.rejected) << r.Describe();
+}
+
+}  // namespace
+}  // namespace natgrad::verify
