@@ -30,8 +30,9 @@ inline std::ostream& operator<<(std::ostream& out, const LqCase& c) {
              << " seed=" << c.seed << "}";
 }
 
-// n ∈ [1, 5], m ∈ [1, 3], γ ∈ {0.3, 0.6, 0.9, 0.95, 0.99}, √γ·ρ(A_K) ∈ {0.2, 0.5, 0.8, 0.9}.
-inline rc::Gen<LqCase> GenLqCase() {
+// n ∈ [1, max_state], m ∈ [1, max_action], γ ∈ {0.3, 0.6, 0.9, 0.95, 0.99},
+// √γ·ρ(A_K) ∈ {0.2, 0.5, 0.8, 0.9}.
+inline rc::Gen<LqCase> GenLqCase(int max_state = 5, int max_action = 3) {
   return rc::gen::apply(
       [](int n, int m, double gamma, double radius, std::uint64_t seed) {
         LqCase c{};
@@ -42,7 +43,7 @@ inline rc::Gen<LqCase> GenLqCase() {
         c.seed = seed;
         return c;
       },
-      rc::gen::inRange(1, 6), rc::gen::inRange(1, 4),
+      rc::gen::inRange(1, max_state + 1), rc::gen::inRange(1, max_action + 1),
       rc::gen::element(0.3, 0.6, 0.9, 0.95, 0.99), rc::gen::element(0.2, 0.5, 0.8, 0.9),
       rc::gen::arbitrary<std::uint64_t>());
 }

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/QR>
+
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 
 namespace natgrad::verify {
@@ -82,30 +84,38 @@ MeanTestResult CheckFisherUnbiased(const EpisodicFisherEstimator& estimator,
     }
     estimates.row(b) = sum.transpose() / o.episodes_per_batch;
   }
-  // Entries that do not vary are deterministic: compare them exactly; test the others.
-  std::vector<Eigen::Index> random;
-  bool deterministic_match = true;
-  for (Eigen::Index k = 0; k < target.size(); ++k) {
-    const auto column = estimates.col(k);
-    if (column.maxCoeff() > column.minCoeff()) {
-      random.push_back(k);
-    } else {
-      deterministic_match = deterministic_match &&
-                            std::abs(column(0) - target(k)) <= 1e-10 * std::max(1.0, std::abs(target(k)));
-    }
+  // Some entries are exact functions of others (a constant F_ηη, a gain block proportional
+  // to another action's): a rank-revealing QR of the centred estimates picks a linearly
+  // independent set to test; every other entry is an affine function of that set in every
+  // batch, and the closed form must obey the same relation.
+  const Eigen::RowVectorXd mean = estimates.colwise().mean();
+  const Eigen::MatrixXd centred = estimates.rowwise() - mean;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(centred.rows(), centred.cols());
+  qr.setThreshold(1e-9);  // pivots below 1e-9 of the largest count as dependence
+  qr.compute(centred);
+  const Eigen::Index rank = qr.rank();
+  std::vector<Eigen::Index> independent;
+  for (Eigen::Index k = 0; k < rank; ++k) independent.push_back(qr.colsPermutation().indices()(k));
+  Eigen::MatrixXd tested(o.batches, rank);
+  Eigen::VectorXd tested_target(rank);
+  for (Eigen::Index k = 0; k < rank; ++k) {
+    tested.col(k) = estimates.col(independent[k]);
+    tested_target(k) = target(independent[k]);
   }
-  Eigen::MatrixXd tested(o.batches, static_cast<Eigen::Index>(random.size()));
-  Eigen::VectorXd tested_target(static_cast<Eigen::Index>(random.size()));
-  for (std::size_t k = 0; k < random.size(); ++k) {
-    tested.col(k) = estimates.col(random[k]);
-    tested_target(k) = target(random[k]);
+  bool relations_hold = true;
+  const Eigen::MatrixXd basis = centred(Eigen::all, independent);
+  for (Eigen::Index j = 0; j < target.size(); ++j) {
+    const Eigen::VectorXd beta = basis.colPivHouseholderQr().solve(centred.col(j));
+    const double predicted = mean(j) + beta.dot(tested_target - mean(independent).transpose());
+    relations_hold = relations_hold && std::abs(predicted - target(j)) <=
+                                           1e-8 * std::max(1.0, std::abs(target(j)));
   }
   MeanTestResult result = HotellingT2Test(tested, tested_target, o.false_failure_rate);
   result.seed = o.seed;
-  if (!deterministic_match) {
+  if (!relations_hold) {
     result.rejected = true;
     result.p_value = 0.0;
-    result.test += " (a deterministic entry differs from the closed form)";
+    result.test += " (an entry fixed by the others differs from the closed form)";
   }
   return result;
 }

@@ -44,9 +44,11 @@ using EpisodicFisherEstimator =
 MeanTestResult CheckUnbiased(const EpisodicGradientEstimator& estimator,
                              const EpisodicLqProblem& problem, const UnbiasedCheckOptions& options);
 
-// The upper triangle of the estimates is tested; entries with zero variance across the
-// batches (deterministic ones, such as F_ηη) must equal the closed form to 1e-10 relative,
-// or the result is rejected with p = 0.
+// The upper triangle of the estimates is tested: a linearly independent subset of its entries
+// (rank-revealing QR of the batch estimates) by Hotelling's T²; every other entry is an exact
+// affine function of that subset (a constant F_ηη, one action's gain block proportional to
+// another's), and the closed form must satisfy the same relation to 1e-8 relative, or the
+// result is rejected with p = 0.
 MeanTestResult CheckFisherUnbiased(const EpisodicFisherEstimator& estimator,
                                    const EpisodicLqProblem& problem,
                                    const UnbiasedCheckOptions& options);
