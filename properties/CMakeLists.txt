@@ -14,3 +14,6 @@ foreach(property closed_form_gradient stein_equation fisher compatibility estima
   set_tests_properties(${property}_property PROPERTIES
     LABELS "fast;property" ENVIRONMENT "RC_PARAMS=${NATGRAD_RC_PARAMS}")
 endforeach()
+# These two test means with a stated false-failure rate (docs/verification.md).
+set_tests_properties(fisher_property estimator_property
+                     PROPERTIES LABELS "fast;property;statistical")

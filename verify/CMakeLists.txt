@@ -13,8 +13,8 @@ target_link_libraries(natgrad_verify PUBLIC natgrad::core Boost::headers PRIVATE
 set(NATGRAD_UNIT_TESTS
   matrix_checks linear_quadratic_system cart_pole gaussian_linear_policy stein_equation
   riccati_equation discounted_lq_reference finite_horizon_lq_reference random_stream episode
-  monte_carlo_cost json_writer system_file richardson_gradient lstdq_critic
-  likelihood_ratio episodic_nac step_rule angle_window learners regularised_solve
+  json_writer system_file richardson_gradient lstdq_critic
+  episodic_nac step_rule angle_window learners regularised_solve
   transition_stream all_action finite_difference sparse_solve mean_tests sample_size)
 foreach(unit IN LISTS NATGRAD_UNIT_TESTS)
   add_executable(${unit}_test tests/${unit}_test.cc)
@@ -27,13 +27,14 @@ endforeach()
 
 # Statistical suites: one CTest test per program, labelled `fast` and `statistical`;
 # calibration repeats tests over many seeds and is kept out of the default run.
-foreach(unit check_unbiased calibration)
+foreach(unit monte_carlo_cost likelihood_ratio check_unbiased calibration)
   add_executable(${unit}_test tests/${unit}_test.cc)
   target_link_libraries(${unit}_test PRIVATE natgrad::verify GTest::gtest_main natgrad_warnings)
   target_include_directories(${unit}_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests")
-  add_test(NAME ${unit} COMMAND ${unit}_test)
+  add_test(NAME ${unit} COMMAND ${unit}_test WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
-set_tests_properties(check_unbiased PROPERTIES LABELS "fast;statistical")
+set_tests_properties(monte_carlo_cost likelihood_ratio check_unbiased
+                     PROPERTIES LABELS "fast;statistical")
 set_tests_properties(calibration PROPERTIES LABELS "calibration")
 
 # The documented example of checking a user's own estimator (docs/verification.md).
