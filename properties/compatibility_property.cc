@@ -72,7 +72,7 @@ RC_GTEST_PROP(Compatibility, BaselineDoesNotChangeThePolicyGradientTerm, ()) {
   RandomEngine engine = RandomStream(*rc::gen::arbitrary<std::uint64_t>(), 0);
   const Eigen::VectorXd x = StandardNormalVector(p.system.state_dim(), engine);
   const double b = 100.0 * StandardNormalVector(1, engine)(0);
-  const auto term = [&](double baseline) {
+  const auto term = [&](double baseline) -> Eigen::VectorXd {  // a copy, not a view of a temporary
     return ExpectOverAction(p.policy, x, [&](const Eigen::VectorXd& u) {
              return Eigen::MatrixXd(p.policy.Score(x, u) * (ref.Q(x, u) - baseline));
            }).col(0);
