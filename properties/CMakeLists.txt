@@ -4,7 +4,7 @@ find_package(rapidcheck REQUIRED)
 # override with RC_PARAMS in the environment of a direct run.
 set(NATGRAD_RC_PARAMS "seed=20261214 max_success=200")
 
-foreach(property closed_form_gradient stein_equation fisher compatibility estimator)
+foreach(property closed_form_gradient stein_equation fisher compatibility estimator consistency)
   add_executable(${property}_property ${property}_property.cc support/main.cc)
   target_link_libraries(${property}_property
     PRIVATE natgrad::verify rapidcheck_gtest rapidcheck GTest::gtest natgrad_warnings)
