@@ -1,12 +1,16 @@
 // Section 3.1, G = F: the Fisher information of the trajectory distribution equals the
 // all-action matrix, in both forms, and the point Fisher matrix of eq. 19 is the action
 // integral of the score's outer product and of the negative Hessian.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
+#include "natgrad/reference/lq_quantities.h"
+#include "natgrad/reference/stein_equation.h"
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/sample_size.h"
 #include "support/lq_generators.h"
@@ -15,9 +19,9 @@
 namespace natgrad::properties {
 namespace {
 
-// The two statistical properties below run max_success = 200 cases each: 400 assertions
+// The three statistical properties below run max_success = 200 cases each: 600 assertions
 // share 1e-4 of the suite's false-failure budget.
-const double kRate = verify::BonferroniRate(1e-4, 400);
+const double kRate = verify::BonferroniRate(1e-4, 600);
 constexpr double kQuadratureTolerance = 1e-8;  // relative, 61-point Gauss–Kronrod
 
 verify::EpisodicLqProblem SmallProblem(const LqCase& c, int horizon) {
@@ -56,6 +60,48 @@ RC_GTEST_PROP(GEqualsF, NegativeHessianOfTheTrajectoryLogDensity, ()) {
       },
       SmallProblem(c, horizon), Options(*rc::gen::arbitrary<std::uint64_t>()));
   RC_ASSERT(!result.rejected);
+}
+
+RC_GTEST_PROP(GEqualsF, DiscountedWeightingGivesTheInfiniteHorizonFisher, ()) {
+  // Eq. 26: (1−γ)·E[Σ_t γ^t ∇log π_t ∇log π_tᵀ] → F(θ) over the normalised d^π. With γ ≤ 0.6
+  // and N = 40 the truncated tail γ^41 < 1e-9 is far below what the test can see.
+  LqCase c = *GenLqCase(3, 2);
+  c.options.gamma = std::min(c.options.gamma, 0.6);
+  verify::RandomLqProblem lq = c.Draw();
+  const Eigen::MatrixXd F = reference::DiscountedLqReference(lq.system, lq.policy).Fisher();
+  const double gamma = lq.system.gamma();
+  const verify::EpisodicLqProblem problem{std::move(lq.system), std::move(lq.policy), 40};
+  const auto result = verify::CheckFisherMean(
+      [gamma](const Episode& e, const GaussianLinearPolicy& policy) {
+        Eigen::MatrixXd G = Eigen::MatrixXd::Zero(policy.ParameterCount(), policy.ParameterCount());
+        double weight = 1.0 - gamma;
+        for (std::size_t t = 0; t < e.costs.size(); ++t, weight *= gamma) {
+          const Eigen::VectorXd s = policy.Score(e.states[t], e.actions[t]);
+          G += weight * s * s.transpose();
+        }
+        return G;
+      },
+      problem, F, Options(*rc::gen::arbitrary<std::uint64_t>()));
+  RC_ASSERT(!result.rejected);
+}
+
+RC_GTEST_PROP(GEqualsF, TimeAverageConvergesToTheStationaryFisher, ()) {
+  // Eq. 25 (average-reward case): F_N/(N + 1) → E_{x~stationary}[F(θ, x)] for a stable closed
+  // loop, the stationary moment X_∞ = A_K X_∞ A_Kᵀ + W from the Stein solver. The gap is
+  // Σ_t (X_t − X_∞)/(N + 1) = O(1/N): quadrupling N must cut it by 4 (to 10 % for the
+  // geometric transient).
+  LqCase c = *GenLqCase(4, 2);
+  c.options.discounted_radius = std::min(c.options.discounted_radius, 0.8 * std::sqrt(c.options.gamma));
+  const verify::RandomLqProblem p = c.Draw();
+  const reference::ClosedLoop loop(p.system, p.policy);
+  const Eigen::MatrixXd X = reference::SolveStein(loop.A_K, loop.W).X;
+  const Eigen::MatrixXd stationary = reference::FisherFromStateMoment(p.policy, X, 1.0);
+  const auto gap = [&](int horizon) {
+    return (reference::FiniteHorizonLqReference(p.system, p.policy, horizon).Fisher() /
+                (horizon + 1.0) - stationary).norm();
+  };
+  const double at_500 = gap(500), at_2000 = gap(2000);
+  RC_ASSERT(at_2000 <= 0.275 * at_500 + 1e-12 * stationary.norm());
 }
 
 RC_GTEST_PROP(PointFisher, IsTheActionIntegralInBothForms, ()) {

@@ -69,10 +69,22 @@ MeanTestResult CheckUnbiased(const EpisodicGradientEstimator& estimator,
 
 MeanTestResult CheckFisherUnbiased(const EpisodicFisherEstimator& estimator,
                                    const EpisodicLqProblem& p, const UnbiasedCheckOptions& o) {
+  return CheckFisherMean(estimator, p,
+                         reference::FiniteHorizonLqReference(p.system, p.policy, p.horizon).Fisher(),
+                         o);
+}
+
+MeanTestResult CheckFisherMean(const EpisodicFisherEstimator& estimator,
+                               const EpisodicLqProblem& p, const Eigen::MatrixXd& target_matrix,
+                               const UnbiasedCheckOptions& o) {
   RequireOptions(o);
+  const Eigen::Index d = p.policy.ParameterCount();
+  if (target_matrix.rows() != d || target_matrix.cols() != d) {
+    throw std::invalid_argument("Fisher check: the target must be " + std::to_string(d) + "x" +
+                                std::to_string(d));
+  }
   const EpisodeSampler sampler(p.system, p.policy);
-  const Eigen::VectorXd target = UpperTriangle(
-      reference::FiniteHorizonLqReference(p.system, p.policy, p.horizon).Fisher());
+  const Eigen::VectorXd target = UpperTriangle(target_matrix);
   Eigen::MatrixXd estimates(o.batches, target.size());
   for (int b = 0; b < o.batches; ++b) {
     Eigen::VectorXd sum = Eigen::VectorXd::Zero(target.size());
@@ -96,17 +108,19 @@ MeanTestResult CheckFisherUnbiased(const EpisodicFisherEstimator& estimator,
   const Eigen::Index rank = qr.rank();
   std::vector<Eigen::Index> independent;
   for (Eigen::Index k = 0; k < rank; ++k) independent.push_back(qr.colsPermutation().indices()(k));
-  Eigen::MatrixXd tested(o.batches, rank);
-  Eigen::VectorXd tested_target(rank);
+  Eigen::MatrixXd tested(o.batches, rank), basis(o.batches, rank);
+  Eigen::VectorXd tested_target(rank), tested_mean(rank);
   for (Eigen::Index k = 0; k < rank; ++k) {
     tested.col(k) = estimates.col(independent[k]);
+    basis.col(k) = centred.col(independent[k]);
     tested_target(k) = target(independent[k]);
+    tested_mean(k) = mean(independent[k]);
   }
   bool relations_hold = true;
-  const Eigen::MatrixXd basis = centred(Eigen::all, independent);
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> basis_qr(basis);
   for (Eigen::Index j = 0; j < target.size(); ++j) {
-    const Eigen::VectorXd beta = basis.colPivHouseholderQr().solve(centred.col(j));
-    const double predicted = mean(j) + beta.dot(tested_target - mean(independent).transpose());
+    const Eigen::VectorXd beta = basis_qr.solve(Eigen::VectorXd(centred.col(j)));
+    const double predicted = mean(j) + beta.dot(tested_target - tested_mean);
     relations_hold = relations_hold && std::abs(predicted - target(j)) <=
                                            1e-8 * std::max(1.0, std::abs(target(j)));
   }

@@ -53,6 +53,12 @@ MeanTestResult CheckFisherUnbiased(const EpisodicFisherEstimator& estimator,
                                    const EpisodicLqProblem& problem,
                                    const UnbiasedCheckOptions& options);
 
+// The same against any target matrix (for instance the infinite-horizon F(θ) for a
+// discounted per-episode estimate). @throws std::invalid_argument if the target's size differs.
+MeanTestResult CheckFisherMean(const EpisodicFisherEstimator& estimator,
+                               const EpisodicLqProblem& problem, const Eigen::MatrixXd& target,
+                               const UnbiasedCheckOptions& options);
+
 }  // namespace natgrad::verify
 
 #endif  // NATGRAD_VERIFY_CHECK_UNBIASED_H_
