@@ -14,10 +14,11 @@ namespace natgrad::cli {
 const char kLearnUsage[] =
     "usage: natgrad learn cartpole --method nac|vanilla|natural|enac|reinforce|gpomdp\n"
     "                              [--seed S] [--policies N] [--gamma G] [--minutes M]\n"
-    "                              [--noise-scale S] [--out FILE.csv] [--json]\n"
+    "                              [--noise-scale S] [--paired] [--out FILE.csv] [--json]\n"
     "The paper's experiment 4.1: N initial policies (default 100) drawn as in the paper, each\n"
     "improved for M simulated minutes (default 10) by the method; gamma defaults to 0.95.\n"
     "--noise-scale scales the transition noise (1: the paper's, 0: deterministic).\n"
+    "--paired (with nac) also runs the true vanilla and natural gradients at NAC's update times.\n"
     "--out writes every trace as CSV; --json prints the traces and the summary on stdout.\n"
     "See docs/cli.md and docs/learners.md.\n";
 
@@ -38,34 +39,29 @@ std::string Csv(const CartPoleExperiment& e, const std::string& method) {
   return out.str();
 }
 
-void Json(const CartPoleExperiment& e, const CartPoleExperimentOptions& o, std::ostream& out) {
-  JsonWriter json(out);
-  json.BeginObject()
-      .Key("method").Value(CartPoleMethodName(o.method))
-      .Key("gamma").Value(o.gamma)
-      .Key("seed").Value(static_cast<long long>(o.seed))
-      .Key("policies").Value(o.policies)
-      .Key("minutes").Value(o.minutes)
-      .Key("noise_scale").Value(o.noise_scale)
-      .Key("J_opt").Value(e.summary.J_opt)
-      .Key("summary").BeginObject()
-      .Key("fraction_within_1pct_10min").Value(e.summary.fraction_within_1pct_10min)
-      .Key("median_minutes_to_1pct");
-  if (e.summary.median_minutes_to_1pct) {
-    json.Value(*e.summary.median_minutes_to_1pct);
+void OptionalValue(JsonWriter& json, const std::optional<double>& v) {
+  if (v) {
+    json.Value(*v);
   } else {
     json.Null();
   }
-  json.Key("vanilla_step");
-  if (o.method == CartPoleMethod::kVanilla) {
-    json.Value(e.summary.vanilla_step);
-  } else {
-    json.Null();
-  }
-  json.EndObject().Key("traces").BeginArray();
-  for (std::size_t i = 0; i < e.traces.size(); ++i) {
+}
+
+void WriteSummary(JsonWriter& json, const ConvergenceSummary& s) {
+  json.Key("fraction_within_1pct_10min").Value(s.fraction_within_1pct_10min);
+  json.Key("median_minutes_to_1pct");
+  OptionalValue(json, s.median_minutes_to_1pct);
+  json.Key("quartiles_minutes_to_1pct").BeginArray();
+  OptionalValue(json, s.q25_minutes_to_1pct);
+  OptionalValue(json, s.q75_minutes_to_1pct);
+  json.EndArray();
+}
+
+void WriteTraces(JsonWriter& json, const std::vector<Trace>& traces) {
+  json.BeginArray();
+  for (std::size_t i = 0; i < traces.size(); ++i) {
     json.BeginObject().Key("policy").Value(static_cast<long long>(i)).Key("points").BeginArray();
-    for (const TracePoint& p : e.traces[i]) {
+    for (const TracePoint& p : traces[i]) {
       json.BeginObject()
           .Key("update").Value(p.update)
           .Key("samples").Value(p.samples)
@@ -76,14 +72,66 @@ void Json(const CartPoleExperiment& e, const CartPoleExperimentOptions& o, std::
     }
     json.EndArray().EndObject();
   }
-  json.EndArray().EndObject();
+  json.EndArray();
+}
+
+void Json(const CartPoleExperiment& e, const CartPoleExperimentOptions& o, std::ostream& out) {
+  JsonWriter json(out);
+  json.BeginObject()
+      .Key("method").Value(CartPoleMethodName(o.method))
+      .Key("gamma").Value(o.gamma)
+      .Key("seed").Value(static_cast<long long>(o.seed))
+      .Key("policies").Value(o.policies)
+      .Key("minutes").Value(o.minutes)
+      .Key("noise_scale").Value(o.noise_scale)
+      .Key("J_opt").Value(e.summary.J_opt)
+      .Key("summary").BeginObject();
+  WriteSummary(json, e.summary);
+  json.Key("vanilla_step");
+  OptionalValue(json, o.method == CartPoleMethod::kVanilla
+                          ? std::optional<double>(e.summary.vanilla_step)
+                          : std::nullopt);
+  json.EndObject().Key("traces");
+  WriteTraces(json, e.traces);
+  json.Key("paired");
+  if (e.paired_vanilla.empty()) {
+    json.Null();
+  } else {
+    json.BeginObject().Key("vanilla_step").Value(o.paired_vanilla_step);
+    json.Key("vanilla").BeginObject().Key("summary").BeginObject();
+    WriteSummary(json, e.paired_vanilla_summary);
+    json.EndObject().Key("traces");
+    WriteTraces(json, e.paired_vanilla);
+    json.EndObject().Key("natural").BeginObject().Key("summary").BeginObject();
+    WriteSummary(json, e.paired_natural_summary);
+    json.EndObject().Key("traces");
+    WriteTraces(json, e.paired_natural);
+    json.EndObject().EndObject();
+  }
+  json.EndObject();
+}
+
+// "within 1 % by 10 minutes: …; minutes to 1 %: median … (quartiles …, …)".
+std::string Describe(const ConvergenceSummary& s) {
+  const auto text = [](const std::optional<double>& v) {
+    char buffer[32];
+    if (!v) return std::string("not reached");
+    std::snprintf(buffer, sizeof buffer, "%.3g", *v);
+    return std::string(buffer);
+  };
+  char line[256];
+  std::snprintf(line, sizeof line, "within 1%% of J* by 10 minutes: %.1f%%; minutes to 1%%: "
+                "median %s (quartiles %s, %s)",
+                100.0 * s.fraction_within_1pct_10min, text(s.median_minutes_to_1pct).c_str(),
+                text(s.q25_minutes_to_1pct).c_str(), text(s.q75_minutes_to_1pct).c_str());
+  return line;
 }
 
 }  // namespace
 
 void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
   const Arguments arguments(args, {"--method", "--seed", "--policies", "--gamma", "--minutes", "--noise-scale", "--out"},
-                            {"--json"});
+                            {"--json", "--paired"});
   CartPoleExperimentOptions options;
   const auto method = arguments.Text("--method");
   if (!method) throw std::invalid_argument("--method: required (see --help)");
@@ -114,6 +162,13 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
     options.minutes = *minutes;
   }
   if (const auto noise = arguments.Number("--noise-scale")) options.noise_scale = *noise;
+  if (arguments.Has("--paired")) {
+    if (options.method != CartPoleMethod::kNac) {
+      throw std::invalid_argument("--paired: pairs the true gradients with NAC's update times, "
+                                  "so it needs --method nac, got --method " + *method);
+    }
+    options.paired_baselines = true;
+  }
   const CartPoleExperiment experiment = RunCartPoleExperiment(options);
   if (const auto path = arguments.Text("--out")) {
     WriteFileAtomically(*path, Csv(experiment, *method));
@@ -123,19 +178,18 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
     return;
   }
   char line[256];
-  std::snprintf(line, sizeof line,
-                "method %s, gamma %g, %d policies, %g simulated minutes each\n"
-                "J* = %.6g; within 1%% of J* by 10 minutes: %.1f%%; median minutes to 1%%: ",
-                method->c_str(), options.gamma, options.policies, options.minutes,
-                experiment.summary.J_opt, 100.0 * experiment.summary.fraction_within_1pct_10min);
-  out << line;
-  if (experiment.summary.median_minutes_to_1pct) {
-    out << *experiment.summary.median_minutes_to_1pct << "\n";
-  } else {
-    out << "not reached\n";
-  }
+  std::snprintf(line, sizeof line, "method %s, gamma %g, %d policies, %g simulated minutes each\n",
+                method->c_str(), options.gamma, options.policies, options.minutes);
+  out << line << "J* = " << experiment.summary.J_opt << "; " << Describe(experiment.summary)
+      << "\n";
   if (options.method == CartPoleMethod::kVanilla) {
     out << "vanilla step size (best of the grid): " << experiment.summary.vanilla_step << "\n";
+  }
+  if (!experiment.paired_vanilla.empty()) {
+    out << "true vanilla gradient at NAC's update times (step " << options.paired_vanilla_step
+        << "): " << Describe(experiment.paired_vanilla_summary) << "\n"
+        << "true natural gradient at NAC's update times: "
+        << Describe(experiment.paired_natural_summary) << "\n";
   }
 }
 

@@ -52,6 +52,9 @@ expect 2 '--policies: must be in \[1, 100000\], got 0' learn cartpole --method n
 expect 2 '--gamma: must lie in \(0, 1\) for the cart-pole experiment, got 1' learn cartpole --method nac --gamma 1
 expect 2 '--minutes: must lie in \(0, 10000\], got -1' learn cartpole --method nac --minutes -1
 expect 2 '--noise-scale: must be >= 0, got -1' learn cartpole --method nac --noise-scale -1 --policies 1
+expect 2 '--paired: .* needs --method nac, got --method natural' learn cartpole --method natural --paired
+expect 0 'true natural gradient at NAC.s update times' learn cartpole --method nac --paired --policies 2 --minutes 0.2
+expect 0 '"quartiles_minutes_to_1pct": \[' learn cartpole --method natural --policies 2 --minutes 0.2 --json
 
 bad=$(mktemp -d)
 out_dir=$(mktemp -d)

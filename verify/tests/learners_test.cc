@@ -79,6 +79,21 @@ TEST(CartPoleExperiment, SameSeedGivesTheSameTracesWhateverTheThreadCount) {
   }
 }
 
+TEST(CartPoleExperiment, SummaryCountsPoliciesThatNeverArriveAsInfinitelySlow) {
+  // Four traces reaching J ≤ 1.01·J* (J* = 100) at minutes 1, 2 and 3, and one never.
+  const auto trace = [](double minute) {
+    Trace t{{0, 0, 0.0, Eigen::VectorXd::Zero(5), 200.0}};
+    if (minute > 0) t.push_back({1, 1, 60.0 * minute, Eigen::VectorXd::Zero(5), 100.5});
+    return t;
+  };
+  const ConvergenceSummary s = Summarise({trace(1), trace(2), trace(3), trace(-1)}, 100.0);
+  EXPECT_DOUBLE_EQ(s.fraction_within_1pct_10min, 0.75);
+  EXPECT_DOUBLE_EQ(*s.q25_minutes_to_1pct, 1.75);  // type-7 quantiles of {1, 2, 3, ∞}
+  EXPECT_DOUBLE_EQ(*s.median_minutes_to_1pct, 2.5);
+  EXPECT_FALSE(s.q75_minutes_to_1pct.has_value());  // between 3 and ∞
+  EXPECT_THROW(Summarise({}, 100.0), std::invalid_argument);
+}
+
 TEST(CartPoleExperiment, MethodNamesRoundTripAndBadNamesAreRefused) {
   for (const char* name : {"nac", "vanilla", "natural", "enac", "reinforce", "gpomdp"}) {
     EXPECT_EQ(CartPoleMethodName(ParseCartPoleMethod(name)), name);

@@ -30,10 +30,33 @@ constexpr MethodName kMethodNames[] = {
     {CartPoleMethod::kNatural, "natural"}, {CartPoleMethod::kEnac, "enac"},
     {CartPoleMethod::kReinforce, "reinforce"}, {CartPoleMethod::kGpomdp, "gpomdp"}};
 
-double Median(std::vector<double> values) {
+// The q-quantile with linear interpolation between order statistics (Hyndman & Fan type 7);
+// NaN counts as +∞ (a sort with NaN would be undefined).
+double Quantile(std::vector<double> values, double q) {
+  for (double& v : values) {
+    if (std::isnan(v)) v = std::numeric_limits<double>::infinity();
+  }
   std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  const double position = q * static_cast<double>(values.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  const double fraction = position - static_cast<double>(below);
+  if (fraction == 0.0) return values[below];
+  if (!std::isfinite(values[above])) return values[above];  // ∞ − ∞ would be NaN
+  return values[below] + fraction * (values[above] - values[below]);
+}
+
+double Median(const std::vector<double>& values) { return Quantile(values, 0.5); }
+
+std::optional<double> IfFinite(double v) {
+  return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+}
+
+// The sample counts of a trace's updates (without the initial point).
+std::vector<long long> UpdateSamples(const Trace& trace) {
+  std::vector<long long> samples;
+  for (std::size_t k = 1; k < trace.size(); ++k) samples.push_back(trace[k].samples);
+  return samples;
 }
 
 // Update times every `interval` transitions up to `minutes`.
@@ -111,6 +134,19 @@ std::vector<GaussianLinearPolicy> DrawPaperInitialPolicies(const LinearQuadratic
   return policies;
 }
 
+ConvergenceSummary Summarise(const std::vector<Trace>& traces, double J_opt) {
+  if (traces.empty()) throw std::invalid_argument("Summarise needs at least one trace");
+  const std::vector<double> minutes = MinutesToOptimum(traces, J_opt);
+  ConvergenceSummary s;
+  const auto within = std::count_if(minutes.begin(), minutes.end(),
+                                    [](double m) { return m <= kReportMinutes; });
+  s.fraction_within_1pct_10min = static_cast<double>(within) / static_cast<double>(minutes.size());
+  s.q25_minutes_to_1pct = IfFinite(Quantile(minutes, 0.25));
+  s.median_minutes_to_1pct = IfFinite(Quantile(minutes, 0.5));
+  s.q75_minutes_to_1pct = IfFinite(Quantile(minutes, 0.75));
+  return s;
+}
+
 std::optional<double> MinutesToReach(const Trace& trace, double target) {
   for (const TracePoint& p : trace) {
     if (p.J <= target) return p.seconds / 60.0;
@@ -147,6 +183,19 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
           return region.Contains(x);
         }, nac, RandomStream(o.seed, i)).trace;
       });
+      if (o.paired_baselines) {
+        const StepRule vanilla{StepRule::Kind::kFixed, o.paired_vanilla_step, 1.0, 0.0};
+        const auto paired = [&](TrueGradient kind, const StepRule& step) {
+          return ForEachPolicy(o.policies, [&](int i) {
+            return RunTrueGradient(system, initial[i], kind, step,
+                                   UpdateSamples(result.traces[i]), kSecondsPerStep);
+          });
+        };
+        result.paired_vanilla = paired(TrueGradient::kVanilla, vanilla);
+        result.paired_natural = paired(TrueGradient::kNatural, o.natural_step);
+        result.paired_vanilla_summary = Summarise(result.paired_vanilla, result.summary.J_opt);
+        result.paired_natural_summary = Summarise(result.paired_natural, result.summary.J_opt);
+      }
       break;
     }
     case CartPoleMethod::kNatural:
@@ -168,7 +217,9 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
         for (const Trace& t : traces) finals.push_back(t.back().J);
         const double minutes = Median(MinutesToOptimum(traces, result.summary.J_opt));
         const double final_J = Median(finals);
-        if (minutes < best_minutes || (minutes == best_minutes && final_J < best_final)) {
+        // The first α is kept until a better one comes (a comparison with ∞ or NaN is false).
+        if (result.traces.empty() || minutes < best_minutes ||
+            (minutes == best_minutes && final_J < best_final)) {
           best_minutes = minutes;
           best_final = final_J;
           result.traces = std::move(traces);
@@ -197,13 +248,7 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
     }
   }
 
-  const std::vector<double> minutes = MinutesToOptimum(result.traces, result.summary.J_opt);
-  const auto within = std::count_if(minutes.begin(), minutes.end(),
-                                    [](double m) { return m <= kReportMinutes; });
-  result.summary.fraction_within_1pct_10min =
-      static_cast<double>(within) / static_cast<double>(minutes.size());
-  const double median = Median(minutes);
-  if (std::isfinite(median)) result.summary.median_minutes_to_1pct = median;
+  static_cast<ConvergenceSummary&>(result.summary) = Summarise(result.traces, result.summary.J_opt);
   return result;
 }
 

@@ -44,19 +44,34 @@ struct CartPoleExperimentOptions {
   // inside the same Fisher trust region of length 2.
   EpisodicOptions episodic;
   StepRule likelihood_ratio_step{StepRule::Kind::kFixed, 1.0, 1.0, 2.0};
+  bool paired_baselines = false;   // kNac: also run the true gradients at NAC's update times
+  double paired_vanilla_step = 1.0;  // the vanilla grid's best α at γ = 0.99 (docs/learners.md)
 };
 
-struct CartPoleSummary {
-  double J_opt;                                 // J(K*, σ_min)
-  double fraction_within_1pct_10min;            // share of policies with J ≤ 1.01·J* by 10 min
-  std::optional<double> median_minutes_to_1pct;  // over all policies; none if the median never gets there
-  double vanilla_step = 0.0;                    // the chosen α (kVanilla only)
+// How fast a set of traces gets within 1 % of J*: the share by 10 simulated minutes, and the
+// quartiles over all policies of the first minute with J ≤ 1.01·J* (a policy that never gets
+// there counts as infinitely slow; a quartile that is infinite is absent).
+struct ConvergenceSummary {
+  double fraction_within_1pct_10min = 0.0;
+  std::optional<double> q25_minutes_to_1pct, median_minutes_to_1pct, q75_minutes_to_1pct;
+};
+
+ConvergenceSummary Summarise(const std::vector<Trace>& traces, double J_opt);
+
+struct CartPoleSummary : ConvergenceSummary {
+  double J_opt = 0.0;         // J(K*, σ_min)
+  double vanilla_step = 0.0;  // the chosen α (kVanilla only)
 };
 
 struct CartPoleExperiment {
   std::vector<GaussianLinearPolicy> initial;
   std::vector<Trace> traces;
   CartPoleSummary summary;
+  // kNac with paired_baselines: the true vanilla (α = paired_vanilla_step) and natural
+  // gradients, each updating its own copy of policy i at the sample counts where NAC updated
+  // policy i (the paper's comparison, section 4.1).
+  std::vector<Trace> paired_vanilla, paired_natural;
+  ConvergenceSummary paired_vanilla_summary, paired_natural_summary;
 };
 
 // @throws std::invalid_argument if count < 1 or no stable policy is found in 10⁶ draws.
