@@ -7,5 +7,6 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)          # header-only parts: Math, Random, PropertyTree
 find_package(OpenMP REQUIRED)             # parallel runs over initial policies and seeds
 find_package(LAPACK REQUIRED)              # dgges_: ordered generalized Schur for Riccati
-find_package(CHOLMOD REQUIRED)             # SuiteSparse
+find_package(CHOLMOD REQUIRED)             # SuiteSparse: sparse critic solves
+find_package(UMFPACK REQUIRED)             # SuiteSparse: finite-MDP references
 find_package(Ceres 2.1 REQUIRED)

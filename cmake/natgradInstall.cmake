@@ -20,4 +20,5 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/natgradConfigVersion.cma
 install(FILES "${PROJECT_BINARY_DIR}/natgradConfig.cmake"
               "${PROJECT_BINARY_DIR}/natgradConfigVersion.cmake"
               "${PROJECT_SOURCE_DIR}/cmake/FindCHOLMOD.cmake"
+              "${PROJECT_SOURCE_DIR}/cmake/FindUMFPACK.cmake"
         DESTINATION "${NATGRAD_CMAKE_DIR}")

@@ -27,13 +27,13 @@ endforeach()
 
 # Statistical suites: one CTest test per program, labelled `fast` and `statistical`;
 # calibration repeats tests over many seeds and is kept out of the default run.
-foreach(unit monte_carlo_cost likelihood_ratio check_unbiased calibration)
+foreach(unit monte_carlo_cost likelihood_ratio check_unbiased finite_mdp_reference calibration)
   add_executable(${unit}_test tests/${unit}_test.cc)
   target_link_libraries(${unit}_test PRIVATE natgrad::verify GTest::gtest_main natgrad_warnings)
   target_include_directories(${unit}_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests")
   add_test(NAME ${unit} COMMAND ${unit}_test WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
-set_tests_properties(monte_carlo_cost likelihood_ratio check_unbiased
+set_tests_properties(monte_carlo_cost likelihood_ratio check_unbiased finite_mdp_reference
                      PROPERTIES LABELS "fast;statistical")
 set_tests_properties(calibration PROPERTIES LABELS "calibration")
 

@@ -1,0 +1,74 @@
+#include "natgrad/reference/finite_mdp_reference.h"
+
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <Eigen/UmfPackSupport>
+
+namespace natgrad::reference {
+namespace {
+
+using SparseColumnMajor = Eigen::SparseMatrix<double>;
+
+Eigen::VectorXd SolveSparse(const SparseColumnMajor& M, const Eigen::VectorXd& b,
+                            const char* what) {
+  Eigen::UmfPackLU<SparseColumnMajor> lu(M);
+  if (lu.info() != Eigen::Success) {
+    throw std::invalid_argument(std::string("finite MDP: the sparse LU of ") + what + " failed");
+  }
+  return lu.solve(b);
+}
+
+}  // namespace
+
+FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy)
+    : gamma_(mdp.gamma()) {
+  const Eigen::Index S = mdp.state_count(), A = mdp.action_count(), k = policy.ParameterCount();
+  if (policy.Probabilities(0).size() != A) {
+    throw std::invalid_argument("policy has " + std::to_string(policy.Probabilities(0).size()) +
+                                " actions, the MDP " + std::to_string(A));
+  }
+  Eigen::MatrixXd pi(S, A);
+  for (Eigen::Index s = 0; s < S; ++s) pi.row(s) = policy.Probabilities(s).transpose();
+
+  FiniteMdp::Transitions P_pi(S, S);
+  for (Eigen::Index a = 0; a < A; ++a) P_pi += pi.col(a).asDiagonal() * mdp.P(a);
+  const Eigen::VectorXd c_pi = pi.cwiseProduct(mdp.costs()).rowwise().sum();
+
+  SparseColumnMajor identity(S, S);
+  identity.setIdentity();
+  const SparseColumnMajor P = P_pi;
+  V_ = SolveSparse(identity - gamma_ * P, c_pi, "I − γP_π");
+  const Eigen::VectorXd occupancy =
+      SolveSparse(SparseColumnMajor(identity - gamma_ * SparseColumnMajor(P.transpose())),
+                  mdp.start(), "I − γP_πᵀ");
+  d_ = (1.0 - gamma_) * occupancy;
+  J_ = mdp.start().dot(V_);
+
+  Q_.resize(S, A);
+  for (Eigen::Index a = 0; a < A; ++a) Q_.col(a) = mdp.costs().col(a) + gamma_ * (mdp.P(a) * V_);
+
+  gradient_ = Eigen::VectorXd::Zero(k);
+  fisher_ = Eigen::MatrixXd::Zero(k, k);
+  for (Eigen::Index s = 0; s < S; ++s) {
+    if (occupancy(s) == 0.0) continue;
+    for (Eigen::Index a = 0; a < A; ++a) {
+      const Eigen::VectorXd score = policy.Score(s, a);
+      gradient_ += occupancy(s) * pi(s, a) * Q_(s, a) * score;
+      fisher_.noalias() += d_(s) * pi(s, a) * score * score.transpose();
+    }
+  }
+}
+
+Eigen::VectorXd FiniteMdpReference::NaturalGradient() const {
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(fisher_);
+  const Eigen::VectorXd D = ldlt.vectorD();
+  if (ldlt.info() != Eigen::Success || !(D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff())) {
+    throw std::invalid_argument("finite MDP: the Fisher matrix is singular (a feature does not "
+                                "vary across the actions of the visited states)");
+  }
+  return ldlt.solve(gradient_);
+}
+
+}  // namespace natgrad::reference

@@ -1,0 +1,44 @@
+// Exact ground truth of a Gibbs policy on a finite MDP (docs/derivations.md, "Finite MDPs"),
+// by sparse LU (SuiteSparse UMFPACK through Eigen), never densely:
+//
+//   P_π = Σ_a diag(π(a|·)) P_a,  c_π(s) = Σ_a π(a|s) c(s, a),
+//   V = (I − γP_π)⁻¹ c_π,  Q(s, a) = c(s, a) + γ (P_a V)(s),  J = p₀ᵀV   (total discounted cost)
+//   η = (I − γP_πᵀ)⁻¹ p₀ = Σ_t γ^t Pr(s_t = ·),  d^π = (1 − γ) η          (normalised)
+//   ∇J = Σ_s η(s) Σ_a π(a|s) ∇log π(a|s) Q(s, a)                          (eq. 12)
+//   F = Σ_s d^π(s) Σ_a π(a|s) ∇log π ∇log πᵀ (eq. 18),  natural gradient F⁻¹∇J,
+//   compatible weights w = (1 − γ)F⁻¹∇J — the conventions of the LQ references.
+#ifndef NATGRAD_REFERENCE_FINITE_MDP_REFERENCE_H_
+#define NATGRAD_REFERENCE_FINITE_MDP_REFERENCE_H_
+
+#include <Eigen/Core>
+
+#include "natgrad/model/finite_mdp.h"
+
+namespace natgrad::reference {
+
+class FiniteMdpReference {
+ public:
+  // @throws std::invalid_argument if the policy's state or action count differs, or a sparse
+  //   factorisation fails (I − γP_π is always invertible for γ < 1, so this means bad input).
+  FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy);
+
+  double J() const { return J_; }
+  const Eigen::VectorXd& V() const { return V_; }
+  const Eigen::MatrixXd& Q() const { return Q_; }                   // S×A
+  const Eigen::VectorXd& StateDistribution() const { return d_; }  // normalised d^π
+  const Eigen::VectorXd& Gradient() const { return gradient_; }    // ∇_θ J
+  const Eigen::MatrixXd& Fisher() const { return fisher_; }        // F(θ), eq. 18
+  // F⁻¹∇J. @throws std::invalid_argument if F is singular (features that do not vary across
+  //   the actions of some visited state carry no information).
+  Eigen::VectorXd NaturalGradient() const;
+  Eigen::VectorXd CompatibleWeights() const { return (1.0 - gamma_) * NaturalGradient(); }
+
+ private:
+  double gamma_, J_ = 0.0;
+  Eigen::VectorXd V_, d_, gradient_;
+  Eigen::MatrixXd Q_, fisher_;
+};
+
+}  // namespace natgrad::reference
+
+#endif  // NATGRAD_REFERENCE_FINITE_MDP_REFERENCE_H_

@@ -1,0 +1,89 @@
+#include "natgrad/model/finite_mdp.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "natgrad/model/matrix_checks.h"
+
+namespace natgrad {
+namespace {
+
+constexpr double kStochasticTolerance = 1e-10;  // |row sum − 1|
+
+}  // namespace
+
+FiniteMdp::FiniteMdp(std::vector<Transitions> transitions, Eigen::MatrixXd costs,
+                     Eigen::VectorXd start, double gamma)
+    : transitions_(std::move(transitions)),
+      costs_(std::move(costs)),
+      start_(std::move(start)),
+      gamma_(gamma) {
+  const Eigen::Index S = costs_.rows(), A = costs_.cols();
+  if (S < 1 || A < 1) throw std::invalid_argument("costs must be S×A with S, A >= 1");
+  if (static_cast<Eigen::Index>(transitions_.size()) != A) {
+    throw std::invalid_argument("transitions: need one matrix per action (" + std::to_string(A) +
+                                "), got " + std::to_string(transitions_.size()));
+  }
+  RequireFinite("costs", costs_);
+  for (Eigen::Index a = 0; a < A; ++a) {
+    const Transitions& P = transitions_[a];
+    const std::string field = "transitions[" + std::to_string(a) + "]";
+    if (P.rows() != S || P.cols() != S) {
+      throw std::invalid_argument(field + " must be " + std::to_string(S) + "x" +
+                                  std::to_string(S) + ", got " + std::to_string(P.rows()) + "x" +
+                                  std::to_string(P.cols()));
+    }
+    for (Eigen::Index s = 0; s < S; ++s) {
+      double sum = 0.0;
+      for (Transitions::InnerIterator it(P, s); it; ++it) {
+        if (!(it.value() >= 0.0) || !std::isfinite(it.value())) {
+          throw std::invalid_argument(field + " row " + std::to_string(s) +
+                                      " has an entry that is negative or not finite: " +
+                                      FormatNumber(it.value()));
+        }
+        sum += it.value();
+      }
+      if (std::abs(sum - 1.0) > kStochasticTolerance) {
+        throw std::invalid_argument(field + " row " + std::to_string(s) + " must sum to 1, sums to " +
+                                    FormatNumber(sum));
+      }
+    }
+  }
+  RequireShape("start", start_, S, 1);
+  if (!start_.allFinite() || start_.minCoeff() < 0.0 ||
+      std::abs(start_.sum() - 1.0) > kStochasticTolerance) {
+    throw std::invalid_argument("start must be a probability vector (>= 0, sum 1), sums to " +
+                                FormatNumber(start_.sum()));
+  }
+  if (!(gamma_ > 0.0 && gamma_ < 1.0)) {
+    throw std::invalid_argument("gamma must lie in (0, 1), got " + FormatNumber(gamma_));
+  }
+}
+
+GibbsPolicy::GibbsPolicy(Eigen::Index states, Eigen::Index actions, Eigen::MatrixXd features,
+                         Eigen::VectorXd theta)
+    : states_(states), actions_(actions), features_(std::move(features)), theta_(std::move(theta)) {
+  if (theta_.size() < 1) throw std::invalid_argument("theta must have >= 1 entry");
+  RequireShape("features", features_, states * actions, theta_.size());
+  RequireFinite("features", features_);
+  RequireFinite("theta", theta_);
+}
+
+GibbsPolicy GibbsPolicy::WithTheta(Eigen::VectorXd theta) const {
+  return GibbsPolicy(states_, actions_, features_, std::move(theta));
+}
+
+Eigen::VectorXd GibbsPolicy::Probabilities(Eigen::Index s) const {
+  const Eigen::VectorXd logits = features_.middleRows(s * actions_, actions_) * theta_;
+  const Eigen::VectorXd weights = (logits.array() - logits.maxCoeff()).exp();
+  return weights / weights.sum();
+}
+
+Eigen::VectorXd GibbsPolicy::Score(Eigen::Index s, Eigen::Index a) const {
+  const auto phi = features_.middleRows(s * actions_, actions_);
+  return phi.row(a).transpose() - phi.transpose() * Probabilities(s);
+}
+
+}  // namespace natgrad

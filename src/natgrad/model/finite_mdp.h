@@ -1,0 +1,64 @@
+// A finite MDP with sparse transitions (issue 5's discrete counterpart of the LQ system):
+// states s < S, actions a < A, P(s'|s, a) as one sparse S×S row-stochastic matrix per action,
+// costs c(s, a), start distribution p(s_0) and discount γ ∈ (0, 1). Immutable: validated once.
+#ifndef NATGRAD_MODEL_FINITE_MDP_H_
+#define NATGRAD_MODEL_FINITE_MDP_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace natgrad {
+
+class FiniteMdp {
+ public:
+  using Transitions = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+  // @throws std::invalid_argument naming the field and the rule when: there are no states or
+  //   actions; a transition matrix is not S×S, has a negative or non-finite entry, or a row
+  //   that does not sum to 1 (to 1e-10); costs are not S×A or not finite; the start
+  //   distribution has the wrong size, a negative entry or does not sum to 1; γ ∉ (0, 1).
+  FiniteMdp(std::vector<Transitions> transitions, Eigen::MatrixXd costs, Eigen::VectorXd start,
+            double gamma);
+
+  Eigen::Index state_count() const { return costs_.rows(); }
+  Eigen::Index action_count() const { return costs_.cols(); }
+  const Transitions& P(Eigen::Index action) const { return transitions_[action]; }
+  const Eigen::MatrixXd& costs() const { return costs_; }
+  const Eigen::VectorXd& start() const { return start_; }
+  double gamma() const { return gamma_; }
+
+ private:
+  std::vector<Transitions> transitions_;
+  Eigen::MatrixXd costs_;
+  Eigen::VectorXd start_;
+  double gamma_;
+};
+
+// The Gibbs (softmax) policy π(a|s) ∝ exp(θᵀφ(s, a)) over state-action features; row
+// s·A + a of `features` is φ(s, a)ᵀ. Score: ∇log π(a|s) = φ(s, a) − Σ_b π(b|s) φ(s, b).
+class GibbsPolicy {
+ public:
+  // @throws std::invalid_argument if features is not (S·A)×k for θ of size k ≥ 1, or an entry
+  //   is not finite.
+  GibbsPolicy(Eigen::Index states, Eigen::Index actions, Eigen::MatrixXd features,
+              Eigen::VectorXd theta);
+
+  const Eigen::VectorXd& theta() const { return theta_; }
+  Eigen::Index ParameterCount() const { return theta_.size(); }
+  GibbsPolicy WithTheta(Eigen::VectorXd theta) const;
+
+  // π(·|s), computed with the log-sum-exp shift (no overflow for any finite θ).
+  Eigen::VectorXd Probabilities(Eigen::Index state) const;
+  Eigen::VectorXd Score(Eigen::Index state, Eigen::Index action) const;
+
+ private:
+  Eigen::Index states_, actions_;
+  Eigen::MatrixXd features_;
+  Eigen::VectorXd theta_;
+};
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_MODEL_FINITE_MDP_H_

@@ -1,0 +1,164 @@
+#include "natgrad/reference/finite_mdp_reference.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include <boost/random/discrete_distribution.hpp>
+#include <gtest/gtest.h>
+
+#include "natgrad/rollout/random_stream.h"
+#include "natgrad/verify/richardson_gradient.h"
+#include "support/matrix_expect.h"
+#include "support/seed.h"
+
+namespace natgrad::reference {
+namespace {
+
+constexpr double kRoundOff = 1e-10;           // sparse LU vs dense routes, S ≤ 50
+constexpr double kGradientTolerance = 1e-6;   // analytic vs Richardson FD
+constexpr double kCriticalZ = 3.891;          // two-sided, false-failure rate 1e-4
+
+// A random MDP with `branching` successors per (s, a), costs in [0, 1), start spread over
+// all states, and a random Gibbs policy with k features. Provenance: RandomStream(seed, 0).
+struct RandomMdp {
+  FiniteMdp mdp;
+  GibbsPolicy policy;
+};
+
+RandomMdp MakeRandomMdp(Eigen::Index S, Eigen::Index A, Eigen::Index k, double gamma,
+                        std::uint64_t seed) {
+  RandomEngine engine = RandomStream(seed, 0);
+  const auto uniform = [&] { return (engine() >> 11) * 0x1.0p-53; };
+  std::vector<FiniteMdp::Transitions> P;
+  for (Eigen::Index a = 0; a < A; ++a) {
+    std::vector<Eigen::Triplet<double>> entries;
+    for (Eigen::Index s = 0; s < S; ++s) {
+      double weights[3], total = 0.0;
+      for (double& w : weights) total += (w = 0.1 + uniform());
+      for (int b = 0; b < 3; ++b) {
+        entries.emplace_back(s, static_cast<Eigen::Index>(engine() % S), weights[b] / total);
+      }
+    }
+    FiniteMdp::Transitions M(S, S);
+    M.setFromTriplets(entries.begin(), entries.end());  // duplicates are summed
+    P.push_back(M);
+  }
+  Eigen::MatrixXd costs(S, A);
+  for (Eigen::Index i = 0; i < costs.size(); ++i) costs(i) = uniform();
+  Eigen::VectorXd start = Eigen::VectorXd::NullaryExpr(S, [&] { return 0.1 + uniform(); });
+  start /= start.sum();
+  FiniteMdp mdp(std::move(P), costs, start, gamma);
+  GibbsPolicy policy(S, A, StandardNormalVector(S * A * k, engine).reshaped(S * A, k),
+                     StandardNormalVector(k, engine));
+  return {std::move(mdp), std::move(policy)};
+}
+
+TEST(FiniteMdpReference, ValueSolvesTheBellmanEquation) {
+  const RandomMdp r = MakeRandomMdp(40, 3, 5, 0.95, 1);
+  const FiniteMdpReference ref(r.mdp, r.policy);
+  // V(s) = Σ_a π(a|s) Q(s, a) (eq. 4) and Q = c + γ P V (eq. 3), by dense arithmetic.
+  for (Eigen::Index s = 0; s < 40; ++s) {
+    EXPECT_NEAR(ref.V()(s), r.policy.Probabilities(s).dot(ref.Q().row(s)), kRoundOff);
+  }
+  EXPECT_NEAR(ref.StateDistribution().sum(), 1.0, kRoundOff);
+}
+
+TEST(FiniteMdpReference, GradientMatchesRichardson) {
+  for (const double gamma : {0.5, 0.9, 0.99}) {
+    const RandomMdp r = MakeRandomMdp(12, 3, 4, gamma, 2);
+    const FiniteMdpReference ref(r.mdp, r.policy);
+    const verify::RichardsonGradient fd = verify::RichardsonDifferentiate(
+        [&](const Eigen::VectorXd& theta) {
+          return FiniteMdpReference(r.mdp, r.policy.WithTheta(theta)).J();
+        },
+        r.policy.theta());
+    EXPECT_MATRICES_NEAR(ref.Gradient(), fd.gradient, kGradientTolerance) << "gamma " << gamma;
+  }
+}
+
+TEST(FiniteMdpReference, CompatibleWeightsProjectTheAdvantage) {
+  // Eq. 13–17: F w = E_{d^π,π}[∇log π · A^π] with A = Q − V, and that equals (1 − γ)∇J.
+  const RandomMdp r = MakeRandomMdp(20, 4, 6, 0.9, 3);
+  const FiniteMdpReference ref(r.mdp, r.policy);
+  Eigen::VectorXd projection = Eigen::VectorXd::Zero(6);
+  for (Eigen::Index s = 0; s < 20; ++s) {
+    const Eigen::VectorXd pi = r.policy.Probabilities(s);
+    for (Eigen::Index a = 0; a < 4; ++a) {
+      projection += ref.StateDistribution()(s) * pi(a) * (ref.Q()(s, a) - ref.V()(s)) *
+                    r.policy.Score(s, a);
+    }
+  }
+  EXPECT_MATRICES_NEAR(ref.Fisher() * ref.CompatibleWeights(), projection, kRoundOff);
+  EXPECT_MATRICES_NEAR(projection, 0.1 * ref.Gradient(), kRoundOff);
+}
+
+TEST(FiniteMdpReference, MonteCarloCostAgreesWithTheExactJ) {
+  // 20 000 episodes truncated at N = 400 (γ^400 = 1.6e-18 at γ = 0.9, far below the error);
+  // z-test at false-failure rate 1e-4. Negative control: J of the same MDP at γ = 0.92.
+  const RandomMdp r = MakeRandomMdp(10, 2, 3, 0.9, 4);
+  const FiniteMdpReference ref(r.mdp, r.policy);
+  const std::uint64_t seed = testing::SeedFromEnvironment(141);
+  double sum = 0.0, sum_sq = 0.0;
+  const int episodes = 20000;
+  for (int e = 0; e < episodes; ++e) {
+    RandomEngine engine = RandomStream(seed, e);
+    boost::random::discrete_distribution<int> start(r.mdp.start().data(),
+                                                     r.mdp.start().data() + 10);
+    int s = start(engine);
+    double total = 0.0, discount = 1.0;
+    for (int t = 0; t <= 400; ++t, discount *= 0.9) {
+      const Eigen::VectorXd pi = r.policy.Probabilities(s);
+      const int a = boost::random::discrete_distribution<int>(pi.data(), pi.data() + 2)(engine);
+      total += discount * r.mdp.costs()(s, a);
+      const Eigen::VectorXd row = Eigen::RowVectorXd(r.mdp.P(a).row(s)).transpose();
+      s = boost::random::discrete_distribution<int>(row.data(), row.data() + 10)(engine);
+    }
+    sum += total;
+    sum_sq += total * total;
+  }
+  const double mean = sum / episodes;
+  const double se = std::sqrt((sum_sq - episodes * mean * mean) / (episodes - 1) / episodes);
+  EXPECT_LE(std::abs(mean - ref.J()) / se, kCriticalZ)
+      << "seed " << seed << ": MC " << mean << " ± " << se << ", exact " << ref.J();
+  const FiniteMdp wrong(
+      {r.mdp.P(0), r.mdp.P(1)}, r.mdp.costs(), r.mdp.start(), 0.92);
+  EXPECT_GT(std::abs(mean - FiniteMdpReference(wrong, r.policy).J()) / se, kCriticalZ);
+}
+
+TEST(FiniteMdp, RefusesInvalidModelsNamingTheRule) {
+  FiniteMdp::Transitions P(2, 2);
+  P.insert(0, 0) = 0.5;
+  P.insert(0, 1) = 0.4;  // row 0 sums to 0.9
+  P.insert(1, 1) = 1.0;
+  try {
+    FiniteMdp({P}, Eigen::MatrixXd::Zero(2, 1), Eigen::Vector2d(0.5, 0.5), 0.9);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "transitions[0] row 0 must sum to 1, sums to 0.9");
+  }
+  P.coeffRef(0, 1) = 0.5;
+  EXPECT_THROW(FiniteMdp({P}, Eigen::MatrixXd::Zero(2, 1), Eigen::Vector2d(0.6, 0.6), 0.9),
+               std::invalid_argument);
+  EXPECT_THROW(FiniteMdp({P}, Eigen::MatrixXd::Zero(2, 1), Eigen::Vector2d(0.5, 0.5), 1.0),
+               std::invalid_argument);
+  EXPECT_THROW(FiniteMdp({P, P}, Eigen::MatrixXd::Zero(2, 1), Eigen::Vector2d(0.5, 0.5), 0.9),
+               std::invalid_argument);
+}
+
+TEST(GibbsPolicy, IsANormalisedSoftmaxWithZeroMeanScore) {
+  const RandomMdp r = MakeRandomMdp(5, 3, 2, 0.9, 5);
+  const GibbsPolicy extreme = r.policy.WithTheta(Eigen::Vector2d(800, -800));
+  for (Eigen::Index s = 0; s < 5; ++s) {
+    const Eigen::VectorXd pi = extreme.Probabilities(s);
+    EXPECT_TRUE(pi.allFinite());
+    EXPECT_NEAR(pi.sum(), 1.0, 1e-15);
+    Eigen::VectorXd mean = Eigen::VectorXd::Zero(2);
+    const Eigen::VectorXd p = r.policy.Probabilities(s);
+    for (Eigen::Index a = 0; a < 3; ++a) mean += p(a) * r.policy.Score(s, a);
+    EXPECT_LT(mean.norm(), 1e-14);
+  }
+}
+
+}  // namespace
+}  // namespace natgrad::reference
