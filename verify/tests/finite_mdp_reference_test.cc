@@ -1,5 +1,7 @@
 #include "natgrad/reference/finite_mdp_reference.h"
 
+#include "natgrad/model/gridworld.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -162,3 +164,28 @@ TEST(GibbsPolicy, IsANormalisedSoftmaxWithZeroMeanScore) {
 
 }  // namespace
 }  // namespace natgrad::reference
+
+namespace natgrad {
+namespace {
+
+TEST(Gridworld, IsAValidMdpWithAnAbsorbingFreeGoal) {
+  // 5×4 grid, slip 0.2, γ = 0.9: the goal (top right) costs nothing and never leaves, every
+  // other cell costs 1 per step, so 0 ≤ V ≤ 1/(1 − γ) and V is 0 exactly at the goal.
+  const FiniteMdp mdp = Gridworld(5, 4, 0.2, 0.9);
+  EXPECT_EQ(mdp.state_count(), 20);
+  EXPECT_EQ(mdp.action_count(), 4);
+  const GibbsPolicy policy(20, 4, GridworldFeatures(5, 4), Eigen::VectorXd::Zero(12));
+  const reference::FiniteMdpReference ref(mdp, policy);
+  EXPECT_NEAR(ref.V()(19), 0.0, 1e-12);
+  EXPECT_GE(ref.V().minCoeff(), -1e-12);
+  EXPECT_LE(ref.V().maxCoeff(), 10.0 + 1e-12);
+  // Pointing every cell north and east lowers the cost.
+  Eigen::VectorXd towards_goal = Eigen::VectorXd::Zero(12);
+  towards_goal(0) = towards_goal(3) = 3.0;
+  EXPECT_LT(reference::FiniteMdpReference(mdp, policy.WithTheta(towards_goal)).J(), ref.J());
+  EXPECT_THROW(Gridworld(0, 3, 0.1, 0.9), std::invalid_argument);
+  EXPECT_THROW(Gridworld(3, 3, 1.5, 0.9), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace natgrad
