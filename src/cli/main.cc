@@ -9,6 +9,7 @@
 
 #include "learn_command.h"
 #include "reference_lq_command.h"
+#include "reference_mdp_command.h"
 
 namespace {
 
@@ -16,6 +17,7 @@ constexpr char kUsage[] =
     "usage: natgrad <command> [options]\n"
     "commands:\n"
     "  reference lq     closed-form references of an LQ system and a Gaussian policy\n"
+    "  reference mdp    exact references of a finite MDP and a Gibbs policy\n"
     "  learn cartpole   the paper's cart-pole experiment with one learning method\n"
     "Run 'natgrad <command> --help' for the options.\n";
 
@@ -33,6 +35,7 @@ int Run(const std::vector<std::string>& args) {
   };
   const Entry commands[] = {
       {"reference", "lq", natgrad::cli::RunReferenceLq, natgrad::cli::kReferenceLqUsage},
+      {"reference", "mdp", natgrad::cli::RunReferenceMdp, natgrad::cli::kReferenceMdpUsage},
       {"learn", "cartpole", natgrad::cli::RunLearnCartPole, natgrad::cli::kLearnUsage}};
   for (const Entry& c : commands) {
     if (args.size() < 2 || args[0] != c.group || args[1] != c.name) continue;

@@ -8,7 +8,7 @@
 #include <variant>
 
 #include "arguments.h"
-#include "natgrad/io/json_writer.h"
+#include "fields_output.h"
 #include "natgrad/io/system_file.h"
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/model/gaussian_linear_policy.h"
@@ -30,10 +30,6 @@ const char kReferenceLqUsage[] =
     "See docs/cli.md for every output key.\n";
 
 namespace {
-
-using Field = std::variant<std::nullptr_t, double, long long, std::string, Eigen::VectorXd,
-                           Eigen::MatrixXd>;
-using Fields = std::vector<std::pair<std::string, Field>>;
 
 struct Problem {
   std::string name;
@@ -97,46 +93,6 @@ void AddFiniteHorizon(const LinearQuadraticSystem& system, const GaussianLinearP
   fields.emplace_back("value_constant", ref.value_constant0());
 }
 
-void WriteJson(const Fields& fields, std::ostream& out) {
-  JsonWriter json(out);
-  json.BeginObject();
-  for (const auto& [key, field] : fields) {
-    json.Key(key);
-    std::visit(
-        [&json](const auto& v) {
-          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::nullptr_t>) {
-            json.Null();
-          } else {
-            json.Value(v);
-          }
-        },
-        field);
-  }
-  json.EndObject();
-}
-
-void WriteText(const Fields& fields, std::ostream& out) {
-  const Eigen::IOFormat matrix(Eigen::StreamPrecision, 0, "  ", "\n", "    ", "", "", "");
-  out << std::setprecision(10);
-  for (const auto& [key, field] : fields) {
-    out << key << ":";
-    std::visit(
-        [&](const auto& v) {
-          using T = std::decay_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, std::nullptr_t>) {
-            out << " null\n";
-          } else if constexpr (std::is_same_v<T, Eigen::VectorXd>) {
-            out << " " << v.transpose().format(Eigen::IOFormat(10, 0, "  ")) << "\n";
-          } else if constexpr (std::is_same_v<T, Eigen::MatrixXd>) {
-            out << "\n" << v.format(matrix) << "\n";
-          } else {
-            out << " " << v << "\n";
-          }
-        },
-        field);
-  }
-}
-
 }  // namespace
 
 void RunReferenceLq(const std::vector<std::string>& args, std::ostream& out) {
@@ -165,11 +121,7 @@ void RunReferenceLq(const std::vector<std::string>& args, std::ostream& out) {
   }
   AddOptimalGain(system, problem.sigma_min, fields);
 
-  if (arguments.Has("--json")) {
-    WriteJson(fields, out);
-  } else {
-    WriteText(fields, out);
-  }
+  WriteFields(fields, arguments.Has("--json"), out);
 }
 
 }  // namespace natgrad::cli

@@ -20,7 +20,9 @@ add_library(natgrad_core
   learners/episodic_learner.cc
   learners/cart_pole_experiment.cc
   io/json_writer.cc
-  io/system_file.cc)
+  io/json_reader.cc
+  io/system_file.cc
+  io/mdp_file.cc)
 add_library(natgrad::core ALIAS natgrad_core)
 set_target_properties(natgrad_core PROPERTIES EXPORT_NAME core)
 target_compile_features(natgrad_core PUBLIC cxx_std_20)

@@ -56,7 +56,21 @@ expect 2 '--paired: .* needs --method nac, got --method natural' learn cartpole 
 expect 0 'true natural gradient at NAC.s update times' learn cartpole --method nac --paired --policies 2 --minutes 0.2
 expect 0 '"quartiles_minutes_to_1pct": \[' learn cartpole --method natural --policies 2 --minutes 0.2 --json
 
+mdp="$source_dir/docs/examples/two_state_mdp.json"
+expect 0 '"J": 13.662867' reference mdp --model "$mdp" --json
+expect 0 '^V: 13.66286704  13.13155323' reference mdp --model "$mdp"
+expect 2 '--model: required' reference mdp
+expect 2 'features must be 4x3, got 4x2' reference mdp --model "$mdp" --theta 1,2,3
+
 bad=$(mktemp -d)
+sed 's/\[1, 1, 0, 1.0\]/[1, 1, 2, 1.0]/' "$mdp" >"$bad/index.json"
+expect 2 'index.json: transitions\[5\]\[2\]: must be a whole number in \[0, 2\), got 2' reference mdp --model "$bad/index.json"
+sed 's/\[1, 0, 1, 1.0\]/[1, 0, 1, 0.5]/' "$mdp" >"$bad/rows.json"
+expect 2 'rows.json: transitions\[0\] row 1 must sum to 1, sums to 0.5' reference mdp --model "$bad/rows.json"
+sed 's/"features": \[\[0, 0\], \[1, 0\], \[0, 0\], \[0, 1\]\]/"features": [[1, 0], [0, 1], [1, 0], [0, 1]]/' "$mdp" >"$bad/singular.json"
+expect 2 'Fisher matrix is singular' reference mdp --model "$bad/singular.json"
+sed 's/"gamma"/"gama"/' "$mdp" >"$bad/key.json"
+expect 2 'key.json: gama: unknown key' reference mdp --model "$bad/key.json"
 out_dir=$(mktemp -d)
 expect 0 'method natural' learn cartpole --method natural --policies 3 --minutes 0.2 --out "$out_dir/traces.csv"
 if ! head -1 "$out_dir/traces.csv" | grep -q '^method,policy,update,samples,minutes,J,K1,K2,K3,K4,eta$'; then

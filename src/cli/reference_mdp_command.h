@@ -1,0 +1,18 @@
+// `natgrad reference mdp`: the exact references of a Gibbs policy on a finite MDP file.
+#ifndef NATGRAD_CLI_REFERENCE_MDP_COMMAND_H_
+#define NATGRAD_CLI_REFERENCE_MDP_COMMAND_H_
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace natgrad::cli {
+
+// @throws std::invalid_argument for bad arguments or input (main() exits with code 2).
+void RunReferenceMdp(const std::vector<std::string>& args, std::ostream& out);
+
+extern const char kReferenceMdpUsage[];
+
+}  // namespace natgrad::cli
+
+#endif  // NATGRAD_CLI_REFERENCE_MDP_COMMAND_H_

@@ -1,0 +1,27 @@
+// Reads a finite-MDP file (docs/mdp-file.md): a JSON object with "states" S, "actions" A,
+// "gamma", "transitions" (an array of [s, a, s', P(s'|s, a)] quadruples; repeated entries add
+// up), "costs" (S rows of A numbers), "start" (S numbers), "features" (S·A rows of k numbers,
+// row s·A + a is φ(s, a)) and optionally "theta" (k numbers, default 0). No other key.
+#ifndef NATGRAD_IO_MDP_FILE_H_
+#define NATGRAD_IO_MDP_FILE_H_
+
+#include <istream>
+#include <string>
+
+#include "natgrad/model/finite_mdp.h"
+
+namespace natgrad {
+
+struct MdpFile {
+  FiniteMdp mdp;
+  GibbsPolicy policy;
+};
+
+// @throws std::invalid_argument "<source>: <field>: <rule>" for malformed JSON, a missing or
+//   unknown key, an index out of range, or any rule of FiniteMdp and GibbsPolicy.
+MdpFile ParseMdpFile(std::istream& in, const std::string& source);
+MdpFile ReadMdpFile(const std::string& path);
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_IO_MDP_FILE_H_
