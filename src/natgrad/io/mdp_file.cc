@@ -1,7 +1,6 @@
 #include "natgrad/io/mdp_file.h"
 
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 #include <vector>
 
@@ -66,18 +65,9 @@ MdpFile FromTree(const JsonTree& root) {
 }  // namespace
 
 MdpFile ParseMdpFile(std::istream& in, const std::string& source) {
-  const JsonTree root = ReadJson(in, source);
-  try {
-    return FromTree(root);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(source + ": " + e.what());
-  }
+  return ParseJsonDocument(in, source, FromTree);
 }
 
-MdpFile ReadMdpFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open the MDP file");
-  return ParseMdpFile(in, path);
-}
+MdpFile ReadMdpFile(const std::string& path) { return ReadJsonFile(path, "MDP file", FromTree); }
 
 }  // namespace natgrad

@@ -1,6 +1,5 @@
 #include "natgrad/io/system_file.h"
 
-#include <fstream>
 #include <stdexcept>
 #include <vector>
 
@@ -27,18 +26,9 @@ SystemFile FromTree(const JsonTree& root) {
 }  // namespace
 
 SystemFile ParseSystemFile(std::istream& in, const std::string& source) {
-  const JsonTree root = ReadJson(in, source);
-  try {
-    return FromTree(root);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(source + ": " + e.what());
-  }
+  return ParseJsonDocument(in, source, FromTree);
 }
 
-SystemFile ReadSystemFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open the system file");
-  return ParseSystemFile(in, path);
-}
+SystemFile ReadSystemFile(const std::string& path) { return ReadJsonFile(path, "system file", FromTree); }
 
 }  // namespace natgrad
