@@ -95,7 +95,7 @@ RC_GTEST_PROP(GEqualsF, TimeAverageConvergesToTheStationaryFisher, ()) {
   const verify::RandomLqProblem p = c.Draw();
   const reference::ClosedLoop loop(p.system, p.policy);
   const Eigen::MatrixXd X = reference::SolveStein(loop.A_K, loop.W).X;
-  const Eigen::MatrixXd stationary = reference::FisherFromStateMoment(p.policy, X, 1.0);
+  const Eigen::MatrixXd stationary = p.policy.StateMomentFisher(X, 1.0);
   const auto gap = [&](int horizon) {
     return (reference::FiniteHorizonLqReference(p.system, p.policy, horizon).Fisher() /
                 (horizon + 1.0) - stationary).norm();

@@ -65,7 +65,7 @@ DiscountedLqReference::DiscountedLqReference(const LinearQuadraticSystem& system
   const Eigen::MatrixXd dJ_dK = GainSensitivity(system_, policy_.K(), loop_, P_) * S_;
   const Eigen::VectorXd dJ_dsigma2 = ExplorationSensitivity(system_, P_) / (1.0 - gamma_);
   gradient_ = ThetaGradient(policy_, dJ_dK, dJ_dsigma2);
-  fisher_ = FisherFromStateMoment(policy_, StateSecondMoment(), 1.0);
+  fisher_ = policy_.StateMomentFisher(StateSecondMoment(), 1.0);
 }
 
 Eigen::VectorXd DiscountedLqReference::NaturalGradient() const {

@@ -60,7 +60,7 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
   c0_ = c_next;
   gradient_ = ThetaGradient(policy, dJ_dK, dJ_dsigma2);
   episodic_gradient_ = ThetaGradient(policy, episodic_dK, episodic_dsigma2);
-  fisher_ = FisherFromStateMoment(policy, summed_moment_, horizon + 1.0);
+  fisher_ = policy.StateMomentFisher(summed_moment_, horizon + 1.0);
 }
 
 Eigen::VectorXd FiniteHorizonLqReference::NaturalGradient() const {

@@ -59,21 +59,6 @@ Eigen::VectorXd ThetaGradient(const GaussianLinearPolicy& policy, const Eigen::M
   return g;
 }
 
-Eigen::MatrixXd FisherFromStateMoment(const GaussianLinearPolicy& policy,
-                                      const Eigen::MatrixXd& M, double count) {
-  const Eigen::Index n = policy.state_dim();
-  const Eigen::VectorXd sigma = policy.Sigma();
-  const Eigen::VectorXd dsigma = policy.SigmaDerivative();
-  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(policy.ParameterCount(), policy.ParameterCount());
-  for (Eigen::Index i = 0; i < policy.action_dim(); ++i) {
-    const Eigen::Index k = GaussianLinearPolicy::GainIndex(i, 0, n);
-    F.block(k, k, n, n) = M / (sigma(i) * sigma(i));
-    const double ratio = dsigma(i) / sigma(i);
-    F(policy.EtaIndex(i), policy.EtaIndex(i)) = count * 2.0 * ratio * ratio;
-  }
-  return F;
-}
-
 Eigen::VectorXd SolveFisher(const GaussianLinearPolicy& policy, const Eigen::MatrixXd& M,
                             double count, const Eigen::VectorXd& g) {
   const Eigen::Index n = policy.state_dim();

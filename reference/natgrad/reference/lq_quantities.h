@@ -39,12 +39,7 @@ Eigen::VectorXd ExplorationSensitivity(const LinearQuadraticSystem& system,
 Eigen::VectorXd ThetaGradient(const GaussianLinearPolicy& policy, const Eigen::MatrixXd& dJ_dK,
                               const Eigen::VectorXd& dJ_dsigma2);
 
-// Σ_x w_x E[F(θ, x)] for a state second moment M = Σ_x w_x E[xxᵀ] and total weight
-// Σ_x w_x = count (eq. 19 summed): blocks M/σ_i² for the rows of K, count·2(σ_i'/σ_i)² for η.
-Eigen::MatrixXd FisherFromStateMoment(const GaussianLinearPolicy& policy,
-                                      const Eigen::MatrixXd& M, double count);
-
-// Solves F d = g for the block-diagonal F of FisherFromStateMoment (M symmetric positive
+// Solves F d = g for the block-diagonal F = policy.StateMomentFisher(M, count) (M symmetric positive
 // semi-definite): rows of K by an LDLT of M, η in closed form.
 // @throws std::invalid_argument if M is singular on g's K-part or σ_i' underflows to 0 (the
 //   Fisher matrix is then singular; the message names the block and η_i).

@@ -4,7 +4,6 @@
 #include <string>
 
 #include "natgrad/model/matrix_checks.h"
-#include "natgrad/reference/lq_quantities.h"
 
 namespace natgrad {
 
@@ -24,7 +23,7 @@ Eigen::MatrixXd AllActionFisher(const std::vector<Eigen::VectorXd>& states,
   for (std::size_t i = 0; i < states.size(); ++i) {
     moment.noalias() += weights(i) * states[i] * states[i].transpose();
   }
-  return reference::FisherFromStateMoment(policy, moment / weights.sum(), 1.0);
+  return policy.StateMomentFisher(moment / weights.sum(), 1.0);
 }
 
 Eigen::MatrixXd AllActionFisher(const std::vector<Episode>& episodes,

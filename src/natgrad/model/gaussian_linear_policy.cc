@@ -139,15 +139,21 @@ Eigen::MatrixXd GaussianLinearPolicy::ScoreHessian(const Eigen::VectorXd& x,
 
 Eigen::MatrixXd GaussianLinearPolicy::PointFisher(const Eigen::VectorXd& x) const {
   RequireDimension("x", x.size(), state_dim());
+  return StateMomentFisher(x * x.transpose(), 1.0);
+}
+
+Eigen::MatrixXd GaussianLinearPolicy::StateMomentFisher(const Eigen::MatrixXd& M,
+                                                        double count) const {
   const Eigen::Index n = state_dim();
+  RequireShape("state moment", M, n, n);
   const Eigen::VectorXd sigma = Sigma();
   const Eigen::VectorXd d1 = SigmaDerivative();
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(ParameterCount(), ParameterCount());
   for (Eigen::Index i = 0; i < action_dim(); ++i) {
     const Eigen::Index k = GainIndex(i, 0, n);
-    F.block(k, k, n, n) = (x * x.transpose()) / (sigma(i) * sigma(i));
+    F.block(k, k, n, n) = M / (sigma(i) * sigma(i));
     const double ratio = d1(i) / sigma(i);
-    F(EtaIndex(i), EtaIndex(i)) = 2.0 * ratio * ratio;
+    F(EtaIndex(i), EtaIndex(i)) = count * 2.0 * ratio * ratio;
   }
   return F;
 }

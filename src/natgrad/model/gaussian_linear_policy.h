@@ -55,6 +55,10 @@ class GaussianLinearPolicy {
   // Point Fisher matrix F(θ, x) = ∫ π ∇log π ∇log πᵀ du (eq. 19), in closed form:
   // block-diagonal, xxᵀ/σ_i² for row i of K and 2(σ_i'/σ_i)² for η_i.
   Eigen::MatrixXd PointFisher(const Eigen::VectorXd& x) const;
+  // Σ_x w_x F(θ, x) for a state second moment M = Σ_x w_x xxᵀ and total weight Σ_x w_x = count
+  // (F(θ, x) is quadratic in x): blocks M/σ_i² for the rows of K, count·2(σ_i'/σ_i)² for η.
+  // @throws std::invalid_argument if M is not n×n.
+  Eigen::MatrixXd StateMomentFisher(const Eigen::MatrixXd& M, double count) const;
 
  private:
   Eigen::MatrixXd K_;
