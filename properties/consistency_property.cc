@@ -23,9 +23,8 @@ RC_GTEST_PROP(Consistency, LstdqIsExactForDeterministicTransitions, ()) {
   c.options.discounted_radius = std::min(c.options.discounted_radius, 0.8 * std::sqrt(c.options.gamma));
   const verify::RandomLqProblem p = c.Draw();
   const LinearQuadraticSystem& s = p.system;
-  const LinearQuadraticSystem deterministic(s.A(), s.B(), s.Q(), s.R(), s.Sigma0(),
-                                            Eigen::MatrixXd::Zero(s.state_dim(), s.state_dim()),
-                                            s.mu0(), s.gamma());
+  const LinearQuadraticSystem deterministic =
+      s.WithTransitionNoise(Eigen::MatrixXd::Zero(s.state_dim(), s.state_dim()));
   const reference::DiscountedLqReference ref(deterministic, p.policy);
   const double lambda = *rc::gen::element(0.0, 0.5, 1.0);
   LstdqCritic critic(QuadraticFeatureCount(s.state_dim()), p.policy.ParameterCount(),

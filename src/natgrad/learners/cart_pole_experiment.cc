@@ -162,8 +162,7 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
     throw std::invalid_argument("--noise-scale: must be >= 0, got " + FormatNumber(o.noise_scale));
   }
   const LinearQuadraticSystem paper = CartPole(o.gamma);
-  const LinearQuadraticSystem system(paper.A(), paper.B(), paper.Q(), paper.R(), paper.Sigma0(),
-                                     o.noise_scale * paper.SigmaT(), paper.mu0(), o.gamma);
+  const LinearQuadraticSystem system = paper.WithTransitionNoise(o.noise_scale * paper.SigmaT());
   const reference::RiccatiSolution optimum = reference::SolveDiscountedRiccati(system);
   CartPoleExperiment result;
   result.summary.J_opt = reference::DiscountedCost(system, optimum.K,

@@ -52,6 +52,10 @@ LinearQuadraticSystem LinearQuadraticSystem::WithGamma(double gamma) const {
   return LinearQuadraticSystem(A_, B_, Q_, R_, Sigma0_, SigmaT_, mu0_, gamma);
 }
 
+LinearQuadraticSystem LinearQuadraticSystem::WithTransitionNoise(Eigen::MatrixXd SigmaT) const {
+  return LinearQuadraticSystem(A_, B_, Q_, R_, Sigma0_, std::move(SigmaT), mu0_, gamma_);
+}
+
 double LinearQuadraticSystem::Cost(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   return x.dot(Q_ * x) + u.dot(R_ * u);
 }

@@ -21,8 +21,10 @@ class LinearQuadraticSystem {
                         Eigen::MatrixXd R, Eigen::MatrixXd Sigma0, Eigen::MatrixXd SigmaT,
                         Eigen::VectorXd mu0, double gamma);
 
-  // The same system with another discount factor. @throws as the constructor.
+  // The same system with another discount factor or transition noise covariance Σ_T.
+  // @throws as the constructor.
   LinearQuadraticSystem WithGamma(double gamma) const;
+  LinearQuadraticSystem WithTransitionNoise(Eigen::MatrixXd SigmaT) const;
 
   const Eigen::MatrixXd& A() const { return A_; }
   const Eigen::MatrixXd& B() const { return B_; }

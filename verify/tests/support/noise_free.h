@@ -9,8 +9,7 @@ namespace natgrad::testing {
 
 inline LinearQuadraticSystem CartPoleWithTransitionNoise(double gamma, double noise_scale) {
   const LinearQuadraticSystem s = CartPole(gamma);
-  return LinearQuadraticSystem(s.A(), s.B(), s.Q(), s.R(), s.Sigma0(), noise_scale * s.SigmaT(),
-                               s.mu0(), gamma);
+  return s.WithTransitionNoise(noise_scale * s.SigmaT());
 }
 
 }  // namespace natgrad::testing
