@@ -8,11 +8,17 @@
 
 namespace natgrad {
 
+bool DiscountedCostExists(const LinearQuadraticSystem& system,
+                          const GaussianLinearPolicy& policy) {
+  return system.gamma() < 1.0 &&
+         std::sqrt(system.gamma()) *
+                 reference::SpectralRadius(system.A() + system.B() * policy.K()) <
+             1.0;
+}
+
 double ClosedFormCostOrInfinity(const LinearQuadraticSystem& system,
                                 const GaussianLinearPolicy& policy) {
-  const double radius = std::sqrt(system.gamma()) *
-                        reference::SpectralRadius(system.A() + system.B() * policy.K());
-  if (!(radius < 1.0)) return std::numeric_limits<double>::infinity();
+  if (!DiscountedCostExists(system, policy)) return std::numeric_limits<double>::infinity();
   return reference::DiscountedLqReference(system, policy).J();
 }
 

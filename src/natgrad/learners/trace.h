@@ -22,7 +22,10 @@ struct TracePoint {
 
 using Trace = std::vector<TracePoint>;
 
-// J(θ) by DiscountedLqReference, or +∞ if √γ·ρ(A+BK) ≥ 1.
+// √γ·ρ(A+BK) < 1 (and γ < 1): the infinite-horizon J(θ) exists.
+bool DiscountedCostExists(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy);
+
+// J(θ) by DiscountedLqReference, or +∞ if it does not exist.
 double ClosedFormCostOrInfinity(const LinearQuadraticSystem& system,
                                 const GaussianLinearPolicy& policy);
 
