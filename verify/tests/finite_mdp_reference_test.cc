@@ -159,6 +159,9 @@ TEST(GibbsPolicy, IsANormalisedSoftmaxWithZeroMeanScore) {
     const Eigen::VectorXd p = r.policy.Probabilities(s);
     for (Eigen::Index a = 0; a < 3; ++a) mean += p(a) * r.policy.Score(s, a);
     EXPECT_LT(mean.norm(), 1e-14);
+    for (Eigen::Index a = 0; a < 3; ++a) {
+      EXPECT_LT((r.policy.Scores(s).col(a) - r.policy.Score(s, a)).norm(), 1e-15);
+    }
   }
 }
 

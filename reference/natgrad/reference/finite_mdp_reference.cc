@@ -53,11 +53,10 @@ FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& 
   fisher_ = Eigen::MatrixXd::Zero(k, k);
   for (Eigen::Index s = 0; s < S; ++s) {
     if (occupancy(s) == 0.0) continue;
-    for (Eigen::Index a = 0; a < A; ++a) {
-      const Eigen::VectorXd score = policy.Score(s, a);
-      gradient_ += occupancy(s) * pi(s, a) * Q_(s, a) * score;
-      fisher_.noalias() += d_(s) * pi(s, a) * score * score.transpose();
-    }
+    const Eigen::MatrixXd scores = policy.Scores(s);  // k×A
+    const Eigen::VectorXd weights = pi.row(s).transpose();
+    gradient_.noalias() += occupancy(s) * scores * weights.cwiseProduct(Q_.row(s).transpose());
+    fisher_.noalias() += d_(s) * scores * weights.asDiagonal() * scores.transpose();
   }
 }
 

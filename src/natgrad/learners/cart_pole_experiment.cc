@@ -170,6 +170,7 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
   result.initial = DrawPaperInitialPolicies(system, o.policies, o.seed);
   const auto& initial = result.initial;
   const long long transitions = std::llround(o.minutes * 60.0 / kSecondsPerStep);
+  const std::vector<long long> update_samples = Schedule(o.update_interval, o.minutes);
 
   switch (o.method) {
     case CartPoleMethod::kNac: {
@@ -200,7 +201,7 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
     case CartPoleMethod::kNatural:
       result.traces = ForEachPolicy(o.policies, [&](int i) {
         return RunTrueGradient(system, initial[i], TrueGradient::kNatural, o.natural_step,
-                               Schedule(o.update_interval, o.minutes), kSecondsPerStep);
+                               update_samples, kSecondsPerStep);
       });
       break;
     case CartPoleMethod::kVanilla: {
@@ -210,7 +211,7 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
         const StepRule step{StepRule::Kind::kFixed, alpha, 1.0};
         std::vector<Trace> traces = ForEachPolicy(o.policies, [&](int i) {
           return RunTrueGradient(system, initial[i], TrueGradient::kVanilla, step,
-                                 Schedule(o.update_interval, o.minutes), kSecondsPerStep);
+                                 update_samples, kSecondsPerStep);
         });
         std::vector<double> finals;
         for (const Trace& t : traces) finals.push_back(t.back().J);

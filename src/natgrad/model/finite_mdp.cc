@@ -82,8 +82,12 @@ Eigen::VectorXd GibbsPolicy::Probabilities(Eigen::Index s) const {
 }
 
 Eigen::VectorXd GibbsPolicy::Score(Eigen::Index s, Eigen::Index a) const {
+  return Scores(s).col(a);
+}
+
+Eigen::MatrixXd GibbsPolicy::Scores(Eigen::Index s) const {
   const auto phi = features_.middleRows(s * actions_, actions_);
-  return phi.row(a).transpose() - phi.transpose() * Probabilities(s);
+  return (phi.rowwise() - (phi.transpose() * Probabilities(s)).transpose()).transpose();
 }
 
 }  // namespace natgrad

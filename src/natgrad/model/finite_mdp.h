@@ -52,6 +52,8 @@ class GibbsPolicy {
   // π(·|s), computed with the log-sum-exp shift (no overflow for any finite θ).
   Eigen::VectorXd Probabilities(Eigen::Index state) const;
   Eigen::VectorXd Score(Eigen::Index state, Eigen::Index action) const;
+  // All of a state's scores at once, column a = ∇log π(a|s) (one softmax instead of A).
+  Eigen::MatrixXd Scores(Eigen::Index state) const;
 
  private:
   Eigen::Index states_, actions_;
