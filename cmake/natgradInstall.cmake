@@ -21,4 +21,5 @@ install(FILES "${PROJECT_BINARY_DIR}/natgradConfig.cmake"
               "${PROJECT_BINARY_DIR}/natgradConfigVersion.cmake"
               "${PROJECT_SOURCE_DIR}/cmake/FindCHOLMOD.cmake"
               "${PROJECT_SOURCE_DIR}/cmake/FindUMFPACK.cmake"
+              "${PROJECT_SOURCE_DIR}/cmake/natgradSuiteSparseComponent.cmake"
         DESTINATION "${NATGRAD_CMAKE_DIR}")
