@@ -1,5 +1,5 @@
-// Exact finite-MDP references on gridworlds (docs/benchmarks.md): V, Q, J, ∇J and F by
-// UMFPACK, for 10⁴ and 9·10⁴ states (the 10⁶-state figure is a timed run, recorded there);
+// Exact finite-MDP references on gridworlds (docs/benchmarks.md): V, Q, J, ∇J and F by one
+// UMFPACK factorisation, for 10⁴, 9·10⁴ and 10⁶ states (the last timed once per repetition);
 // and the policy-evaluation solve (I − γP_π)V = c_π sparse (UMFPACK) against dense (LU) on
 // mid-size gridworlds.
 #include <benchmark/benchmark.h>
@@ -26,6 +26,7 @@ void BM_GridworldReference(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * side * side);
 }
 BENCHMARK(BM_GridworldReference)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GridworldReference)->Arg(1000)->Iterations(1)->Unit(benchmark::kSecond);
 
 // I − γP_π and c_π of the gridworld's policy above.
 struct Evaluation {

@@ -6,6 +6,9 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)          # header-only parts: Math, Random, PropertyTree
 find_package(OpenMP REQUIRED)             # parallel runs over initial policies and seeds
+# Debian's generic libblas/liblapack follow the system's BLAS alternative (OpenBLAS, see
+# scripts/packages.txt); without this FindLAPACK prefers ATLAS when it is also installed.
+set(BLA_VENDOR Generic)
 find_package(LAPACK REQUIRED)              # dgges_: ordered generalized Schur for Riccati
 find_package(CHOLMOD REQUIRED)             # SuiteSparse: sparse critic solves
 find_package(UMFPACK REQUIRED)             # SuiteSparse: finite-MDP references

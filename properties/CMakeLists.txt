@@ -5,7 +5,7 @@ find_package(rapidcheck REQUIRED)
 set(NATGRAD_RC_PARAMS "seed=20261214 max_success=200")
 
 foreach(property closed_form_gradient stein_equation fisher compatibility estimator consistency
-                 dmp enac_statistics mdp)
+                 dmp enac_statistics mdp mdp_statistics)
   add_executable(${property}_property ${property}_property.cc support/main.cc)
   target_link_libraries(${property}_property
     PRIVATE natgrad::verify natgrad::dmp rapidcheck_gtest rapidcheck GTest::gtest natgrad_warnings)
@@ -17,4 +17,4 @@ foreach(property closed_form_gradient stein_equation fisher compatibility estima
 endforeach()
 # These two test means with a stated false-failure rate (docs/verification.md).
 set_tests_properties(fisher_property estimator_property enac_statistics_property
-                     PROPERTIES LABELS "fast;property;statistical")
+                     mdp_statistics_property PROPERTIES LABELS "fast;property;statistical")

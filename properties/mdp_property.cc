@@ -7,23 +7,12 @@
 #include <rapidcheck/gtest.h>
 
 #include "natgrad/reference/finite_mdp_reference.h"
-#include "natgrad/verify/random_mdp.h"
+#include "support/mdp_generators.h"
 
 namespace natgrad::properties {
 namespace {
 
 constexpr double kIdentityTolerance = 1e-9;  // sparse LU and O(S·A·k²) sums of O(1) terms
-
-rc::Gen<verify::RandomMdp> GenRandomMdp() {
-  return rc::gen::apply(
-      [](int states, int actions, int features, double gamma, std::uint64_t seed) {
-        RandomEngine engine = RandomStream(seed, 0);
-        return verify::DrawRandomMdp(
-            {.states = states, .actions = actions, .features = features, .gamma = gamma}, engine);
-      },
-      rc::gen::inRange(1, 25), rc::gen::inRange(2, 5), rc::gen::inRange(1, 5),
-      rc::gen::element(0.5, 0.9, 0.95), rc::gen::arbitrary<std::uint64_t>());
-}
 
 RC_GTEST_PROP(FiniteMdp, PointFisherIsTheNegativeExpectedHessian, ()) {
   // −∇² log π(a|s) = Cov_π(φ(s, ·)) for a Gibbs policy, whatever a: so E_π[−∇² log π] equals

@@ -5,6 +5,7 @@ add_library(natgrad_reference
   natgrad/reference/discounted_lq_reference.cc
   natgrad/reference/finite_horizon_lq_reference.cc
   natgrad/reference/finite_mdp_reference.cc
+  natgrad/reference/sparse_lu.cc
   natgrad/reference/open_loop_lq_reference.cc
   natgrad/reference/episodic_mdp_reference.cc)
 add_library(natgrad::reference ALIAS natgrad_reference)

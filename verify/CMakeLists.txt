@@ -14,7 +14,7 @@ target_link_libraries(natgrad_verify PUBLIC natgrad::core Boost::headers PRIVATE
 set(NATGRAD_UNIT_TESTS
   matrix_checks linear_quadratic_system cart_pole gaussian_linear_policy stein_equation
   riccati_equation discounted_lq_reference finite_horizon_lq_reference random_stream episode
-  json_writer system_file richardson_gradient lstdq_critic
+  json_writer system_file richardson_gradient lstdq_critic sparse_lu
   episodic_nac step_rule angle_window learners regularised_solve
   transition_stream all_action finite_difference sparse_solve mean_tests sample_size
   movement_primitive reaching_task reaching_learner dmp_fit humanoid_arm

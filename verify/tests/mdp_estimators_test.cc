@@ -1,14 +1,17 @@
 // The episodic finite-MDP reference against independent routes (Richardson differences, the
 // infinite-horizon reference, Monte Carlo), and the library's estimators on MDP episodes
-// against it: REINFORCE and GPOMDP unbiased for ∇J_N, eNAC's statistics unbiased for their
-// closed forms. 5 assertions share 5e-5 of the suite's budget (1e-5 each); each has a negative
-// control that must be rejected. Default seed 5151, NATGRAD_SEED overrides.
+// against it: REINFORCE and GPOMDP unbiased for ∇J_N, eNAC's statistics and NAC's LSTD-Q(λ)
+// statistics unbiased for their closed forms, whose solutions are the exact gradient's.
+// 7 assertions share 7e-5 of the suite's budget (1e-5 each); each has a negative control that
+// must be rejected. Default seed 5151, NATGRAD_SEED overrides.
 #include <cmath>
 #include <vector>
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/estimators/lstdq_critic.h"
 #include "natgrad/model/three_state_chain.h"
 #include "natgrad/reference/episodic_mdp_reference.h"
 #include "natgrad/reference/finite_mdp_reference.h"
@@ -58,11 +61,15 @@ TEST(EpisodicMdpReference, LongHorizonsReachTheInfiniteHorizonReference) {
   EXPECT_MATRICES_NEAR(episodic.Gradient(), infinite.Gradient(), 1e-10);
 }
 
-TEST(MdpEstimators, MonteCarloCostIsJ) {
+// The three-state chain at kTheta, its sampler and its exact episodic reference.
+struct MdpEstimators : ::testing::Test {
   const FiniteMdp mdp = ThreeStateChain();
   const GibbsPolicy policy = ThreeStateChainPolicy(kTheta);
-  const MdpSampler sampler(mdp, policy);
-  const reference::EpisodicMdpReference ref(mdp, policy, kHorizon);
+  const MdpSampler sampler{mdp, policy};
+  const reference::EpisodicMdpReference ref{mdp, policy, kHorizon};
+};
+
+TEST_F(MdpEstimators, MonteCarloCostIsJ) {
   const auto cost = [&](int b) {
     double total = 0.0;
     for (const EpisodeScores& e : Batch(sampler, mdp.gamma(), b)) total += e.discounted_costs.sum();
@@ -77,11 +84,8 @@ TEST(MdpEstimators, MonteCarloCostIsJ) {
   EXPECT_TRUE(control.rejected) << control.Describe();
 }
 
-TEST(MdpEstimators, ReinforceAndGpomdpAreUnbiasedForTheExactGradient) {
-  const FiniteMdp mdp = ThreeStateChain();
-  const GibbsPolicy policy = ThreeStateChainPolicy(kTheta);
-  const MdpSampler sampler(mdp, policy);
-  const Eigen::VectorXd gradient = reference::EpisodicMdpReference(mdp, policy, kHorizon).Gradient();
+TEST_F(MdpEstimators, ReinforceAndGpomdpAreUnbiasedForTheExactGradient) {
+  const Eigen::VectorXd gradient = ref.Gradient();
   for (const auto& estimator :
        {std::function<Eigen::VectorXd(const std::vector<EpisodeScores>&)>(
             [](const auto& b) { return EstimateReinforce(b, Baseline::kOptimal).gradient; }),
@@ -96,12 +100,8 @@ TEST(MdpEstimators, ReinforceAndGpomdpAreUnbiasedForTheExactGradient) {
   }
 }
 
-TEST(MdpEstimators, EnacStatisticsHaveTheirClosedFormMeans) {
+TEST_F(MdpEstimators, EnacStatisticsHaveTheirClosedFormMeans) {
   // E[ψR] = Σ_t γ^{2t}g_t: with A → E[ψψᵀ] as well, eNAC converges to EpisodicNacLimit.
-  const FiniteMdp mdp = ThreeStateChain();
-  const GibbsPolicy policy = ThreeStateChainPolicy(kTheta);
-  const MdpSampler sampler(mdp, policy);
-  const reference::EpisodicMdpReference ref(mdp, policy, kHorizon);
   const auto statistic = [&](int b) {
     Eigen::VectorXd mean = Eigen::VectorXd::Zero(3);
     for (const EpisodeScores& e : Batch(sampler, mdp.gamma(), b)) {
@@ -114,6 +114,127 @@ TEST(MdpEstimators, EnacStatisticsHaveTheirClosedFormMeans) {
   EXPECT_FALSE(ok.rejected) << ok.Describe();
   const verify::MeanTestResult control =  // the γ^t weighting of ∇J_N instead of γ^{2t}
       verify::CheckMeanOfBatches(statistic, ref.Gradient(), kBatches, kRate);
+  EXPECT_TRUE(control.rejected) << control.Describe();
+}
+
+TEST_F(MdpEstimators, TrajectoryFisherIsTheSummedPointFisher) {
+  // G = F in its trajectory form (section 3.1): the score of the episode's log density is
+  // ψ = Σ_t γ^t∇log π_t (the dynamics carry no θ), and E[ψψᵀ] = Σ_t γ^{2t}F_t because the
+  // cross terms E[ψ_tψ_uᵀ], t ≠ u, vanish. This is also eNAC's other statistic.
+  const auto outer_product = [&](double discount) {
+    return [&, discount](int b) {
+      Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(3, 3);
+      for (const EpisodeScores& e : Batch(sampler, mdp.gamma(), b)) {
+        const Eigen::VectorXd psi = DiscountedScoreSum(e, discount);
+        mean += psi * psi.transpose() / kEpisodesPerBatch;
+      }
+      return mean;
+    };
+  };
+  const verify::MeanTestResult ok = verify::CheckSymmetricMeanOfBatches(
+      outer_product(mdp.gamma()), ref.EpisodicNacFisher(), kBatches, kRate);
+  EXPECT_FALSE(ok.rejected) << ok.Describe();
+  const verify::MeanTestResult control =  // the score summed without its discount
+      verify::CheckSymmetricMeanOfBatches(outer_product(1.0), ref.EpisodicNacFisher(), kBatches,
+                                          kRate);
+  EXPECT_TRUE(control.rejected) << control.Describe();
+}
+
+// NAC's critic (Table 1) on a continuing stream of the chain that starts in its stationary
+// distribution μ, so that every (s_t, a_t) ~ μ(s)π(a|s). With Φ̂ the SA×d matrix of
+// φ̂(s, a) = [e_s; ∇log π(a|s)], N = P(s'|s, a)[e_s'; 0] (next features), P_SA the state-action
+// chain, D = diag(μ(s)π(a|s)) and the trace z_t = Σ_{k≤t} λ^k φ̂_{t−k} of Table 1, T transitions
+// accumulate
+//   E[A_T] = Φ̂ᵀD Σ_{k<T} (T − k) λ^k P_SA^k (Φ̂ − γN),  E[b_T] = Φ̂ᵀD Σ_{k<T} (T − k) λ^k P_SA^k c,
+// and as T → ∞, A_T/T and b_T/T tend to Φ̂ᵀD(I − λP_SA)⁻¹(Φ̂ − γN) and Φ̂ᵀD(I − λP_SA)⁻¹c,
+// whose solution is [V; w] exactly: Q = V + ∇log πᵀw lies in the span of φ̂ (one parameter per
+// state and two actions), and then the true Q solves the LSTD equations for any λ and weighting.
+struct LstdqMeans {
+  Eigen::MatrixXd A, limit_A;
+  Eigen::VectorXd b, limit_b;
+};
+
+LstdqMeans ClosedFormLstdqMeans(const FiniteMdp& mdp, const GibbsPolicy& policy,
+                                const Eigen::VectorXd& mu, double trace_decay, int T) {
+  const Eigen::Index S = mdp.state_count(), A = mdp.action_count(), k = policy.ParameterCount();
+  const Eigen::Index SA = S * A, d = S + k;
+  Eigen::MatrixXd features = Eigen::MatrixXd::Zero(SA, d), next = Eigen::MatrixXd::Zero(SA, d);
+  Eigen::MatrixXd P_SA(SA, SA);
+  Eigen::VectorXd weights(SA), costs(SA);
+  for (Eigen::Index s = 0; s < S; ++s) {
+    for (Eigen::Index a = 0; a < A; ++a) {
+      const Eigen::Index i = s * A + a;
+      features(i, s) = 1.0;
+      features.row(i).tail(k) = policy.Score(s, a).transpose();
+      const Eigen::VectorXd successor = Eigen::MatrixXd(mdp.P(a)).row(s).transpose();
+      next.row(i).head(S) = successor.transpose();
+      for (Eigen::Index s2 = 0; s2 < S; ++s2) {
+        P_SA.row(i).segment(s2 * A, A) = successor(s2) * policy.Probabilities(s2).transpose();
+      }
+      weights(i) = mu(s) * policy.Probabilities(s)(a);
+      costs(i) = mdp.costs()(s, a);
+    }
+  }
+  const Eigen::MatrixXd G = features - mdp.gamma() * next;
+  Eigen::MatrixXd window = Eigen::MatrixXd::Zero(SA, SA), power = Eigen::MatrixXd::Identity(SA, SA);
+  for (int lag = 0; lag < T; ++lag, power = trace_decay * power * P_SA) window += (T - lag) * power;
+  const Eigen::MatrixXd weighted = features.transpose() * weights.asDiagonal();
+  const Eigen::MatrixXd resolvent =
+      (Eigen::MatrixXd::Identity(SA, SA) - trace_decay * P_SA).inverse();
+  return {weighted * window * G / T, weighted * resolvent * G, weighted * window * costs / T,
+          weighted * resolvent * costs};
+}
+
+TEST_F(MdpEstimators, LstdqStatisticsHaveTheirClosedFormMeansWhoseSolutionIsTheExactCritic) {
+  constexpr double kLambda = 0.9;
+  constexpr int kTransitions = 100;
+  const reference::FiniteMdpReference infinite(mdp, policy);
+  // μ: the left null vector of I − P_π, normalised.
+  Eigen::MatrixXd P_pi = Eigen::MatrixXd::Zero(3, 3);
+  for (Eigen::Index s = 0; s < 3; ++s) {
+    for (Eigen::Index a = 0; a < 2; ++a) {
+      P_pi.row(s) += policy.Probabilities(s)(a) * Eigen::MatrixXd(mdp.P(a)).row(s);
+    }
+  }
+  Eigen::MatrixXd system = Eigen::MatrixXd::Identity(3, 3) - P_pi.transpose();
+  system.row(2).setOnes();  // replaces one (redundant) balance equation by Σμ = 1
+  const Eigen::VectorXd mu = system.fullPivLu().solve(Eigen::Vector3d(0.0, 0.0, 1.0));
+  std::vector<FiniteMdp::Transitions> P = {mdp.P(0), mdp.P(1)};
+  const FiniteMdp stationary(P, mdp.costs(), mu, mdp.gamma());
+  const MdpSampler stationary_sampler(stationary, policy);
+
+  const LstdqMeans means = ClosedFormLstdqMeans(mdp, policy, mu, kLambda, kTransitions);
+  Eigen::VectorXd exact(6);
+  exact << infinite.V(), infinite.CompatibleWeights();
+  EXPECT_MATRICES_NEAR(means.limit_A.fullPivLu().solve(means.limit_b), exact, 1e-10);
+
+  const auto statistics = [&](int batch) {
+    LstdqCritic critic(3, 3, {.gamma = mdp.gamma(), .lambda = kLambda});
+    RandomEngine engine = RandomStream(Seed(), static_cast<std::uint64_t>(batch));
+    Eigen::Index s = stationary_sampler.StartState(engine);
+    for (int t = 0; t < kTransitions; ++t) {
+      const MdpTransition step = stationary_sampler.Step(s, engine);
+      critic.Update(Eigen::VectorXd::Unit(3, s), policy.Score(s, step.action), step.cost,
+                    Eigen::VectorXd::Unit(3, step.next_state));
+      s = step.next_state;
+    }
+    Eigen::VectorXd v(42);
+    v << critic.A().reshaped() / kTransitions, critic.b() / kTransitions;
+    return v;
+  };
+  const auto target = [](const LstdqMeans& m) {
+    Eigen::VectorXd v(42);
+    v << m.A.reshaped(), m.b;
+    return v;
+  };
+  const verify::MeanTestResult ok =
+      verify::CheckMeanOfDependentBatches(statistics, target(means), kBatches, kRate);
+  EXPECT_FALSE(ok.rejected) << ok.Describe();
+  // Control: the textbook trace z ← γλz + φ̂ instead of Table 1's z ← λz + φ̂.
+  const verify::MeanTestResult control = verify::CheckMeanOfDependentBatches(
+      statistics,
+      target(ClosedFormLstdqMeans(mdp, policy, mu, mdp.gamma() * kLambda, kTransitions)),
+      kBatches, kRate);
   EXPECT_TRUE(control.rejected) << control.Describe();
 }
 

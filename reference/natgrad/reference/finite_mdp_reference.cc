@@ -4,23 +4,10 @@
 #include <string>
 
 #include <Eigen/Cholesky>
-#include <Eigen/UmfPackSupport>
+
+#include "natgrad/reference/sparse_lu.h"
 
 namespace natgrad::reference {
-namespace {
-
-using SparseColumnMajor = Eigen::SparseMatrix<double>;
-
-Eigen::VectorXd SolveSparse(const SparseColumnMajor& M, const Eigen::VectorXd& b,
-                            const char* what) {
-  Eigen::UmfPackLU<SparseColumnMajor> lu(M);
-  if (lu.info() != Eigen::Success) {
-    throw std::invalid_argument(std::string("finite MDP: the sparse LU of ") + what + " failed");
-  }
-  return lu.solve(b);
-}
-
-}  // namespace
 
 FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy)
     : gamma_(mdp.gamma()) {
@@ -33,13 +20,12 @@ FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& 
   for (Eigen::Index a = 0; a < A; ++a) P_pi += pi.col(a).asDiagonal() * mdp.P(a);
   const Eigen::VectorXd c_pi = pi.cwiseProduct(mdp.costs()).rowwise().sum();
 
-  SparseColumnMajor identity(S, S);
+  Eigen::SparseMatrix<double> identity(S, S);
   identity.setIdentity();
-  const SparseColumnMajor P = P_pi;
-  V_ = SolveSparse(identity - gamma_ * P, c_pi, "I − γP_π");
-  const Eigen::VectorXd occupancy =
-      SolveSparse(SparseColumnMajor(identity - gamma_ * SparseColumnMajor(P.transpose())),
-                  mdp.start(), "I − γP_πᵀ");
+  const SparseLu lu(identity - gamma_ * Eigen::SparseMatrix<double>(P_pi),
+                    "finite MDP's I − γP_π");
+  V_ = lu.Solve(c_pi);
+  const Eigen::VectorXd occupancy = lu.SolveTransposed(mdp.start());
   d_ = (1.0 - gamma_) * occupancy;
   J_ = mdp.start().dot(V_);
 

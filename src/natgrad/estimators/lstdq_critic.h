@@ -53,6 +53,10 @@ class LstdqCritic {
   // regularisation is always 0 (none is applied).
   SolveDiagnostics Diagnostics() const;
   long long transitions() const { return transitions_; }
+  // The statistics of step 4.2 as accumulated (sums, not means; scaled by β after Forget):
+  // the solution solves A [v; w] = b.
+  const Eigen::MatrixXd& A() const { return A_; }
+  const Eigen::VectorXd& b() const { return b_; }
 
  private:
   void UpdateInverse(const Eigen::VectorXd& difference);  // Sherman–Morrison or Refresh

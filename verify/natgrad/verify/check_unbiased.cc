@@ -1,5 +1,6 @@
 #include "natgrad/verify/check_unbiased.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -70,48 +71,21 @@ MeanTestResult CheckMeanOfBatches(const BatchEstimate& estimate_batch,
   return HotellingT2Test(estimates, target, false_failure_rate);
 }
 
-MeanTestResult CheckUnbiased(const EpisodicGradientEstimator& estimator,
-                             const EpisodicLqProblem& p, const UnbiasedCheckOptions& o) {
-  return CheckEstimateMean(
-      estimator, p, reference::FiniteHorizonLqReference(p.system, p.policy, p.horizon).Gradient(),
-      o);
-}
-
-MeanTestResult CheckEstimateMean(const EpisodicGradientEstimator& estimator,
-                                 const EpisodicLqProblem& p, const Eigen::VectorXd& target,
-                                 const UnbiasedCheckOptions& o) {
-  RequireOptions(o);
-  const EpisodeSampler sampler(p.system, p.policy);
-  MeanTestResult result = CheckMeanOfBatches(
-      [&](int b) { return estimator(Batch(sampler, p, o, b), p.policy, p.system.gamma()); },
-      target, o.batches, o.false_failure_rate);
-  result.seed = o.seed;
-  return result;
-}
-
-MeanTestResult CheckFisherUnbiased(const EpisodicFisherEstimator& estimator,
-                                   const EpisodicLqProblem& p, const UnbiasedCheckOptions& o) {
-  return CheckFisherMean(estimator, p,
-                         reference::FiniteHorizonLqReference(p.system, p.policy, p.horizon).Fisher(),
-                         o);
-}
-
-MeanTestResult CheckSymmetricMeanOfBatches(const BatchMatrixEstimate& estimate_batch,
-                                           const Eigen::MatrixXd& target_matrix, int batches,
+MeanTestResult CheckMeanOfDependentBatches(const BatchEstimate& estimate_batch,
+                                           const Eigen::VectorXd& target, int batches,
                                            double false_failure_rate) {
   RequireBatches(batches);
-  const Eigen::Index d = target_matrix.rows();
-  const Eigen::VectorXd target = UpperTriangle(target_matrix);
   Eigen::MatrixXd estimates(batches, target.size());
   for (int b = 0; b < batches; ++b) {
-    const Eigen::MatrixXd F = estimate_batch(b);
-    RequireEstimate(F.reshaped(), d * d, "matrix");
-    estimates.row(b) = UpperTriangle(F).transpose();
+    const Eigen::VectorXd g = estimate_batch(b);
+    RequireEstimate(g, target.size(), "batch");
+    estimates.row(b) = g.transpose();
   }
   // Some entries are exact functions of others (a constant F_ηη, a gain block proportional
-  // to another action's, a score confined to A − 1 directions): a rank-revealing QR of the
-  // centred estimates picks a linearly independent set to test; every other entry is an affine
-  // function of that set in every batch, and the closed form must obey the same relation.
+  // to another action's, a score confined to A − 1 directions, a structural zero): a
+  // rank-revealing QR of the centred estimates picks a linearly independent set to test; every
+  // other entry is an affine function of that set in every batch, and the target must obey the
+  // same relation.
   const Eigen::RowVectorXd mean = estimates.colwise().mean();
   const Eigen::MatrixXd centred = estimates.rowwise() - mean;
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(centred.rows(), centred.cols());
@@ -141,9 +115,48 @@ MeanTestResult CheckSymmetricMeanOfBatches(const BatchMatrixEstimate& estimate_b
   if (!relations_hold) {
     result.rejected = true;
     result.p_value = 0.0;
-    result.test += " (an entry fixed by the others differs from the closed form)";
+    result.test += " (an entry fixed by the others differs from the target)";
   }
   return result;
+}
+
+MeanTestResult CheckUnbiased(const EpisodicGradientEstimator& estimator,
+                             const EpisodicLqProblem& p, const UnbiasedCheckOptions& o) {
+  return CheckEstimateMean(
+      estimator, p, reference::FiniteHorizonLqReference(p.system, p.policy, p.horizon).Gradient(),
+      o);
+}
+
+MeanTestResult CheckEstimateMean(const EpisodicGradientEstimator& estimator,
+                                 const EpisodicLqProblem& p, const Eigen::VectorXd& target,
+                                 const UnbiasedCheckOptions& o) {
+  RequireOptions(o);
+  const EpisodeSampler sampler(p.system, p.policy);
+  MeanTestResult result = CheckMeanOfBatches(
+      [&](int b) { return estimator(Batch(sampler, p, o, b), p.policy, p.system.gamma()); },
+      target, o.batches, o.false_failure_rate);
+  result.seed = o.seed;
+  return result;
+}
+
+MeanTestResult CheckFisherUnbiased(const EpisodicFisherEstimator& estimator,
+                                   const EpisodicLqProblem& p, const UnbiasedCheckOptions& o) {
+  return CheckFisherMean(estimator, p,
+                         reference::FiniteHorizonLqReference(p.system, p.policy, p.horizon).Fisher(),
+                         o);
+}
+
+MeanTestResult CheckSymmetricMeanOfBatches(const BatchMatrixEstimate& estimate_batch,
+                                           const Eigen::MatrixXd& target_matrix, int batches,
+                                           double false_failure_rate) {
+  const Eigen::Index d = target_matrix.rows();
+  return CheckMeanOfDependentBatches(
+      [&](int b) {
+        const Eigen::MatrixXd F = estimate_batch(b);
+        RequireEstimate(F.reshaped(), d * d, "matrix");
+        return UpperTriangle(F);
+      },
+      UpperTriangle(target_matrix), batches, false_failure_rate);
 }
 
 MeanTestResult CheckFisherMean(const EpisodicFisherEstimator& estimator,

@@ -49,10 +49,17 @@ MeanTestResult CheckMeanOfBatches(const BatchEstimate& estimate_batch,
                                   const Eigen::VectorXd& target, int batches,
                                   double false_failure_rate);
 
-// The same for a symmetric matrix estimate, tested on its upper triangle: a linearly
-// independent subset of the entries (rank-revealing QR of the batch estimates) by Hotelling's
-// T²; every other entry is an exact affine function of that subset, and the target must
-// satisfy the same relation to 1e-8 relative, or the result is rejected with p = 0.
+// The same for estimates some of whose entries are exact affine functions of others (structural
+// zeros, constants, entries confined to a subspace), whose covariance is therefore singular: a
+// linearly independent subset of the entries (rank-revealing QR of the batch estimates) is
+// tested by Hotelling's T²; every other entry is an exact affine function of that subset, and
+// the target must satisfy the same relation to 1e-8 relative, or the result is rejected with
+// p = 0. @throws as CheckMeanOfBatches.
+MeanTestResult CheckMeanOfDependentBatches(const BatchEstimate& estimate_batch,
+                                           const Eigen::VectorXd& target, int batches,
+                                           double false_failure_rate);
+
+// CheckMeanOfDependentBatches for a symmetric matrix estimate, on its upper triangle.
 // @throws std::invalid_argument if batches < 2 or an estimate has the wrong size or is not
 //   finite.
 using BatchMatrixEstimate = std::function<Eigen::MatrixXd(int batch)>;

@@ -1,0 +1,40 @@
+// One sparse LU factorisation of a square matrix M by SuiteSparse UMFPACK, solving both
+// M x = b and Mᵀ y = b with it. Eigen's UmfPackLU wrapper has no transposed solve, so the finite-
+// MDP reference had to factorise I − γP_π twice (for V and for the occupancy); UMFPACK's own
+// UMFPACK_At solve reuses the one factorisation, which dominates the cost at scale
+// (docs/benchmarks.md).
+#ifndef NATGRAD_REFERENCE_SPARSE_LU_H_
+#define NATGRAD_REFERENCE_SPARSE_LU_H_
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace natgrad::reference {
+
+class SparseLu {
+ public:
+  // Factorises M (copied: UMFPACK's solves read M again for iterative refinement).
+  // @throws std::invalid_argument naming `what` and UMFPACK's status if M is not square or is
+  //   numerically singular, std::bad_alloc if UMFPACK runs out of memory.
+  SparseLu(Eigen::SparseMatrix<double> M, std::string what);
+
+  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;            // M⁻¹ b
+  Eigen::VectorXd SolveTransposed(const Eigen::VectorXd& b) const;  // M⁻ᵀ b
+
+ private:
+  struct NumericDeleter {
+    void operator()(void* numeric) const;
+  };
+  Eigen::VectorXd SolveSystem(int system, const Eigen::VectorXd& b) const;
+
+  Eigen::SparseMatrix<double> M_;
+  std::string what_;
+  std::unique_ptr<void, NumericDeleter> numeric_;
+};
+
+}  // namespace natgrad::reference
+
+#endif  // NATGRAD_REFERENCE_SPARSE_LU_H_
