@@ -17,6 +17,7 @@ add_library(natgrad_core
   learners/step_rule.cc
   learners/angle_window.cc
   learners/nac_learner.cc
+  learners/nac_diagnostics.cc
   learners/true_gradient_learner.cc
   learners/episodic_learner.cc
   learners/cart_pole_experiment.cc

@@ -1,11 +1,11 @@
 #include "natgrad/reference/sparse_lu.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/LU>
-#include <gtest/gtest.h>
 
 #include "natgrad/rollout/random_stream.h"
 #include "support/matrix_expect.h"
@@ -39,8 +39,7 @@ TEST(SparseLu, SolvesTheSystemAndItsTransposeWithOneFactorisation) {
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(200, -1.0, 2.0);
   const SparseLu lu(M, "the test matrix");
   EXPECT_MATRICES_NEAR(lu.Solve(b), dense.partialPivLu().solve(b), kRoundOff);
-  EXPECT_MATRICES_NEAR(lu.SolveTransposed(b), dense.transpose().partialPivLu().solve(b),
-                       kRoundOff);
+  EXPECT_MATRICES_NEAR(lu.SolveTransposed(b), dense.transpose().partialPivLu().solve(b), kRoundOff);
 }
 
 std::string MessageOf(const Eigen::SparseMatrix<double>& M) {

@@ -1,17 +1,15 @@
 #include "natgrad/reference/sparse_lu.h"
 
+#include <SuiteSparse_config.h>
+#include <sys/mman.h>
+#include <umfpack.h>
+
+#include <cstdint>
+#include <cstdlib>
 #include <new>
 #include <stdexcept>
 #include <string>
 #include <utility>
-
-#include <sys/mman.h>
-
-#include <cstdint>
-#include <cstdlib>
-
-#include <SuiteSparse_config.h>
-#include <umfpack.h>
 
 namespace natgrad::reference {
 namespace {
@@ -51,11 +49,10 @@ const bool kHugePageAllocatorInstalled = [] {
 
 [[noreturn]] void Fail(const std::string& what, const char* step, int status) {
   if (status == UMFPACK_ERROR_out_of_memory) throw std::bad_alloc();
-  throw std::invalid_argument("sparse LU of " + what + ": UMFPACK " + step +
-                              " failed with status " + std::to_string(status) +
-                              (status == UMFPACK_WARNING_singular_matrix
-                                   ? " (the matrix is singular)"
-                                   : ""));
+  throw std::invalid_argument(
+      "sparse LU of " + what + ": UMFPACK " + step + " failed with status " +
+      std::to_string(status) +
+      (status == UMFPACK_WARNING_singular_matrix ? " (the matrix is singular)" : ""));
 }
 
 }  // namespace
@@ -92,9 +89,8 @@ Eigen::VectorXd SparseLu::SolveSystem(int system, const Eigen::VectorXd& b) cons
                                 std::to_string(M_.rows()) + " rows");
   }
   Eigen::VectorXd x(b.size());
-  const int status = umfpack_di_solve(system, M_.outerIndexPtr(), M_.innerIndexPtr(),
-                                      M_.valuePtr(), x.data(), b.data(), numeric_.get(),
-                                      nullptr, nullptr);
+  const int status = umfpack_di_solve(system, M_.outerIndexPtr(), M_.innerIndexPtr(), M_.valuePtr(),
+                                      x.data(), b.data(), numeric_.get(), nullptr, nullptr);
   if (status != UMFPACK_OK) Fail(what_, "solve", status);
   return x;
 }

@@ -6,11 +6,10 @@
 #ifndef NATGRAD_REFERENCE_SPARSE_LU_H_
 #define NATGRAD_REFERENCE_SPARSE_LU_H_
 
-#include <memory>
-#include <string>
-
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <memory>
+#include <string>
 
 namespace natgrad::reference {
 

@@ -4,6 +4,7 @@ add_library(natgrad_report
   cart_pole_section.cc
   arm_section.cc
   estimator_quality_section.cc
+  nac_diagnostics_section.cc
   footnote_two_section.cc
   paper_section.cc
   html_page.cc

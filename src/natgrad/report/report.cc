@@ -18,6 +18,7 @@
 #include "natgrad/report/gnuplot.h"
 #include "natgrad/report/html_page.h"
 #include "natgrad/report/landscape_section.h"
+#include "natgrad/report/nac_diagnostics_section.h"
 #include "natgrad/report/paper_section.h"
 
 namespace natgrad::report {
@@ -85,6 +86,7 @@ ReportResult WriteInto(const fs::path& staging, const ReportOptions& o,
                {"figure 2: cart-pole, 100 initial policies", CartPoleSection},
                {"figure 3: motor primitives on the arm", ArmSection},
                {"estimator quality", EstimatorQualitySection},
+               {"NAC on the noisy cart-pole", NacDiagnosticsSection},
                {"footnote 2: a three-state MDP", FootnoteTwoSection}};
   Progress bar(progress, terminal, static_cast<int>(builders.size()) + 1);
   std::vector<ReportSection> sections;

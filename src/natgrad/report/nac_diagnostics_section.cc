@@ -1,0 +1,175 @@
+#include "natgrad/report/nac_diagnostics_section.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "natgrad/learners/cart_pole_experiment.h"
+#include "natgrad/learners/nac_diagnostics.h"
+#include "natgrad/model/cart_pole.h"
+
+namespace natgrad::report {
+namespace {
+
+constexpr double kGamma = 0.99;
+constexpr double kDegrees = 180.0 / std::numbers::pi;
+
+struct NoiseLevel {
+  const char* label;  // headline key part
+  const char* name;   // for people
+  double scale;       // Σ_T = scale · 0.01Σ_0
+};
+constexpr NoiseLevel kNoise[] = {{"paper", "the paper's", 1.0},
+                                 {"0.1x", "0.1 × the paper's", 0.1},
+                                 {"0.01x", "0.01 × the paper's", 0.01},
+                                 {"none", "none", 0.0}};
+constexpr int kCriticLevels[] = {0, 2, 3};  // the critic figure's noise levels
+
+LinearQuadraticSystem NoisyCartPole(double scale) {
+  const LinearQuadraticSystem s = CartPole(kGamma);
+  return s.WithTransitionNoise(scale * s.SigmaT());
+}
+
+std::string Percent(double share) {
+  return std::to_string(static_cast<int>(100.0 * share + 0.5)) + " %";
+}
+
+std::string Degrees(double radians) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%.1f°", kDegrees * radians);
+  return text;
+}
+
+}  // namespace
+
+ReportSection NacDiagnosticsSection(const ReportOptions& options) {
+  const int policies = options.quick ? 4 : 30;
+  const std::vector<long long> checkpoints =
+      options.quick ? std::vector<long long>{300, 3000}
+                    : std::vector<long long>{100, 300, 1000, 3000, 10000, 36000};
+  ReportSection s;
+  s.id = "nac_diagnostics";
+  s.title = "NAC on the noisy cart-pole: critic and step directions";
+
+  // Critic with the actor frozen: median angle per checkpoint, per noise level.
+  DataTable critic{"nac_critic_angles", {"transitions"}, {}, 0};
+  for (const int level : kCriticLevels)
+    critic.columns.push_back(std::string(kNoise[level].label) + "_deg");
+  critic.rows.assign(checkpoints.size(), std::vector<double>(1 + std::size(kCriticLevels)));
+  HtmlTable budget{
+      {"transition noise",
+       "critic's median angle after " + std::to_string(checkpoints.back()) + " transitions",
+       "initial policies within 45°"},
+      {}};
+  for (std::size_t c = 0; c < std::size(kCriticLevels); ++c) {
+    const NoiseLevel& noise = kNoise[kCriticLevels[c]];
+    const LinearQuadraticSystem system = NoisyCartPole(noise.scale);
+    const std::vector<GaussianLinearPolicy> initial =
+        DrawPaperInitialPolicies(system, policies, options.seed);
+    std::vector<std::vector<double>> angles(policies);
+#pragma omp parallel for schedule(dynamic)
+    for (int i = 0; i < policies; ++i) {
+      angles[i] = FrozenCriticAngles(
+          system, initial[i],
+          [](const Eigen::VectorXd& x) { return CartPoleAcceptableRegion{}.Contains(x); }, 0.0,
+          checkpoints, RandomStream(options.seed, static_cast<std::uint64_t>(i)));
+    }
+    for (std::size_t k = 0; k < checkpoints.size(); ++k) {
+      std::vector<double> at_k;
+      for (const std::vector<double>& a : angles) at_k.push_back(a[k]);
+      critic.rows[k][0] = static_cast<double>(checkpoints[k]);
+      critic.rows[k][c + 1] = kDegrees * Quartiles(at_k)[1];
+    }
+    const double median = critic.rows.back()[c + 1] / kDegrees;
+    const double within =
+        static_cast<double>(std::count_if(
+            angles.begin(), angles.end(),
+            [](const std::vector<double>& a) { return a.back() <= std::numbers::pi / 4; })) /
+        policies;
+    budget.rows.push_back({noise.name, Degrees(median), Percent(within)});
+    s.headline[std::string("critic_") + noise.label + "_median_deg"] = kDegrees * median;
+    s.headline[std::string("critic_") + noise.label + "_within_45deg_share"] = within;
+  }
+  s.data.push_back(std::move(critic));
+  s.figures.push_back(
+      {"nac_critic_angles",
+       "LSTD-Q(0)'s w against the exact compatible weights (1 &minus; "
+       "&gamma;)F<sup>-1</sup>&nabla;J, "
+       "actor frozen at each of " +
+           std::to_string(policies) +
+           " initial policies: median angle in the Fisher metric against the transitions spent "
+           "(36 000 = the whole 10-minute budget); the dotted line is 45&deg;.",
+       "set datafile separator ','\nset key outside right\nset logscale x\n"
+       "set xlabel 'transitions'\nset ylabel 'angle (degrees)'\nset yrange [0:180]\nplot "
+       "'nac_critic_angles.csv' skip 1 using 1:2 with linespoints lw 2 title 'paper noise', "
+       "'' skip 1 using 1:3 with linespoints lw 2 title '0.01 x paper', "
+       "'' skip 1 using 1:4 with linespoints lw 2 title 'none', "
+       "45 with lines dt 3 lc rgb 'gray' notitle\n"});
+  s.tables.push_back(std::move(budget));
+
+  // NAC's steps in the 10-minute experiment.
+  HtmlTable steps{{"transition noise", "updates per policy",
+                   "step angle to the natural "
+                   "descent: quartiles",
+                   "median gain-step length in the exact F", "ascent steps (> 90°)",
+                   "within 1 % by 10 min", "unstable at the end"},
+                  {}};
+  for (const NoiseLevel& noise : kNoise) {
+    CartPoleExperimentOptions o;
+    o.gamma = kGamma;
+    o.noise_scale = noise.scale;
+    o.policies = options.quick ? 4 : 100;
+    o.minutes = options.quick ? 1.0 : 10.0;
+    o.seed = options.seed;
+    const CartPoleExperiment e = RunCartPoleExperiment(o);
+    const LinearQuadraticSystem system = NoisyCartPole(noise.scale);
+    std::vector<double> angles, lengths;
+    int unstable = 0;
+    for (const Trace& trace : e.traces) {
+      for (const NaturalStepComparison& step :
+           CompareWithNaturalSteps(system, trace, kPaperSigmaMin)) {
+        angles.push_back(step.angle);
+        lengths.push_back(step.fisher_length);
+      }
+      unstable += std::isfinite(trace.back().J) ? 0 : 1;
+    }
+    const std::array<double, 3> q = Quartiles(angles);
+    const double length = Quartiles(lengths)[1];
+    const double ascent =
+        static_cast<double>(std::count_if(angles.begin(), angles.end(),
+                                          [](double a) { return a > std::numbers::pi / 2; })) /
+        static_cast<double>(angles.size());
+    char length_text[16];
+    std::snprintf(length_text, sizeof length_text, "%.2f", length);
+    steps.rows.push_back({noise.name, std::to_string(angles.size() / o.policies),
+                          Degrees(q[0]) + ", " + Degrees(q[1]) + ", " + Degrees(q[2]), length_text,
+                          Percent(ascent), Percent(e.summary.fraction_within_1pct_10min),
+                          std::to_string(unstable) + " of " + std::to_string(o.policies)});
+    s.headline[std::string("steps_") + noise.label + "_median_fisher_length"] = length;
+    s.headline[std::string("steps_") + noise.label + "_median_deg"] = kDegrees * q[1];
+    s.headline[std::string("steps_") + noise.label + "_ascent_share"] = ascent;
+  }
+  s.tables.push_back(std::move(steps));
+  s.text =
+      "<p>&gamma; = 0.99, the paper's initial policies (seed " + std::to_string(options.seed) +
+      "). The first table spends the whole 10-minute budget on one critic estimate with the "
+      "actor frozen: with the paper's noise even that leaves the median initial policy's w "
+      "far from the natural gradient, so no step rule can reach 1 % of J* in 10 minutes. The "
+      "second table measures NAC as run: its angle test &ang;(w<sub>t+1</sub>, "
+      "w<sub>t&minus;&tau;</sub>) &le; &epsilon; passes once the accumulated statistics change "
+      "little per transition, which happens after a few hundred transitions at every noise "
+      "level, while the critic's error at that point depends on the noise: with any of the "
+      "noisy levels the steps are nearly orthogonal to the natural gradient and a large share "
+      "climb. The step rule caps each step at Fisher length 0.5 in the all-action estimate "
+      "F&#770; of the states visited since the last update; with little transition noise those "
+      "states crowd the origin, F&#770; underestimates the F of eq. 18 (whose discounted state "
+      "distribution starts from &Sigma;<sub>0</sub>), and the misdirected steps grow long in "
+      "the exact metric: this is why the intermediate noise levels end unstable more often "
+      "than the paper's (docs/learners.md).</p>";
+  return s;
+}
+
+}  // namespace natgrad::report
