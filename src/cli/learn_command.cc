@@ -14,11 +14,15 @@ namespace natgrad::cli {
 const char kLearnUsage[] =
     "usage: natgrad learn cartpole --method nac|vanilla|natural|enac|reinforce|gpomdp\n"
     "                              [--seed S] [--policies N] [--gamma G] [--minutes M]\n"
-    "                              [--noise-scale S] [--paired] [--out FILE.csv] [--json]\n"
+    "                              [--noise-scale S] [--paired] [--episodes E]\n"
+    "                              [--start-state-baseline] [--out FILE.csv] [--json]\n"
     "The paper's experiment 4.1: N initial policies (default 100) drawn as in the paper, each\n"
     "improved for M simulated minutes (default 10) by the method; gamma defaults to 0.95.\n"
     "--noise-scale scales the transition noise (1: the paper's, 0: deterministic).\n"
     "--paired (with nac) also runs the true vanilla and natural gradients at NAC's update times.\n"
+    "--episodes (enac, reinforce, gpomdp): 1 s episodes per update (default 5).\n"
+    "--start-state-baseline (enac): regress the returns on the start state's quadratic\n"
+    "features instead of a constant (needs episodes, or forgetting, beyond 16 unknowns).\n"
     "--out writes every trace as CSV; --json prints the traces and the summary on stdout.\n"
     "See docs/cli.md and docs/learners.md.\n";
 
@@ -130,8 +134,10 @@ std::string Describe(const ConvergenceSummary& s) {
 }  // namespace
 
 void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
-  const Arguments arguments(args, {"--method", "--seed", "--policies", "--gamma", "--minutes", "--noise-scale", "--out"},
-                            {"--json", "--paired"});
+  const Arguments arguments(
+      args, {"--method", "--seed", "--policies", "--gamma", "--minutes", "--noise-scale",
+             "--episodes", "--out"},
+      {"--json", "--paired", "--start-state-baseline"});
   CartPoleExperimentOptions options;
   const auto method = arguments.Text("--method");
   if (!method) throw std::invalid_argument("--method: required (see --help)");
@@ -165,6 +171,25 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
                                   "so it needs --method nac, got --method " + *method);
     }
     options.paired_baselines = true;
+  }
+  const bool episodic = options.method == CartPoleMethod::kEnac ||
+                        options.method == CartPoleMethod::kReinforce ||
+                        options.method == CartPoleMethod::kGpomdp;
+  if (const auto episodes = arguments.Integer("--episodes")) {
+    if (!episodic || *episodes < 2 || *episodes > 100000) {
+      throw std::invalid_argument("--episodes: needs --method enac, reinforce or gpomdp and a "
+                                  "count in [2, 100000], got " +
+                                  arguments.Text("--episodes").value() + " with --method " +
+                                  *method);
+    }
+    options.episodic.episodes_per_update = static_cast<int>(*episodes);
+  }
+  if (arguments.Has("--start-state-baseline")) {
+    if (options.method != CartPoleMethod::kEnac) {
+      throw std::invalid_argument("--start-state-baseline: eNAC's baseline, so it needs --method "
+                                  "enac, got --method " + *method);
+    }
+    options.episodic.enac_baseline = Baseline::kStartState;
   }
   const CartPoleExperiment experiment = RunCartPoleExperiment(options);
   if (const auto path = arguments.Text("--out")) {

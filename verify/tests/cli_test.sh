@@ -54,6 +54,10 @@ expect 2 '--minutes: must lie in \(0, 10000\], got -1' learn cartpole --method n
 expect 2 '--noise-scale: must be >= 0, got -1' learn cartpole --method nac --noise-scale -1 --policies 1
 expect 2 '--paired: .* needs --method nac, got --method natural' learn cartpole --method natural --paired
 expect 0 'true natural gradient at NAC.s update times' learn cartpole --method nac --paired --policies 2 --minutes 0.2
+expect 2 '--episodes: needs --method enac, reinforce or gpomdp and a count in \[2, 100000\], got 1 with --method enac' learn cartpole --method enac --episodes 1
+expect 2 '--episodes: needs .* got 20 with --method nac' learn cartpole --method nac --episodes 20
+expect 2 '--start-state-baseline: .* needs --method enac, got --method reinforce' learn cartpole --method reinforce --start-state-baseline
+expect 0 'method enac, gamma 0.99, 2 policies' learn cartpole --method enac --episodes 20 --start-state-baseline --policies 2 --minutes 0.5 --gamma 0.99
 expect 0 '"quartiles_minutes_to_1pct": \[' learn cartpole --method natural --policies 2 --minutes 0.2 --json
 
 expect 0 'median trials to low cost \(90% of the improvement\): 60; to converged \(99%\): 150' learn arm --method enac --runs 3

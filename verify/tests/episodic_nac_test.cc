@@ -3,14 +3,19 @@
 
 #include <algorithm>
 #include <iostream>
+#include <numbers>
+#include <utility>
 #include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "natgrad/learners/angle_window.h"
+#include "natgrad/model/cart_pole.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/verify/random_lq_problem.h"
 #include "support/matrix_expect.h"
+#include "support/noise_free.h"
 
 namespace natgrad {
 namespace {
@@ -28,9 +33,10 @@ verify::RandomLqProblem Problem(double gamma) {
 
 // Relative error of eNAC's w after each count of episodes, for one seed.
 std::vector<double> Errors(const verify::RandomLqProblem& p, const Eigen::VectorXd& target,
-                           const std::vector<int>& counts, std::uint64_t seed) {
+                           const std::vector<int>& counts, std::uint64_t seed,
+                           Baseline baseline = Baseline::kOptimal) {
   const EpisodeSampler sampler(p.system, p.policy);
-  EpisodicNacCritic critic(p.policy.ParameterCount(), Baseline::kOptimal);
+  EpisodicNacCritic critic(p.policy.ParameterCount(), baseline);
   std::vector<double> errors;
   int added = 0;
   for (int count : counts) {
@@ -79,6 +85,65 @@ TEST(EpisodicNac, ConvergesToItsDocumentedLimitForGammaBelowOne) {
   EXPECT_LT(error, 0.05);
   const double error_to_natural = Errors(p, natural, {16000}, 800)[0];
   EXPECT_GT(error_to_natural, 0.08);
+}
+
+TEST(EpisodicNac, StartStateBaselineHasTheSameLimit) {
+  // Regressing the returns on [ψ; φ(x_0)] instead of [ψ; 1]: E[ψ | x_0] = 0 leaves w's limit
+  // unchanged. Over 8 seeds the median error at 16 000 episodes is below 5 %.
+  const verify::RandomLqProblem p = Problem(1.0);
+  const Eigen::VectorXd target =
+      reference::FiniteHorizonLqReference(p.system, p.policy, kHorizon).NaturalGradient();
+  std::vector<double> late;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    late.push_back(Errors(p, target, {16000}, 900 + seed, Baseline::kStartState)[0]);
+  }
+  EXPECT_LT(MedianOf(late), 0.05);
+}
+
+TEST(EpisodicNac, StartStateBaselineRemovesTheStartStatesSpreadOnTheCartPole) {
+  // Deterministic cart-pole transitions, centre policy, γ = 0.99, 1 s episodes: the returns
+  // vary mostly with x_0 ~ N(0, 0.1 I), which the constant baseline cannot absorb. Median over
+  // 21 batches of 50 episodes of the Fisher-metric angle to EpisodicNacLimit (docs/
+  // estimators.md; here 6.6° against 107°; asserted: below 15°, above 45°).
+  const LinearQuadraticSystem system = testing::CartPoleWithTransitionNoise(0.99, 0.0);
+  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
+  constexpr int kCartPoleHorizon = 59;
+  const reference::FiniteHorizonLqReference ref(system, policy, kCartPoleHorizon);
+  const EpisodeSampler sampler(system, policy);
+  std::vector<double> constant, start_state;
+  for (int batch = 0; batch < 21; ++batch) {
+    std::vector<Episode> episodes;
+    for (int e = 0; e < 50; ++e) {
+      RandomEngine engine = RandomStream(74, static_cast<std::uint64_t>(batch) * 50 + e);
+      episodes.push_back(sampler.Sample(kCartPoleHorizon, engine));
+    }
+    for (auto [baseline, angles] : {std::pair{Baseline::kOptimal, &constant},
+                                    std::pair{Baseline::kStartState, &start_state}}) {
+      angles->push_back(MetricAngle(EstimateEpisodicNac(episodes, policy, 0.99, baseline).w,
+                                    ref.EpisodicNacLimit(), ref.Fisher()));
+    }
+  }
+  std::cout << "median angle, constant / start-state baseline: " << MedianOf(constant) << " / "
+            << MedianOf(start_state) << " rad\n";
+  EXPECT_LT(MedianOf(start_state), 15.0 * std::numbers::pi / 180.0);
+  EXPECT_GT(MedianOf(constant), 45.0 * std::numbers::pi / 180.0);
+}
+
+TEST(EpisodicNac, StartStateBaselineNeedsStartFeaturesAndIsENacsOnly) {
+  const verify::RandomLqProblem p = Problem(1.0);
+  const EpisodeSampler sampler(p.system, p.policy);
+  RandomEngine engine = RandomStream(73, 0);
+  EpisodeScores scored = ScoreEpisode(sampler.Sample(kHorizon, engine), p.policy, 1.0);
+  EXPECT_EQ(scored.start_features.size(), 7);  // 6 quadratic monomials of x_0 ∈ R³ and 1
+  EpisodicNacCritic critic(p.policy.ParameterCount(), Baseline::kStartState);
+  critic.Add(scored, 1.0);
+  EXPECT_EQ(critic.Solve().v.size(), 7);
+  scored.start_features.resize(4);
+  EXPECT_THROW(critic.Add(scored, 1.0), std::invalid_argument);
+  scored.start_features.resize(0);
+  EXPECT_THROW(EpisodicNacCritic(p.policy.ParameterCount(), Baseline::kStartState).Add(scored, 1.0),
+               std::invalid_argument);
+  EXPECT_THROW(EstimateReinforce({scored, scored}, Baseline::kStartState), std::invalid_argument);
 }
 
 TEST(EpisodicNac, ForgettingKeepsTheSolutionAndValidates) {

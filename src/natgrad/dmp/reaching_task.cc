@@ -69,7 +69,9 @@ ReachingEpisode ReachingTask::Sample(const Eigen::VectorXd& w, RandomEngine& eng
     scores.col(0) = Lc_ * xi / sigma_;
   }
   ReachingEpisode episode{primitive_.RolloutForcing(start_, goal_, forcing), {}};
-  episode.scored = {std::move(scores), StepCosts(episode.trajectory)};
+  episode.scored = {.scores = std::move(scores),
+                    .discounted_costs = StepCosts(episode.trajectory),
+                    .start_features = {}};  // one fixed start state: the constant suffices
   return episode;
 }
 

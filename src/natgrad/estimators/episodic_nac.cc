@@ -10,14 +10,16 @@
 namespace natgrad {
 
 EpisodicNacCritic::EpisodicNacCritic(Eigen::Index parameter_count, Baseline baseline)
-    : baseline_(baseline) {
+    : parameter_count_(parameter_count), baseline_(baseline) {
   if (parameter_count < 1) {
     throw std::invalid_argument("eNAC needs at least one policy parameter, got " +
                                 std::to_string(parameter_count));
   }
-  const Eigen::Index d = parameter_count + (baseline == Baseline::kOptimal ? 1 : 0);
-  A_ = Eigen::MatrixXd::Zero(d, d);
-  b_ = Eigen::VectorXd::Zero(d);
+  if (baseline != Baseline::kStartState) {
+    const Eigen::Index d = parameter_count + (baseline == Baseline::kOptimal ? 1 : 0);
+    A_ = Eigen::MatrixXd::Zero(d, d);
+    b_ = Eigen::VectorXd::Zero(d);
+  }
 }
 
 void EpisodicNacCritic::Add(const Episode& episode, const GaussianLinearPolicy& policy,
@@ -27,17 +29,29 @@ void EpisodicNacCritic::Add(const Episode& episode, const GaussianLinearPolicy& 
 
 void EpisodicNacCritic::Add(const EpisodeScores& scored, double gamma) {
   const Eigen::Index p = scored.scores.rows();
-  if (p + (baseline_ == Baseline::kOptimal ? 1 : 0) != A_.rows() ||
-      scored.discounted_costs.size() != scored.scores.cols()) {
-    throw std::invalid_argument("eNAC critic built for " + std::to_string(A_.rows()) +
-                                " unknowns got an episode of " + std::to_string(p) +
+  if (p != parameter_count_ || scored.discounted_costs.size() != scored.scores.cols()) {
+    throw std::invalid_argument("eNAC critic built for " + std::to_string(parameter_count_) +
+                                " parameters got an episode of " + std::to_string(p) +
                                 " parameters with " + std::to_string(scored.scores.cols()) +
                                 " score columns and " +
                                 std::to_string(scored.discounted_costs.size()) + " costs");
   }
+  Eigen::VectorXd baseline_features;
+  if (baseline_ == Baseline::kOptimal) baseline_features = Eigen::VectorXd::Ones(1);
+  if (baseline_ == Baseline::kStartState) {
+    baseline_features = scored.start_features;
+    if (A_.size() == 0 && baseline_features.size() > 0) {
+      A_ = Eigen::MatrixXd::Zero(p + baseline_features.size(), p + baseline_features.size());
+      b_ = Eigen::VectorXd::Zero(A_.rows());
+    }
+    if (baseline_features.size() == 0 || p + baseline_features.size() != A_.rows()) {
+      throw std::invalid_argument("eNAC's start-state baseline needs the same number of start "
+                                  "features in every episode (at least one), got " +
+                                  std::to_string(baseline_features.size()));
+    }
+  }
   Eigen::VectorXd phi(A_.rows());
-  phi.head(p) = DiscountedScoreSum(scored, gamma);
-  if (baseline_ == Baseline::kOptimal) phi(p) = 1.0;
+  phi << DiscountedScoreSum(scored, gamma), baseline_features;
   A_.noalias() += phi * phi.transpose();
   b_ += phi * scored.discounted_costs.sum();
   episodes_ += 1.0;
@@ -53,8 +67,7 @@ void EpisodicNacCritic::Forget(double beta) {
 EpisodicNacSolution EpisodicNacCritic::Solve() const {
   if (episodes_ == 0.0) throw std::invalid_argument("eNAC critic has no episodes to solve");
   const RegularisedSolution solution = RegularisedSolve(A_, b_);
-  const Eigen::Index p = A_.rows() - (baseline_ == Baseline::kOptimal ? 1 : 0);
-  return {solution.x.head(p), baseline_ == Baseline::kOptimal ? solution.x(p) : 0.0,
+  return {solution.x.head(parameter_count_), solution.x.tail(A_.rows() - parameter_count_),
           {.samples = static_cast<Eigen::Index>(std::lround(episodes_)),
            .condition_number = solution.condition_number,
            .regularisation = solution.regularisation}};

@@ -5,8 +5,12 @@
 //
 // (The paper orders φ̂ as [1, ∇log πᵀ]ᵀ; the order does not change the solution.) v estimates
 // V^π(x_0), the optimal constant baseline. Without the constant (Baseline::kNone) it regresses
-// on the score sums alone. What w estimates (docs/estimators.md): with γ = 1 the natural
-// gradient F_N⁻¹∇J_N of the finite horizon; with γ < 1 the limit
+// on the score sums alone. With Baseline::kStartState the 1 becomes the start state's features
+// φ(x_0) (EpisodeScores::start_features), so that φ(x_0)ᵀv fits V^π(x_0) when start states
+// are random: E[ψ | x_0] = 0 decouples w from v in the normal equations, so the limit of w is
+// the same, and the returns' spread due to x_0 no longer enters w's error (docs/estimators.md:
+// on the noise-free cart-pole 10° instead of 76° at 20 episodes). What w estimates: with
+// γ = 1 the natural gradient F_N⁻¹∇J_N of the finite horizon; with γ < 1 the limit
 // FiniteHorizonLqReference::EpisodicNacLimit(), (Σ_t γ^{2t}F_t)⁻¹ Σ_t γ^{2t}∇_t J.
 #ifndef NATGRAD_ESTIMATORS_EPISODIC_NAC_H_
 #define NATGRAD_ESTIMATORS_EPISODIC_NAC_H_
@@ -25,7 +29,9 @@ namespace natgrad {
 
 struct EpisodicNacSolution {
   Eigen::VectorXd w;  // the natural-gradient estimate (of the cost: step θ ← θ − αw)
-  double v;           // V^π(x_0) estimate (0 without the constant)
+  // The baseline's weights: [V^π(x_0)] for kOptimal, v with V^π(x_0) ≈ φ(x_0)ᵀv for
+  // kStartState, empty for kNone.
+  Eigen::VectorXd v;
   SolveDiagnostics diagnostics;
 };
 
@@ -38,8 +44,9 @@ class EpisodicNacCritic {
   //   does not fit the episode or has another parameter count.
   void Add(const Episode& episode, const GaussianLinearPolicy& policy, double gamma);
   // The same for an episode already scored (its discounted costs include γ^t; the scores get
-  //   it here). @throws std::invalid_argument if its parameter count differs or it has not
-  //   one cost per score column.
+  //   it here). @throws std::invalid_argument if its parameter count differs, it has not
+  //   one cost per score column, or (kStartState) it has no start features or another number
+  //   of them than the first episode.
   void Add(const EpisodeScores& scored, double gamma);
   // Step 5.2: A ← βA, b ← βb. @throws std::invalid_argument unless β ∈ [0, 1].
   void Forget(double beta);
@@ -49,8 +56,9 @@ class EpisodicNacCritic {
   double effective_episodes() const { return episodes_; }
 
  private:
+  Eigen::Index parameter_count_;
   Baseline baseline_;
-  Eigen::MatrixXd A_;
+  Eigen::MatrixXd A_;  // for kStartState sized by the first episode's start features
   Eigen::VectorXd b_;
   double episodes_ = 0.0;
 };

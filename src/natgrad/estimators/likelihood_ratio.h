@@ -24,7 +24,8 @@
 
 namespace natgrad {
 
-enum class Baseline { kNone, kOptimal };
+// kStartState is eNAC's only (episodic_nac.h): the likelihood-ratio estimators refuse it.
+enum class Baseline { kNone, kOptimal, kStartState };
 
 // ∇_θ J_N by episodic REINFORCE. @throws std::invalid_argument as ScoreEpisodes, or for
 //   kOptimal with fewer than 2 episodes.

@@ -3,11 +3,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "natgrad/estimators/quadratic_features.h"
+
 namespace natgrad {
 
 EpisodeScores ScoreEpisode(const Episode& e, const GaussianLinearPolicy& policy, double gamma) {
   const Eigen::Index steps = static_cast<Eigen::Index>(e.costs.size());
-  EpisodeScores s{Eigen::MatrixXd(policy.ParameterCount(), steps), Eigen::VectorXd(steps)};
+  EpisodeScores s{.scores = Eigen::MatrixXd(policy.ParameterCount(), steps),
+                  .discounted_costs = Eigen::VectorXd(steps),
+                  .start_features = QuadraticFeatures(e.states.front())};
   double discount = 1.0;
   for (Eigen::Index t = 0; t < steps; ++t, discount *= gamma) {
     s.scores.col(t) = policy.Score(e.states[t], e.actions[t]);

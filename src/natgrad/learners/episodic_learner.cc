@@ -17,7 +17,7 @@ Trace RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolic
                                 "and updates >= 0");
   }
   GaussianLinearPolicy policy = initial;
-  EpisodicNacCritic critic(policy.ParameterCount(), Baseline::kOptimal);
+  EpisodicNacCritic critic(policy.ParameterCount(), options.enac_baseline);
   const long long steps_per_episode = options.horizon + 1;
   Trace trace{{0, 0, 0.0, policy.Theta(), ClosedFormCostOrInfinity(system, policy)}};
   std::uint64_t episode_index = 0;

@@ -8,6 +8,7 @@
 #ifndef NATGRAD_LEARNERS_EPISODIC_LEARNER_H_
 #define NATGRAD_LEARNERS_EPISODIC_LEARNER_H_
 
+#include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/learners/step_rule.h"
 #include "natgrad/learners/trace.h"
 #include "natgrad/rollout/random_stream.h"
@@ -21,6 +22,9 @@ struct EpisodicOptions {
   int episodes_per_update = 5;
   int updates = 100;
   double beta = 0.0;             // eNAC's forgetting factor
+  // eNAC's baseline: the constant of Table 2, or kStartState, φ(x_0)ᵀv for random start
+  // states, which needs more episodes per update (or forgetting) than unknowns (docs/learners.md).
+  Baseline enac_baseline = Baseline::kOptimal;
   StepRule step;
   double seconds_per_step = 1.0 / 60.0;
 };

@@ -53,8 +53,9 @@ EpisodeScores MdpSampler::SampleEpisode(int horizon, double gamma, RandomEngine&
     throw std::invalid_argument("an MDP episode needs horizon N >= 0, got " +
                                 std::to_string(horizon));
   }
-  EpisodeScores e{Eigen::MatrixXd(policy_.ParameterCount(), horizon + 1),
-                  Eigen::VectorXd(horizon + 1)};
+  EpisodeScores e{.scores = Eigen::MatrixXd(policy_.ParameterCount(), horizon + 1),
+                  .discounted_costs = Eigen::VectorXd(horizon + 1),
+                  .start_features = {}};  // tabular e_{s_0} would cost S entries an episode
   Eigen::Index s = StartState(engine);
   double discount = 1.0;
   for (int t = 0; t <= horizon; ++t, discount *= gamma) {
