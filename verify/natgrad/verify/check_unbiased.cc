@@ -47,6 +47,18 @@ void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size, const c
   }
 }
 
+// Row b: estimate_batch(b), b = 0 … batches − 1, each checked for size and finiteness.
+Eigen::MatrixXd Collect(const BatchEstimate& estimate_batch, Eigen::Index size, int batches) {
+  RequireBatches(batches);
+  Eigen::MatrixXd estimates(batches, size);
+  for (int b = 0; b < batches; ++b) {
+    const Eigen::VectorXd g = estimate_batch(b);
+    RequireEstimate(g, size, "batch");
+    estimates.row(b) = g.transpose();
+  }
+  return estimates;
+}
+
 Eigen::VectorXd UpperTriangle(const Eigen::MatrixXd& M) {
   Eigen::VectorXd v(M.rows() * (M.rows() + 1) / 2);
   Eigen::Index k = 0;
@@ -61,26 +73,14 @@ Eigen::VectorXd UpperTriangle(const Eigen::MatrixXd& M) {
 MeanTestResult CheckMeanOfBatches(const BatchEstimate& estimate_batch,
                                   const Eigen::VectorXd& target, int batches,
                                   double false_failure_rate) {
-  RequireBatches(batches);
-  Eigen::MatrixXd estimates(batches, target.size());
-  for (int b = 0; b < batches; ++b) {
-    const Eigen::VectorXd g = estimate_batch(b);
-    RequireEstimate(g, target.size(), "batch");
-    estimates.row(b) = g.transpose();
-  }
-  return HotellingT2Test(estimates, target, false_failure_rate);
+  return HotellingT2Test(Collect(estimate_batch, target.size(), batches), target,
+                         false_failure_rate);
 }
 
 MeanTestResult CheckMeanOfDependentBatches(const BatchEstimate& estimate_batch,
                                            const Eigen::VectorXd& target, int batches,
                                            double false_failure_rate) {
-  RequireBatches(batches);
-  Eigen::MatrixXd estimates(batches, target.size());
-  for (int b = 0; b < batches; ++b) {
-    const Eigen::VectorXd g = estimate_batch(b);
-    RequireEstimate(g, target.size(), "batch");
-    estimates.row(b) = g.transpose();
-  }
+  const Eigen::MatrixXd estimates = Collect(estimate_batch, target.size(), batches);
   // Some entries are exact functions of others (a constant F_ηη, a gain block proportional
   // to another action's, a score confined to A − 1 directions, a structural zero): a
   // rank-revealing QR of the centred estimates picks a linearly independent set to test; every
