@@ -13,10 +13,7 @@ namespace natgrad {
 namespace {
 
 void BM_CartPoleTransitions(benchmark::State& state) {
-  const CartPoleAcceptableRegion region;
-  TransitionStream stream(CartPole(), [region](const Eigen::VectorXd& x) {
-    return region.Contains(x);
-  }, RandomStream(1, 0));
+  TransitionStream stream(CartPole(), CartPoleAcceptableRegion{}, RandomStream(1, 0));
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   for (auto _ : state) benchmark::DoNotOptimize(stream.Next(policy).cost);
   state.SetItemsProcessed(state.iterations());

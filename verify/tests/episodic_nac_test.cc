@@ -15,7 +15,6 @@
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/verify/random_lq_problem.h"
 #include "support/matrix_expect.h"
-#include "support/noise_free.h"
 
 namespace natgrad {
 namespace {
@@ -105,7 +104,7 @@ TEST(EpisodicNac, StartStateBaselineRemovesTheStartStatesSpreadOnTheCartPole) {
   // vary mostly with x_0 ~ N(0, 0.1 I), which the constant baseline cannot absorb. Median over
   // 21 batches of 50 episodes of the Fisher-metric angle to EpisodicNacLimit (docs/
   // estimators.md; here 6.6° against 107°; asserted: below 15°, above 45°).
-  const LinearQuadraticSystem system = testing::CartPoleWithTransitionNoise(0.99, 0.0);
+  const LinearQuadraticSystem system = CartPoleWithNoiseScale(0.99, 0.0);
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   constexpr int kCartPoleHorizon = 59;
   const reference::FiniteHorizonLqReference ref(system, policy, kCartPoleHorizon);

@@ -12,7 +12,6 @@
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/riccati_equation.h"
 #include "natgrad/reference/stein_equation.h"
-#include "support/noise_free.h"
 
 namespace natgrad {
 namespace {

@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "natgrad/estimators/quadratic_features.h"
+#include "natgrad/model/cart_pole.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/rollout/transition_stream.h"
 #include "support/matrix_expect.h"
-#include "support/noise_free.h"
 
 namespace natgrad {
 namespace {
@@ -33,20 +33,16 @@ void Feed(LstdqCritic& critic, TransitionStream& stream, const GaussianLinearPol
   }
 }
 
-TransitionStream::Region CartPoleRegion() {
-  return [](const Eigen::VectorXd& x) { return CartPoleAcceptableRegion().Contains(x); };
-}
-
 TEST(LstdqCritic, IsExactForDeterministicTransitions) {
   // Provenance: the cart-pole with Σ_T = 0, the centre policy, γ ∈ {0.95, 0.99}, λ ∈ {0, 0.7},
   // resets on; targets from DiscountedLqReference (w = (1−γ)F⁻¹∇J, v from P and c).
   for (double gamma : {0.95, 0.99}) {
     for (double lambda : {0.0, 0.7}) {
-      const LinearQuadraticSystem system = testing::CartPoleWithTransitionNoise(gamma, 0.0);
+      const LinearQuadraticSystem system = CartPoleWithNoiseScale(gamma, 0.0);
       const GaussianLinearPolicy policy = CartPoleCentrePolicy();
       const reference::DiscountedLqReference ref(system, policy);
       LstdqCritic critic(QuadraticFeatureCount(4), 5, {.gamma = gamma, .lambda = lambda});
-      TransitionStream stream(system, CartPoleRegion(), RandomStream(51, 0));
+      TransitionStream stream(system, CartPoleAcceptableRegion{}, RandomStream(51, 0));
       Feed(critic, stream, policy, 2000);
       ASSERT_TRUE(critic.solved());
       EXPECT_MATRICES_NEAR(critic.w(), ref.CompatibleWeights(), kExactTolerance)
@@ -63,8 +59,8 @@ TEST(LstdqCritic, RankOneUpdatesAgreeWithFreshSolves) {
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   LstdqCritic fast(QuadraticFeatureCount(4), 5, {.gamma = 0.95, .lambda = 0.5});
   LstdqCritic naive(QuadraticFeatureCount(4), 5, {.gamma = 0.95, .lambda = 0.5, .rank_one = false});
-  TransitionStream a(system, CartPoleRegion(), RandomStream(52, 0));
-  TransitionStream b(system, CartPoleRegion(), RandomStream(52, 0));
+  TransitionStream a(system, CartPoleAcceptableRegion{}, RandomStream(52, 0));
+  TransitionStream b(system, CartPoleAcceptableRegion{}, RandomStream(52, 0));
   Feed(fast, a, policy, 5000);
   Feed(naive, b, policy, 5000);
   EXPECT_MATRICES_NEAR(fast.w(), naive.w(), kRankOneTolerance);
@@ -76,7 +72,7 @@ TEST(LstdqCritic, ErrorShrinksLikeOneOverRootN) {
   // transitions should halve it. Provenance: the cart-pole with Σ_T scaled by 1e-3 (so the
   // 1/√n regime starts within 10⁵ steps), 8 seeds, n = 8 000 → 32 000 → 128 000. The median
   // of the 8 ratios must lie in [0.3, 0.75] (the expected 0.5 with room for 8-seed scatter).
-  const LinearQuadraticSystem system = testing::CartPoleWithTransitionNoise(0.95, 1e-3);
+  const LinearQuadraticSystem system = CartPoleWithNoiseScale(0.95, 1e-3);
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   const Eigen::VectorXd target = reference::DiscountedLqReference(system, policy).CompatibleWeights();
   std::vector<double> ratios;
@@ -101,7 +97,7 @@ TEST(LstdqCritic, ErrorShrinksLikeOneOverRootN) {
 }
 
 TEST(LstdqCritic, ForgettingScalesStatisticsWithoutMovingTheSolution) {
-  const LinearQuadraticSystem system = testing::CartPoleWithTransitionNoise(0.95, 0.0);
+  const LinearQuadraticSystem system = CartPoleWithNoiseScale(0.95, 0.0);
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   LstdqCritic critic(QuadraticFeatureCount(4), 5, {.gamma = 0.95});
   TransitionStream stream(system, nullptr, RandomStream(54, 0));

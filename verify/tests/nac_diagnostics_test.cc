@@ -8,21 +8,17 @@
 #include "natgrad/learners/nac_learner.h"
 #include "natgrad/learners/true_gradient_learner.h"
 #include "natgrad/model/cart_pole.h"
-#include "support/noise_free.h"
 
 namespace natgrad {
 namespace {
 
-const auto kInside = [](const Eigen::VectorXd& x) {
-  return CartPoleAcceptableRegion{}.Contains(x);
-};
-
 TEST(FrozenCriticAngles, VanishOnceTheCriticIsExact) {
   // Deterministic transitions: LSTD-Q is exact once A is invertible (lstdq_critic_test); before
   // the first 16 transitions A is singular and the angle is reported as π.
-  const LinearQuadraticSystem system = testing::CartPoleWithTransitionNoise(0.99, 0.0);
-  const std::vector<double> angles = FrozenCriticAngles(system, CartPoleCentrePolicy(), kInside,
-                                                        0.0, {1, 2000}, RandomStream(3, 0));
+  const LinearQuadraticSystem system = CartPoleWithNoiseScale(0.99, 0.0);
+  const std::vector<double> angles =
+      FrozenCriticAngles(system, CartPoleCentrePolicy(), CartPoleAcceptableRegion{}, 0.0, {1, 2000},
+                         RandomStream(3, 0));
   EXPECT_EQ(angles[0], std::numbers::pi);
   EXPECT_LT(angles[1], 1e-6);
 }
@@ -30,17 +26,18 @@ TEST(FrozenCriticAngles, VanishOnceTheCriticIsExact) {
 TEST(FrozenCriticAngles, SeeThePapersTransitionNoise) {
   // Provenance: seed 3, centre policy, γ = 0.99, Σ_T = 0.001 I: after 1 000 transitions the
   // critic is tens of degrees off (docs/learners.md measures the 100 initial policies).
-  const std::vector<double> angles = FrozenCriticAngles(CartPole(0.99), CartPoleCentrePolicy(),
-                                                        kInside, 0.0, {1000}, RandomStream(3, 0));
+  const std::vector<double> angles =
+      FrozenCriticAngles(CartPole(0.99), CartPoleCentrePolicy(), CartPoleAcceptableRegion{}, 0.0,
+                         {1000}, RandomStream(3, 0));
   EXPECT_GT(angles[0], 10.0 * std::numbers::pi / 180.0);
 }
 
 TEST(FrozenCriticAngles, RefusesCheckpointsThatAreNotIncreasing) {
-  EXPECT_THROW(FrozenCriticAngles(CartPole(0.99), CartPoleCentrePolicy(), kInside, 0.0, {5, 5},
-                                  RandomStream(3, 0)),
+  EXPECT_THROW(FrozenCriticAngles(CartPole(0.99), CartPoleCentrePolicy(),
+                                  CartPoleAcceptableRegion{}, 0.0, {5, 5}, RandomStream(3, 0)),
                std::invalid_argument);
-  EXPECT_THROW(FrozenCriticAngles(CartPole(0.99), CartPoleCentrePolicy(), kInside, 0.0, {0},
-                                  RandomStream(3, 0)),
+  EXPECT_THROW(FrozenCriticAngles(CartPole(0.99), CartPoleCentrePolicy(),
+                                  CartPoleAcceptableRegion{}, 0.0, {0}, RandomStream(3, 0)),
                std::invalid_argument);
 }
 

@@ -37,10 +37,8 @@ TEST(TransitionStream, ResetsWhenTheStateLeavesTheRegion) {
 }
 
 TEST(TransitionStream, SameStreamGivesTheSameTransitions) {
-  const CartPoleAcceptableRegion region;
-  const auto inside = [region](const Eigen::VectorXd& x) { return region.Contains(x); };
-  TransitionStream a(CartPole(), inside, RandomStream(83, 1));
-  TransitionStream b(CartPole(), inside, RandomStream(83, 1));
+  TransitionStream a(CartPole(), CartPoleAcceptableRegion{}, RandomStream(83, 1));
+  TransitionStream b(CartPole(), CartPoleAcceptableRegion{}, RandomStream(83, 1));
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   for (int t = 0; t < 500; ++t) ASSERT_EQ(a.Next(policy).x_next, b.Next(policy).x_next);
 }

@@ -1,6 +1,9 @@
 #include "natgrad/model/cart_pole.h"
 
 #include <cmath>
+#include <stdexcept>
+
+#include "natgrad/model/matrix_checks.h"
 
 namespace natgrad {
 
@@ -17,6 +20,15 @@ LinearQuadraticSystem CartPole(double gamma) {
   const Eigen::Matrix4d Sigma0 = Eigen::Vector4d::Constant(0.1).asDiagonal();
   return LinearQuadraticSystem(A, b, Q, R, Sigma0, 0.01 * Sigma0, Eigen::Vector4d::Zero(),
                                gamma);
+}
+
+LinearQuadraticSystem CartPoleWithNoiseScale(double gamma, double noise_scale) {
+  if (!(noise_scale >= 0.0)) {
+    throw std::invalid_argument("cart-pole noise scale must be >= 0, got " +
+                                FormatNumber(noise_scale));
+  }
+  const LinearQuadraticSystem paper = CartPole(gamma);
+  return paper.WithTransitionNoise(noise_scale * paper.SigmaT());
 }
 
 GaussianLinearPolicy CartPoleCentrePolicy() {

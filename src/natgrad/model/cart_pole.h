@@ -22,6 +22,11 @@ inline constexpr double kPaperSigmaMin = 0.1;            // σ = 0.1 + 1/(1 + ex
 // @throws std::invalid_argument if γ ∉ (0, 1].
 LinearQuadraticSystem CartPole(double gamma = kCartPoleDefaultGamma);
 
+// The same dynamics with the transition noise scaled, Σ_T = noise_scale · 0.01Σ_0 (0: the
+// deterministic transitions for which LSTD-Q is exact). @throws std::invalid_argument as
+// CartPole, or if noise_scale < 0.
+LinearQuadraticSystem CartPoleWithNoiseScale(double gamma, double noise_scale);
+
 // The centre of the paper's 100 initial policies, K = [10, 15, −90, −25] with η = 0
 // (σ = σ_min + 0.5 = 0.6): natgrad's default cart-pole policy.
 GaussianLinearPolicy CartPoleCentrePolicy();
@@ -32,6 +37,8 @@ struct CartPoleAcceptableRegion {
   double max_abs_angle = 3.14159265358979323846 / 6.0;  // rad
   double max_abs_position = 1.5;                         // m
   bool Contains(const Eigen::VectorXd& x) const;
+  // So that the region itself serves as a TransitionStream::Region.
+  bool operator()(const Eigen::VectorXd& x) const { return Contains(x); }
 };
 
 }  // namespace natgrad

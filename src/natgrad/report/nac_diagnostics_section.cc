@@ -28,11 +28,6 @@ constexpr NoiseLevel kNoise[] = {{"paper", "the paper's", 1.0},
                                  {"none", "none", 0.0}};
 constexpr int kCriticLevels[] = {0, 2, 3};  // the critic figure's noise levels
 
-LinearQuadraticSystem NoisyCartPole(double scale) {
-  const LinearQuadraticSystem s = CartPole(kGamma);
-  return s.WithTransitionNoise(scale * s.SigmaT());
-}
-
 std::string Percent(double share) {
   return std::to_string(static_cast<int>(100.0 * share + 0.5)) + " %";
 }
@@ -66,16 +61,15 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
       {}};
   for (std::size_t c = 0; c < std::size(kCriticLevels); ++c) {
     const NoiseLevel& noise = kNoise[kCriticLevels[c]];
-    const LinearQuadraticSystem system = NoisyCartPole(noise.scale);
+    const LinearQuadraticSystem system = CartPoleWithNoiseScale(kGamma, noise.scale);
     const std::vector<GaussianLinearPolicy> initial =
         DrawPaperInitialPolicies(system, policies, options.seed);
     std::vector<std::vector<double>> angles(policies);
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < policies; ++i) {
-      angles[i] = FrozenCriticAngles(
-          system, initial[i],
-          [](const Eigen::VectorXd& x) { return CartPoleAcceptableRegion{}.Contains(x); }, 0.0,
-          checkpoints, RandomStream(options.seed, static_cast<std::uint64_t>(i)));
+      angles[i] =
+          FrozenCriticAngles(system, initial[i], CartPoleAcceptableRegion{}, 0.0, checkpoints,
+                             RandomStream(options.seed, static_cast<std::uint64_t>(i)));
     }
     for (std::size_t k = 0; k < checkpoints.size(); ++k) {
       std::vector<double> at_k;
@@ -125,7 +119,7 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     o.minutes = options.quick ? 1.0 : 10.0;
     o.seed = options.seed;
     const CartPoleExperiment e = RunCartPoleExperiment(o);
-    const LinearQuadraticSystem system = NoisyCartPole(noise.scale);
+    const LinearQuadraticSystem system = CartPoleWithNoiseScale(kGamma, noise.scale);
     std::vector<double> angles, lengths;
     int unstable = 0;
     for (const Trace& trace : e.traces) {
