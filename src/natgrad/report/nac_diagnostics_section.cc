@@ -95,7 +95,10 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
        "actor frozen at each of " +
            std::to_string(policies) +
            " initial policies: median angle in the Fisher metric against the transitions spent "
-           "(36 000 = the whole 10-minute budget); the dotted line is 45&deg;.",
+           "(" +
+           std::to_string(checkpoints.back()) +
+           " at the last point; 36 000 is the whole 10-minute budget); the dotted line is "
+           "45&deg;.",
        "set datafile separator ','\nset key outside right\nset logscale x\n"
        "set xlabel 'transitions'\nset ylabel 'angle (degrees)'\nset yrange [0:180]\nplot "
        "'nac_critic_angles.csv' skip 1 using 1:2 with linespoints lw 2 title 'paper noise', "
