@@ -1,8 +1,6 @@
 #include "natgrad/reference/sparse_lu.h"
 
-#include <SuiteSparse_config.h>
 #include <sys/mman.h>
-#include <umfpack.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -10,6 +8,9 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include <SuiteSparse_config.h>
+#include <umfpack.h>
 
 namespace natgrad::reference {
 namespace {

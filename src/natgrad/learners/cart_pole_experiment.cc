@@ -1,11 +1,12 @@
 #include "natgrad/learners/cart_pole_experiment.h"
 
 #include <algorithm>
-#include <boost/random/uniform_real_distribution.hpp>
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <stdexcept>
+
+#include <boost/random/uniform_real_distribution.hpp>
 
 #include "natgrad/learners/true_gradient_learner.h"
 #include "natgrad/model/cart_pole.h"
@@ -16,20 +17,18 @@
 namespace natgrad {
 namespace {
 
-constexpr double kWithin = 1.01;         // "within 1 % of the optimum"
-constexpr double kReportMinutes = 10.0;  // the paper's ten minutes
+constexpr double kWithin = 1.01;             // "within 1 % of the optimum"
+constexpr double kReportMinutes = 10.0;      // the paper's ten minutes
 constexpr double kSecondsPerStep = kCartPoleTimeStep;
 
 struct MethodName {
   CartPoleMethod method;
   const char* name;
 };
-constexpr MethodName kMethodNames[] = {{CartPoleMethod::kNac, "nac"},
-                                       {CartPoleMethod::kVanilla, "vanilla"},
-                                       {CartPoleMethod::kNatural, "natural"},
-                                       {CartPoleMethod::kEnac, "enac"},
-                                       {CartPoleMethod::kReinforce, "reinforce"},
-                                       {CartPoleMethod::kGpomdp, "gpomdp"}};
+constexpr MethodName kMethodNames[] = {
+    {CartPoleMethod::kNac, "nac"},         {CartPoleMethod::kVanilla, "vanilla"},
+    {CartPoleMethod::kNatural, "natural"}, {CartPoleMethod::kEnac, "enac"},
+    {CartPoleMethod::kReinforce, "reinforce"}, {CartPoleMethod::kGpomdp, "gpomdp"}};
 
 // The q-quantile with linear interpolation between order statistics (Hyndman & Fan type 7);
 // NaN counts as +∞ (a sort with NaN would be undefined).
@@ -104,10 +103,8 @@ CartPoleMethod ParseCartPoleMethod(const std::string& name) {
   for (const MethodName& m : kMethodNames) {
     if (name == m.name) return m.method;
   }
-  throw std::invalid_argument(
-      "--method: must be one of nac, vanilla, natural, enac, reinforce, "
-      "gpomdp; got '" +
-      name + "'");
+  throw std::invalid_argument("--method: must be one of nac, vanilla, natural, enac, reinforce, "
+                              "gpomdp; got '" + name + "'");
 }
 
 std::string CartPoleMethodName(CartPoleMethod method) {
@@ -119,8 +116,7 @@ std::string CartPoleMethodName(CartPoleMethod method) {
 
 std::vector<GaussianLinearPolicy> DrawPaperInitialPolicies(const LinearQuadraticSystem& system,
                                                            int count, std::uint64_t seed) {
-  if (count < 1)
-    throw std::invalid_argument("--policies: must be >= 1, got " + std::to_string(count));
+  if (count < 1) throw std::invalid_argument("--policies: must be >= 1, got " + std::to_string(count));
   const Eigen::RowVector4d centre(10, 15, -90, -25);
   std::vector<GaussianLinearPolicy> policies;
   RandomEngine engine = RandomStream(seed, 0xC0FFEE);  // the draw's own stream
@@ -142,8 +138,8 @@ ConvergenceSummary Summarise(const std::vector<Trace>& traces, double J_opt) {
   if (traces.empty()) throw std::invalid_argument("Summarise needs at least one trace");
   const std::vector<double> minutes = MinutesToOptimum(traces, J_opt);
   ConvergenceSummary s;
-  const auto within =
-      std::count_if(minutes.begin(), minutes.end(), [](double m) { return m <= kReportMinutes; });
+  const auto within = std::count_if(minutes.begin(), minutes.end(),
+                                    [](double m) { return m <= kReportMinutes; });
   s.fraction_within_1pct_10min = static_cast<double>(within) / static_cast<double>(minutes.size());
   s.q25_minutes_to_1pct = IfFinite(Quantile(minutes, 0.25));
   s.median_minutes_to_1pct = IfFinite(Quantile(minutes, 0.5));
@@ -168,8 +164,8 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
   const LinearQuadraticSystem system = CartPoleWithNoiseScale(o.gamma, o.noise_scale);
   const reference::RiccatiSolution optimum = reference::SolveDiscountedRiccati(system);
   CartPoleExperiment result;
-  result.summary.J_opt =
-      reference::DiscountedCost(system, optimum.K, Eigen::VectorXd::Constant(1, kPaperSigmaMin));
+  result.summary.J_opt = reference::DiscountedCost(system, optimum.K,
+                                                   Eigen::VectorXd::Constant(1, kPaperSigmaMin));
   result.initial = DrawPaperInitialPolicies(system, o.policies, o.seed);
   const auto& initial = result.initial;
   const long long transitions = std::llround(o.minutes * 60.0 / kSecondsPerStep);
@@ -181,15 +177,15 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
       nac.max_transitions = transitions;
       nac.seconds_per_transition = kSecondsPerStep;
       result.traces = ForEachPolicy(o.policies, [&](int i) {
-        return RunNac(system, initial[i], CartPoleAcceptableRegion{}, nac, RandomStream(o.seed, i))
-            .trace;
+        return RunNac(system, initial[i], CartPoleAcceptableRegion{}, nac,
+                      RandomStream(o.seed, i)).trace;
       });
       if (o.paired_baselines) {
         const StepRule vanilla{StepRule::Kind::kFixed, o.paired_vanilla_step, 1.0, 0.0};
         const auto paired = [&](TrueGradient kind, const StepRule& step) {
           return ForEachPolicy(o.policies, [&](int i) {
-            return RunTrueGradient(system, initial[i], kind, step, UpdateSamples(result.traces[i]),
-                                   kSecondsPerStep);
+            return RunTrueGradient(system, initial[i], kind, step,
+                                   UpdateSamples(result.traces[i]), kSecondsPerStep);
           });
         };
         result.paired_vanilla = paired(TrueGradient::kVanilla, vanilla);
@@ -211,8 +207,8 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
       for (double alpha : o.vanilla_grid) {
         const StepRule step{StepRule::Kind::kFixed, alpha, 1.0};
         std::vector<Trace> traces = ForEachPolicy(o.policies, [&](int i) {
-          return RunTrueGradient(system, initial[i], TrueGradient::kVanilla, step, update_samples,
-                                 kSecondsPerStep);
+          return RunTrueGradient(system, initial[i], TrueGradient::kVanilla, step,
+                                 update_samples, kSecondsPerStep);
         });
         std::vector<double> finals;
         for (const Trace& t : traces) finals.push_back(t.back().J);

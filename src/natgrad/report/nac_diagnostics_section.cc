@@ -87,6 +87,7 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     s.headline[std::string("critic_") + noise.label + "_median_deg"] = kDegrees * median;
     s.headline[std::string("critic_") + noise.label + "_within_45deg_share"] = within;
   }
+  s.headline["critic_transitions"] = static_cast<double>(checkpoints.back());
   s.data.push_back(std::move(critic));
   s.figures.push_back(
       {"nac_critic_angles",

@@ -13,7 +13,8 @@ namespace natgrad::report {
 
 // Headline keys, per noise label (paper, 0.1x, 0.01x, none):
 // critic_<label>_median_deg and critic_<label>_within_45deg_share at the last checkpoint
-// (36 000 transitions, the 10-minute budget; paper, 0.01x and none only);
+// (critic_transitions of them: 36 000, the 10-minute budget, or 3 000 with --quick; paper,
+// 0.01x and none only);
 // steps_<label>_median_deg, steps_<label>_median_fisher_length (the gain step's length in
 // the exact F) and steps_<label>_ascent_share over all NAC updates.
 ReportSection NacDiagnosticsSection(const ReportOptions& options);

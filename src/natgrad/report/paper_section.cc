@@ -29,7 +29,8 @@ SuiteResults ReadCtestJunit(const std::string& path) {
   try {
     boost::property_tree::read_xml(path, tree);
   } catch (const std::exception& e) {
-    throw std::invalid_argument("--tests " + path + ": cannot read a CTest JUnit file: " + e.what());
+    throw std::invalid_argument("--tests " + path +
+                                ": cannot read a CTest JUnit file: " + e.what());
   }
   const auto suite = tree.get_child_optional("testsuite");
   if (!suite) throw std::invalid_argument("--tests " + path + ": no <testsuite> element");
@@ -53,12 +54,13 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
     const auto it = headlines.find(id);
     return it == headlines.end() ? std::map<std::string, double>{} : it->second;
   };
-  const auto cart = section("cartpole"), arm = section("arm");
+  const auto cart = section("cartpole"), arm = section("arm"), nac = section("nac_diagnostics");
   ReportSection s;
   s.id = "paper";
   s.title = "Paper vs measured";
   HtmlTable t{{"claim", "paper", "measured here"}, {}};
-  t.rows.push_back({"optimal gain K* (cart-pole)", "[5.71, 11.3, -82.1, -21.6] (stated at γ = 0.95)",
+  t.rows.push_back({"optimal gain K* (cart-pole)",
+                    "[5.71, 11.3, -82.1, -21.6] (stated at γ = 0.95)",
                     "[" + Number(cart, "K1", "%.2f", "?") + ", " + Number(cart, "K2", "%.2f", "?") +
                         ", " + Number(cart, "K3", "%.2f", "?") + ", " +
                         Number(cart, "K4", "%.2f", "?") + "] at γ = 0.99"});
@@ -66,10 +68,16 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
                     "median " + Number(cart, "nac_median_minutes", "%.2f min", "not reached") +
                         ", " + Number(cart, "nac_fraction", "%.2f", "?") +
                         " of the policies by 10 min (deterministic transitions); with the "
-                        "paper's noise " + Number(cart, "noisy_nac_fraction", "%.2f", "?")});
-  t.rows.push_back({"true vanilla gradient converges", "over 2 hours",
-                    "median " + Number(cart, "vanilla_median_minutes", "%.2f min", "not reached in 10 min") +
-                        " at NAC's update times (α = 1)"});
+                        "paper's noise " +
+                        Number(cart, "noisy_nac_fraction", "%.2f", "?") + ", its critic still " +
+                        Number(nac, "critic_paper_median_deg", "%.0f°", "?") +
+                        " off the natural gradient after " +
+                        Number(nac, "critic_transitions", "%.0f", "?") +
+                        " transitions (median; 36 000 = 10 minutes)"});
+  t.rows.push_back(
+      {"true vanilla gradient converges", "over 2 hours",
+       "median " + Number(cart, "vanilla_median_minutes", "%.2f min", "not reached in 10 min") +
+           " at NAC's update times (α = 1)"});
   t.rows.push_back({"eNAC reaches a low cost", "within 100 trials",
                     Number(arm, "enac_trials_to_low_cost", "%.0f trials", "not reached") +
                         " (90 % of the improvement, median)"});
@@ -87,8 +95,9 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
         {"statistical tests (stated false-failure rates)", "statistical_tests", &statistical,
          "--statistical-tests"}}) {
     if (!*results) {
-      v.rows.push_back({label, std::string("not run: pass ") + flag +
-                                   " FILE (ctest --output-junit FILE)", "-", "-", "-"});
+      v.rows.push_back({label,
+                        std::string("not run: pass ") + flag + " FILE (ctest --output-junit FILE)",
+                        "-", "-", "-"});
       continue;
     }
     const SuiteResults& r = **results;
@@ -104,9 +113,10 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
   v.rows.push_back({"false-failure budget of the statistical tests (docs/verification.md)", budget,
                     "-", "-", "-"});
   s.tables.push_back(std::move(v));
-  s.text = "<p>The paper's column quotes its text; every measured cell is computed by this run "
-           "(the sections above), and the verification rows are read from the test suite's own "
-           "JUnit output.</p>";
+  s.text =
+      "<p>The paper's column quotes its text; every measured cell is computed by this run "
+      "(the sections above), and the verification rows are read from the test suite's own "
+      "JUnit output.</p>";
   return s;
 }
 
