@@ -8,6 +8,7 @@
 #include "natgrad/estimators/lstdq_critic.h"
 #include "natgrad/estimators/quadratic_features.h"
 #include "natgrad/learners/angle_window.h"
+#include "natgrad/learners/nac_learner.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 
 namespace natgrad {
@@ -31,12 +32,7 @@ std::vector<double> FrozenCriticAngles(const LinearQuadraticSystem& system,
   TransitionStream stream(system, std::move(inside), std::move(engine));
   std::vector<double> angles;
   for (const long long checkpoint : checkpoints) {
-    while (stream.steps() < checkpoint) {
-      const Transition t = stream.Next(policy);
-      critic.Update(QuadraticFeatures(t.x), policy.Score(t.x, t.u), t.cost,
-                    QuadraticFeatures(t.x_next));
-      if (t.reset) critic.ResetTrace();
-    }
+    while (stream.steps() < checkpoint) UpdateCritic(critic, policy, stream.Next(policy));
     angles.push_back(critic.solved() ? MetricAngle(critic.w(), exact, ref.Fisher())
                                      : std::numbers::pi);
   }

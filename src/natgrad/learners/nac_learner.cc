@@ -10,6 +10,12 @@
 
 namespace natgrad {
 
+void UpdateCritic(LstdqCritic& critic, const GaussianLinearPolicy& policy, const Transition& t) {
+  critic.Update(QuadraticFeatures(t.x), policy.Score(t.x, t.u), t.cost,
+                QuadraticFeatures(t.x_next));
+  if (t.reset) critic.ResetTrace();
+}
+
 NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
               TransitionStream::Region inside, const NacOptions& options, RandomEngine engine) {
   if (options.min_transitions < 1 || options.max_transitions < 0) {
@@ -33,9 +39,7 @@ NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& i
   long long update = 0;
   while (stream.steps() < options.max_transitions) {
     const Transition t = stream.Next(policy);
-    critic.Update(QuadraticFeatures(t.x), policy.Score(t.x, t.u), t.cost,
-                  QuadraticFeatures(t.x_next));
-    if (t.reset) critic.ResetTrace();
+    UpdateCritic(critic, policy, t);
     states.push_back(t.x);
     const Eigen::VectorXd w = critic.w();
     if (!window.Converged(w) || static_cast<int>(states.size()) < options.min_transitions) {

@@ -8,6 +8,7 @@
 
 #include <numbers>
 
+#include "natgrad/estimators/lstdq_critic.h"
 #include "natgrad/learners/step_rule.h"
 #include "natgrad/learners/trace.h"
 #include "natgrad/model/gaussian_linear_policy.h"
@@ -36,6 +37,11 @@ struct NacRun {
   Trace trace;
   long long resets = 0;  // how often the stream left the acceptable region
 };
+
+// Table 1's critic evaluation (steps 4.1–4.3) for one transition of an LQ stream: the
+// quadratic basis φ(x) of x_t and x_{t+1}, the score of u_t, and the trace cleared when the
+// stream reset after this transition.
+void UpdateCritic(LstdqCritic& critic, const GaussianLinearPolicy& policy, const Transition& t);
 
 // @throws std::invalid_argument for options out of range (ε ≤ 0, h < 0, β ∉ [0, 1], …) or a
 //   policy that does not fit the system.
