@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "natgrad/estimators/quadratic_features.h"
+#include "natgrad/learners/nac_learner.h"
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/rollout/transition_stream.h"
@@ -25,12 +26,7 @@ constexpr double kRankOneTolerance = 1e-8;
 
 void Feed(LstdqCritic& critic, TransitionStream& stream, const GaussianLinearPolicy& policy,
           long long transitions) {
-  for (long long i = 0; i < transitions; ++i) {
-    const Transition t = stream.Next(policy);
-    critic.Update(QuadraticFeatures(t.x), policy.Score(t.x, t.u), t.cost,
-                  QuadraticFeatures(t.x_next));
-    if (t.reset) critic.ResetTrace();
-  }
+  for (long long i = 0; i < transitions; ++i) UpdateCritic(critic, policy, stream.Next(policy));
 }
 
 TEST(LstdqCritic, IsExactForDeterministicTransitions) {
