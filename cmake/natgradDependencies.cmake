@@ -1,5 +1,5 @@
 # The design card's dependencies, all from Debian (scripts/packages.txt installs them).
-# Eigen, Boost, LAPACK, OpenMP and SuiteSparse (CHOLMOD, the sparse critic solve) are used by
+# Eigen, Boost, LAPACK, OpenMP, SuiteSparse, simdjson, nlohmann-json and pugixml (CHOLMOD, the sparse critic solve) are used by
 # the libraries, Ceres by the movement primitives (fits to templates, inverse kinematics),
 # MuJoCo by the humanoid arm;
 # GoogleTest, RapidCheck and Google Benchmark by the tests and benchmarks.
@@ -12,5 +12,8 @@ set(BLA_VENDOR Generic)
 find_package(LAPACK REQUIRED)              # dgges_: ordered generalized Schur for Riccati
 find_package(CHOLMOD REQUIRED)             # SuiteSparse: sparse critic solves
 find_package(UMFPACK REQUIRED)             # SuiteSparse: finite-MDP references
+find_package(simdjson 3 REQUIRED)         # input files: strict, non-recursive JSON parsing
+find_package(nlohmann_json 3 REQUIRED)    # locating a JSON syntax error (line, column)
+find_package(pugixml 1.11 REQUIRED)       # CTest JUnit files for the report
 find_package(mujoco 2.2 REQUIRED)            # natgrad::arm: the humanoid arm's physics
 find_package(Ceres 2.1 REQUIRED)             # natgrad::dmp: nonlinear least squares

@@ -10,7 +10,8 @@ install(TARGETS natgrad_model natgrad_reference natgrad_core natgrad_dmp natgrad
 install(TARGETS natgrad RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(DIRECTORY src/natgrad/ reference/natgrad/
         DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/natgrad"
-        FILES_MATCHING PATTERN "*.h")
+        FILES_MATCHING PATTERN "*.h"
+        REGEX "io/json_reader\\.h$" EXCLUDE)  # internal: the file readers' simdjson helpers
 install(EXPORT natgradTargets NAMESPACE natgrad:: DESTINATION "${NATGRAD_CMAKE_DIR}")
 
 configure_package_config_file(cmake/natgradConfig.cmake.in

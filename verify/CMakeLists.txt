@@ -28,6 +28,10 @@ foreach(unit IN LISTS NATGRAD_UNIT_TESTS)
                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
 
+# The file readers' tests read JSON themselves.
+target_link_libraries(system_file_test PRIVATE simdjson::simdjson)
+target_link_libraries(report_test PRIVATE simdjson::simdjson)
+
 # Statistical suites: one CTest test per program, labelled `fast` and `statistical`;
 # calibration repeats tests over many seeds and is kept out of the default run.
 foreach(unit monte_carlo_cost likelihood_ratio check_unbiased finite_mdp_reference

@@ -21,12 +21,18 @@ constexpr char kUsage[] =
     "  reference lq     closed-form references of an LQ system and a Gaussian policy\n"
     "  reference mdp    exact references of a finite MDP and a Gibbs policy\n"
     "  learn cartpole   the paper's cart-pole experiment with one learning method\n"
+    "  learn arm        eNAC or episodic REINFORCE on motor primitives of the humanoid arm\n"
+    "  report           the convergence report: the paper's figures as an HTML page\n"
     "Run 'natgrad <command> --help' for the options.\n";
 
 int Run(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+  if (args.empty()) {  // a usage error: the usage goes to stderr
+    std::cerr << kUsage;
+    return 2;
+  }
+  if (args[0] == "--help" || args[0] == "-h") {
     std::cout << kUsage;
-    return args.empty() ? 2 : 0;
+    return 0;
   }
   using Command = void (*)(const std::vector<std::string>&, std::ostream&);
   struct Entry {

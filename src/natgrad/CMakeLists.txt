@@ -32,4 +32,5 @@ target_include_directories(natgrad_core PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(natgrad_core
   PUBLIC natgrad::model natgrad::reference Boost::headers
-  PRIVATE OpenMP::OpenMP_CXX SuiteSparse::CHOLMOD natgrad_warnings)
+  PRIVATE OpenMP::OpenMP_CXX SuiteSparse::CHOLMOD simdjson::simdjson nlohmann_json::nlohmann_json
+          natgrad_warnings)

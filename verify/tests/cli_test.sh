@@ -39,7 +39,11 @@ expect 2 '--horizon: must be an integer, got .x' reference lq --horizon x
 expect 2 'horizon: must be an integer in \[0, 10000000\], got -3' reference lq --horizon -3
 expect 2 'unknown argument .--bogus' reference lq --bogus
 expect 2 '--gamma: needs a value' reference lq --gamma
-expect 2 'cannot open the system file' reference lq --system /nonexistent.json
+expect 2 '/nonexistent.json: cannot read the system file: No such file or directory' reference lq --system /nonexistent.json
+expect 2 '/tmp: cannot read the system file: it is a directory' reference lq --system /tmp
+expect 2 'usage: natgrad <command>'  # bare natgrad: usage on stderr, exit 2
+expect 2 'learn arm +eNAC'
+expect 0 'report  ' --help
 expect 2 'unknown command' frobnicate
 
 expect 0 'within 1% of J\* by 10 minutes' learn cartpole --method natural --policies 2 --minutes 0.5
@@ -76,7 +80,7 @@ if ! head -1 "$arm_dir/arm.csv" | grep -q '^method,run,trials,cost$'; then
   echo "FAIL: arm.csv header"; failures=$((failures + 1))
 fi
 rm -rf "$arm_dir"
-expect 2 '--tests /nonexistent.xml: cannot read a CTest JUnit file' report --quick --out "$(mktemp -d)/r" --tests /nonexistent.xml
+expect 2 '/nonexistent.xml: cannot read a CTest JUnit file: File was not found' report --quick --out /nonexistent/r --tests /nonexistent.xml
 expect 2 '--out: must name a directory' report --out ''
 expect 0 'usage: natgrad report' report --help
 expect 2 '--seed: must be >= 0, got -1' report --seed -1
@@ -86,7 +90,7 @@ mdp="$source_dir/docs/examples/two_state_mdp.json"
 expect 0 '"J": 13.662867' reference mdp --model "$mdp" --json
 expect 0 '^V: 13.66286704  13.13155323' reference mdp --model "$mdp"
 expect 2 '--model: required' reference mdp
-expect 2 'features must be 4x3, got 4x2' reference mdp --model "$mdp" --theta 1,2,3
+expect 2 'theta must have 2 entries, one per feature column, got 3' reference mdp --model "$mdp" --theta 1,2,3
 
 bad=$(mktemp -d)
 sed 's/\[1, 1, 0, 1.0\]/[1, 1, 2, 1.0]/' "$mdp" >"$bad/index.json"
@@ -113,6 +117,18 @@ sed 's/"gamma": 0.95,//' "$source_dir/docs/examples/cartpole.json" >"$bad/no_gam
 expect 2 'no_gamma.json: gamma: required key is missing' reference lq --system "$bad/no_gamma.json"
 sed 's/"R": \[\[0.01\]\]/"R": [[0.01, 0]]/' "$source_dir/docs/examples/cartpole.json" >"$bad/wide_r.json"
 expect 2 'wide_r.json: R must be 1x1, got 1x2' reference lq --system "$bad/wide_r.json"
+# Hostile files: deep nesting, counts that the data does not back, the wrong document type.
+python3 -c "print('[' * 105200 + ']' * 105200)" >"$bad/deep.json"
+expect 2 'deep.json: malformed JSON: nested deeper than 32 levels' reference lq --system "$bad/deep.json"
+expect 2 'deep.json: malformed JSON: nested deeper than 32 levels' reference mdp --model "$bad/deep.json"
+printf '[1, 2]' >"$bad/array.json"
+expect 2 'array.json: the document: must be a JSON object, got an array' reference mdp --model "$bad/array.json"
+printf '{"states": 2, "actions": 99999999, "gamma": 0.9, "transitions": [], "costs": [[1, 2], [0, 3]], "start": [1, 0], "features": [[0]]}' >"$bad/huge.json"
+expect 2 'huge.json: features: must have 199999998 rows \(S·A, one per state-action pair\), got 1' reference mdp --model "$bad/huge.json"
+python3 -c "print('<a>' * 200000 + '</a>' * 200000)" >"$bad/deep.xml"
+expect 2 'deep.xml: no <testsuite> element' report --quick --out "$bad/r" --tests "$bad/deep.xml"
+printf '<testsuite><testcase' >"$bad/broken.xml"
+expect 2 'broken.xml: cannot read a CTest JUnit file' report --quick --out "$bad/r" --statistical-tests "$bad/broken.xml"
 rm -rf "$bad" /tmp/natgrad_cli_err.$$
 
 echo "cli: $failures failed"

@@ -14,8 +14,8 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <simdjson.h>
 
-#include "natgrad/io/json_reader.h"
 #include "natgrad/report/paper_section.h"
 
 namespace natgrad::report {
@@ -60,11 +60,11 @@ TEST(Report, WritesEveryFileThePageRefersTo) {
   EXPECT_EQ(references, 2 * r.figures + r.data_files);  // SVG + PNG per figure, each CSV
   EXPECT_GE(r.figures, 9);
   // summary.json parses and carries the paper's K* (γ = 0.99) and the arm's trial counts.
-  std::ifstream json(dir / "summary.json");
-  const JsonTree tree = ReadJson(json, "summary.json");
-  EXPECT_NEAR(tree.get<double>("sections.cartpole.K1"), 5.740, 1e-3);
-  EXPECT_GT(tree.get<double>("sections.arm.enac_trials_to_low_cost"), 0.0);
-  EXPECT_EQ(tree.get<std::string>("plots"), "true");
+  simdjson::dom::parser parser;
+  const simdjson::dom::element summary = parser.load((dir / "summary.json").string());
+  EXPECT_NEAR(double(summary["sections"]["cartpole"]["K1"]), 5.740, 1e-3);
+  EXPECT_GT(double(summary["sections"]["arm"]["enac_trials_to_low_cost"]), 0.0);
+  EXPECT_TRUE(bool(summary["plots"]));
   fs::remove_all(dir);
 }
 

@@ -55,19 +55,61 @@ TEST(SystemFile, TheDocumentedCartPoleExampleIsThePapersCartPole) {
 
 TEST(SystemFile, ErrorsNameTheSourceTheFieldAndTheRule) {
   EXPECT_EQ(ErrorOf(Replace(kValid, "\"gamma\": 0.9,", "")), "sys.json: gamma: required key is missing");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"gamma\"", "\"gama\"")), "sys.json: gama: unknown key");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"gamma\"", "\"gama\"")),
+            "sys.json: gama: unknown key (the keys are A, B, Q, R, Sigma0, SigmaT, mu0, gamma, "
+            "sigma_min)");
   EXPECT_EQ(ErrorOf(Replace(kValid, "[0, 0.8]", "[0]")),
             "sys.json: A: rows must have equal length, row 0 has 2 entries, row 1 has 1");
   EXPECT_EQ(ErrorOf(Replace(kValid, "0.8", "\"x\"")),
-            "sys.json: A[1][1]: must be a number, got \"x\"");
+            "sys.json: A[1][1]: must be a number, got the string \"x\"");
   EXPECT_EQ(ErrorOf(Replace(kValid, "\"mu0\": [1, -1]", "\"mu0\": [1, -1, 3]")),
             "sys.json: mu0 must be 2x1, got 3x1");
-  EXPECT_NE(ErrorOf("{ \"A\": [1, ").find("sys.json: malformed JSON at line"), std::string::npos);
+  EXPECT_EQ(ErrorOf("{ \"A\": [1, \n ]}").find("sys.json: malformed JSON at line 2, column 2: "),
+            0u);
   EXPECT_EQ(ErrorOf(Replace(kValid, "\"R\": [[0.5]]", "\"R\": [[-0.5]]")).find("sys.json: R must be positive definite"), 0u);
 }
 
-TEST(SystemFile, MissingFileIsReported) {
-  EXPECT_THROW(ReadSystemFile("/nonexistent/system.json"), std::invalid_argument);
+TEST(SystemFile, TypesAreStrictAndKeysUnique) {
+  // A number in quotes is a string; a repeated key is refused, not resolved either way.
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"gamma\": 0.9", "\"gamma\": \"0.9\"")),
+            "sys.json: gamma: must be a number, got the string \"0.9\"");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"gamma\": 0.9", "\"gamma\": 0.9, \"gamma\": 0.5")),
+            "sys.json: gamma: key given twice (each key once)");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"mu0\": [1, -1]", "\"mu0\": [true, -1]")),
+            "sys.json: mu0[0]: must be a number, got true");
+  EXPECT_EQ(ErrorOf("[" + std::string(kValid) + "]"),
+            "sys.json: the document: must be a JSON object, got an array");
+  EXPECT_EQ(ErrorOf(""), "sys.json: malformed JSON: the file is empty");
+  // 1e-400 is a valid JSON number that rounds to 0 (here Q's off-diagonal entry).
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"Q\": [[1, 0]", "\"Q\": [[1, 1e-400]")), "");
+}
+
+TEST(SystemFile, DeepNestingIsRefusedWithoutRecursion) {
+  // Provenance: 105 200 brackets crashed the earlier recursive parser (stack overflow).
+  for (const std::size_t depth : {33, 5'500, 105'200}) {
+    EXPECT_EQ(ErrorOf(std::string(depth, '[') + std::string(depth, ']')),
+              "sys.json: malformed JSON: nested deeper than 32 levels (natgrad's formats need 3)")
+        << depth;
+    EXPECT_EQ(ErrorOf(std::string(depth, '[')).find("sys.json: malformed JSON at line 1, column "),
+              0u)
+        << depth;
+  }
+  EXPECT_EQ(ErrorOf(std::string(32, '[') + std::string(32, ']')),
+            "sys.json: the document: must be a JSON object, got an array");
+}
+
+TEST(SystemFile, UnreadableFilesAreNamedWithTheReason) {
+  const auto error = [](const std::string& path) {
+    try {
+      ReadSystemFile(path);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("/nonexistent/system.json"),
+            "/nonexistent/system.json: cannot read the system file: No such file or directory");
+  EXPECT_EQ(error("/tmp"), "/tmp: cannot read the system file: it is a directory");
 }
 
 }  // namespace

@@ -1,81 +1,237 @@
 #include "natgrad/io/json_reader.h"
 
-#include <cerrno>
-#include <cstdlib>
-#include <stdexcept>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
-#include <boost/property_tree/json_parser.hpp>
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <iterator>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 namespace natgrad {
+namespace {
 
-JsonTree ReadJson(std::istream& in, const std::string& source) {
-  JsonTree root;
-  try {
-    boost::property_tree::read_json(in, root);
-  } catch (const boost::property_tree::json_parser_error& e) {
-    throw std::invalid_argument(source + ": malformed JSON at line " + std::to_string(e.line()) +
-                                ": " + e.message());
+// Locates a syntax error that simdjson (which reports no position) found: nlohmann-json's SAX
+// parser, iterative like simdjson's, reads the text again only in this case and reports
+// "at line L, column C: <what>"; empty if it accepts the text.
+class SyntaxErrorLocator : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::string message;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t, const std::string&,
+                   const nlohmann::detail::exception& e) override {
+    message = e.what();
+    // "[json.exception.parse_error.101] parse error at line 1, column 4: ..."
+    const std::size_t at = message.find(" at line ");
+    message = at == std::string::npos ? message : message.substr(at + 1);
+    return false;
   }
-  return root;
+};
+
+std::string LocateSyntaxError(const simdjson::padded_string& text) {
+  SyntaxErrorLocator locator;
+  nlohmann::json::sax_parse(text.data(), text.data() + text.size(), &locator);
+  return locator.message;
 }
 
-void RequireKnownKeys(const JsonTree& root, std::initializer_list<std::string_view> allowed) {
-  for (const auto& [key, child] : root) {
-    bool known = false;
-    for (std::string_view k : allowed) known = known || key == k;
-    if (!known) throw std::invalid_argument(key + ": unknown key");
+[[noreturn]] void FailToRead(const std::string& source, const std::string& what,
+                             const std::string& reason) {
+  throw std::invalid_argument(source + ": cannot read the " + what + ": " + reason);
+}
+
+}  // namespace
+
+std::string JsonValue::Path() const {
+  if (!parent_) return "the document";
+  const std::string above = parent_->parent_ ? parent_->Path() : "";
+  if (key_.empty()) return above + "[" + std::to_string(index_) + "]";
+  return above.empty() ? std::string(key_) : above + "." + std::string(key_);
+}
+
+void JsonValue::Fail(const std::string& rule) const {
+  throw std::invalid_argument(Path() + ": " + rule);
+}
+
+std::string JsonValue::TypeName() const {
+  switch (element_.type()) {
+    case simdjson::dom::element_type::ARRAY: return "an array";
+    case simdjson::dom::element_type::OBJECT: return "an object";
+    case simdjson::dom::element_type::STRING: {
+      const std::string_view text = element_.get_string().value_unsafe();
+      return "the string \"" + std::string(text.substr(0, 40)) + (text.size() > 40 ? "…" : "") +
+             "\"";
+    }
+    case simdjson::dom::element_type::BOOL: return element_.get_bool().value_unsafe() ? "true"
+                                                                                      : "false";
+    case simdjson::dom::element_type::NULL_VALUE: return "null";
+    default: return "a number";
   }
 }
 
-const JsonTree& RequireKey(const JsonTree& root, std::string_view key) {
-  const auto it = root.find(std::string(key));
-  if (it == root.not_found()) {
-    throw std::invalid_argument(std::string(key) + ": required key is missing");
+double JsonValue::Number() const {
+  switch (element_.type()) {
+    case simdjson::dom::element_type::DOUBLE: return element_.get_double().value_unsafe();
+    case simdjson::dom::element_type::INT64:
+      return static_cast<double>(element_.get_int64().value_unsafe());
+    case simdjson::dom::element_type::UINT64:
+      return static_cast<double>(element_.get_uint64().value_unsafe());
+    default: Fail("must be a number, got " + TypeName());
   }
-  return it->second;
 }
 
-double ParseJsonNumber(const JsonTree& node, const std::string& field) {
-  if (!node.empty()) throw std::invalid_argument(field + ": must be a number, got an array");
-  const std::string& text = node.data();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
-    throw std::invalid_argument(field + ": must be a number, got \"" + text + "\"");
+long long JsonValue::Index(long long limit) const {
+  const double v = Number();
+  if (!(v >= 0.0 && v < static_cast<double>(limit) && v == static_cast<double>(
+                                                           static_cast<long long>(v)))) {
+    std::ostringstream got;
+    got.precision(17);
+    got << v;
+    Fail("must be a whole number in [0, " + std::to_string(limit) + "), got " + got.str());
   }
-  return v;
+  return static_cast<long long>(v);
 }
 
-std::vector<double> ParseJsonArray(const JsonTree& node, const std::string& field) {
-  if (node.empty()) throw std::invalid_argument(field + ": must be a non-empty array");
+simdjson::dom::array JsonValue::AsArray() const {
+  if (!element_.is_array()) Fail("must be an array, got " + TypeName());
+  return element_.get_array().value_unsafe();
+}
+
+std::size_t JsonValue::ArraySize() const { return AsArray().size(); }
+
+std::vector<double> JsonValue::Numbers() const {
   std::vector<double> values;
-  int index = 0;
-  for (const auto& [key, child] : node) {
-    if (!key.empty()) throw std::invalid_argument(field + ": must be an array, got an object");
-    values.push_back(ParseJsonNumber(child, field + "[" + std::to_string(index++) + "]"));
-  }
+  values.reserve(ArraySize());
+  ForEachEntry([&values](const JsonValue& entry) { values.push_back(entry.Number()); });
+  if (values.empty()) Fail("must be a non-empty array of numbers, got []");
   return values;
 }
 
-Eigen::MatrixXd ParseJsonMatrix(const JsonTree& node, const std::string& field) {
-  if (node.empty()) throw std::invalid_argument(field + ": must be a non-empty array of rows");
-  std::vector<std::vector<double>> rows;
-  for (const auto& [key, child] : node) {
-    if (!key.empty()) throw std::invalid_argument(field + ": must be an array, got an object");
-    rows.push_back(ParseJsonArray(child, field + "[" + std::to_string(rows.size()) + "]"));
-    if (rows.back().size() != rows.front().size()) {
-      throw std::invalid_argument(field + ": rows must have equal length, row 0 has " +
-                                  std::to_string(rows.front().size()) + " entries, row " +
-                                  std::to_string(rows.size() - 1) + " has " +
-                                  std::to_string(rows.back().size()));
+Eigen::MatrixXd JsonValue::Matrix() const {
+  const std::size_t rows = ArraySize();
+  if (rows == 0) Fail("must be a non-empty array of rows, got []");
+  Eigen::MatrixXd M;
+  ForEachEntry([&](const JsonValue& row) {
+    const std::vector<double> values = row.Numbers();
+    if (M.size() == 0) M.resize(static_cast<Eigen::Index>(rows), values.size());
+    if (static_cast<Eigen::Index>(values.size()) != M.cols()) {
+      Fail("rows must have equal length, row 0 has " + std::to_string(M.cols()) +
+           " entries, row " + std::to_string(row.index_) + " has " +
+           std::to_string(values.size()));
     }
-  }
-  Eigen::MatrixXd M(rows.size(), rows.front().size());
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    for (Eigen::Index j = 0; j < M.cols(); ++j) M(i, j) = rows[i][j];
-  }
+    M.row(static_cast<Eigen::Index>(row.index_)) =
+        Eigen::Map<const Eigen::RowVectorXd>(values.data(), M.cols());
+  });
   return M;
+}
+
+JsonObject JsonValue::Object(std::initializer_list<std::string_view> allowed) const {
+  if (!element_.is_object()) Fail("must be a JSON object, got " + TypeName());
+  const simdjson::dom::object object = element_.get_object().value_unsafe();
+  std::vector<std::string_view> seen;
+  for (const simdjson::dom::key_value_pair field : object) {
+    const JsonValue value(field.value, this, field.key);
+    if (std::find(allowed.begin(), allowed.end(), field.key) == allowed.end()) {
+      std::string keys;
+      for (std::string_view k : allowed) keys += (keys.empty() ? "" : ", ") + std::string(k);
+      value.Fail("unknown key (the keys are " + keys + ")");
+    }
+    if (std::find(seen.begin(), seen.end(), field.key) != seen.end()) {
+      value.Fail("key given twice (each key once)");
+    }
+    seen.push_back(field.key);
+  }
+  return JsonObject(*this, object);
+}
+
+std::optional<JsonValue> JsonObject::Find(std::string_view key) const {
+  simdjson::dom::element element;
+  if (object_.at_key(key).get(element) != simdjson::SUCCESS) return std::nullopt;
+  return JsonValue(element, &value_, key);
+}
+
+JsonValue JsonObject::Require(std::string_view key) const {
+  std::optional<JsonValue> value = Find(key);
+  if (!value) {
+    // The missing key's path, as if it were there.
+    JsonValue(simdjson::dom::element(), &value_, key).Fail("required key is missing");
+  }
+  return *value;
+}
+
+simdjson::dom::element ParseJsonRoot(simdjson::dom::parser& parser,
+                                     const simdjson::padded_string& text) {
+  if (parser.allocate(std::max<std::size_t>(text.size(), 64), kMaxJsonDepth) !=
+      simdjson::SUCCESS) {
+    throw std::bad_alloc();
+  }
+  simdjson::dom::element root;
+  const simdjson::error_code error = parser.parse(text).get(root);
+  if (error == simdjson::SUCCESS) return root;
+  if (error == simdjson::DEPTH_ERROR) {
+    throw std::invalid_argument("malformed JSON: nested deeper than " +
+                                std::to_string(kMaxJsonDepth) +
+                                " levels (natgrad's formats need 3)");
+  }
+  if (error == simdjson::EMPTY) throw std::invalid_argument("malformed JSON: the file is empty");
+  const std::string located = LocateSyntaxError(text);
+  throw std::invalid_argument("malformed JSON " +
+                              (located.empty() ? std::string(": ") + simdjson::error_message(error)
+                                               : located));
+}
+
+simdjson::padded_string ReadWholeStream(std::istream& in, const std::string& source) {
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  if (in.bad()) FailToRead(source, "input", "read error");
+  return simdjson::padded_string(text);
+}
+
+simdjson::padded_string ReadWholeFile(const std::string& path, const std::string& what) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) FailToRead(path, what, std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) FailToRead(path, what, std::strerror(errno));
+  if (S_ISDIR(info.st_mode)) FailToRead(path, what, "it is a directory");
+  // A regular file is read straight into the parser's padded buffer; a pipe grows a string.
+  const bool regular = S_ISREG(info.st_mode);
+  std::string grown;
+  simdjson::padded_string text(regular ? static_cast<std::size_t>(info.st_size) : 0);
+  std::size_t filled = 0;
+  char chunk[1 << 16];
+  for (;;) {
+    char* into = regular ? text.data() + filled : chunk;
+    const std::size_t room = regular ? text.size() - filled : sizeof chunk;
+    if (room == 0) break;
+    const ssize_t got = ::read(fd, into, room);
+    if (got == 0) break;
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      FailToRead(path, what, std::strerror(errno));
+    }
+    filled += static_cast<std::size_t>(got);
+    if (!regular) grown.append(chunk, static_cast<std::size_t>(got));
+  }
+  if (!regular) return simdjson::padded_string(grown);
+  if (filled != text.size()) FailToRead(path, what, "the file changed while it was read");
+  return text;
 }
 
 }  // namespace natgrad

@@ -1,54 +1,125 @@
-// Strict readers of JSON values parsed by Boost.PropertyTree (which keeps numbers as text):
-// every error names the field (with its index path, e.g. "A[1][0]") and the rule it broke.
+// Strict reading of natgrad's JSON input files on simdjson's DOM parser (measured the fastest
+// of the Debian JSON libraries on a 10⁶-state MDP file, docs/benchmarks.md). The rules:
+// documents nest at most kMaxJsonDepth levels (the parser refuses deeper ones without
+// recursing); a number is wanted where a number is expected (the string "1" is refused);
+// an object may not repeat a key or carry a key the format does not know. Every error is a
+// std::invalid_argument naming the field by its path (e.g. "A[1][0]") and the rule it broke.
+//
+// Internal to natgrad's file readers (mdp_file.h, system_file.h): not installed.
 #ifndef NATGRAD_IO_JSON_READER_H_
 #define NATGRAD_IO_JSON_READER_H_
 
-#include <fstream>
+#include <cstddef>
 #include <initializer_list>
-#include <stdexcept>
 #include <istream>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
-#include <boost/property_tree/ptree.hpp>
+#include <simdjson.h>
 
 namespace natgrad {
 
-using JsonTree = boost::property_tree::ptree;
+// natgrad's formats nest three levels deep (an object of arrays of rows).
+inline constexpr std::size_t kMaxJsonDepth = 32;
 
-// Parses a whole document. @throws std::invalid_argument "<source>: malformed JSON at line N".
-JsonTree ReadJson(std::istream& in, const std::string& source);
+class JsonObject;
 
-// Parses the document and converts it with `convert(tree)`; a std::invalid_argument from the
-// conversion is rethrown with "<source>: " in front.
+// One value of a parsed document and where it sits in it. A value refers to its parent for
+// its path, so it must not outlive the value it was taken from.
+class JsonValue {
+ public:
+  explicit JsonValue(simdjson::dom::element element) : element_(element) {}
+
+  // "A[1][0]", "transitions[5]", or "the document" for the root.
+  std::string Path() const;
+
+  // A finite number (JSON has no NaN or infinity; integers are converted exactly up to 2⁵³).
+  double Number() const;
+  // A whole number in [0, limit).
+  long long Index(long long limit) const;
+  // A non-empty array of numbers.
+  std::vector<double> Numbers() const;
+  // A non-empty array of non-empty rows of equal length, as a matrix.
+  Eigen::MatrixXd Matrix() const;
+
+  // The number of entries of an array. @throws if the value is not an array.
+  std::size_t ArraySize() const;
+  // Calls visit(JsonValue) for each entry of an array, in order.
+  template <typename Visit>
+  void ForEachEntry(Visit visit) const {
+    std::size_t index = 0;
+    for (simdjson::dom::element entry : AsArray()) visit(JsonValue(entry, this, index++));
+  }
+
+  // The value as an object whose keys are all in `allowed` and appear once each.
+  JsonObject Object(std::initializer_list<std::string_view> allowed) const;
+
+  // @throws std::invalid_argument "<path>: <rule>".
+  [[noreturn]] void Fail(const std::string& rule) const;
+
+ private:
+  friend class JsonObject;
+  JsonValue(simdjson::dom::element element, const JsonValue* parent, std::size_t index)
+      : element_(element), parent_(parent), index_(index) {}
+  JsonValue(simdjson::dom::element element, const JsonValue* parent, std::string_view key)
+      : element_(element), parent_(parent), key_(key) {}
+  simdjson::dom::array AsArray() const;
+  std::string TypeName() const;
+
+  simdjson::dom::element element_;
+  const JsonValue* parent_ = nullptr;
+  std::size_t index_ = 0;
+  std::string_view key_;  // empty for an array entry or the root
+};
+
+// An object whose keys were checked against its format.
+class JsonObject {
+ public:
+  // @throws std::invalid_argument "<key>: required key is missing".
+  JsonValue Require(std::string_view key) const;
+  std::optional<JsonValue> Find(std::string_view key) const;
+
+ private:
+  friend class JsonValue;
+  JsonObject(const JsonValue& value, simdjson::dom::object object)
+      : value_(value), object_(object) {}
+  const JsonValue& value_;
+  simdjson::dom::object object_;
+};
+
+// Parses a whole document and converts its root with `convert(const JsonValue&)`; any
+// std::invalid_argument is rethrown with "<source>: " in front. Syntax errors give the line
+// and column.
 template <typename Convert>
-auto ParseJsonDocument(std::istream& in, const std::string& source, Convert convert) {
-  const JsonTree root = ReadJson(in, source);
+auto ParseJson(const simdjson::padded_string& text, const std::string& source, Convert convert);
+
+// The text of a whole stream, or of a file, padded for the parser.
+// @throws std::invalid_argument "<source>: cannot read the <what>: <reason>" for a missing,
+//   unreadable or non-regular file, or a read error.
+simdjson::padded_string ReadWholeStream(std::istream& in, const std::string& source);
+simdjson::padded_string ReadWholeFile(const std::string& path, const std::string& what);
+
+// --- implementation ---
+
+// @throws std::invalid_argument "malformed JSON at line L, column C: <reason>", or the
+//   nesting limit.
+simdjson::dom::element ParseJsonRoot(simdjson::dom::parser& parser,
+                                     const simdjson::padded_string& text);
+
+template <typename Convert>
+auto ParseJson(const simdjson::padded_string& text, const std::string& source, Convert convert) {
   try {
+    simdjson::dom::parser parser;
+    const JsonValue root(ParseJsonRoot(parser, text));
     return convert(root);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(source + ": " + e.what());
   }
 }
-
-// The same for a file. @throws std::invalid_argument "<path>: cannot open the <what>".
-template <typename Convert>
-auto ReadJsonFile(const std::string& path, const std::string& what, Convert convert) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open the " + what);
-  return ParseJsonDocument(in, path, convert);
-}
-
-// @throws std::invalid_argument naming the first key of `root` not in `allowed`.
-void RequireKnownKeys(const JsonTree& root, std::initializer_list<std::string_view> allowed);
-// @throws std::invalid_argument "<key>: required key is missing".
-const JsonTree& RequireKey(const JsonTree& root, std::string_view key);
-
-double ParseJsonNumber(const JsonTree& node, const std::string& field);
-std::vector<double> ParseJsonArray(const JsonTree& node, const std::string& field);
-Eigen::MatrixXd ParseJsonMatrix(const JsonTree& node, const std::string& field);  // rows
 
 }  // namespace natgrad
 

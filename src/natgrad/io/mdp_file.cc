@@ -1,6 +1,5 @@
 #include "natgrad/io/mdp_file.h"
 
-#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -9,65 +8,87 @@
 namespace natgrad {
 namespace {
 
-// A count or index: a whole number in [0, limit).
-Eigen::Index ParseIndex(const JsonTree& node, const std::string& field, Eigen::Index limit) {
-  const double v = ParseJsonNumber(node, field);
-  if (!(v >= 0.0 && v < static_cast<double>(limit)) || v != std::floor(v)) {
-    throw std::invalid_argument(field + ": must be a whole number in [0, " +
-                                std::to_string(limit) + "), got " + node.data());
-  }
-  return static_cast<Eigen::Index>(v);
+// The largest state or action count a file may declare; the counts are also checked against
+// the sizes of "costs" and "features" before anything is allocated for them.
+constexpr long long kMaxCount = 100'000'000;
+
+Eigen::Index ParseCount(const JsonValue& value) {
+  const long long count = value.Index(kMaxCount + 1);
+  if (count < 1) value.Fail("must be >= 1, got 0");
+  return static_cast<Eigen::Index>(count);
 }
 
-MdpFile FromTree(const JsonTree& root) {
-  RequireKnownKeys(root, {"states", "actions", "gamma", "transitions", "costs", "start",
-                          "features", "theta"});
-  constexpr Eigen::Index kMaxCount = 100'000'000;
-  const Eigen::Index S = ParseIndex(RequireKey(root, "states"), "states", kMaxCount) ;
-  const Eigen::Index A = ParseIndex(RequireKey(root, "actions"), "actions", kMaxCount);
-  if (S < 1 || A < 1) throw std::invalid_argument("states and actions must be >= 1");
-
-  std::vector<std::vector<Eigen::Triplet<double>>> entries(A);
-  int index = 0;
-  for (const auto& [key, quad] : RequireKey(root, "transitions")) {
-    const std::string field = "transitions[" + std::to_string(index++) + "]";
-    const std::vector<double> q = ParseJsonArray(quad, field);
-    if (q.size() != 4) {
-      throw std::invalid_argument(field + ": must be [s, a, s', p], got " +
-                                  std::to_string(q.size()) + " numbers");
-    }
-    auto it = quad.begin();
-    const Eigen::Index s = ParseIndex((it++)->second, field + "[0]", S);
-    const Eigen::Index a = ParseIndex((it++)->second, field + "[1]", A);
-    const Eigen::Index next = ParseIndex((it++)->second, field + "[2]", S);
-    entries[a].emplace_back(s, next, q[3]);
+// The data's size must match the declared counts: a small file cannot make natgrad allocate
+// for a large MDP.
+void RequireRows(const JsonValue& value, Eigen::Index rows, const std::string& rule) {
+  const std::size_t got = value.ArraySize();
+  if (static_cast<Eigen::Index>(got) != rows) {
+    value.Fail("must have " + std::to_string(rows) + " rows (" + rule + "), got " +
+               std::to_string(got));
   }
+}
+
+std::vector<FiniteMdp::Transitions> ParseTransitions(const JsonValue& transitions,
+                                                     Eigen::Index S, Eigen::Index A) {
+  std::vector<std::vector<Eigen::Triplet<double>>> entries(static_cast<std::size_t>(A));
+  transitions.ForEachEntry([&](const JsonValue& quad) {
+    if (quad.ArraySize() != 4) {
+      quad.Fail("must be [s, a, s', p], got " + std::to_string(quad.ArraySize()) + " entries");
+    }
+    Eigen::Index s = 0, a = 0, next = 0;
+    double p = 0.0;
+    int position = 0;
+    quad.ForEachEntry([&](const JsonValue& v) {
+      switch (position++) {
+        case 0: s = v.Index(S); break;
+        case 1: a = v.Index(A); break;
+        case 2: next = v.Index(S); break;
+        default: p = v.Number();
+      }
+    });
+    entries[static_cast<std::size_t>(a)].emplace_back(s, next, p);
+  });
   std::vector<FiniteMdp::Transitions> P;
-  for (Eigen::Index a = 0; a < A; ++a) {
+  for (const auto& action_entries : entries) {
     FiniteMdp::Transitions M(S, S);
-    M.setFromTriplets(entries[a].begin(), entries[a].end());
+    M.setFromTriplets(action_entries.begin(), action_entries.end());
     P.push_back(std::move(M));
   }
-  const std::vector<double> start = ParseJsonArray(RequireKey(root, "start"), "start");
-  FiniteMdp mdp(std::move(P), ParseJsonMatrix(RequireKey(root, "costs"), "costs"),
+  return P;
+}
+
+MdpFile FromJson(const JsonValue& document) {
+  const JsonObject root = document.Object(
+      {"states", "actions", "gamma", "transitions", "costs", "start", "features", "theta"});
+  const Eigen::Index S = ParseCount(root.Require("states"));
+  const Eigen::Index A = ParseCount(root.Require("actions"));
+  const JsonValue costs = root.Require("costs"), features = root.Require("features");
+  RequireRows(costs, S, "one per state");
+  RequireRows(features, S * A, "S·A, one per state-action pair");
+
+  std::vector<FiniteMdp::Transitions> P = ParseTransitions(root.Require("transitions"), S, A);
+  const std::vector<double> start = root.Require("start").Numbers();
+  FiniteMdp mdp(std::move(P), costs.Matrix(),
                 Eigen::Map<const Eigen::VectorXd>(start.data(), start.size()),
-                ParseJsonNumber(RequireKey(root, "gamma"), "gamma"));
-  Eigen::MatrixXd features = ParseJsonMatrix(RequireKey(root, "features"), "features");
-  Eigen::VectorXd theta = Eigen::VectorXd::Zero(features.cols());
-  if (root.find("theta") != root.not_found()) {
-    const std::vector<double> t = ParseJsonArray(RequireKey(root, "theta"), "theta");
+                root.Require("gamma").Number());
+  Eigen::MatrixXd phi = features.Matrix();
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(phi.cols());
+  if (const auto given = root.Find("theta")) {
+    const std::vector<double> t = given->Numbers();
     theta = Eigen::Map<const Eigen::VectorXd>(t.data(), t.size());
   }
-  GibbsPolicy policy(S, A, std::move(features), std::move(theta));
+  GibbsPolicy policy(S, A, std::move(phi), std::move(theta));
   return {std::move(mdp), std::move(policy)};
 }
 
 }  // namespace
 
 MdpFile ParseMdpFile(std::istream& in, const std::string& source) {
-  return ParseJsonDocument(in, source, FromTree);
+  return ParseJson(ReadWholeStream(in, source), source, FromJson);
 }
 
-MdpFile ReadMdpFile(const std::string& path) { return ReadJsonFile(path, "MDP file", FromTree); }
+MdpFile ReadMdpFile(const std::string& path) {
+  return ParseJson(ReadWholeFile(path, "MDP file"), path, FromJson);
+}
 
 }  // namespace natgrad

@@ -8,27 +8,27 @@
 namespace natgrad {
 namespace {
 
-SystemFile FromTree(const JsonTree& root) {
-  RequireKnownKeys(root, {"A", "B", "Q", "R", "Sigma0", "SigmaT", "mu0", "gamma", "sigma_min"});
-  const std::vector<double> mu0 = ParseJsonArray(RequireKey(root, "mu0"), "mu0");
+SystemFile FromJson(const JsonValue& document) {
+  const JsonObject root =
+      document.Object({"A", "B", "Q", "R", "Sigma0", "SigmaT", "mu0", "gamma", "sigma_min"});
+  const std::vector<double> mu0 = root.Require("mu0").Numbers();
   return SystemFile{
-      LinearQuadraticSystem(ParseJsonMatrix(RequireKey(root, "A"), "A"),
-                            ParseJsonMatrix(RequireKey(root, "B"), "B"),
-                            ParseJsonMatrix(RequireKey(root, "Q"), "Q"),
-                            ParseJsonMatrix(RequireKey(root, "R"), "R"),
-                            ParseJsonMatrix(RequireKey(root, "Sigma0"), "Sigma0"),
-                            ParseJsonMatrix(RequireKey(root, "SigmaT"), "SigmaT"),
+      LinearQuadraticSystem(root.Require("A").Matrix(), root.Require("B").Matrix(),
+                            root.Require("Q").Matrix(), root.Require("R").Matrix(),
+                            root.Require("Sigma0").Matrix(), root.Require("SigmaT").Matrix(),
                             Eigen::Map<const Eigen::VectorXd>(mu0.data(), mu0.size()),
-                            ParseJsonNumber(RequireKey(root, "gamma"), "gamma")),
-      ParseJsonNumber(RequireKey(root, "sigma_min"), "sigma_min")};
+                            root.Require("gamma").Number()),
+      root.Require("sigma_min").Number()};
 }
 
 }  // namespace
 
 SystemFile ParseSystemFile(std::istream& in, const std::string& source) {
-  return ParseJsonDocument(in, source, FromTree);
+  return ParseJson(ReadWholeStream(in, source), source, FromJson);
 }
 
-SystemFile ReadSystemFile(const std::string& path) { return ReadJsonFile(path, "system file", FromTree); }
+SystemFile ReadSystemFile(const std::string& path) {
+  return ParseJson(ReadWholeFile(path, "system file"), path, FromJson);
+}
 
 }  // namespace natgrad

@@ -65,8 +65,17 @@ FiniteMdp::FiniteMdp(std::vector<Transitions> transitions, Eigen::MatrixXd costs
 GibbsPolicy::GibbsPolicy(Eigen::Index states, Eigen::Index actions, Eigen::MatrixXd features,
                          Eigen::VectorXd theta)
     : states_(states), actions_(actions), features_(std::move(features)), theta_(std::move(theta)) {
-  if (theta_.size() < 1) throw std::invalid_argument("theta must have >= 1 entry");
-  RequireShape("features", features_, states * actions, theta_.size());
+  if (features_.rows() != states * actions || features_.cols() < 1) {
+    throw std::invalid_argument("features must have S·A = " + std::to_string(states * actions) +
+                                " rows (row s·A + a is phi(s, a)) and >= 1 column, got " +
+                                std::to_string(features_.rows()) + "x" +
+                                std::to_string(features_.cols()));
+  }
+  if (theta_.size() != features_.cols()) {
+    throw std::invalid_argument("theta must have " + std::to_string(features_.cols()) +
+                                " entries, one per feature column, got " +
+                                std::to_string(theta_.size()));
+  }
   RequireFinite("features", features_);
   RequireFinite("theta", theta_);
 }

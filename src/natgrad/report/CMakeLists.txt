@@ -16,4 +16,4 @@ target_compile_features(natgrad_report PUBLIC cxx_std_20)
 target_include_directories(natgrad_report PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(natgrad_report PUBLIC natgrad::arm
-                      PRIVATE OpenMP::OpenMP_CXX Boost::headers natgrad_warnings)
+                      PRIVATE OpenMP::OpenMP_CXX pugixml::pugixml natgrad_warnings)

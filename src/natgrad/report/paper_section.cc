@@ -2,10 +2,10 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <string_view>
 #include <tuple>
 
-#include <boost/property_tree/ptree.hpp>
-#include <boost/property_tree/xml_parser.hpp>
+#include <pugixml.hpp>
 
 namespace natgrad::report {
 namespace {
@@ -25,22 +25,25 @@ std::string Number(const std::map<std::string, double>& h, const std::string& ke
 }  // namespace
 
 SuiteResults ReadCtestJunit(const std::string& path) {
-  boost::property_tree::ptree tree;
-  try {
-    boost::property_tree::read_xml(path, tree);
-  } catch (const std::exception& e) {
-    throw std::invalid_argument("--tests " + path +
-                                ": cannot read a CTest JUnit file: " + e.what());
+  // pugixml's parser is iterative: no nesting depth can exhaust the stack.
+  pugi::xml_document document;
+  const pugi::xml_parse_result parsed = document.load_file(path.c_str());
+  if (!parsed) {
+    throw std::invalid_argument(path + ": cannot read a CTest JUnit file: " +
+                                parsed.description() +
+                                (parsed.status == pugi::status_file_not_found ||
+                                         parsed.status == pugi::status_io_error
+                                     ? std::string()
+                                     : " at byte " + std::to_string(parsed.offset)));
   }
-  const auto suite = tree.get_child_optional("testsuite");
-  if (!suite) throw std::invalid_argument("--tests " + path + ": no <testsuite> element");
+  const pugi::xml_node suite = document.child("testsuite");
+  if (!suite) throw std::invalid_argument(path + ": no <testsuite> element at the top");
   SuiteResults r;
-  r.seconds = suite->get<double>("<xmlattr>.time", 0.0);
-  for (const auto& [tag, node] : *suite) {
-    if (tag != "testcase") continue;
+  r.seconds = suite.attribute("time").as_double(0.0);
+  for (const pugi::xml_node test : suite.children("testcase")) {
     ++r.tests;
-    const bool ok = node.get<std::string>("<xmlattr>.status", "") == "run" &&
-                    !node.get_child_optional("failure");
+    const bool ok = std::string_view(test.attribute("status").value()) == "run" &&
+                    !test.child("failure");
     r.passed += ok ? 1 : 0;
     r.failed += ok ? 0 : 1;
   }
