@@ -58,7 +58,10 @@ add_test(NAME cli_exit_codes
 add_test(NAME installed_package_consumer
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tests/install_consumer_test.sh"
                  "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/docs/examples/consumer")
-set_tests_properties(cli_exit_codes installed_package_consumer PROPERTIES LABELS fast)
+add_test(NAME interrupted_runs
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tests/interrupt_test.sh" "$<TARGET_FILE:natgrad>")
+set_tests_properties(cli_exit_codes installed_package_consumer interrupted_runs
+                     PROPERTIES LABELS fast)
 add_test(NAME report_in_browser
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tests/report_browser_test.sh" "$<TARGET_FILE:natgrad>")
 set_tests_properties(report_in_browser PROPERTIES LABELS "fast;browser")

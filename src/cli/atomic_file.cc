@@ -1,27 +1,99 @@
 #include "atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
+#include <filesystem>
+#include <optional>
+#include <random>
 #include <stdexcept>
 
+#include "natgrad/io/interrupt_cleanup.h"
+
 namespace natgrad::cli {
+namespace {
+
+[[noreturn]] void Fail(const std::string& path, const std::string& reason) {
+  throw std::invalid_argument(path + ": cannot write the output file: " + reason);
+}
+
+// "<dir>/.<name>.<16 random hex digits>", from the OS's entropy: not guessable in advance.
+std::string FreshName(const std::filesystem::path& target) {
+  static std::random_device entropy;
+  char suffix[17];
+  std::snprintf(suffix, sizeof suffix, "%08x%08x", entropy(), entropy());
+  std::string name(1, '.');  // built by appending: GCC 12 warns falsely on "." + string
+  name += target.filename().string();
+  name += '.';
+  return (target.parent_path() / (name += suffix)).string();
+}
+
+struct Descriptor {
+  int fd = -1;
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+void WriteAll(int fd, const std::string& contents, const std::string& path) {
+  std::size_t written = 0;
+  while (written < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) Fail(path, std::strerror(errno));
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) Fail(path, std::strerror(errno));
+}
+
+}  // namespace
 
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << contents;
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw std::invalid_argument(path + ": cannot write the output file");
+  const std::filesystem::path target = std::filesystem::absolute(path);
+  const std::string directory = target.parent_path().string();
+  const mode_t mode = [] {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    return static_cast<mode_t>(0666 & ~mask);
+  }();
+
+  Descriptor file;
+  file.fd = ::open(directory.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, mode);
+  const bool unnamed = file.fd >= 0;
+  std::string temporary;
+  std::optional<ScopedCleanupPath> cleanup;
+  if (!unnamed) {
+    if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL) {
+      Fail(path, directory + ": " + std::strerror(errno));
     }
+    do {
+      temporary = FreshName(target);
+      file.fd = ::open(temporary.c_str(), O_CREAT | O_EXCL | O_NOFOLLOW | O_WRONLY | O_CLOEXEC,
+                       mode);
+    } while (file.fd < 0 && errno == EEXIST);
+    if (file.fd < 0) Fail(path, std::strerror(errno));
+    cleanup.emplace(temporary);
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw std::invalid_argument(path + ": cannot write the output file");
+  try {
+    WriteAll(file.fd, contents, path);
+    if (unnamed) {
+      const std::string self = "/proc/self/fd/" + std::to_string(file.fd);
+      int linked;
+      do {
+        temporary = FreshName(target);
+        linked = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temporary.c_str(), AT_SYMLINK_FOLLOW);
+      } while (linked != 0 && errno == EEXIST);
+      if (linked != 0) Fail(path, std::strerror(errno));
+      cleanup.emplace(temporary);
+    }
+    if (std::rename(temporary.c_str(), target.c_str()) != 0) Fail(path, std::strerror(errno));
+  } catch (...) {
+    if (!temporary.empty()) ::unlink(temporary.c_str());
+    throw;
   }
 }
 

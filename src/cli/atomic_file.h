@@ -1,5 +1,9 @@
-// Writes a whole file or nothing: the text goes to FILE.tmp.<pid>, which is then renamed over
-// FILE, so an interrupted run never leaves a half-written FILE.
+// Writes a whole file or nothing. The text goes into an unnamed file in FILE's directory
+// (O_TMPFILE), which gets a fresh, unguessable name only once it is complete (linkat, which
+// never follows or replaces an existing entry) and is then renamed over FILE. An interrupted
+// or killed run therefore leaves FILE as it was, and no planted symlink can redirect the
+// write. On file systems without O_TMPFILE the temporary is created with O_EXCL|O_NOFOLLOW
+// under a random name and removed on interrupt (natgrad/io/interrupt_cleanup.h).
 #ifndef NATGRAD_CLI_ATOMIC_FILE_H_
 #define NATGRAD_CLI_ATOMIC_FILE_H_
 
@@ -7,7 +11,7 @@
 
 namespace natgrad::cli {
 
-// @throws std::invalid_argument naming the path if it cannot be written.
+// @throws std::invalid_argument "<path>: cannot write the output file: <reason>".
 void WriteFileAtomically(const std::string& path, const std::string& contents);
 
 }  // namespace natgrad::cli

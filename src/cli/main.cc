@@ -1,5 +1,6 @@
 // The natgrad command-line program: parses, calls the library, prints (docs/cli.md).
-// Exit codes: 0 success, 2 bad arguments or input, 1 an unexpected internal error.
+// Exit codes: 0 success, 2 bad arguments or input, 1 an unexpected internal error,
+// 128 + N when ended by signal N (SIGINT, SIGTERM, SIGHUP), with nothing written.
 #include <exception>
 #include <iostream>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "interrupt_watcher.h"
 #include "learn_arm_command.h"
 #include "learn_command.h"
 #include "reference_lq_command.h"
@@ -69,6 +71,7 @@ int Run(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  natgrad::cli::WatchForInterrupts();
   try {
     return Run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const std::invalid_argument& e) {

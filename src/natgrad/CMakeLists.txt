@@ -24,7 +24,8 @@ add_library(natgrad_core
   io/json_writer.cc
   io/json_reader.cc
   io/system_file.cc
-  io/mdp_file.cc)
+  io/mdp_file.cc
+  io/interrupt_cleanup.cc)
 add_library(natgrad::core ALIAS natgrad_core)
 set_target_properties(natgrad_core PROPERTIES EXPORT_NAME core)
 target_compile_features(natgrad_core PUBLIC cxx_std_20)

@@ -17,6 +17,7 @@
 #include <simdjson.h>
 
 #include "natgrad/report/paper_section.h"
+#include "natgrad/report/report_directory.h"
 
 namespace natgrad::report {
 namespace {
@@ -35,6 +36,14 @@ std::string Read(const fs::path& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// No staging directory of `dir` is left in its parent.
+void ExpectNothingBeside(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir.parent_path())) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_NE(name.rfind("." + dir.filename().string() + ".staging-", 0), 0u) << name;
+  }
 }
 
 ReportResult Quick(const fs::path& dir) {
@@ -74,12 +83,41 @@ TEST(Report, ARerunReplacesTheOldReportAndLeavesNothingBesideIt) {
   std::ofstream(dir / "stale.txt") << "from an older report";
   Quick(dir);
   EXPECT_FALSE(fs::exists(dir / "stale.txt"));
-  for (const auto& entry : fs::directory_iterator(dir.parent_path())) {
-    const std::string name = entry.path().filename().string();
-    EXPECT_EQ(name.find(dir.filename().string() + ".tmp"), std::string::npos) << name;
-    EXPECT_EQ(name.find(dir.filename().string() + ".old"), std::string::npos) << name;
-  }
+  ExpectNothingBeside(dir);
   fs::remove_all(dir);
+}
+
+TEST(Report, AFailedRunKeepsTheOldReportAndLeavesNoStaging) {
+  const fs::path dir = Scratch("failed");
+  Quick(dir);
+  const std::string before = Read(dir / "index.html");
+  // A gnuplot that answers --version but fails on every figure.
+  const fs::path broken = Scratch("broken_gnuplot");
+  std::ofstream(broken) << "#!/bin/sh\n[ \"$1\" = --version ] && exit 0\necho 'error' && exit 1\n";
+  fs::permissions(broken, fs::perms::owner_all);
+  ASSERT_EQ(setenv("NATGRAD_GNUPLOT", broken.c_str(), 1), 0);
+  EXPECT_THROW(Quick(dir), std::runtime_error);
+  unsetenv("NATGRAD_GNUPLOT");
+  EXPECT_EQ(Read(dir / "index.html"), before);
+  ExpectNothingBeside(dir);
+  fs::remove_all(dir);
+  fs::remove(broken);
+}
+
+TEST(Report, ReplacesOnlyAReportOrAnEmptyDirectory) {
+  const fs::path file = Scratch("a_file"), notes = Scratch("notes"), empty = Scratch("empty");
+  std::ofstream(file) << "x";
+  fs::create_directory(notes);
+  std::ofstream(notes / "thesis.txt") << "chapter 1";
+  fs::create_directory(empty);
+  EXPECT_THROW(Quick(file), std::invalid_argument);
+  EXPECT_THROW(Quick(notes), std::invalid_argument);
+  EXPECT_EQ(Read(file), "x");
+  EXPECT_EQ(Read(notes / "thesis.txt"), "chapter 1");
+  Quick(empty);
+  EXPECT_TRUE(fs::exists(empty / kReportMarker));
+  for (const fs::path& p : {file, notes, empty}) ExpectNothingBeside(p);
+  for (const fs::path& p : {file, notes, empty}) fs::remove_all(p);
 }
 
 TEST(Report, OneSeedGivesTheSameDataWhateverTheThreadCount) {
@@ -122,7 +160,7 @@ TEST(Report, ABadJunitFileLeavesNoReportAndNoStagingBehind) {
   o.tests_junit = "/nonexistent/junit.xml";
   EXPECT_THROW(WriteReport(o, progress, false), std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir));
-  EXPECT_FALSE(fs::exists(dir.string() + ".tmp." + std::to_string(getpid())));
+  ExpectNothingBeside(dir);
 }
 
 TEST(Report, RefusesADirectoryItCannotCreate) {

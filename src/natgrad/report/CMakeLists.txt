@@ -9,6 +9,8 @@ add_library(natgrad_report
   paper_section.cc
   html_page.cc
   gnuplot.cc
+  child_process.cc
+  report_directory.cc
   report.cc)
 add_library(natgrad::report ALIAS natgrad_report)
 set_target_properties(natgrad_report PROPERTIES EXPORT_NAME report)

@@ -1,30 +1,31 @@
 #include "natgrad/report/gnuplot.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "natgrad/report/child_process.h"
+
 namespace natgrad::report {
 namespace {
+
+// A figure takes gnuplot about 0.1 s here; a minute means it hangs.
+constexpr std::chrono::seconds kFigureTimeLimit{60};
 
 std::string Program() {
   const char* program = std::getenv("NATGRAD_GNUPLOT");
   return program && *program ? program : "gnuplot";
 }
 
-// A single-quoted shell word.
-std::string Quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 }  // namespace
 
 bool GnuplotAvailable() {
-  return std::system((Quoted(Program()) + " --version > /dev/null 2>&1").c_str()) == 0;
+  const ChildOutcome run =
+      RunChild({Program(), "--version"}, ".", "/dev/null", std::chrono::seconds(10));
+  return run.started && run.exit_status == 0;
 }
 
 void DrawFigure(const std::filesystem::path& directory, const Figure& figure) {
@@ -35,15 +36,17 @@ void DrawFigure(const std::filesystem::path& directory, const Figure& figure) {
       "set output '" + figure.name + ".png'\nreplot\nunset output\n";
   std::ofstream(directory / (figure.name + ".gp")) << script;
   const std::filesystem::path log = directory / (figure.name + ".log");
-  const std::string command = "cd " + Quoted(directory.string()) + " && " + Quoted(Program()) +
-                              " " + Quoted(figure.name + ".gp") + " > " +
-                              Quoted(log.string()) + " 2>&1";
-  const int status = std::system(command.c_str());
+  const ChildOutcome run =
+      RunChild({Program(), figure.name + ".gp"}, directory, log, kFigureTimeLimit);
   std::ifstream messages(log);
   std::stringstream text;
   text << messages.rdbuf();
-  if (status != 0 || text.str().find("rror") != std::string::npos) {
-    throw std::runtime_error("gnuplot failed on " + figure.name + ".gp: " + text.str());
+  if (!run.started || run.exit_status != 0 || text.str().find("rror") != std::string::npos) {
+    throw std::runtime_error(
+        "gnuplot " + std::string(!run.started ? "could not be started"
+                                 : run.timed_out ? "was stopped after 60 s"
+                                                 : "failed") +
+        " on " + figure.name + ".gp: " + text.str());
   }
   std::filesystem::remove(log);
 }

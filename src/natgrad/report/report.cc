@@ -1,7 +1,5 @@
 #include "natgrad/report/report.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +18,7 @@
 #include "natgrad/report/landscape_section.h"
 #include "natgrad/report/nac_diagnostics_section.h"
 #include "natgrad/report/paper_section.h"
+#include "natgrad/report/report_directory.h"
 
 namespace natgrad::report {
 namespace {
@@ -127,28 +126,12 @@ ReportResult WriteReport(const ReportOptions& o, std::ostream& progress, bool te
   std::optional<SuiteResults> suite, statistical;
   if (!o.tests_junit.empty()) suite = ReadCtestJunit(o.tests_junit);
   if (!o.statistical_junit.empty()) statistical = ReadCtestJunit(o.statistical_junit);
-  const fs::path target = fs::absolute(o.out_dir);
-  const fs::path staging = target.string() + ".tmp." + std::to_string(getpid());
-  std::error_code error;
-  fs::remove_all(staging, error);
-  if (!fs::create_directories(staging, error) || error) {
-    throw std::invalid_argument("--out " + o.out_dir + ": cannot create " + staging.string() +
-                                ": " + error.message());
-  }
-  try {
-    ReportResult result = WriteInto(staging, o, suite, statistical, progress, terminal);
-    const fs::path old = target.string() + ".old." + std::to_string(getpid());
-    if (fs::exists(target)) fs::rename(target, old);
-    fs::rename(staging, target);
-    fs::remove_all(old, error);
-    result.directory = target.string();
-    result.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
-  } catch (...) {
-    fs::remove_all(staging, error);  // nothing half-written is left behind
-    throw;
-  }
+  StagedReportDirectory directory(o.out_dir);
+  ReportResult result = WriteInto(directory.staging(), o, suite, statistical, progress, terminal);
+  directory.Commit();
+  result.directory = fs::absolute(o.out_dir).lexically_normal().string();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
 }
 
 }  // namespace natgrad::report

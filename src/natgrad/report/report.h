@@ -1,9 +1,10 @@
 // `natgrad report`: one run writes the whole convergence report (docs/report.md) into a
 // directory: index.html, every figure as SVG and PNG (gnuplot), every plotted series as CSV,
 // the gnuplot scripts, and summary.json with the headline numbers. Atomic: everything is
-// written into DIR.tmp.<pid>, which then replaces DIR, so an interrupted run leaves no
-// half-written report and a re-run replaces the old one. Without gnuplot, CSV and JSON are
-// still written and index.html says that plots were skipped.
+// written into a staging directory that then takes DIR's place in one step
+// (report_directory.h), so an interrupted run leaves no half-written report and a re-run
+// replaces the old one; DIR is replaced only if it is a report (or empty). Without gnuplot,
+// CSV and JSON are still written and index.html says that plots were skipped.
 #ifndef NATGRAD_REPORT_REPORT_H_
 #define NATGRAD_REPORT_REPORT_H_
 
@@ -22,7 +23,8 @@ struct ReportResult {
 };
 
 // Progress goes to `progress`: a bar redrawn in place when `terminal`, plain lines otherwise.
-// @throws std::invalid_argument if the directory cannot be written or the JUnit file is bad;
+// @throws std::invalid_argument if the directory exists and is not a report, cannot be
+//   written, or a JUnit file is bad;
 //   std::runtime_error if gnuplot fails on a figure.
 ReportResult WriteReport(const ReportOptions& options, std::ostream& progress, bool terminal);
 
