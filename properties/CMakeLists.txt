@@ -5,6 +5,7 @@ find_package(rapidcheck REQUIRED)
 set(NATGRAD_RC_PARAMS "seed=20261214 max_success=200")
 
 foreach(property closed_form_gradient stein_equation fisher compatibility estimator consistency
+                 cost_scaling
                  dmp enac_statistics mdp mdp_statistics)
   add_executable(${property}_property ${property}_property.cc support/main.cc)
   target_link_libraries(${property}_property

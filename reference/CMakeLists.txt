@@ -7,7 +7,8 @@ add_library(natgrad_reference
   natgrad/reference/finite_mdp_reference.cc
   natgrad/reference/sparse_lu.cc
   natgrad/reference/open_loop_lq_reference.cc
-  natgrad/reference/episodic_mdp_reference.cc)
+  natgrad/reference/episodic_mdp_reference.cc
+  natgrad/reference/fisher_solve.cc)
 add_library(natgrad::reference ALIAS natgrad_reference)
 set_target_properties(natgrad_reference PROPERTIES EXPORT_NAME reference)
 target_compile_features(natgrad_reference PUBLIC cxx_std_20)

@@ -99,6 +99,14 @@ sed 's/\[1, 0, 1, 1.0\]/[1, 0, 1, 0.5]/' "$mdp" >"$bad/rows.json"
 expect 2 'rows.json: transitions\[0\] row 1 must sum to 1, sums to 0.5' reference mdp --model "$bad/rows.json"
 sed 's/"features": \[\[0, 0\], \[1, 0\], \[0, 0\], \[0, 1\]\]/"features": [[1, 0], [0, 1], [1, 0], [0, 1]]/' "$mdp" >"$bad/singular.json"
 expect 2 'Fisher matrix is singular' reference mdp --model "$bad/singular.json"
+expect 2 'run 0 diverged after 15 trials .*the step size 1e\+308 is too large' learn arm --method enac --step 1e308 --runs 1 --trials 30
+python3 -c "
+import json; s = json.load(open('$source_dir/docs/examples/cartpole.json'))
+s['Q'] = [[1e6 * x for x in row] for row in s['Q']]; s['R'] = [[1e6 * s['R'][0][0]]]
+print(json.dumps(s))" >"$bad/costly.json"
+expect 0 'K_opt:$' reference lq --system "$bad/costly.json" --theta 10,15,-90,-25,0
+expect 0 '"K_opt": \[\[0.28994' reference lq --system "$bad/costly.json" --theta 10,15,-90,-25,0 --json
+expect 2 'Fisher matrix has underflowed .*deterministic to double precision at this theta' reference mdp --model "$mdp" --theta 1e300,-1e300
 sed 's/"gamma"/"gama"/' "$mdp" >"$bad/key.json"
 expect 2 'key.json: gama: unknown key' reference mdp --model "$bad/key.json"
 out_dir=$(mktemp -d)

@@ -31,6 +31,12 @@ TEST(CartPoleExperiment, InitialPoliciesFollowThePapersDrawAndAreStable) {
   EXPECT_EQ(DrawPaperInitialPolicies(system, 50, 3)[17].Theta(), policies[17].Theta());
 }
 
+TEST(CartPoleExperiment, DrawsAsManyInitialPoliciesAsTheCommandLineAllows) {
+  // Provenance: a fixed cap of 10⁶ draws refused every count above ≈ 32 600 at γ = 0.95
+  // (3.3 % of the draws are stable); the cap now grows with the count.
+  EXPECT_EQ(DrawPaperInitialPolicies(CartPole(0.95), 33'000, 1).size(), 33'000u);
+}
+
 TEST(TrueGradientLearner, NaturalGradientReachesTheRiccatiOptimum) {
   // Provenance: the centre policy at γ = 0.99, NAC's step rule, 2 000 updates.
   const LinearQuadraticSystem system = CartPole(0.99);

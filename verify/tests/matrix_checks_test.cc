@@ -36,6 +36,22 @@ TEST(MatrixChecks, NameTheFieldAndTheRule) {
             std::string::npos);
 }
 
+TEST(MatrixChecks, DefinitenessIsJudgedRelativeToTheMatrixsOwnScale) {
+  // A matrix and its multiples pass or fail together, over 48 decades.
+  const Eigen::Matrix2d spd = (Eigen::Matrix2d() << 2, 1, 1, 2).finished();
+  const Eigen::Matrix2d near_singular = Eigen::Vector2d(1, 1e-13).asDiagonal();
+  for (const double scale : {1e-24, 1e-14, 1e-10, 1.0, 1e10, 1e24}) {
+    EXPECT_EQ(MessageOf(&RequirePositiveDefinite, scale * spd), "") << scale;
+    EXPECT_EQ(MessageOf(&RequirePositiveSemidefinite, scale * spd), "") << scale;
+    EXPECT_NE(MessageOf(&RequirePositiveDefinite, scale * near_singular), "") << scale;
+    EXPECT_NE(MessageOf(&RequireSymmetric, scale * (Eigen::Matrix2d() << 1, 1e-6, 0, 1).finished()),
+              "")
+        << scale;
+  }
+  EXPECT_NE(MessageOf(&RequirePositiveDefinite, Eigen::Matrix2d::Zero()), "");
+  EXPECT_EQ(MessageOf(&RequirePositiveSemidefinite, Eigen::Matrix2d::Zero()), "");
+}
+
 TEST(MatrixChecks, ShapeMessageGivesBothShapes) {
   try {
     RequireShape("B", Eigen::MatrixXd::Zero(3, 1), 4, 1);

@@ -82,6 +82,32 @@ TEST(DiscountedRiccati, OptimalGainIsAStationaryPointOfTheClosedFormCost) {
   }
 }
 
+TEST(DiscountedRiccati, IsInvariantToTheScaleOfTheInput) {
+  // Provenance: an input that acts 1e8 times more strongly, u' = u/b with R' = b²R, is the
+  // same problem: K*' = K*/b and P' = P. Before pencil balancing and Newton refinement,
+  // B = [0; 1e8] gave a K* 4 % off with residual 0.0077 (and 0.14 here).
+  Eigen::Matrix2d A;
+  A << 1, 0.1, 0, 1;
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  const auto system = [&](double b, double r) {
+    return LinearQuadraticSystem(A, Eigen::Vector2d(0, b), I, Eigen::MatrixXd::Constant(1, 1, r),
+                                 0.1 * I, 0.01 * I, Eigen::Vector2d::Zero(), 0.95);
+  };
+  const RiccatiSolution unit = SolveDiscountedRiccati(system(1.0, 1.0));
+  for (const double b : {1e-6, 1e4, 1e8}) {
+    const RiccatiSolution strong = SolveDiscountedRiccati(system(b, b * b));
+    EXPECT_LT(strong.relative_residual, kResidualTolerance) << "b = " << b;
+    EXPECT_MATRICES_NEAR(b * strong.K, unit.K, kResidualTolerance * 1e3);
+    EXPECT_MATRICES_NEAR(strong.P, unit.P, kResidualTolerance * 1e3);
+  }
+  // R = 1 with B = [0; 1e8] is B = [0; 1] with R = 1e-16; value iteration agrees on P.
+  const RiccatiSolution strong = SolveDiscountedRiccati(system(1e8, 1.0));
+  const RiccatiSolution cheap = SolveDiscountedRiccati(system(1.0, 1e-16));
+  EXPECT_LT(strong.relative_residual, kResidualTolerance);
+  EXPECT_MATRICES_NEAR(1e8 * strong.K, cheap.K, 1e-9);
+  EXPECT_MATRICES_NEAR(strong.P, ValueIteration(system(1e8, 1.0)), kValueIterationTolerance);
+}
+
 TEST(DiscountedRiccati, RefusesAnUnstabilisableSystem) {
   // x₂ grows by 2 per step and no input reaches it: no stabilising solution for γ = 0.9.
   Eigen::Matrix2d A;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Cholesky>
+#include "natgrad/reference/fisher_solve.h"
 
 namespace natgrad::reference {
 
@@ -54,12 +54,7 @@ EpisodicMdpReference::EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPoli
 }
 
 Eigen::VectorXd EpisodicMdpReference::EpisodicNacLimit() const {
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(episodic_fisher_);
-  const Eigen::VectorXd D = ldlt.vectorD();
-  if (ldlt.info() != Eigen::Success || !(D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff())) {
-    throw std::invalid_argument("episodic MDP: the weighted Fisher matrix is singular");
-  }
-  return ldlt.solve(episodic_gradient_);
+  return SolveFisherSystem(episodic_fisher_, episodic_gradient_, "episodic MDP (weighted)");
 }
 
 }  // namespace natgrad::reference

@@ -3,8 +3,8 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Cholesky>
 
+#include "natgrad/reference/fisher_solve.h"
 #include "natgrad/reference/sparse_lu.h"
 
 namespace natgrad::reference {
@@ -44,13 +44,7 @@ FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& 
 }
 
 Eigen::VectorXd FiniteMdpReference::NaturalGradient() const {
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(fisher_);
-  const Eigen::VectorXd D = ldlt.vectorD();
-  if (ldlt.info() != Eigen::Success || !(D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff())) {
-    throw std::invalid_argument("finite MDP: the Fisher matrix is singular (a feature does not "
-                                "vary across the actions of the visited states)");
-  }
-  return ldlt.solve(gradient_);
+  return SolveFisherSystem(fisher_, gradient_, "finite MDP");
 }
 
 }  // namespace natgrad::reference

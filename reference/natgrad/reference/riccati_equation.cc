@@ -20,10 +20,16 @@ void dgges_(const char* jobvsl, const char* jobvsr, const char* sort, LapackSele
             double* alphar, double* alphai, double* beta, double* vsl, const int* ldvsl,
             double* vsr, const int* ldvsr, double* work, const int* lwork, int* bwork,
             int* info, std::size_t, std::size_t, std::size_t);
+// LAPACK: balancing of a matrix pencil by diagonal row and column scalings.
+void dggbal_(const char* job, const int* n, double* a, const int* lda, double* b, const int* ldb,
+             int* ilo, int* ihi, double* lscale, double* rscale, double* work, int* info,
+             std::size_t);
 }
 
 namespace natgrad::reference {
 namespace {
+
+constexpr int kMaxNewtonSteps = 8;
 
 // Selects the generalised eigenvalues λ = (αr + iαi)/β inside the unit circle.
 int InsideUnitCircle(const double* alphar, const double* alphai, const double* beta) {
@@ -37,22 +43,37 @@ Eigen::MatrixXd GreedyGain(const LinearQuadraticSystem& s, const Eigen::MatrixXd
   return -g * H.ldlt().solve(s.B().transpose() * P * s.A());
 }
 
+// The nearest power of two to x > 0: scaling by it is exact.
+double PowerOfTwoNear(double x) { return std::exp2(std::round(std::log2(x))); }
+
 Eigen::MatrixXd SchurSolution(const LinearQuadraticSystem& s) {
   const int n = static_cast<int>(s.state_dim());
   const double root_gamma = std::sqrt(s.gamma());
   const Eigen::MatrixXd Ahat = root_gamma * s.A();
   const Eigen::MatrixXd Bhat = root_gamma * s.B();
   const Eigen::MatrixXd G = Bhat * s.R().ldlt().solve(Bhat.transpose());
+  // Cost balancing: P(Q/α, R/α) = P(Q, R)/α, so solve with ‖Q/α‖ = ‖αG‖; the solution is
+  // then the same whatever common scale the costs come in.
+  const double alpha = s.Q().norm() > 0.0 && G.norm() > 0.0
+                           ? PowerOfTwoNear(std::sqrt(s.Q().norm() / G.norm()))
+                           : 1.0;
 
   const int two_n = 2 * n;
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(two_n, two_n);
   Eigen::MatrixXd L = Eigen::MatrixXd::Zero(two_n, two_n);
   M.topLeftCorner(n, n) = Ahat;
-  M.bottomLeftCorner(n, n) = -s.Q();
+  M.bottomLeftCorner(n, n) = -s.Q() / alpha;
   M.bottomRightCorner(n, n).setIdentity();
   L.topLeftCorner(n, n).setIdentity();
-  L.topRightCorner(n, n) = G;
+  L.topRightCorner(n, n) = alpha * G;
   L.bottomRightCorner(n, n) = Ahat.transpose();
+
+  // Pencil balancing (Ward 1981): diagonal D_l, D_r with D_l(M − λL)D_r of even row and
+  // column norms; the right deflating subspace of the original is D_r times the balanced one.
+  int ilo = 0, ihi = 0, info_balance = 0;
+  std::vector<double> lscale(two_n), rscale(two_n), balance_work(6 * two_n);
+  dggbal_("S", &two_n, M.data(), &two_n, L.data(), &two_n, &ilo, &ihi, lscale.data(),
+          rscale.data(), balance_work.data(), &info_balance, 1);
 
   int sdim = 0, info = 0, lwork = -1;
   std::vector<double> alphar(two_n), alphai(two_n), beta(two_n);
@@ -78,15 +99,17 @@ Eigen::MatrixXd SchurSolution(const LinearQuadraticSystem& s) {
         "pencil has " + std::to_string(sdim) + " eigenvalues inside the unit circle, needs " +
         std::to_string(n) + " (an unstabilisable or undetectable mode on or outside it)");
   }
-  const Eigen::MatrixXd U1 = VSR.topLeftCorner(n, n);
-  const Eigen::MatrixXd U2 = VSR.bottomLeftCorner(n, n);
+  const Eigen::MatrixXd U = Eigen::Map<const Eigen::VectorXd>(rscale.data(), two_n).asDiagonal() *
+                            VSR.leftCols(n);
+  const Eigen::MatrixXd U1 = U.topRows(n);
+  const Eigen::MatrixXd U2 = U.bottomRows(n);
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(U1.transpose());
   if (!lu.isInvertible()) {
     throw std::invalid_argument("Riccati: the stable deflating subspace is not a graph "
                                 "(U1 singular), no stabilising solution");
   }
   // P = U₂U₁⁻¹, i.e. U₁ᵀPᵀ = U₂ᵀ.
-  const Eigen::MatrixXd P = lu.solve(U2.transpose()).transpose();
+  const Eigen::MatrixXd P = alpha * lu.solve(U2.transpose()).transpose();
   return 0.5 * (P + P.transpose());
 }
 
@@ -102,16 +125,37 @@ Eigen::MatrixXd DiscountedRiccatiResidual(const LinearQuadraticSystem& s,
 }
 
 RiccatiSolution SolveDiscountedRiccati(const LinearQuadraticSystem& s) {
-  Eigen::MatrixXd K = GreedyGain(s, SchurSolution(s));
-  // Hewer step: P = value matrix of K, from (√γ(A + BK))ᵀ P (√γ(A + BK)) + Q + KᵀRK = P.
-  const Eigen::MatrixXd closed_loop = std::sqrt(s.gamma()) * (s.A() + s.B() * K);
-  const Eigen::MatrixXd stage = s.Q() + K.transpose() * s.R() * K;
-  SteinSolution value = SolveStein(closed_loop.transpose(), 0.5 * (stage + stage.transpose()));
-  K = GreedyGain(s, value.X);
-  const double radius = SpectralRadius(std::sqrt(s.gamma()) * (s.A() + s.B() * K));
-  const double residual =
-      DiscountedRiccatiResidual(s, value.X).norm() / std::max(value.X.norm(), 1e-300);
-  return {std::move(value.X), std::move(K), radius, residual};
+  const double root_gamma = std::sqrt(s.gamma());
+  const auto relative_residual = [&s](const Eigen::MatrixXd& P) {
+    return DiscountedRiccatiResidual(s, P).norm() / std::max(P.norm(), 1e-300);
+  };
+  Eigen::MatrixXd P = SchurSolution(s);
+  Eigen::MatrixXd K = GreedyGain(s, P);
+  double residual = relative_residual(P);
+  // Newton's method on the Riccati equation (Hewer 1971; Kleinman): P ← the value matrix of
+  // the greedy gain of P, a Stein solve for its closed loop. Quadratic from the Schur
+  // solution; stopped when the residual stops falling.
+  for (int step = 0; step < kMaxNewtonSteps; ++step) {
+    const Eigen::MatrixXd closed_loop = root_gamma * (s.A() + s.B() * K);
+    if (!(SpectralRadius(closed_loop) < 1.0)) break;  // Hewer needs a stabilising gain
+    const Eigen::MatrixXd stage = s.Q() + K.transpose() * s.R() * K;
+    Eigen::MatrixXd next =
+        SolveStein(closed_loop.transpose(), 0.5 * (stage + stage.transpose())).X;
+    const double next_residual = relative_residual(next);
+    if (!(next_residual < residual)) break;
+    P = std::move(next);
+    K = GreedyGain(s, P);
+    residual = next_residual;
+  }
+  if (!(residual <= kMaxRelativeResidual)) {
+    throw std::invalid_argument(
+        "Riccati: the best solution found has relative residual " + std::to_string(residual) +
+        " > " + std::to_string(kMaxRelativeResidual) +
+        " (the problem is too ill-conditioned for double precision; rescale its states or "
+        "inputs)");
+  }
+  const double radius = SpectralRadius(root_gamma * (s.A() + s.B() * K));
+  return {std::move(P), std::move(K), radius, residual};
 }
 
 }  // namespace natgrad::reference

@@ -5,8 +5,11 @@
 // i.e. the undiscounted equation for (√γA, √γB). Solved by the generalised Schur method
 // (Pappas, Laub & Sandell 1980; Van Dooren 1981): LAPACK's dgges orders the stable deflating
 // subspace [U₁; U₂] of the pencil M − λL, M = [Â 0; −Q I], L = [I G; 0 Âᵀ], G = B̂R⁻¹B̂ᵀ,
-// and P = U₂U₁⁻¹. One Hewer (Newton–Kleinman) step, a Stein solve for the closed loop of K*,
-// then polishes P to round-off. O(n³); A need not be invertible.
+// and P = U₂U₁⁻¹. Scale-invariant: the costs are balanced first (Q/α and αG of equal norm, α a
+// power of two, since P(Q/α, R/α) = P/α) and the pencil by LAPACK's dggbal (diagonal row and
+// column scalings, which handle states and inputs of very different scales). Newton (Hewer)
+// steps, each a Stein solve for the closed loop of the current gain, then polish P to
+// round-off. O(n³); A need not be invertible.
 #ifndef NATGRAD_REFERENCE_RICCATI_EQUATION_H_
 #define NATGRAD_REFERENCE_RICCATI_EQUATION_H_
 
@@ -15,6 +18,10 @@
 #include "natgrad/model/linear_quadratic_system.h"
 
 namespace natgrad::reference {
+
+// A solution is returned only if its relative residual ‖Ric(P) − P‖_F/‖P‖_F is at most this:
+// an answer less accurate than that is refused, not reported.
+inline constexpr double kMaxRelativeResidual = 1e-8;
 
 struct RiccatiSolution {
   Eigen::MatrixXd P;               // value matrix of K*: V*(x) = xᵀPx + const
@@ -25,7 +32,8 @@ struct RiccatiSolution {
 
 // @throws std::invalid_argument if (√γA, √γB) has no stabilising solution (the pencil
 //   does not have n stable eigenvalues, e.g. an unstabilisable mode: the message gives the
-//   count), or the stable subspace is not a graph (U₁ singular).
+//   count), the stable subspace is not a graph (U₁ singular), or the best solution's relative
+//   residual exceeds kMaxRelativeResidual.
 RiccatiSolution SolveDiscountedRiccati(const LinearQuadraticSystem& system);
 
 // Ric(P) − P for the discounted equation above (zero at the solution).

@@ -116,13 +116,24 @@ std::string CartPoleMethodName(CartPoleMethod method) {
 
 std::vector<GaussianLinearPolicy> DrawPaperInitialPolicies(const LinearQuadraticSystem& system,
                                                            int count, std::uint64_t seed) {
-  if (count < 1) throw std::invalid_argument("--policies: must be >= 1, got " + std::to_string(count));
+  if (count < 1) {
+    throw std::invalid_argument("the number of initial policies must be >= 1, got " +
+                                std::to_string(count));
+  }
   const Eigen::RowVector4d centre(10, 15, -90, -25);
   std::vector<GaussianLinearPolicy> policies;
   RandomEngine engine = RandomStream(seed, 0xC0FFEE);  // the draw's own stream
   boost::random::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (long long attempt = 0; static_cast<int>(policies.size()) < count; ++attempt) {
-    if (attempt > 1'000'000) throw std::invalid_argument("no stable initial policy found");
+  // About 3.3 % of the paper's draws are stable on the cart-pole at γ = 0.95 and 1.0 % at
+  // γ = 0.99: 10⁶ + 1 000 per policy draws fail to find enough with probability below e⁻⁹⁰⁰⁰
+  // at either, whatever the count; only a system with (almost) no stable draws exhausts them.
+  const long long max_draws = 1'000'000 + 1'000LL * count;
+  for (long long draw = 0; static_cast<int>(policies.size()) < count; ++draw) {
+    if (draw == max_draws) {
+      throw std::invalid_argument("only " + std::to_string(policies.size()) + " of " +
+                                  std::to_string(count) + " initial policies are stable in " +
+                                  std::to_string(max_draws) + " draws from the paper's ranges");
+    }
     Eigen::RowVector4d K;
     for (int j = 0; j < 4; ++j) K(j) = centre(j) + 400.0 * unit(engine);
     const double sigma = 0.5 + 0.4 * unit(engine);

@@ -11,13 +11,13 @@
 namespace natgrad {
 namespace {
 
-constexpr double kSymmetryTolerance = 1e-10;      // relative; well above round-off of inputs
-constexpr double kSemidefiniteTolerance = 1e-10;  // relative; eigen-solver round-off
-constexpr double kDefiniteMargin = 1e-12;         // relative; below it R⁻¹ is meaningless
+// All relative to the matrix's own scale (its largest entry), so that a rule holds or fails
+// the same whatever units the matrix comes in: R = [[1e-14]] is as definite as R = [[1]].
+constexpr double kSymmetryTolerance = 1e-10;      // well above round-off of inputs
+constexpr double kSemidefiniteTolerance = 1e-10;  // eigen-solver round-off
+constexpr double kDefiniteMargin = 1e-12;         // below it R⁻¹ is meaningless
 
-double Scale(const Eigen::MatrixXd& M) {
-  return std::max(1.0, M.size() == 0 ? 0.0 : M.cwiseAbs().maxCoeff());
-}
+double Scale(const Eigen::MatrixXd& M) { return M.size() == 0 ? 0.0 : M.cwiseAbs().maxCoeff(); }
 
 double SmallestEigenvalue(const Eigen::MatrixXd& M) {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(M, Eigen::EigenvaluesOnly);

@@ -1,0 +1,42 @@
+#include "natgrad/reference/fisher_solve.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+
+#include "natgrad/model/matrix_checks.h"
+
+namespace natgrad::reference {
+namespace {
+
+constexpr double kSingularPivot = 1e-12;  // relative LDLT pivot below which F is singular
+// Below this an entry's products underflow and its own digits are being lost.
+constexpr double kSmallestAccurate =
+    std::numeric_limits<double>::min() / std::numeric_limits<double>::epsilon();
+
+}  // namespace
+
+Eigen::VectorXd SolveFisherSystem(const Eigen::MatrixXd& F, const Eigen::VectorXd& g,
+                                  const std::string& what) {
+  const double largest = F.cwiseAbs().maxCoeff();
+  if (!(largest >= kSmallestAccurate)) {
+    throw std::invalid_argument(
+        what + ": the Fisher matrix has underflowed (largest entry " + FormatNumber(largest) +
+        " < " + FormatNumber(kSmallestAccurate) +
+        "): the policy is deterministic to double precision at this theta, and the natural gradient "
+        "cannot be computed");
+  }
+  const double scale = std::exp2(-std::round(std::log2(largest)));
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(scale * F);
+  const Eigen::VectorXd D = ldlt.vectorD();
+  if (ldlt.info() != Eigen::Success || !(D.minCoeff() > kSingularPivot * D.cwiseAbs().maxCoeff())) {
+    throw std::invalid_argument(what + ": the Fisher matrix is singular (smallest LDLT pivot " +
+                                FormatNumber(D.minCoeff() / scale) + ", largest " +
+                                FormatNumber(D.cwiseAbs().maxCoeff() / scale) + ")");
+  }
+  return ldlt.solve(scale * g);
+}
+
+}  // namespace natgrad::reference

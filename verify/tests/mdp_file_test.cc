@@ -1,0 +1,77 @@
+#include "natgrad/io/mdp_file.h"
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace natgrad {
+namespace {
+
+// Provenance: docs/examples/two_state_mdp.json, on one line.
+constexpr char kValid[] = R"({"states": 2, "actions": 2, "gamma": 0.9,
+  "transitions": [[0, 0, 0, 0.9], [0, 0, 1, 0.1], [0, 1, 1, 0.8], [0, 1, 0, 0.2],
+                  [1, 0, 1, 1.0], [1, 1, 0, 1.0]],
+  "costs": [[1, 2], [0, 3]], "start": [1, 0],
+  "features": [[0, 0], [1, 0], [0, 0], [0, 1]], "theta": [0.5, -0.5]})";
+
+std::string ErrorOf(const std::string& text) {
+  std::istringstream in(text);
+  try {
+    ParseMdpFile(in, "mdp.json");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  return text.replace(text.find(from), from.size(), to);
+}
+
+TEST(MdpFile, ParsesTheDocumentedExample) {
+  std::istringstream in(kValid);
+  const MdpFile file = ParseMdpFile(in, "mdp.json");
+  EXPECT_EQ(file.mdp.state_count(), 2);
+  EXPECT_EQ(file.mdp.action_count(), 2);
+  EXPECT_EQ(file.mdp.gamma(), 0.9);
+  EXPECT_EQ(file.policy.theta(), Eigen::Vector2d(0.5, -0.5));
+}
+
+TEST(MdpFile, CountsMustBeBackedByTheDataBeforeAnythingIsAllocated) {
+  // Provenance: a 130-byte file declaring 99 999 999 actions made the earlier reader allocate
+  // 2.35 GB before it failed.
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"actions\": 2", "\"actions\": 99999999")),
+            "mdp.json: features: must have 199999998 rows (S·A, one per state-action pair), got 4");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"states\": 2", "\"states\": 100000000")),
+            "mdp.json: costs: must have 100000000 rows (one per state), got 2");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"states\": 2", "\"states\": 100000001")),
+            "mdp.json: states: must be a whole number in [0, 100000001), got 100000001");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"states\": 2", "\"states\": 0")),
+            "mdp.json: states: must be >= 1, got 0");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"states\": 2", "\"states\": 2.5")),
+            "mdp.json: states: must be a whole number in [0, 100000001), got 2.5");
+}
+
+TEST(MdpFile, ErrorsNameTheEntryAndTheRule) {
+  EXPECT_EQ(ErrorOf(Replace(kValid, "[1, 0, 1, 1.0]", "[1, 0, 2, 1.0]")),
+            "mdp.json: transitions[4][2]: must be a whole number in [0, 2), got 2");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "[1, 0, 1, 1.0]", "[1, 0, 1]")),
+            "mdp.json: transitions[4]: must be [s, a, s', p], got 3 entries");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "[1, 0, 1, 1.0]", "[1, \"0\", 1, 1.0]")),
+            "mdp.json: transitions[4][1]: must be a number, got the string \"0\"");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"theta\": [0.5, -0.5]", "\"theta\": [0.5]")),
+            "mdp.json: theta must have 2 entries, one per feature column, got 1");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"start\": [1, 0]", "\"start\": [1, 0], \"start\": [0, 1]")),
+            "mdp.json: start: key given twice (each key once)");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"transitions\": [", "\"transitions\": {\"a\": 1}, \"unused\": [")),
+            "mdp.json: unused: unknown key (the keys are states, actions, gamma, transitions, "
+            "costs, start, features, theta)");
+  EXPECT_EQ(ErrorOf(R"({"states": 1, "actions": 1, "gamma": 0.5, "transitions": {"a": 1},
+                        "costs": [[1]], "start": [1], "features": [[1]]})"),
+            "mdp.json: transitions: must be an array, got an object");
+}
+
+}  // namespace
+}  // namespace natgrad
