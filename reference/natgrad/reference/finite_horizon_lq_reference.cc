@@ -1,5 +1,6 @@
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,12 +20,31 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
   const double g = system.gamma();
   const Eigen::Index n = system.state_dim();
 
-  // Forward: X_t, t = 0 … N.
-  std::vector<Eigen::MatrixXd> X(static_cast<std::size_t>(horizon) + 1);
-  X[0] = loop.initial_moment;
-  for (int t = 0; t < horizon; ++t) {
-    X[t + 1] = loop.A_K * X[t] * loop.A_K.transpose() + loop.W;
+  // The backward pass below needs X_t in reverse order. Keeping all N + 1 of them would take
+  // O(N·n²) memory (29 GB for N = 10⁶, n = 60); instead the forward pass keeps every L-th,
+  // L = ⌈√(N+1)⌉, and each segment's X_t are recomputed from its checkpoint just before the
+  // backward pass reaches it: O(√N·n²) memory for one more forward pass, the same bits.
+  const int segment = static_cast<int>(std::ceil(std::sqrt(horizon + 1.0)));
+  const auto step = [&loop](const Eigen::MatrixXd& X) {
+    return Eigen::MatrixXd(loop.A_K * X * loop.A_K.transpose() + loop.W);
+  };
+  std::vector<Eigen::MatrixXd> checkpoints;
+  Eigen::MatrixXd forward = loop.initial_moment;
+  for (int t = 0; t <= horizon; ++t) {
+    if (t % segment == 0) checkpoints.push_back(forward);
+    if (t < horizon) forward = step(forward);
   }
+  std::vector<Eigen::MatrixXd> X(static_cast<std::size_t>(segment));  // one segment's X_t
+  int segment_first = -1;
+  const auto moment = [&](int t) -> const Eigen::MatrixXd& {
+    const int first = t / segment * segment;
+    if (first != segment_first) {
+      segment_first = first;
+      X[0] = checkpoints[static_cast<std::size_t>(first / segment)];
+      for (int k = 1; k < segment && first + k <= horizon; ++k) X[k] = step(X[k - 1]);
+    }
+    return X[static_cast<std::size_t>(t - first)];
+  };
 
   // Backward: P_t and c_t from P_{N+1} = 0, c_{N+1} = 0, accumulating the γ^t-weighted
   // sensitivities of step t with P_{t+1} on the way.
@@ -39,18 +59,19 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
   summed_moment_ = episodic_moment_ = Eigen::MatrixXd::Zero(n, n);
   J_ = 0.0;
   for (int t = horizon; t >= 0; --t) {
+    const Eigen::MatrixXd& X_t = moment(t);
     // ∂_t J / γ^t: the sensitivity of step t's action through the cost-to-go from t.
-    const Eigen::MatrixXd step_dK = GainSensitivity(system, policy.K(), loop, P_next) * X[t];
+    const Eigen::MatrixXd step_dK = GainSensitivity(system, policy.K(), loop, P_next) * X_t;
     const Eigen::VectorXd step_dsigma2 = ExplorationSensitivity(system, P_next);
     const double episodic = discount[t] * discount[t];
     dJ_dK += discount[t] * step_dK;
     dJ_dsigma2 += discount[t] * step_dsigma2;
     episodic_dK += episodic * step_dK;
     episodic_dsigma2 += episodic * step_dsigma2;
-    summed_moment_ += X[t];
-    episodic_moment_ += episodic * X[t];
+    summed_moment_ += X_t;
+    episodic_moment_ += episodic * X_t;
     episodic_weight_ += episodic;
-    J_ += discount[t] * (loop.stage_cost.cwiseProduct(X[t]).sum() + loop.exploration_cost);
+    J_ += discount[t] * (loop.stage_cost.cwiseProduct(X_t).sum() + loop.exploration_cost);
     const double c = loop.exploration_cost + g * (P_next.cwiseProduct(loop.W).sum() + c_next);
     Eigen::MatrixXd P = loop.stage_cost + g * loop.A_K.transpose() * P_next * loop.A_K;
     P_next = 0.5 * (P + P.transpose());

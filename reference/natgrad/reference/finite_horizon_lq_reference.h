@@ -1,6 +1,7 @@
 // Closed-form ground truth of a Gaussian linear policy on an LQ system over a finite horizon
 // (the episodic case: eNAC, REINFORCE, GPOMDP), any γ ∈ (0, 1] and any gain K
-// (docs/derivations.md). O(N·n³) on construction, with X_t = E[x_t x_tᵀ] and cost-to-go P_t:
+// (docs/derivations.md). O(N·n³) time and O(√N·n²) memory on construction (checkpoints of
+// the forward pass), with X_t = E[x_t x_tᵀ] and cost-to-go P_t:
 //
 //   X_0 = Σ_0 + μ_0μ_0ᵀ,  X_{t+1} = A_K X_t A_Kᵀ + W;   P_{N+1} = 0,  P_t = Q + KᵀRK + γA_KᵀP_{t+1}A_K
 //   J_N(θ) = E[Σ_{t=0}^{N} γ^t c_t] = Σ_t γ^t (tr((Q + KᵀRK)X_t) + tr(RΣ_σ))
