@@ -5,8 +5,7 @@ find_package(rapidcheck REQUIRED)
 set(NATGRAD_RC_PARAMS "seed=20261214 max_success=200")
 
 foreach(property closed_form_gradient stein_equation fisher compatibility estimator consistency
-                 cost_scaling
-                 dmp enac_statistics mdp mdp_statistics)
+                 cost_scaling dmp enac_statistics mdp mdp_statistics reader_fuzz)
   add_executable(${property}_property ${property}_property.cc support/main.cc)
   target_link_libraries(${property}_property
     PRIVATE natgrad::verify natgrad::dmp rapidcheck_gtest rapidcheck GTest::gtest natgrad_warnings)
@@ -16,6 +15,10 @@ foreach(property closed_form_gradient stein_equation fisher compatibility estima
   set_tests_properties(${property}_property PROPERTIES
     LABELS "fast;property" ENVIRONMENT "RC_PARAMS=${NATGRAD_RC_PARAMS}")
 endforeach()
+# The readers' fuzz test: 3 000 mutated documents for each of the three readers.
+target_link_libraries(reader_fuzz_property PRIVATE natgrad::report)
+set_tests_properties(reader_fuzz_property PROPERTIES
+  ENVIRONMENT "RC_PARAMS=seed=20261214 max_success=3000")
 # These two test means with a stated false-failure rate (docs/verification.md).
 set_tests_properties(fisher_property estimator_property enac_statistics_property
                      mdp_statistics_property PROPERTIES LABELS "fast;property;statistical")

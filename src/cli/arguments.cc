@@ -13,7 +13,10 @@ double ParseNumber(const std::string& flag, const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
+  // ERANGE also flags an underflow (1e-320 is read as a subnormal, 1e-400 as 0): those are
+  // numbers; only an overflow to ±HUGE_VAL is not.
+  const bool overflow = errno == ERANGE && std::abs(v) > 1.0;
+  if (text.empty() || end != text.c_str() + text.size() || overflow || !std::isfinite(v)) {
     throw std::invalid_argument(flag + ": must be a finite number, got '" + text + "'");
   }
   return v;

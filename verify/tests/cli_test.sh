@@ -55,7 +55,7 @@ expect 2 '--method: must be one of nac, vanilla, natural, enac, reinforce, gpomd
 expect 2 '--policies: must be in \[1, 100000\], got 0' learn cartpole --method nac --policies 0
 expect 2 '--gamma: must lie in \(0, 1\) for the cart-pole experiment, got 1' learn cartpole --method nac --gamma 1
 expect 2 '--minutes: must lie in \(0, 10000\], got -1' learn cartpole --method nac --minutes -1
-expect 2 '--noise-scale: must be >= 0, got -1' learn cartpole --method nac --noise-scale -1 --policies 1
+expect 2 '--noise-scale: must lie in \[0, 1e\+06\], got -1' learn cartpole --method nac --noise-scale -1 --policies 1
 expect 2 '--paired: .* needs --method nac, got --method natural' learn cartpole --method natural --paired
 expect 0 'true natural gradient at NAC.s update times' learn cartpole --method nac --paired --policies 2 --minutes 0.2
 expect 2 '--episodes: needs --method enac, reinforce or gpomdp and a count in \[2, 100000\], got 1 with --method enac' learn cartpole --method enac --episodes 1
@@ -99,6 +99,10 @@ sed 's/\[1, 0, 1, 1.0\]/[1, 0, 1, 0.5]/' "$mdp" >"$bad/rows.json"
 expect 2 'rows.json: transitions\[0\] row 1 must sum to 1, sums to 0.5' reference mdp --model "$bad/rows.json"
 sed 's/"features": \[\[0, 0\], \[1, 0\], \[0, 0\], \[0, 1\]\]/"features": [[1, 0], [0, 1], [1, 0], [0, 1]]/' "$mdp" >"$bad/singular.json"
 expect 2 'Fisher matrix is singular' reference mdp --model "$bad/singular.json"
+expect 2 '--noise-scale: must lie in \[0, 1e\+06\], got 1e\+308' learn cartpole --method nac --noise-scale 1e308
+expect 2 'target \(1e\+308, 0, 0\) m is inf m from the hand.s rest position; the arm reaches less than 1.6 m' learn arm --method enac --target 1e308,0,0
+expect 2 '^natgrad: target' learn arm --method enac --target 3,0,0  # refused before Ceres logs anything
+expect 0 'reinforce' learn arm --method reinforce --step 1e-320 --runs 1 --trials 15
 expect 2 'run 0 diverged after 15 trials .*the step size 1e\+308 is too large' learn arm --method enac --step 1e308 --runs 1 --trials 30
 python3 -c "
 import json; s = json.load(open('$source_dir/docs/examples/cartpole.json'))

@@ -18,7 +18,10 @@ cd "$work"
 cat >gnuplot-wrapper <<'WRAP'
 #!/usr/bin/env bash
 echo $$ >>"$NATGRAD_TEST_PIDS"
-if [[ -n "${NATGRAD_TEST_HANG:-}" && "$1" != --version ]]; then exec sleep 1000; fi
+if [[ -n "${NATGRAD_TEST_HANG:-}" && "$1" != --version ]]; then
+  echo $$ >>"$NATGRAD_TEST_PIDS.drawing"
+  exec sleep 1000
+fi
 exec gnuplot "$@"
 WRAP
 chmod +x gnuplot-wrapper
@@ -30,11 +33,16 @@ before=$(md5sum <r/index.html)
 leftovers() { ls -A | grep -E '^\.r\.|interrupted' ; }
 survivors() { while read -r pid; do kill -0 "$pid" 2>/dev/null && echo "$pid"; done <pids; }
 
-interrupt() {  # interrupt SIGNAL DELAY
+interrupt() {  # interrupt SIGNAL DELAY|drawing: after DELAY seconds, or once gnuplot draws
   : >pids
+  : >pids.drawing
   "$natgrad" report --quick --out r >/dev/null 2>err &
   local pid=$! start end rc
-  sleep "$2"
+  if [[ $2 == drawing ]]; then
+    for _ in $(seq 600); do [[ -s pids.drawing ]] && break; sleep 0.1; done
+  else
+    sleep "$2"
+  fi
   start=$(date +%s%N)
   kill -"$1" "$pid" 2>/dev/null
   wait "$pid"; rc=$?
@@ -52,8 +60,8 @@ interrupt() {  # interrupt SIGNAL DELAY
 interrupted=0
 for delay in 0.05 0.2 0.4 0.5 0.6 0.7 0.8 0.9; do interrupt INT "$delay"; done
 for delay in 0.3 0.75; do interrupt TERM "$delay"; done
-NATGRAD_TEST_HANG=1 interrupt INT 1.5
-[[ $(grep -c . pids) -ge 2 ]] || fail "the hanging gnuplot was never started"
+NATGRAD_TEST_HANG=1 interrupt INT drawing
+[[ -s pids.drawing ]] || fail "the hanging gnuplot was never started"
 [[ $interrupted -ge 9 ]] || fail "only $interrupted of 11 runs were still running at their signal"
 
 # SIGKILL: the staging directory stays, and the next run removes it.

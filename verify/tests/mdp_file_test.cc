@@ -6,10 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include "support/document_errors.h"
+
 namespace natgrad {
 namespace {
 
-// Provenance: docs/examples/two_state_mdp.json, on one line.
+// Provenance: docs/examples/two_state_mdp.json.
 constexpr char kValid[] = R"({"states": 2, "actions": 2, "gamma": 0.9,
   "transitions": [[0, 0, 0, 0.9], [0, 0, 1, 0.1], [0, 1, 1, 0.8], [0, 1, 0, 0.2],
                   [1, 0, 1, 1.0], [1, 1, 0, 1.0]],
@@ -17,18 +19,10 @@ constexpr char kValid[] = R"({"states": 2, "actions": 2, "gamma": 0.9,
   "features": [[0, 0], [1, 0], [0, 0], [0, 1]], "theta": [0.5, -0.5]})";
 
 std::string ErrorOf(const std::string& text) {
-  std::istringstream in(text);
-  try {
-    ParseMdpFile(in, "mdp.json");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::ErrorOf(&ParseMdpFile, text, "mdp.json");
 }
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  return text.replace(text.find(from), from.size(), to);
-}
+using testing::Replace;
 
 TEST(MdpFile, ParsesTheDocumentedExample) {
   std::istringstream in(kValid);

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/document_errors.h"
+
 #include "natgrad/model/cart_pole.h"
 
 namespace natgrad {
@@ -17,18 +19,10 @@ constexpr char kValid[] = R"({
   "gamma": 0.9, "sigma_min": 0.05 })";
 
 std::string ErrorOf(const std::string& text) {
-  std::istringstream in(text);
-  try {
-    ParseSystemFile(in, "sys.json");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::ErrorOf(&ParseSystemFile, text, "sys.json");
 }
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  return text.replace(text.find(from), from.size(), to);
-}
+using testing::Replace;
 
 TEST(SystemFile, ParsesEveryField) {
   std::istringstream in(kValid);
@@ -77,7 +71,7 @@ TEST(SystemFile, TypesAreStrictAndKeysUnique) {
             "sys.json: gamma: key given twice (each key once)");
   EXPECT_EQ(ErrorOf(Replace(kValid, "\"mu0\": [1, -1]", "\"mu0\": [true, -1]")),
             "sys.json: mu0[0]: must be a number, got true");
-  EXPECT_EQ(ErrorOf("[" + std::string(kValid) + "]"),
+  EXPECT_EQ(ErrorOf(std::string(1, '[') + kValid + "]"),  // GCC 12 warns falsely on "[" + string
             "sys.json: the document: must be a JSON object, got an array");
   EXPECT_EQ(ErrorOf(""), "sys.json: malformed JSON: the file is empty");
   // 1e-400 is a valid JSON number that rounds to 0 (here Q's off-diagonal entry).

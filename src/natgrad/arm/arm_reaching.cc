@@ -14,6 +14,7 @@ namespace {
 constexpr double kTau = 0.5, kDt = 0.005;
 // Goals stay 5° inside every range: learned movements may overshoot them a little.
 constexpr double kGoalMargin = 5.0 * std::numbers::pi / 180.0;
+constexpr double kMaxTargetDistance = 1.6;  // m: twice the arm's length
 constexpr int kSteps = 100;
 
 MovementPrimitive ArmPrimitive() {
@@ -51,6 +52,17 @@ Eigen::VectorXd ArmRestPosture() {
 ArmReachingResult LearnArmReach(const HumanoidArm& arm, const Eigen::Vector3d& target,
                                 const ArmReachingOptions& o) {
   RequirePositive("exploration sigma per reach", o.sigma_per_reach);
+  // The arm (upper arm, forearm and hand of a 1.80 m human, about 0.8 m) cannot move its hand
+  // further than twice its length from the rest position: farther targets are refused before
+  // the inverse kinematics is asked (it would work on infinite residuals).
+  const double distance = (target - arm.HandPosition(ArmRestPosture())).norm();
+  if (!(distance <= kMaxTargetDistance)) {
+    throw std::invalid_argument("target (" + FormatNumber(target(0)) + ", " +
+                                FormatNumber(target(1)) + ", " + FormatNumber(target(2)) +
+                                ") m is " + FormatNumber(distance) +
+                                " m from the hand's rest position; the arm reaches less than " +
+                                FormatNumber(kMaxTargetDistance) + " m from it");
+  }
   const InverseKinematicsResult ik = SolveInverseKinematics(arm, target, ArmRestPosture(), kGoalMargin);
   if (!ik.reached) {
     throw std::invalid_argument("target (" + FormatNumber(target(0)) + ", " +

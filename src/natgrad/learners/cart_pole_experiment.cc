@@ -131,7 +131,8 @@ std::vector<GaussianLinearPolicy> DrawPaperInitialPolicies(const LinearQuadratic
   for (long long draw = 0; static_cast<int>(policies.size()) < count; ++draw) {
     if (draw == max_draws) {
       throw std::invalid_argument("only " + std::to_string(policies.size()) + " of " +
-                                  std::to_string(count) + " initial policies are stable in " +
+                                  std::to_string(count) +
+                                  " initial policies are stable (finite J) in " +
                                   std::to_string(max_draws) + " draws from the paper's ranges");
     }
     Eigen::RowVector4d K;
@@ -169,8 +170,12 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
   if (!(o.minutes > 0.0) || o.update_interval < 1) {
     throw std::invalid_argument("--minutes must be > 0 and the update interval >= 1");
   }
-  if (!(o.noise_scale >= 0.0)) {
-    throw std::invalid_argument("--noise-scale: must be >= 0, got " + FormatNumber(o.noise_scale));
+  // Far above any useful noise, and far below the scale at which the costs overflow (at
+  // 1e308 every policy's J is infinite).
+  constexpr double kMaxNoiseScale = 1e6;
+  if (!(o.noise_scale >= 0.0 && o.noise_scale <= kMaxNoiseScale)) {
+    throw std::invalid_argument("--noise-scale: must lie in [0, 1e+06], got " +
+                                FormatNumber(o.noise_scale));
   }
   const LinearQuadraticSystem system = CartPoleWithNoiseScale(o.gamma, o.noise_scale);
   const reference::RiccatiSolution optimum = reference::SolveDiscountedRiccati(system);
