@@ -104,6 +104,22 @@ TEST(FiniteHorizonLqReference, SummedFisherIsTheSumOfPointFishers) {
   EXPECT_MATRICES_NEAR(ref.Fisher() * ref.NaturalGradient(), ref.Gradient(), kRoundOff);
 }
 
+TEST(FiniteHorizonLqReference, CheckpointedMomentsGiveTheSameBits) {
+  // Provenance: the cart-pole at γ = 0.99, centre policy, N ∈ {0, 1, 15, 16, 17, 120}
+  // (segment boundaries of L = ⌈√(N+1)⌉ around 16); a zero memory budget forces checkpoints.
+  const LinearQuadraticSystem system = CartPole(0.99);
+  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
+  for (const int horizon : {0, 1, 15, 16, 17, 120}) {
+    const FiniteHorizonLqReference kept(system, policy, horizon);
+    const FiniteHorizonLqReference recomputed(system, policy, horizon, 0.0);
+    EXPECT_EQ(recomputed.J(), kept.J()) << horizon;
+    EXPECT_EQ(recomputed.Gradient(), kept.Gradient()) << horizon;
+    EXPECT_EQ(recomputed.Fisher(), kept.Fisher()) << horizon;
+    EXPECT_EQ(recomputed.EpisodicNacGradient(), kept.EpisodicNacGradient()) << horizon;
+    EXPECT_EQ(recomputed.P0(), kept.P0()) << horizon;
+  }
+}
+
 TEST(FiniteHorizonLqReference, RefusesANegativeHorizon) {
   EXPECT_THROW(FiniteHorizonLqReference(CartPole(), CartPoleCentrePolicy(), -1),
                std::invalid_argument);

@@ -11,7 +11,7 @@ namespace natgrad::reference {
 
 FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& system,
                                                    const GaussianLinearPolicy& policy,
-                                                   int horizon)
+                                                   int horizon, double moment_memory)
     : policy_(policy), horizon_(horizon) {
   if (horizon < 0) {
     throw std::invalid_argument("horizon N must be >= 0, got " + std::to_string(horizon));
@@ -20,19 +20,23 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
   const double g = system.gamma();
   const Eigen::Index n = system.state_dim();
 
-  // The backward pass below needs X_t in reverse order. Keeping all N + 1 of them would take
-  // O(N·n²) memory (29 GB for N = 10⁶, n = 60); instead the forward pass keeps every L-th,
-  // L = ⌈√(N+1)⌉, and each segment's X_t are recomputed from its checkpoint just before the
-  // backward pass reaches it: O(√N·n²) memory for one more forward pass, the same bits.
-  const int segment = static_cast<int>(std::ceil(std::sqrt(horizon + 1.0)));
+  // The backward pass below needs X_t in reverse order. Keeping all N + 1 of them takes
+  // (N+1)·n² numbers: fine up to `moment_memory` bytes, but 29 GB for N = 10⁶, n = 60. Beyond
+  // that the forward pass keeps every L-th, L = ⌈√(N+1)⌉, and each segment's X_t are
+  // recomputed from its checkpoint just before the backward pass reaches it: O(√N·n²) memory
+  // for one more forward pass, the same bits.
+  const double stored_bytes = (horizon + 1.0) * static_cast<double>(n * n) * sizeof(double);
+  const int segment = stored_bytes <= moment_memory
+                          ? horizon + 1
+                          : static_cast<int>(std::ceil(std::sqrt(horizon + 1.0)));
   const auto step = [&loop](const Eigen::MatrixXd& X) {
     return Eigen::MatrixXd(loop.A_K * X * loop.A_K.transpose() + loop.W);
   };
   std::vector<Eigen::MatrixXd> checkpoints;
   Eigen::MatrixXd forward = loop.initial_moment;
-  for (int t = 0; t <= horizon; ++t) {
+  for (int t = 0; t <= horizon / segment * segment; ++t) {  // up to the last checkpoint
     if (t % segment == 0) checkpoints.push_back(forward);
-    if (t < horizon) forward = step(forward);
+    forward = step(forward);
   }
   std::vector<Eigen::MatrixXd> X(static_cast<std::size_t>(segment));  // one segment's X_t
   int segment_first = -1;

@@ -1,7 +1,8 @@
 // Closed-form ground truth of a Gaussian linear policy on an LQ system over a finite horizon
 // (the episodic case: eNAC, REINFORCE, GPOMDP), any γ ∈ (0, 1] and any gain K
-// (docs/derivations.md). O(N·n³) time and O(√N·n²) memory on construction (checkpoints of
-// the forward pass), with X_t = E[x_t x_tᵀ] and cost-to-go P_t:
+// (docs/derivations.md). O(N·n³) time on construction, and memory for all N + 1 moments up
+// to 64 MiB (by default), O(√N·n²) beyond (checkpoints of the forward pass), with
+// X_t = E[x_t x_tᵀ] and cost-to-go P_t:
 //
 //   X_0 = Σ_0 + μ_0μ_0ᵀ,  X_{t+1} = A_K X_t A_Kᵀ + W;   P_{N+1} = 0,  P_t = Q + KᵀRK + γA_KᵀP_{t+1}A_K
 //   J_N(θ) = E[Σ_{t=0}^{N} γ^t c_t] = Σ_t γ^t (tr((Q + KᵀRK)X_t) + tr(RΣ_σ))
@@ -21,9 +22,13 @@ namespace natgrad::reference {
 class FiniteHorizonLqReference {
  public:
   // The horizon N counts the last time step: costs c_0 … c_N are summed (N + 1 actions).
+  // The moments X_0 … X_N are all kept if they fit in `moment_memory` bytes, else
+  // recomputed from checkpoints (same results, bit for bit).
   // @throws std::invalid_argument if N < 0 or the dimensions of policy and system differ.
   FiniteHorizonLqReference(const LinearQuadraticSystem& system,
-                           const GaussianLinearPolicy& policy, int horizon);
+                           const GaussianLinearPolicy& policy, int horizon,
+                           double moment_memory = kDefaultMomentMemory);
+  static constexpr double kDefaultMomentMemory = 64.0 * 1024 * 1024;
 
   int horizon() const { return horizon_; }
   // J_N(θ) = E[Σ_{t=0}^{N} γ^t c_t].
