@@ -2,13 +2,14 @@
 include(CMakePackageConfigHelpers)
 set(NATGRAD_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/natgrad")
 
-install(TARGETS natgrad_model natgrad_reference natgrad_core natgrad_dmp natgrad_arm natgrad_report natgrad_warnings
+install(TARGETS natgrad_model natgrad_reference natgrad_core natgrad_verify natgrad_dmp natgrad_arm
+                natgrad_report natgrad_warnings
         EXPORT natgradTargets
         ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
         LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
         INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 install(TARGETS natgrad RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
-install(DIRECTORY src/natgrad/ reference/natgrad/
+install(DIRECTORY src/natgrad/ reference/natgrad/ verify/natgrad/
         DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/natgrad"
         FILES_MATCHING PATTERN "*.h"
         REGEX "io/json_reader\\.h$" EXCLUDE)  # internal: the file readers' simdjson helpers

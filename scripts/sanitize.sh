@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The default test run (ctest label `fast`) on an AddressSanitizer + UndefinedBehaviorSanitizer
 # build of natgrad and its tests, in build-sanitize/: any memory error, leak or undefined
-# behaviour report fails the run (UBSan does not recover). Left out: the installed-package
-# consumer, which checks packaging (its outside project is built without the sanitizers), and
-# the Google Benchmarks. CI runs this after the README's test command.
+# behaviour report fails the run (UBSan does not recover). Left out: the installed
+# examples, which check packaging (their outside projects are built without the sanitizers),
+# and the Google Benchmarks. CI runs this after the README's test command.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$repo/scripts/install_packages.sh"
@@ -16,5 +16,5 @@ cmake --build "$repo/build-sanitize" --parallel "$(nproc)" >&2
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir "$repo/build-sanitize" --label-regex fast --exclude-regex installed_package_consumer \
+ctest --test-dir "$repo/build-sanitize" --label-regex fast --exclude-regex installed_examples \
   --output-on-failure --parallel "$(nproc)"

@@ -2,7 +2,8 @@
 // rate is the true one. CheckUnbiased on a correct estimator (REINFORCE without baseline) is
 // repeated over 400 seeds; its p-values must be uniform on (0, 1): a binned χ² test with 10
 // equal bins at rate 1e-3. Its power is shown by the negative control: the p-values of a
-// biased estimator (offset by twice the detectable bias) are not uniform.
+// biased estimator (offset by twice the detectable bias) are not uniform. The verdicts' pass
+// and fail rates are checked against α and β below.
 #include <array>
 #include <iostream>
 
@@ -12,6 +13,8 @@
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/random_lq_problem.h"
+#include "natgrad/verify/verify_unbiased.h"
+#include "support/double_integrator.h"
 
 namespace natgrad::verify {
 namespace {
@@ -65,6 +68,49 @@ TEST(Calibration, NegativeControlPValuesOfABiasedEstimatorAreNot) {
               return Eigen::VectorXd(Reinforce(e, p, g) + bias);
             }),
             1e-3);
+}
+
+// The verdicts' error rates: 300 verdicts at α = β = 0.1 and δ = 30 % (to keep each verdict
+// near 0.1 s) on the double integrator. A correct estimator must fail at most as often as
+// Binomial(300, α) allows at rate 1e-3 (≤ 47 fails) and be inconclusive at most 5 % of the
+// time (the plan aims at a decisive verdict in ≥ 99.9 %); one biased by exactly δ — its estimate scaled by 1 + δ, a bias of
+// δ·‖∇J_N‖ — must pass at most as often as Binomial(300, β) allows (≤ 47 passes).
+constexpr int kVerdicts = 300;
+constexpr int kMaxBinomialCount = 47;  // P(Binomial(300, 0.1) > 47) = 8.0e-4
+
+VerdictOptions CalibrationOptions(std::uint64_t seed) {
+  VerdictOptions o;
+  o.relative_tolerance = 0.3;
+  o.false_failure_rate = 0.1;
+  o.false_pass_rate = 0.1;
+  o.seed = seed;
+  return o;
+}
+
+std::array<int, 3> VerdictCounts(const EpisodicGradientEstimator& estimator) {
+  std::array<int, 3> counts{};  // pass, fail, inconclusive
+  for (int r = 0; r < kVerdicts; ++r) {
+    const VerdictReport report = VerifyUnbiased(estimator, testing::DoubleIntegrator(),
+                                                CalibrationOptions(5000 + static_cast<std::uint64_t>(r)));
+    ++counts[static_cast<std::size_t>(report.verdict)];
+  }
+  std::cout << "verdicts: " << counts[0] << " pass, " << counts[1] << " fail, " << counts[2]
+            << " inconclusive\n";
+  return counts;
+}
+
+TEST(Calibration, ACorrectEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {
+  const std::array<int, 3> counts = VerdictCounts(testing::HandReinforce{});
+  EXPECT_LE(counts[1], kMaxBinomialCount);
+  EXPECT_LE(counts[2], 0.05 * kVerdicts);
+}
+
+TEST(Calibration, AnEstimatorBiasedByExactlyDeltaPassesAtMostBeta) {
+  const std::array<int, 3> counts =
+      VerdictCounts([](const auto& episodes, const auto& policy, double gamma) {
+        return Eigen::VectorXd(1.3 * testing::HandReinforce{}(episodes, policy, gamma));
+      });
+  EXPECT_LE(counts[0], kMaxBinomialCount);
 }
 
 }  // namespace

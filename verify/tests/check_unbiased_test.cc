@@ -9,7 +9,7 @@
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/verify/random_lq_problem.h"
 #include "natgrad/verify/sample_size.h"
-#include "support/seed.h"
+#include "natgrad/verify/seed.h"
 
 namespace natgrad::verify {
 namespace {
@@ -28,7 +28,7 @@ EpisodicLqProblem Problem() {
 
 UnbiasedCheckOptions Options() {
   return {.batches = 200, .episodes_per_batch = 20, .false_failure_rate = kRate,
-          .seed = testing::SeedFromEnvironment(121)};
+          .seed = verify::SeedFromEnvironment(121)};
 }
 
 // GPOMDP as natgrad implements it, and with the cost-to-go off by one step: the score sum up

@@ -13,7 +13,7 @@
 #include "natgrad/verify/richardson_gradient.h"
 #include "natgrad/verify/random_mdp.h"
 #include "support/matrix_expect.h"
-#include "support/seed.h"
+#include "natgrad/verify/seed.h"
 
 namespace natgrad::reference {
 namespace {
@@ -75,7 +75,7 @@ TEST(FiniteMdpReference, MonteCarloCostAgreesWithTheExactJ) {
   // z-test at false-failure rate 1e-4. Negative control: J of the same MDP at γ = 0.92.
   const RandomMdp r = MakeRandomMdp(10, 2, 3, 0.9, 4);
   const FiniteMdpReference ref(r.mdp, r.policy);
-  const std::uint64_t seed = testing::SeedFromEnvironment(141);
+  const std::uint64_t seed = verify::SeedFromEnvironment(141);
   double sum = 0.0, sum_sq = 0.0;
   const int episodes = 20000;
   const MdpSampler sampler(r.mdp, r.policy);

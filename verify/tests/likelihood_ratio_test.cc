@@ -11,7 +11,7 @@
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/verify/random_lq_problem.h"
 
-#include "support/seed.h"
+#include "natgrad/verify/seed.h"
 
 namespace natgrad {
 namespace {
@@ -24,7 +24,7 @@ constexpr int kEpisodesPerBatch = 20;
 constexpr int kHorizon = 10;
 constexpr double kGamma = 0.9;
 
-std::uint64_t Seed() { return testing::SeedFromEnvironment(61); }
+std::uint64_t Seed() { return verify::SeedFromEnvironment(61); }
 
 struct Problem {
   verify::RandomLqProblem lq;

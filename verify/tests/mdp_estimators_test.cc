@@ -19,7 +19,7 @@
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/richardson_gradient.h"
 #include "support/matrix_expect.h"
-#include "support/seed.h"
+#include "natgrad/verify/seed.h"
 
 namespace natgrad {
 namespace {
@@ -27,7 +27,7 @@ namespace {
 constexpr double kRate = 1e-5;
 constexpr int kHorizon = 30, kBatches = 200, kEpisodesPerBatch = 20;
 
-std::uint64_t Seed() { return testing::SeedFromEnvironment(5151); }
+std::uint64_t Seed() { return verify::SeedFromEnvironment(5151); }
 
 const Eigen::Vector3d kTheta(0.3, -0.2, 0.5);
 

@@ -11,7 +11,7 @@
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/rollout/episode.h"
 
-#include "support/seed.h"
+#include "natgrad/verify/seed.h"
 
 namespace natgrad {
 namespace {
@@ -23,7 +23,7 @@ constexpr int kEpisodes = 4000;
 // J − J_N is below 1e-12·J (asserted), so this checks the infinite-horizon J as well.
 constexpr int kHorizon = 700;
 
-std::uint64_t Seed() { return testing::SeedFromEnvironment(2026); }
+std::uint64_t Seed() { return verify::SeedFromEnvironment(2026); }
 
 struct Estimate {
   double mean, standard_error;

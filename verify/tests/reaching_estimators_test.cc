@@ -10,7 +10,7 @@
 #include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/check_unbiased.h"
-#include "support/seed.h"
+#include "natgrad/verify/seed.h"
 
 namespace natgrad {
 namespace {
@@ -19,7 +19,7 @@ constexpr double kFalseFailureRate = 2e-5;  // 6 assertions: 1.2e-4 of the suite
 constexpr int kBatches = 200;
 constexpr int kEpisodesPerBatch = 20;
 
-std::uint64_t Seed() { return testing::SeedFromEnvironment(4242); }
+std::uint64_t Seed() { return verify::SeedFromEnvironment(4242); }
 
 ReachingTask Task(ForcingExploration exploration) {
   const DmpConstants c;

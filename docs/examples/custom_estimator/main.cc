@@ -1,53 +1,73 @@
-// How to check an estimator of your own with natgrad's harness: write it as a function from a
-// batch of episodes to a gradient estimate, choose an LQ problem, and call CheckUnbiased.
-// Built and run by the test suite (ctest -R custom_estimator_example); exits 0 if the
-// estimator passes and the deliberately broken one is caught.
+// How to get a verdict on an estimator of your own: write it as a function from a batch of
+// episodes to a gradient estimate, choose an LQ problem, say what bias must be detected (δ)
+// and with which error rates (α, β), and call VerifyUnbiased. Built against an installed
+// natgrad and run by the test suite (installed_examples); exits 0 if the estimator passes and
+// the deliberately broken one fails.
 #include <iostream>
 #include <vector>
 
-#include "natgrad/verify/check_unbiased.h"
-#include "natgrad/verify/random_lq_problem.h"
+#include "natgrad/verify/seed.h"
+#include "natgrad/verify/verify_unbiased.h"
 
 namespace {
 
-// A user's estimator: plain REINFORCE, ∇J_N ≈ mean over episodes of (Σ_t ∇log π_t)·R.
+// A user's estimator: REINFORCE, ∇J_N ≈ mean over episodes of (Σ_t ∇log π_t)·(R − b), with
+// R = Σ_t γ^t c_t and b the mean return of the *other* episodes (so that b is independent of
+// the episode it multiplies: the estimate stays unbiased).
 Eigen::VectorXd MyReinforce(const std::vector<natgrad::Episode>& episodes,
                             const natgrad::GaussianLinearPolicy& policy, double gamma) {
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(policy.ParameterCount());
+  const double M = static_cast<double>(episodes.size());
+  std::vector<Eigen::VectorXd> scores;
+  std::vector<double> returns;
+  double total = 0.0;
   for (const natgrad::Episode& e : episodes) {
-    Eigen::VectorXd score_sum = Eigen::VectorXd::Zero(policy.ParameterCount());
-    double discounted_cost = 0.0, discount = 1.0;
+    Eigen::VectorXd score = Eigen::VectorXd::Zero(policy.ParameterCount());
+    double R = 0.0, discount = 1.0;
     for (std::size_t t = 0; t < e.costs.size(); ++t, discount *= gamma) {
-      score_sum += policy.Score(e.states[t], e.actions[t]);
-      discounted_cost += discount * e.costs[t];
+      score += policy.Score(e.states[t], e.actions[t]);
+      R += discount * e.costs[t];
     }
-    g += score_sum * discounted_cost;
+    scores.push_back(score);
+    returns.push_back(R);
+    total += R;
   }
-  return g / static_cast<double>(episodes.size());
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(policy.ParameterCount());
+  for (std::size_t i = 0; i < scores.size(); ++i) {
+    g += scores[i] * (returns[i] - (total - returns[i]) / (M - 1.0));
+  }
+  return g / M;
 }
 
 }  // namespace
 
 int main() {
-  // A random stable 3-state, 1-action LQ problem with γ = 0.9 and episodes of N = 10. (On the
-  // cart-pole, plain REINFORCE is so noisy that 200 batches cannot see a missing discount:
-  // PlanHotellingSampleSize in natgrad/verify/sample_size.h tells how many would.)
-  natgrad::RandomEngine engine = natgrad::RandomStream(120, 0);
-  natgrad::verify::RandomLqProblem lq = natgrad::verify::DrawRandomLqProblem(
-      {.state_dim = 3, .action_dim = 1, .gamma = 0.9}, engine);
-  const natgrad::verify::EpisodicLqProblem problem{std::move(lq.system), std::move(lq.policy), 10};
-  const natgrad::verify::UnbiasedCheckOptions options{
-      .batches = 200, .episodes_per_batch = 20, .false_failure_rate = 1e-4, .seed = 7};
+  // A double integrator x' = Ax + Bu + w (0.1 s steps), episodes of N = 5, γ = 0.9.
+  Eigen::Matrix2d A;
+  A << 1, 0.1, 0, 1;
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  const natgrad::LinearQuadraticSystem system(A, Eigen::Vector2d(0, 0.1), I,
+                                              Eigen::MatrixXd::Constant(1, 1, 0.1), 0.001 * I,
+                                              0.01 * I, Eigen::Vector2d(1, 0), 0.9);
+  const natgrad::GaussianLinearPolicy policy(Eigen::RowVector2d(-1, -0.5),
+                                             Eigen::VectorXd::Constant(1, -2.0), 0.1);
+  const natgrad::verify::EpisodicLqProblem problem{system, policy, 5};
 
-  const auto good = natgrad::verify::CheckUnbiased(&MyReinforce, problem, options);
-  std::cout << good.Describe() << "\n";
+  natgrad::verify::VerdictOptions options;
+  options.relative_tolerance = 0.1;   // δ: detect a bias of 10 % of ‖∇J_N‖
+  options.false_failure_rate = 1e-4;  // α: a correct estimator fails once in 10 000 runs
+  options.false_pass_rate = 0.05;     // β: a bias beyond δ passes at most once in 20 runs
+  options.seed = natgrad::verify::SeedFromEnvironment(7);  // NATGRAD_SEED=… replays another
 
-  // The same estimator with the discount forgotten must be rejected.
-  const auto broken = natgrad::verify::CheckUnbiased(
+  const natgrad::verify::VerdictReport good =
+      natgrad::verify::VerifyUnbiased(&MyReinforce, problem, options);
+  std::cout << good.Describe() << "\n\n";
+
+  // The same estimator with the discount forgotten.
+  const natgrad::verify::VerdictReport broken = natgrad::verify::VerifyUnbiased(
       [](const auto& episodes, const auto& policy, double) {
         return MyReinforce(episodes, policy, 1.0);
       },
       problem, options);
   std::cout << broken.Describe() << "\n";
-  return !good.rejected && broken.rejected ? 0 : 1;
+  return good.passed() && broken.verdict == natgrad::verify::Verdict::kFail ? 0 : 1;
 }

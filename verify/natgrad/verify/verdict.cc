@@ -1,0 +1,330 @@
+#include "natgrad/verify/verdict.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/fisher_f.hpp>
+
+#include "natgrad/model/matrix_checks.h"
+#include "natgrad/verify/sample_size.h"
+
+namespace natgrad::verify {
+namespace {
+
+// Streams of size index s and phase p (0 pilot, 1 test) start at ((2s + p) << 40): disjoint
+// for any budget below 2⁴⁰ episodes per phase.
+std::uint64_t FirstStream(std::size_t size_index, int phase, long long batch, int episodes) {
+  return ((2 * static_cast<std::uint64_t>(size_index) + phase) << 40) +
+         static_cast<std::uint64_t>(batch) * static_cast<std::uint64_t>(episodes);
+}
+
+// The plan: the sampling error ‖x̄ − μ‖ of an unbiased estimator is at most √(q·λ_max/n)
+// with probability 0.999, q the 0.999 quantile of χ²(d) (n·‖x̄ − μ‖² is Σλ_i·χ²(1) ≤ λ_max·χ²(d));
+// the pilot's λ_max, from 64 batches, is inflated by 25 % against its own sampling error. So a
+// correct estimator passes unless its pilot was unlucky, and the planned n detects a bias of δ
+// with high power as well (n·δ²/λ_max ≥ the planning factor, above T²'s critical value).
+constexpr double kPlanningCoverage = 0.999;
+constexpr double kPilotInflation = 1.25;
+
+double ChiSquareQuantile(double dimension, double probability) {
+  return boost::math::quantile(boost::math::chi_squared_distribution<double>(dimension),
+                               probability);
+}
+
+// c_β(n): the (1 − β) quantile of T² with n samples in d dimensions.
+double HotellingQuantile(double n, double d, double beta) {
+  const boost::math::fisher_f_distribution<double> f(d, n - d);
+  return d * (n - 1.0) / (n - d) * boost::math::quantile(f, 1.0 - beta);
+}
+
+// The noncentrality that T² at rate α detects with probability `power`, by bisection.
+double DetectableNoncentrality(Eigen::Index n, Eigen::Index d, double alpha, double power) {
+  double low = 0.0, high = 1.0;
+  while (HotellingPower(n, d, high, alpha) < power) high *= 2.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (low + high);
+    (HotellingPower(n, d, mid, alpha) < power ? low : high) = mid;
+  }
+  return high;
+}
+
+struct Sample {
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd covariance;  // of one batch estimate
+};
+
+class Run {
+ public:
+  Run(const BatchDraw& draw, const Eigen::VectorXd& target, const std::vector<std::string>& labels)
+      : draw_(draw), target_(target), labels_(labels) {}
+
+  Sample Draw(std::size_t size_index, int phase, long long batches, int episodes) {
+    Eigen::MatrixXd estimates(batches, target_.size());
+    for (long long b = 0; b < batches; ++b) {
+      const Eigen::VectorXd g = draw_(FirstStream(size_index, phase, b, episodes), episodes);
+      Require(g, b, episodes);
+      estimates.row(b) = g.transpose();
+    }
+    episodes_ += batches * episodes;
+    Sample s;
+    s.mean = estimates.colwise().mean().transpose();
+    const Eigen::MatrixXd centred = estimates.rowwise() - s.mean.transpose();
+    s.covariance = centred.transpose() * centred / static_cast<double>(batches - 1);
+    return s;
+  }
+
+  long long episodes() const { return episodes_; }
+
+ private:
+  void Require(const Eigen::VectorXd& g, long long batch, int episodes) const {
+    if (g.size() != target_.size()) {
+      throw std::invalid_argument("batch " + std::to_string(batch) + " of " +
+                                  std::to_string(episodes) + " episodes: the estimate has " +
+                                  std::to_string(g.size()) + " entries, the target " +
+                                  std::to_string(target_.size()));
+    }
+    for (Eigen::Index k = 0; k < g.size(); ++k) {
+      if (!std::isfinite(g(k))) {
+        throw std::invalid_argument("batch " + std::to_string(batch) + " of " +
+                                    std::to_string(episodes) + " episodes: entry " +
+                                    labels_[static_cast<std::size_t>(k)] + " = " +
+                                    FormatNumber(g(k)) + " is not finite");
+      }
+    }
+  }
+
+  const BatchDraw& draw_;
+  const Eigen::VectorXd& target_;
+  const std::vector<std::string>& labels_;
+  long long episodes_ = 0;
+};
+
+// The largest eigenvalue of a covariance; @throws if it is singular (a component without
+// variance cannot be tested by T²), naming the component.
+double LargestEigenvalue(const Eigen::MatrixXd& S, const std::vector<std::string>& labels) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
+  const double largest = eig.eigenvalues().maxCoeff();
+  if (!(eig.eigenvalues().minCoeff() > 1e-12 * largest)) {
+    Eigen::Index k = 0;
+    S.diagonal().minCoeff(&k);
+    throw std::invalid_argument(
+        "the batch estimates' covariance is singular (smallest variance in " +
+        labels[static_cast<std::size_t>(k)] + " = " + FormatNumber(S(k, k)) +
+        "): an entry without variance, or one fixed by the others, cannot be tested by T²");
+  }
+  return largest;
+}
+
+}  // namespace
+
+const char* VerdictName(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kPass: return "pass";
+    case Verdict::kFail: return "fail";
+    default: return "inconclusive";
+  }
+}
+
+void VerdictOptions::Validate(Eigen::Index dimension) const {
+  const auto fail = [](const std::string& rule) { throw std::invalid_argument(rule); };
+  if (absolute_tolerance.size() == 0) {
+    if (!(relative_tolerance > 0.0 && std::isfinite(relative_tolerance))) {
+      fail("relative_tolerance: must be finite and > 0, got " + FormatNumber(relative_tolerance));
+    }
+  } else if (absolute_tolerance.size() != dimension ||
+             !(absolute_tolerance.array() > 0.0).all() || !absolute_tolerance.allFinite()) {
+    fail("absolute_tolerance: must have " + std::to_string(dimension) +
+         " finite entries > 0 (one per component), got " + FormatMatrix(absolute_tolerance));
+  }
+  if (!(false_failure_rate > 0.0 && false_failure_rate < 1.0)) {
+    fail("false_failure_rate: must lie in (0, 1), got " + FormatNumber(false_failure_rate));
+  }
+  if (!(false_pass_rate > 0.0 && false_pass_rate < 1.0)) {
+    fail("false_pass_rate: must lie in (0, 1), got " + FormatNumber(false_pass_rate));
+  }
+  if (batch_sizes.empty()) fail("batch_sizes: must name at least one batch size");
+  for (const int m : batch_sizes) {
+    if (m < 1) fail("batch_sizes: every size must be >= 1, got " + std::to_string(m));
+  }
+  if (pilot_batches < 2) fail("pilot_batches: must be >= 2, got " + std::to_string(pilot_batches));
+  if (max_episodes < 1) fail("max_episodes: must be >= 1, got " + std::to_string(max_episodes));
+}
+
+VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
+                         std::vector<std::string> labels, const VerdictOptions& o) {
+  const Eigen::Index d = target.size();
+  o.Validate(d);
+  if (d < 1 || !target.allFinite()) {
+    throw std::invalid_argument("the target must have >= 1 finite entry, got " +
+                                FormatMatrix(target));
+  }
+  if (labels.empty()) {
+    for (Eigen::Index k = 0; k < d; ++k) labels.push_back("[" + std::to_string(k) + "]");
+  }
+  if (static_cast<Eigen::Index>(labels.size()) != d) {
+    throw std::invalid_argument("labels: need one per component (" + std::to_string(d) +
+                                "), got " + std::to_string(labels.size()));
+  }
+  const bool relative = o.absolute_tolerance.size() == 0;
+  const double tolerance = relative ? o.relative_tolerance * target.norm() : 0.0;
+  if (relative && !(tolerance > 0.0)) {
+    throw std::invalid_argument("relative_tolerance needs a target != 0; give "
+                                "absolute_tolerance for a zero target");
+  }
+  const Eigen::VectorXd per_component =
+      relative ? Eigen::VectorXd::Constant(d, 1.0) : o.absolute_tolerance;
+
+  VerdictReport report;
+  report.labels = labels;
+  report.target = target;
+  report.tolerance = tolerance;
+  report.seed = o.seed;
+  Run run(draw, target, report.labels);
+  const double dd = static_cast<double>(d);
+  const double alpha = o.false_failure_rate / static_cast<double>(o.batch_sizes.size());
+  const double beta = o.false_pass_rate;
+  const long long budget = o.max_episodes / static_cast<long long>(o.batch_sizes.size());
+  const double plan_factor =
+      std::pow(std::sqrt(ChiSquareQuantile(dd, 1.0 - beta)) +
+                   std::sqrt(ChiSquareQuantile(relative ? dd : 1.0,
+                                               relative ? kPlanningCoverage
+                                                        : 1.0 - (1.0 - kPlanningCoverage) / dd)),
+               2);
+
+  for (std::size_t s = 0; s < o.batch_sizes.size(); ++s) {
+    const int M = o.batch_sizes[s];
+    SizeVerdict v;
+    v.episodes_per_batch = M;
+    v.false_failure_rate = alpha;
+    const long long pilot = std::max<long long>(o.pilot_batches, d + 2);
+    const long long available = budget / M - pilot;
+    if (available < d + 2) {
+      v.planned_batches = -1;
+      report.sizes.push_back(v);
+      continue;  // the budget does not even allow a test at this size
+    }
+    const Sample p = run.Draw(s, 0, pilot, M);
+    // Batches at which the bias bound fits the tolerance and T² detects δ (norm: via λ_max;
+    // per component: the worst S_kk/δ_k²).
+    const double lambda_pilot = LargestEigenvalue(p.covariance, labels);
+    const double spread =
+        relative ? lambda_pilot / (tolerance * tolerance)
+                 : (p.covariance.diagonal().array() / per_component.array().square()).maxCoeff();
+    const double needed = std::max(plan_factor, DetectableNoncentrality(10 * (d + 2), d, alpha,
+                                                                        1.0 - beta));
+    v.planned_batches = std::max<long long>(
+        d + 2, static_cast<long long>(std::ceil(kPilotInflation * needed * spread)));
+    v.batches = std::min(v.planned_batches, available);
+
+    const Sample t = run.Draw(s, 1, v.batches, M);
+    const double n = v.batches;
+    const double lambda_max = LargestEigenvalue(t.covariance, labels);
+    const Eigen::VectorXd error = t.mean - target;
+    const double statistic = n * error.dot(t.covariance.llt().solve(error));
+    const double scale = dd * (n - 1.0) / (n - dd);
+    v.p_value = boost::math::cdf(boost::math::complement(
+        boost::math::fisher_f_distribution<double>(dd, n - dd), statistic / scale));
+    v.mean = t.mean;
+    v.z_scores = error.array() / (t.covariance.diagonal().array() / n).sqrt();
+    const double c_beta = HotellingQuantile(n, dd, beta);
+    v.bias_bound = relative
+                       ? (error.norm() + std::sqrt(c_beta * lambda_max / n)) / tolerance
+                       : ((error.array().abs() + (c_beta * t.covariance.diagonal().array() / n).sqrt()) /
+                          per_component.array())
+                             .maxCoeff();
+    // T²'s noncentrality for a bias b is n·bᵀS⁻¹b ≥ n‖b‖²/λ_max, and ≥ n·b_k²/S_kk for a bias
+    // in component k alone: the detectable bias, relative to the tolerance, from those bounds.
+    const double detectable = DetectableNoncentrality(static_cast<Eigen::Index>(v.batches), d,
+                                                      alpha, 1.0 - beta);
+    v.detectable_bias =
+        relative ? std::sqrt(detectable * lambda_max / n) / tolerance
+                 : (detectable * t.covariance.diagonal().array() / n).sqrt().cwiseQuotient(
+                       per_component.array()).maxCoeff();
+    v.verdict = v.p_value < alpha                                  ? Verdict::kFail
+                : v.bias_bound <= 1.0 && v.detectable_bias <= 1.0 ? Verdict::kPass
+                                                                   : Verdict::kInconclusive;
+    report.sizes.push_back(v);
+  }
+  report.episodes = run.episodes();
+
+  // Fail if any size fails; pass if all pass; otherwise inconclusive.
+  char text[400];
+  const auto failing = std::find_if(report.sizes.begin(), report.sizes.end(),
+                                    [](const SizeVerdict& v) { return v.verdict == Verdict::kFail; });
+  const auto open = std::find_if(report.sizes.begin(), report.sizes.end(), [](const SizeVerdict& v) {
+    return v.verdict != Verdict::kPass;
+  });
+  if (failing != report.sizes.end()) {
+    report.verdict = Verdict::kFail;
+    std::snprintf(text, sizeof text,
+                  "at %d episodes per batch the mean differs from the target: T² p-value %.3g < "
+                  "%.3g over %lld batches",
+                  failing->episodes_per_batch, failing->p_value, failing->false_failure_rate,
+                  failing->batches);
+  } else if (open == report.sizes.end()) {
+    report.verdict = Verdict::kPass;
+    std::snprintf(text, sizeof text,
+                  "at every batch size the bias is within the tolerance with confidence %.3g "
+                  "(largest bias bound %.0f %% of the tolerance)",
+                  1.0 - beta,
+                  100.0 * std::max_element(report.sizes.begin(), report.sizes.end(),
+                                           [](const SizeVerdict& a, const SizeVerdict& b) {
+                                             return a.bias_bound < b.bias_bound;
+                                           })->bias_bound);
+  } else if (open->planned_batches < 0) {
+    report.verdict = Verdict::kInconclusive;
+    std::snprintf(text, sizeof text,
+                  "the budget of %lld episodes leaves too few for a test at %d episodes per "
+                  "batch (a pilot and at least %lld batches)",
+                  o.max_episodes, open->episodes_per_batch, static_cast<long long>(d + 2));
+  } else {
+    report.verdict = Verdict::kInconclusive;
+    std::snprintf(text, sizeof text,
+                  "at %d episodes per batch the data allow a bias up to %.0f %% of the tolerance "
+                  "and detect (at power 1 − β) only biases of %.0f %% of it or more (not rejected, p = "
+                  "%.3g): %lld batches (%lld "
+                  "episodes) would be needed, the budget allowed %lld",
+                  open->episodes_per_batch, 100.0 * open->bias_bound,
+                  100.0 * open->detectable_bias, open->p_value,
+                  open->planned_batches, open->planned_batches * open->episodes_per_batch,
+                  open->batches);
+  }
+  report.reason = text;
+  return report;
+}
+
+std::string VerdictReport::Describe() const {
+  std::ostringstream out;
+  out.precision(4);
+  out << "verdict: " << VerdictName(verdict) << " — " << reason << "\n";
+  out << "target norm " << target.norm();
+  if (tolerance > 0.0) out << ", tolerance ‖bias‖ <= " << tolerance;
+  out << "; " << episodes << " episodes, seed " << seed << "\n";
+  for (const SizeVerdict& v : sizes) {
+    out << "  " << v.episodes_per_batch << " episodes per batch: ";
+    if (v.planned_batches < 0) {
+      out << "not tested (budget)\n";
+      continue;
+    }
+    out << VerdictName(v.verdict) << ", " << v.batches << " batches (" << v.planned_batches
+        << " planned), p-value " << v.p_value << " (alpha " << v.false_failure_rate
+        << "), bias bound " << 100.0 * v.bias_bound << " % and detectable bias "
+        << 100.0 * v.detectable_bias << " % of the tolerance";
+    out << "\n    z:";
+    for (Eigen::Index k = 0; k < v.z_scores.size(); ++k) {
+      out << " " << labels[static_cast<std::size_t>(k)] << " " << v.z_scores(k);
+    }
+    out << "\n";
+  }
+  out << "replay: VerdictOptions::seed = " << seed
+      << " (NATGRAD_SEED=" << seed << " where the seed comes from SeedFromEnvironment)";
+  return out.str();
+}
+
+}  // namespace natgrad::verify

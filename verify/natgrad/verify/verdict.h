@@ -1,0 +1,99 @@
+// Verdicts with power: is the mean of an estimator's batch estimates the target, to within a
+// stated tolerance δ? The answer is one of
+//
+//   fail          Hotelling's T² rejects "bias = 0" at the false-failure rate α;
+//   pass          the (1 − β) confidence region of the bias (the T² ellipsoid) lies inside the
+//                 tolerance region {‖b‖ ≤ δ·‖target‖} (or {|b_k| ≤ δ_k}): an estimator whose
+//                 bias is beyond δ passes with probability at most β, whatever the sample;
+//   inconclusive  neither: the sample could not tell. A pass is never reported at a size that
+//                 could not have seen δ (that is what makes "inconclusive" the honest answer).
+//
+// Each batch size M is tested on its own (a same-sample baseline is biased by O(1/M): the
+// default tests M = 2, where such a bias is largest, and M = 20); α is split evenly across
+// the sizes, β needs no split (a pass needs every size to pass). For each size a pilot of
+// fresh batches estimates the covariance S of one batch estimate, the plan is the number n of
+// batches at which the region's radius √(c_β·λ_max(S)/n) plus the typical sampling error
+// leaves room inside δ and T² detects a bias of δ with probability 1 − β, and n fresh batches
+// (never the pilot's) are drawn and tested. If the plan exceeds the budget, the budget's
+// batches are tested and the report says how many would have been needed.
+#ifndef NATGRAD_VERIFY_VERDICT_H_
+#define NATGRAD_VERIFY_VERDICT_H_
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace natgrad::verify {
+
+enum class Verdict { kPass, kFail, kInconclusive };
+[[nodiscard]] const char* VerdictName(Verdict verdict);  // "pass", "fail", "inconclusive"
+
+struct VerdictOptions {
+  // δ: the bias that must be detected, relative to ‖target‖; or, if `absolute_tolerance` has
+  // one entry per component, |bias_k| ≤ absolute_tolerance_k.
+  double relative_tolerance = 0.05;
+  Eigen::VectorXd absolute_tolerance;
+  double false_failure_rate = 1e-4;  // α: P(fail) for an unbiased estimator
+  double false_pass_rate = 0.05;     // β: P(pass) for a bias beyond δ
+  std::vector<int> batch_sizes = {2, 20};  // episodes per batch, each tested on its own
+  int pilot_batches = 64;                  // per batch size (at least dimension + 2 are used)
+  long long max_episodes = 4'000'000;      // the budget, over all sizes, pilots included
+  std::uint64_t seed = 1;  // replay: the same seed gives the same verdict, bit for bit
+
+  // @throws std::invalid_argument naming the option and the rule it breaks.
+  void Validate(Eigen::Index dimension) const;
+};
+
+// One batch size's test.
+struct SizeVerdict {
+  int episodes_per_batch = 0;
+  Verdict verdict = Verdict::kInconclusive;
+  long long batches = 0;         // tested (after the pilot)
+  long long planned_batches = 0; // what δ needs at this size, from the pilot; −1: untested
+  double p_value = 1.0;          // of T² against "bias = 0"
+  double false_failure_rate = 0; // α of this size
+  Eigen::VectorXd mean;          // of the batch estimates
+  Eigen::VectorXd z_scores;      // (mean_k − target_k) / standard error_k
+  // The largest bias compatible with the data at confidence 1 − β, as a fraction of the
+  // tolerance (in norm, or the worst component): a pass needs it ≤ 1.
+  double bias_bound = 0.0;
+  // The bias (in the least favourable direction) that this size's T² detects with
+  // probability 1 − β, as a fraction of the tolerance: the detectable bias at the run's size.
+  // A pass needs it ≤ 1 too, so a pass always comes from a sample that would have failed a
+  // bias of δ with probability ≥ 1 − β.
+  double detectable_bias = 0.0;
+};
+
+struct VerdictReport {
+  Verdict verdict = Verdict::kInconclusive;
+  std::string reason;                 // one sentence: why this verdict
+  std::vector<std::string> labels;    // the components' names, in order
+  Eigen::VectorXd target;
+  double tolerance = 0.0;             // δ·‖target‖ (relative), or 0 with absolute tolerances
+  std::vector<SizeVerdict> sizes;
+  long long episodes = 0;             // drawn in all, pilots included
+  std::uint64_t seed = 0;
+
+  [[nodiscard]] bool passed() const { return verdict == Verdict::kPass; }
+  // The verdict, the reason, each size's batches, p-value, bias bound and detectable bias,
+  // the labelled z-scores (largest first, ties by index), and how to replay the run.
+  [[nodiscard]] std::string Describe() const;
+};
+
+// One batch estimate: the estimator applied to `episodes` episodes drawn from the random
+// streams first_stream, first_stream + 1, … of the run's seed.
+using BatchDraw = std::function<Eigen::VectorXd(std::uint64_t first_stream, int episodes)>;
+
+// The verdict on E[draw] = target. `labels` name the components (empty: "[0]", "[1]", …).
+// @throws std::invalid_argument for invalid options, labels of the wrong count, or an estimate
+//   of the wrong size or not finite (naming the batch and the first offending entry).
+[[nodiscard]] VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
+                                       std::vector<std::string> labels,
+                                       const VerdictOptions& options);
+
+}  // namespace natgrad::verify
+
+#endif  // NATGRAD_VERIFY_VERDICT_H_

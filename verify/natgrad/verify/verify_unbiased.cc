@@ -1,0 +1,37 @@
+#include "natgrad/verify/verify_unbiased.h"
+
+#include "natgrad/reference/finite_horizon_lq_reference.h"
+#include "natgrad/rollout/episode.h"
+
+namespace natgrad::verify {
+
+std::vector<std::string> ThetaLabels(const GaussianLinearPolicy& policy) {
+  std::vector<std::string> labels;
+  for (Eigen::Index i = 0; i < policy.action_dim(); ++i) {
+    for (Eigen::Index j = 0; j < policy.state_dim(); ++j) {
+      labels.push_back("K[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+    }
+  }
+  for (Eigen::Index i = 0; i < policy.action_dim(); ++i) {
+    labels.push_back("eta[" + std::to_string(i) + "]");
+  }
+  return labels;
+}
+
+VerdictReport VerifyUnbiased(const EpisodicGradientEstimator& estimator,
+                             const EpisodicLqProblem& p, const VerdictOptions& o) {
+  const reference::FiniteHorizonLqReference reference(p.system, p.policy, p.horizon);
+  const EpisodeSampler sampler(p.system, p.policy);
+  return VerifyMean(
+      [&](std::uint64_t first_stream, int episodes) {
+        std::vector<Episode> batch;
+        for (int e = 0; e < episodes; ++e) {
+          RandomEngine engine = RandomStream(o.seed, first_stream + static_cast<std::uint64_t>(e));
+          batch.push_back(sampler.Sample(p.horizon, engine));
+        }
+        return estimator(batch, p.policy, p.system.gamma());
+      },
+      reference.Gradient(), ThetaLabels(p.policy), o);
+}
+
+}  // namespace natgrad::verify

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs natgrad from the build tree into a temporary prefix, then configures, builds and
+# runs every example under docs/examples that is a CMake project against it, as an outside
+# project would: find_package(natgrad REQUIRED) and nothing from the source tree. Each example
+# exits 0 when what it shows holds; the consumer must print the cart-pole's J.
+set -euo pipefail
+build_dir=$1
+examples_dir=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
+built=0
+for example in "$examples_dir"/*/; do
+  [[ -f "$example/CMakeLists.txt" ]] || continue
+  name=$(basename "$example")
+  cmake -S "$example" -B "$work/$name" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+  cmake --build "$work/$name" >/dev/null
+  echo "== $name"
+  "$work/$name/$name" | tee "$work/$name.txt"
+  built=$((built + 1))
+done
+grep -q "J = 75.6525" "$work/consumer.txt"
+echo "examples built and run against the installed natgrad: $built"
+[[ $built -ge 2 ]]

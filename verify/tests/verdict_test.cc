@@ -1,0 +1,103 @@
+// Verdicts with power on a double integrator (2 states, 1 action, γ = 0.9): three realistic
+// bugs of REINFORCE fail, correct estimators pass, and a budget too small for δ gives
+// "inconclusive", never a pass. (On this system with N = 20 a fixed 200 × 20 check said "ok"
+// to all three bugs; here N = 5 and little start noise keep each verdict to about 10⁵
+// episodes per batch size, a second or two.)
+#include "natgrad/verify/verify_unbiased.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/verify/seed.h"
+#include "support/double_integrator.h"
+
+namespace natgrad::verify {
+namespace {
+
+using testing::DoubleIntegrator;
+using testing::HandReinforce;
+
+// δ = 10 % keeps each verdict to a few seconds here; docs/benchmarks.md times δ = 5 %.
+VerdictOptions Options() {
+  VerdictOptions o;
+  o.relative_tolerance = 0.1;
+  o.seed = SeedFromEnvironment(8);
+  return o;
+}
+
+TEST(Verdict, CorrectEstimatorsPass) {
+  const EpisodicLqProblem problem = DoubleIntegrator();
+  const VerdictReport hand = VerifyUnbiased(HandReinforce{}, problem, Options());
+  EXPECT_EQ(hand.verdict, Verdict::kPass) << hand.Describe();
+  const VerdictReport gpomdp = VerifyUnbiased(
+      [](const auto& episodes, const auto& policy, double gamma) {
+        return EstimateGpomdp(episodes, policy, gamma, Baseline::kOptimal).gradient;
+      },
+      problem, Options());
+  EXPECT_EQ(gpomdp.verdict, Verdict::kPass) << gpomdp.Describe();
+}
+
+TEST(Verdict, RealisticBugsFail) {
+  const EpisodicLqProblem problem = DoubleIntegrator();
+  for (const HandReinforce& bug : {HandReinforce{.discount = false},
+                                   HandReinforce{.same_sample_mean = true},
+                                   HandReinforce{.score_to_last = false}}) {
+    const VerdictReport r = VerifyUnbiased(bug, problem, Options());
+    EXPECT_EQ(r.verdict, Verdict::kFail) << r.Describe();
+  }
+}
+
+TEST(Verdict, ABudgetTooSmallForTheToleranceIsInconclusiveNeverPass) {
+  VerdictOptions o = Options();
+  o.max_episodes = 20'000;
+  const VerdictReport r = VerifyUnbiased(HandReinforce{}, DoubleIntegrator(), o);
+  EXPECT_EQ(r.verdict, Verdict::kInconclusive) << r.Describe();
+  EXPECT_NE(r.reason.find("would be needed"), std::string::npos) << r.reason;
+  EXPECT_LE(r.episodes, o.max_episodes);
+}
+
+TEST(Verdict, OneSeedReplaysTheSameReport) {
+  VerdictOptions o = Options();
+  o.max_episodes = 100'000;
+  const EpisodicLqProblem problem = DoubleIntegrator();
+  EXPECT_EQ(VerifyUnbiased(HandReinforce{}, problem, o).Describe(),
+            VerifyUnbiased(HandReinforce{}, problem, o).Describe());
+}
+
+TEST(Verdict, MessagesNameTheOptionOrTheEntry) {
+  const EpisodicLqProblem problem = DoubleIntegrator();
+  VerdictOptions o = Options();
+  o.false_pass_rate = 1.5;
+  EXPECT_THROW(
+      {
+        try {
+          (void)VerifyUnbiased(HandReinforce{}, problem, o);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_STREQ(e.what(), "false_pass_rate: must lie in (0, 1), got 1.5");
+          throw;
+        }
+      },
+      std::invalid_argument);
+  const auto nan_in_eta = [](const auto& episodes, const auto& policy, double gamma) {
+    Eigen::VectorXd g = HandReinforce{}(episodes, policy, gamma);
+    g(2) = std::nan("");
+    return g;
+  };
+  EXPECT_THROW(
+      {
+        try {
+          (void)VerifyUnbiased(nan_in_eta, problem, Options());
+        } catch (const std::invalid_argument& e) {
+          EXPECT_STREQ(e.what(), "batch 0 of 2 episodes: entry eta[0] = nan is not finite");
+          throw;
+        }
+      },
+      std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace natgrad::verify
