@@ -22,7 +22,7 @@ std::string ErrorOf(const std::string& text) {
   return testing::ErrorOf(&ParseMdpFile, text, "mdp.json");
 }
 
-using testing::Replace;
+using testing::ExpectRefusals;
 
 TEST(MdpFile, ParsesTheDocumentedExample) {
   std::istringstream in(kValid);
@@ -36,32 +36,35 @@ TEST(MdpFile, ParsesTheDocumentedExample) {
 TEST(MdpFile, CountsMustBeBackedByTheDataBeforeAnythingIsAllocated) {
   // Provenance: a 130-byte file declaring 99 999 999 actions made the earlier reader allocate
   // 2.35 GB before it failed.
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"actions\": 2", "\"actions\": 99999999")),
-            "mdp.json: features: must have 199999998 rows (S·A, one per state-action pair), got 4");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"states\": 2", "\"states\": 100000000")),
-            "mdp.json: costs: must have 100000000 rows (one per state), got 2");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"states\": 2", "\"states\": 100000001")),
-            "mdp.json: states: must be a whole number in [0, 100000001), got 100000001");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"states\": 2", "\"states\": 0")),
-            "mdp.json: states: must be >= 1, got 0");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"states\": 2", "\"states\": 2.5")),
-            "mdp.json: states: must be a whole number in [0, 100000001), got 2.5");
+  ExpectRefusals(
+      &ParseMdpFile, kValid, "mdp.json",
+      {{"\"actions\": 2", "\"actions\": 99999999",
+        "mdp.json: features: must have 199999998 rows (S·A, one per state-action pair), got 4"},
+       {"\"states\": 2", "\"states\": 100000000",
+        "mdp.json: costs: must have 100000000 rows (one per state), got 2"},
+       {"\"states\": 2", "\"states\": 100000001",
+        "mdp.json: states: must be a whole number in [0, 100000001), got 100000001"},
+       {"\"states\": 2", "\"states\": 0", "mdp.json: states: must be >= 1, got 0"},
+       {"\"states\": 2", "\"states\": 2.5",
+        "mdp.json: states: must be a whole number in [0, 100000001), got 2.5"}});
 }
 
 TEST(MdpFile, ErrorsNameTheEntryAndTheRule) {
-  EXPECT_EQ(ErrorOf(Replace(kValid, "[1, 0, 1, 1.0]", "[1, 0, 2, 1.0]")),
-            "mdp.json: transitions[4][2]: must be a whole number in [0, 2), got 2");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "[1, 0, 1, 1.0]", "[1, 0, 1]")),
-            "mdp.json: transitions[4]: must be [s, a, s', p], got 3 entries");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "[1, 0, 1, 1.0]", "[1, \"0\", 1, 1.0]")),
-            "mdp.json: transitions[4][1]: must be a number, got the string \"0\"");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"theta\": [0.5, -0.5]", "\"theta\": [0.5]")),
-            "mdp.json: theta must have 2 entries, one per feature column, got 1");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"start\": [1, 0]", "\"start\": [1, 0], \"start\": [0, 1]")),
-            "mdp.json: start: key given twice (each key once)");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"transitions\": [", "\"transitions\": {\"a\": 1}, \"unused\": [")),
-            "mdp.json: unused: unknown key (the keys are states, actions, gamma, transitions, "
-            "costs, start, features, theta)");
+  ExpectRefusals(
+      &ParseMdpFile, kValid, "mdp.json",
+      {{"[1, 0, 1, 1.0]", "[1, 0, 2, 1.0]",
+        "mdp.json: transitions[4][2]: must be a whole number in [0, 2), got 2"},
+       {"[1, 0, 1, 1.0]", "[1, 0, 1]",
+        "mdp.json: transitions[4]: must be [s, a, s', p], got 3 entries"},
+       {"[1, 0, 1, 1.0]", "[1, \"0\", 1, 1.0]",
+        "mdp.json: transitions[4][1]: must be a number, got the string \"0\""},
+       {"\"theta\": [0.5, -0.5]", "\"theta\": [0.5]",
+        "mdp.json: theta must have 2 entries, one per feature column, got 1"},
+       {"\"start\": [1, 0]", "\"start\": [1, 0], \"start\": [0, 1]",
+        "mdp.json: start: key given twice (each key once)"},
+       {"\"transitions\": [", "\"transitions\": {\"a\": 1}, \"unused\": [",
+        "mdp.json: unused: unknown key (the keys are states, actions, gamma, transitions, "
+        "costs, start, features, theta)"}});
   EXPECT_EQ(ErrorOf(R"({"states": 1, "actions": 1, "gamma": 0.5, "transitions": {"a": 1},
                         "costs": [[1]], "start": [1], "features": [[1]]})"),
             "mdp.json: transitions: must be an array, got an object");

@@ -22,6 +22,7 @@ std::string ErrorOf(const std::string& text) {
   return testing::ErrorOf(&ParseSystemFile, text, "sys.json");
 }
 
+using testing::ExpectRefusals;
 using testing::Replace;
 
 TEST(SystemFile, ParsesEveryField) {
@@ -48,34 +49,37 @@ TEST(SystemFile, TheDocumentedCartPoleExampleIsThePapersCartPole) {
 }
 
 TEST(SystemFile, ErrorsNameTheSourceTheFieldAndTheRule) {
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"gamma\": 0.9,", "")), "sys.json: gamma: required key is missing");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"gamma\"", "\"gama\"")),
-            "sys.json: gama: unknown key (the keys are A, B, Q, R, Sigma0, SigmaT, mu0, gamma, "
-            "sigma_min)");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "[0, 0.8]", "[0]")),
-            "sys.json: A: rows must have equal length, row 0 has 2 entries, row 1 has 1");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "0.8", "\"x\"")),
-            "sys.json: A[1][1]: must be a number, got the string \"x\"");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"mu0\": [1, -1]", "\"mu0\": [1, -1, 3]")),
-            "sys.json: mu0 must be 2x1, got 3x1");
+  ExpectRefusals(
+      &ParseSystemFile, kValid, "sys.json",
+      {{"\"gamma\": 0.9,", "", "sys.json: gamma: required key is missing"},
+       {"\"gamma\"", "\"gama\"",
+        "sys.json: gama: unknown key (the keys are A, B, Q, R, Sigma0, SigmaT, mu0, gamma, "
+        "sigma_min)"},
+       {"[0, 0.8]", "[0]",
+        "sys.json: A: rows must have equal length, row 0 has 2 entries, row 1 has 1"},
+       {"0.8", "\"x\"", "sys.json: A[1][1]: must be a number, got the string \"x\""},
+       {"\"mu0\": [1, -1]", "\"mu0\": [1, -1, 3]", "sys.json: mu0 must be 2x1, got 3x1"}});
   EXPECT_EQ(ErrorOf("{ \"A\": [1, \n ]}").find("sys.json: malformed JSON at line 2, column 2: "),
             0u);
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"R\": [[0.5]]", "\"R\": [[-0.5]]")).find("sys.json: R must be positive definite"), 0u);
+  EXPECT_EQ(ErrorOf(Replace(kValid, "\"R\": [[0.5]]", "\"R\": [[-0.5]]"))
+                .find("sys.json: R must be positive definite"),
+            0u);
 }
 
 TEST(SystemFile, TypesAreStrictAndKeysUnique) {
   // A number in quotes is a string; a repeated key is refused, not resolved either way.
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"gamma\": 0.9", "\"gamma\": \"0.9\"")),
-            "sys.json: gamma: must be a number, got the string \"0.9\"");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"gamma\": 0.9", "\"gamma\": 0.9, \"gamma\": 0.5")),
-            "sys.json: gamma: key given twice (each key once)");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"mu0\": [1, -1]", "\"mu0\": [true, -1]")),
-            "sys.json: mu0[0]: must be a number, got true");
+  ExpectRefusals(
+      &ParseSystemFile, kValid, "sys.json",
+      {{"\"gamma\": 0.9", "\"gamma\": \"0.9\"",
+        "sys.json: gamma: must be a number, got the string \"0.9\""},
+       {"\"gamma\": 0.9", "\"gamma\": 0.9, \"gamma\": 0.5",
+        "sys.json: gamma: key given twice (each key once)"},
+       {"\"mu0\": [1, -1]", "\"mu0\": [true, -1]", "sys.json: mu0[0]: must be a number, got true"},
+       // 1e-400 is a valid JSON number that rounds to 0 (here Q's off-diagonal entry).
+       {"\"Q\": [[1, 0]", "\"Q\": [[1, 1e-400]", ""}});
   EXPECT_EQ(ErrorOf(std::string(1, '[') + kValid + "]"),  // GCC 12 warns falsely on "[" + string
             "sys.json: the document: must be a JSON object, got an array");
   EXPECT_EQ(ErrorOf(""), "sys.json: malformed JSON: the file is empty");
-  // 1e-400 is a valid JSON number that rounds to 0 (here Q's off-diagonal entry).
-  EXPECT_EQ(ErrorOf(Replace(kValid, "\"Q\": [[1, 0]", "\"Q\": [[1, 1e-400]")), "");
 }
 
 TEST(SystemFile, DeepNestingIsRefusedWithoutRecursion) {

@@ -2,9 +2,12 @@
 #ifndef NATGRAD_VERIFY_TESTS_SUPPORT_DOCUMENT_ERRORS_H_
 #define NATGRAD_VERIFY_TESTS_SUPPORT_DOCUMENT_ERRORS_H_
 
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include <gtest/gtest.h>
 
 namespace natgrad::testing {
 
@@ -23,6 +26,20 @@ std::string ErrorOf(Parse parse, const std::string& text, const std::string& sou
     return e.what();
   }
   return "";
+}
+
+// One edit of a valid document and the refusal it must earn, word for word.
+struct Edit {
+  std::string from, to, message;
+};
+
+template <typename Parse>
+void ExpectRefusals(Parse parse, const std::string& valid, const std::string& source,
+                    std::initializer_list<Edit> edits) {
+  for (const Edit& e : edits) {
+    EXPECT_EQ(ErrorOf(parse, Replace(valid, e.from, e.to), source), e.message)
+        << "'" << e.from << "' -> '" << e.to << "'";
+  }
 }
 
 }  // namespace natgrad::testing
