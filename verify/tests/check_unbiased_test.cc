@@ -2,6 +2,10 @@
 // known bug at the fixed seed (negative controls). Seeds: NATGRAD_SEED overrides 121.
 #include "natgrad/verify/check_unbiased.h"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "natgrad/estimators/likelihood_ratio.h"
@@ -114,6 +118,23 @@ TEST(CheckUnbiased, NegativeControlFisherFromTheOuterProductOfSums) {
       },
       Problem(), Options());
   EXPECT_TRUE(r.rejected) << r.Describe();
+}
+
+TEST(CheckMeanOfBatches, NamesTheBatchAndTheEntryOfABadEstimate) {
+  const auto message = [](const BatchEstimate& estimate) {
+    try {
+      (void)CheckMeanOfBatches(estimate, Eigen::VectorXd::Zero(3), 10, 1e-4);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message([](int b) {
+              return Eigen::VectorXd(Eigen::Vector3d(1, b == 4 ? std::nan("") : 0.0, 2));
+            }),
+            "batch 4 estimate: entry 1 = nan is not finite");
+  EXPECT_EQ(message([](int) { return Eigen::VectorXd(Eigen::Vector2d(1, 2)); }),
+            "batch 0 estimate must have 3 entries, got 2");
 }
 
 TEST(CheckEstimateMean, RejectsEnacsStatisticAgainstTheVanillaGradient) {

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/verify/random_mdp.h"
 #include "natgrad/verify/seed.h"
 #include "support/double_integrator.h"
 
@@ -49,6 +50,29 @@ TEST(Verdict, RealisticBugsFail) {
     const VerdictReport r = VerifyUnbiased(bug, problem, Options());
     EXPECT_EQ(r.verdict, Verdict::kFail) << r.Describe();
   }
+}
+
+TEST(Verdict, OnAFiniteMdpReinforceIsRightAndALongGradientIsNot) {
+  // Provenance: verify::DrawRandomMdp, 10 states, 3 actions, 4 features, γ = 0.9, seed 31;
+  // episodes of N = 10. REINFORCE is noisier here: δ = 25 % keeps the verdict to seconds, and
+  // the planted bias, a gradient 50 % too long, is twice that.
+  RandomEngine engine = RandomStream(31, 0);
+  RandomMdp random = DrawRandomMdp({.states = 10, .actions = 3, .features = 4}, engine);
+  const EpisodicMdpProblem problem{std::move(random.mdp), std::move(random.policy), 10};
+  const auto reinforce = [](const std::vector<EpisodeScores>& batch) {
+    return EstimateReinforce(batch, Baseline::kOptimal).gradient;
+  };
+  VerdictOptions o = Options();
+  o.relative_tolerance = 0.25;
+  const VerdictReport good = VerifyUnbiased(reinforce, problem, o);
+  EXPECT_EQ(good.verdict, Verdict::kPass) << good.Describe();
+  EXPECT_EQ(good.labels.front(), "theta[0]");
+  const VerdictReport longer = VerifyUnbiased(
+      [&](const std::vector<EpisodeScores>& batch) {
+        return Eigen::VectorXd(1.5 * reinforce(batch));
+      },
+      problem, o);
+  EXPECT_EQ(longer.verdict, Verdict::kFail) << longer.Describe();
 }
 
 TEST(Verdict, ABudgetTooSmallForTheToleranceIsInconclusiveNeverPass) {

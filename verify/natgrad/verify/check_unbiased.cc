@@ -8,6 +8,7 @@
 
 #include <Eigen/QR>
 
+#include "natgrad/model/matrix_checks.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 
 namespace natgrad::verify {
@@ -39,11 +40,17 @@ void RequireBatches(int batches) {
   }
 }
 
-void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size, const char* what) {
-  if (estimate.size() != size || !estimate.allFinite()) {
-    throw std::invalid_argument(std::string(what) + " estimate must be finite with " +
+void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size, const std::string& what) {
+  if (estimate.size() != size) {
+    throw std::invalid_argument(what + " estimate must have " +
                                 std::to_string(size) + " entries, got " +
                                 std::to_string(estimate.size()));
+  }
+  for (Eigen::Index k = 0; k < size; ++k) {
+    if (!std::isfinite(estimate(k))) {
+      throw std::invalid_argument(what + " estimate: entry " + std::to_string(k) +
+                                  " = " + FormatNumber(estimate(k)) + " is not finite");
+    }
   }
 }
 
@@ -53,7 +60,7 @@ Eigen::MatrixXd Collect(const BatchEstimate& estimate_batch, Eigen::Index size, 
   Eigen::MatrixXd estimates(batches, size);
   for (int b = 0; b < batches; ++b) {
     const Eigen::VectorXd g = estimate_batch(b);
-    RequireEstimate(g, size, "batch");
+    RequireEstimate(g, size, "batch " + std::to_string(b));
     estimates.row(b) = g.transpose();
   }
   return estimates;

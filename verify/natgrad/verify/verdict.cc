@@ -26,11 +26,23 @@ std::uint64_t FirstStream(std::size_t size_index, int phase, long long batch, in
 
 // The plan: the sampling error ‖x̄ − μ‖ of an unbiased estimator is at most √(q·λ_max/n)
 // with probability 0.999, q the 0.999 quantile of χ²(d) (n·‖x̄ − μ‖² is Σλ_i·χ²(1) ≤ λ_max·χ²(d));
-// the pilot's λ_max, from 64 batches, is inflated by 25 % against its own sampling error. So a
-// correct estimator passes unless its pilot was unlucky, and the planned n detects a bias of δ
-// with high power as well (n·δ²/λ_max ≥ the planning factor, above T²'s critical value).
+// the pilot's variance along its leading direction is replaced by an upper confidence bound
+// (kVarianceBoundZ standard errors, the standard error from the pilot's own fourth moment:
+// batch estimates of score-function estimators are heavy-tailed, and a 64-batch pilot
+// underestimated λ_max by up to 1.9× at 3 seeds in 20). So a correct estimator passes unless
+// its pilot was unlucky, and the planned n detects a bias of δ at power 1 − β as well.
 constexpr double kPlanningCoverage = 0.999;
-constexpr double kPilotInflation = 1.25;
+constexpr double kVarianceBoundZ = 3.0;
+constexpr double kDetectionSlack = 1.3;
+
+// An upper confidence bound on the variance of y (centred samples): s² + z·SE(s²), with
+// SE(s²)² = (m₄ − s⁴)/n from the sample's fourth moment m₄.
+double UpperVariance(const Eigen::VectorXd& y) {
+  const double n = static_cast<double>(y.size());
+  const double s2 = y.squaredNorm() / (n - 1.0);
+  const double m4 = y.array().pow(4).sum() / n;
+  return s2 + kVarianceBoundZ * std::sqrt(std::max(m4 - s2 * s2, 0.0) / n);
+}
 
 double ChiSquareQuantile(double dimension, double probability) {
   return boost::math::quantile(boost::math::chi_squared_distribution<double>(dimension),
@@ -57,6 +69,7 @@ double DetectableNoncentrality(Eigen::Index n, Eigen::Index d, double alpha, dou
 struct Sample {
   Eigen::VectorXd mean;
   Eigen::MatrixXd covariance;  // of one batch estimate
+  Eigen::MatrixXd centred;     // the batch estimates minus their mean, one row each
 };
 
 class Run {
@@ -74,8 +87,8 @@ class Run {
     episodes_ += batches * episodes;
     Sample s;
     s.mean = estimates.colwise().mean().transpose();
-    const Eigen::MatrixXd centred = estimates.rowwise() - s.mean.transpose();
-    s.covariance = centred.transpose() * centred / static_cast<double>(batches - 1);
+    s.centred = estimates.rowwise() - s.mean.transpose();
+    s.covariance = s.centred.transpose() * s.centred / static_cast<double>(batches - 1);
     return s;
   }
 
@@ -212,14 +225,23 @@ VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
     const Sample p = run.Draw(s, 0, pilot, M);
     // Batches at which the bias bound fits the tolerance and T² detects δ (norm: via λ_max;
     // per component: the worst S_kk/δ_k²).
-    const double lambda_pilot = LargestEigenvalue(p.covariance, labels);
-    const double spread =
-        relative ? lambda_pilot / (tolerance * tolerance)
-                 : (p.covariance.diagonal().array() / per_component.array().square()).maxCoeff();
-    const double needed = std::max(plan_factor, DetectableNoncentrality(10 * (d + 2), d, alpha,
+    LargestEigenvalue(p.covariance, labels);  // refuses a singular covariance
+    double spread = 0.0;  // the variance bound over the squared tolerance, worst direction
+    if (relative) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(p.covariance);
+      spread = UpperVariance(p.centred * eig.eigenvectors().col(d - 1)) / (tolerance * tolerance);
+    } else {
+      for (Eigen::Index k = 0; k < d; ++k) {
+        spread = std::max(spread, UpperVariance(p.centred.col(k)) / (per_component(k) * per_component(k)));
+      }
+    }
+    // The test's own λ_max, the largest of d noisy eigenvalues, runs above the pilot's bound
+    // now and then: the detection requirement is planned with 30 % to spare.
+    const double needed =
+        std::max(plan_factor, kDetectionSlack * DetectableNoncentrality(10 * (d + 2), d, alpha,
                                                                         1.0 - beta));
-    v.planned_batches = std::max<long long>(
-        d + 2, static_cast<long long>(std::ceil(kPilotInflation * needed * spread)));
+    v.planned_batches =
+        std::max<long long>(d + 2, static_cast<long long>(std::ceil(needed * spread)));
     v.batches = std::min(v.planned_batches, available);
 
     const Sample t = run.Draw(s, 1, v.batches, M);

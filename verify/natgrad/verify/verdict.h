@@ -39,7 +39,7 @@ struct VerdictOptions {
   double false_failure_rate = 1e-4;  // α: P(fail) for an unbiased estimator
   double false_pass_rate = 0.05;     // β: P(pass) for a bias beyond δ
   std::vector<int> batch_sizes = {2, 20};  // episodes per batch, each tested on its own
-  int pilot_batches = 64;                  // per batch size (at least dimension + 2 are used)
+  int pilot_batches = 200;                 // per batch size (at least dimension + 2 are used)
   long long max_episodes = 4'000'000;      // the budget, over all sizes, pilots included
   std::uint64_t seed = 1;  // replay: the same seed gives the same verdict, bit for bit
 
