@@ -24,13 +24,13 @@ TEST(SampleSize, PowerIsTheRateWithoutBiasAndGrowsWithIt) {
 
 TEST(SampleSize, BonferroniSplitsTheBudgetEvenly) {
   EXPECT_DOUBLE_EQ(BonferroniRate(kSuiteFalseFailureRate, 10), 1e-4);
-  EXPECT_THROW(BonferroniRate(0.0, 3), std::invalid_argument);
-  EXPECT_THROW(BonferroniRate(0.1, 0), std::invalid_argument);
+  EXPECT_THROW((void)BonferroniRate(0.0, 3), std::invalid_argument);
+  EXPECT_THROW((void)BonferroniRate(0.1, 0), std::invalid_argument);
 }
 
 TEST(SampleSize, RefusesAZeroBias) {
-  EXPECT_THROW(PlanHotellingSampleSize(Eigen::MatrixXd::Identity(2, 2), Eigen::Vector2d::Zero(),
-                                       0.05, 0.8),
+  EXPECT_THROW((void)PlanHotellingSampleSize(Eigen::MatrixXd::Identity(2, 2), Eigen::Vector2d::Zero(),
+                                             0.05, 0.8),
                std::invalid_argument);
 }
 

@@ -39,10 +39,12 @@ struct MeanTestResult {
 // Rows of `samples` are independent draws. @throws std::invalid_argument if n ≤ d, the sizes
 //   disagree, α ∉ (0, 1), or the sample covariance is singular (a component with zero
 //   variance: test it for equality instead).
+[[nodiscard]]
 MeanTestResult HotellingT2Test(const Eigen::MatrixXd& samples, const Eigen::VectorXd& reference,
                                double false_failure_rate);
 
 // @throws std::invalid_argument if the sizes disagree, α ∉ (0, 1) or Σ is not positive definite.
+[[nodiscard]]
 MeanTestResult ChiSquareMeanTest(const Eigen::MatrixXd& samples, const Eigen::VectorXd& reference,
                                  const Eigen::MatrixXd& covariance, double false_failure_rate);
 
