@@ -29,8 +29,8 @@ TEST(SampleSize, BonferroniSplitsTheBudgetEvenly) {
 }
 
 TEST(SampleSize, RefusesAZeroBias) {
-  EXPECT_THROW((void)PlanHotellingSampleSize(Eigen::MatrixXd::Identity(2, 2), Eigen::Vector2d::Zero(),
-                                             0.05, 0.8),
+  EXPECT_THROW((void)PlanHotellingSampleSize(Eigen::MatrixXd::Identity(2, 2),
+                                             Eigen::Vector2d::Zero(), 0.05, 0.8),
                std::invalid_argument);
 }
 
