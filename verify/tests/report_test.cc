@@ -116,6 +116,15 @@ TEST(Report, ReplacesOnlyAReportOrAnEmptyDirectory) {
   EXPECT_EQ(Read(notes / "thesis.txt"), "chapter 1");
   Quick(empty);
   EXPECT_TRUE(fs::exists(empty / kReportMarker));
+  // A report written before the marker existed is still a report.
+  const fs::path earlier = Scratch("earlier");
+  fs::create_directory(earlier);
+  for (const char* name : {"index.html", "summary.json", "fig1_cost.csv"}) {
+    std::ofstream(earlier / name) << "x";
+  }
+  Quick(earlier);
+  EXPECT_TRUE(fs::exists(earlier / kReportMarker));
+  fs::remove_all(earlier);
   for (const fs::path& p : {file, notes, empty}) ExpectNothingBeside(p);
   for (const fs::path& p : {file, notes, empty}) fs::remove_all(p);
 }

@@ -50,7 +50,11 @@ void RequireReplaceable(const fs::path& target) {
     Fail(target, "exists and is not a directory; a report replaces only a directory that "
                  "holds a natgrad report (marker " + std::string(kReportMarker) + ")");
   }
-  if (fs::exists(target / kReportMarker) || fs::is_empty(target, error)) return;
+  // A report from before the marker existed has natgrad's summary.json beside its index.html.
+  const bool earlier_report = fs::exists(target / "index.html") &&
+                              fs::exists(target / "summary.json") &&
+                              fs::exists(target / "fig1_cost.csv");
+  if (fs::exists(target / kReportMarker) || earlier_report || fs::is_empty(target, error)) return;
   Fail(target, "exists and is not a natgrad report (no " + std::string(kReportMarker) +
                    " marker): refusing to replace it; choose another --out or remove it");
 }

@@ -2,7 +2,8 @@
 // directory beside the target (".<name>.staging-XXXXXX", from mkdtemp) and swapped in by one
 // renameat2(RENAME_EXCHANGE): at every instant the target is the old report or the new one.
 // Every report carries the marker file kReportMarker; a target that exists is replaced only if
-// it is an empty directory or carries the marker, so `--out` can never delete a user's files.
+// it is an empty directory, carries the marker, or is a report of an earlier natgrad (its
+// index.html, summary.json and fig1_cost.csv), so `--out` never deletes a user's files.
 // The staging directory is registered for removal on interrupt (io/interrupt_cleanup.h); one
 // left by a killed run (SIGKILL) is recognised by its unlocked marker and removed by the next
 // run into the same target.
