@@ -14,7 +14,7 @@
 namespace natgrad::properties {
 namespace {
 
-constexpr double kGradientTolerance = 1e-6;  // the bound for analytic vs FD
+constexpr double kGradientTolerance = 1e-6;  // natgrad's bound for analytic vs FD
 
 double RelativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return (a - b).norm() / std::max(b.norm(), 1e-300);

@@ -1,4 +1,4 @@
-// The paper's identities on generated random MDPs with Gibbs policies (issue 5): the point
+// The paper's identities on generated random MDPs with Gibbs policies: the point
 // Fisher Σ_a π∇log π∇log πᵀ is the negative expected Hessian Cov_π(φ) (the second form of
 // G = F, state by state), the compatible function approximation (F w = E_{d^π,π}[∇log π·A^π]
 // = (1 − γ)∇J, eqs. 13–17) and the score's zero mean, which makes any baseline b(s) drop out.

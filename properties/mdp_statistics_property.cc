@@ -1,4 +1,4 @@
-// G = F in its trajectory form on generated random MDPs (section 3.1, issue 5): the score of an
+// G = F in its trajectory form on generated random MDPs (section 3.1): the score of an
 // episode's log density is ψ = Σ_t γ^t∇log π(a_t|s_t) (the transitions carry no θ), and
 // E[ψψᵀ] = Σ_t γ^{2t}F_t with F_t = E_{s_t}[Σ_a π∇log π∇log πᵀ], because the cross terms
 // E[ψ_tψ_uᵀ] (t < u) vanish: E[ψ_u | s_0, a_0, …, s_u] = 0. Tested by the harness, entries

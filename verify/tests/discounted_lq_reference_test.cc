@@ -15,7 +15,7 @@
 namespace natgrad::reference {
 namespace {
 
-// The bound for analytic vs Richardson-extrapolated finite differences.
+// natgrad's bound for analytic vs Richardson-extrapolated finite differences.
 constexpr double kGradientTolerance = 1e-6;
 // Two closed-form routes to the same number differ only by round-off of O(n³) solves.
 constexpr double kRoundOff = 1e-10;

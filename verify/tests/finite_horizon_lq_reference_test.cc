@@ -14,7 +14,7 @@
 namespace natgrad::reference {
 namespace {
 
-constexpr double kGradientTolerance = 1e-6;  // the bound against Richardson FD
+constexpr double kGradientTolerance = 1e-6;  // analytic vs Richardson FD: natgrad's bound
 constexpr double kRoundOff = 1e-10;          // two closed-form routes, O(N·n³) flops each
 
 

@@ -15,7 +15,7 @@ namespace natgrad::reference {
 namespace {
 
 constexpr double kResidualTolerance = 1e-12;   // round-off of the QZ solve plus a Hewer step
-constexpr double kPaperGainTolerance = 0.01;   // the "within 1%", per component
+constexpr double kPaperGainTolerance = 0.01;   // "within 1 %" of the paper's K*, per component
 constexpr double kValueIterationTolerance = 1e-9;  // value iteration stopped at 1e-14 change
 // |∇_K J(K*)| against |∇_K J(1.01·K*)|: ∇J is linear near K*, so the 1% offset gives a
 // gradient ~1e-2 of the scale, while round-off in K* and the Lyapunov solves gives ~1e-12.

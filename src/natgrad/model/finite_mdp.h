@@ -1,4 +1,4 @@
-// A finite MDP with sparse transitions (issue 5's discrete counterpart of the LQ system):
+// A finite MDP with sparse transitions (the discrete counterpart of the LQ system):
 // states s < S, actions a < A, P(s'|s, a) as one sparse S×S row-stochastic matrix per action,
 // costs c(s, a), start distribution p(s_0) and discount γ ∈ (0, 1). Immutable: validated once.
 #ifndef NATGRAD_MODEL_FINITE_MDP_H_
