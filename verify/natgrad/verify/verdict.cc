@@ -6,12 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/fisher_f.hpp>
 
 #include "natgrad/model/matrix_checks.h"
+#include "natgrad/verify/mean_tests.h"
 #include "natgrad/verify/sample_size.h"
 
 namespace natgrad::verify {
@@ -67,9 +67,10 @@ double DetectableNoncentrality(Eigen::Index n, Eigen::Index d, double alpha, dou
 }
 
 struct Sample {
+  Eigen::MatrixXd estimates;   // one batch estimate a row
   Eigen::VectorXd mean;
+  Eigen::MatrixXd centred;     // the estimates minus their mean
   Eigen::MatrixXd covariance;  // of one batch estimate
-  Eigen::MatrixXd centred;     // the batch estimates minus their mean, one row each
 };
 
 class Run {
@@ -89,6 +90,7 @@ class Run {
     s.mean = estimates.colwise().mean().transpose();
     s.centred = estimates.rowwise() - s.mean.transpose();
     s.covariance = s.centred.transpose() * s.centred / static_cast<double>(batches - 1);
+    s.estimates = std::move(estimates);
     return s;
   }
 
@@ -118,12 +120,18 @@ class Run {
   long long episodes_ = 0;
 };
 
-// The largest eigenvalue of a covariance; @throws if it is singular (a component without
-// variance cannot be tested by T²), naming the component.
-double LargestEigenvalue(const Eigen::MatrixXd& S, const std::vector<std::string>& labels) {
+struct Eigenpair {
+  double value;
+  Eigen::VectorXd vector;
+};
+
+// The largest eigenvalue of a covariance and its direction; @throws if the covariance is
+// singular (a component without variance cannot be tested by T²), naming the component.
+Eigenpair LeadingEigenpair(const Eigen::MatrixXd& S, const std::vector<std::string>& labels) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
-  const double largest = eig.eigenvalues().maxCoeff();
-  if (!(eig.eigenvalues().minCoeff() > 1e-12 * largest)) {
+  const Eigen::Index d = S.rows();
+  const double largest = eig.eigenvalues()(d - 1);  // ascending
+  if (!(eig.eigenvalues()(0) > 1e-12 * largest)) {
     Eigen::Index k = 0;
     S.diagonal().minCoeff(&k);
     throw std::invalid_argument(
@@ -131,7 +139,7 @@ double LargestEigenvalue(const Eigen::MatrixXd& S, const std::vector<std::string
         labels[static_cast<std::size_t>(k)] + " = " + FormatNumber(S(k, k)) +
         "): an entry without variance, or one fixed by the others, cannot be tested by T²");
   }
-  return largest;
+  return {largest, eig.eigenvectors().col(d - 1)};
 }
 
 }  // namespace
@@ -209,6 +217,10 @@ VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
                                                relative ? kPlanningCoverage
                                                         : 1.0 - (1.0 - kPlanningCoverage) / dd)),
                2);
+  // The test's own λ_max, the largest of d noisy eigenvalues, runs above the pilot's bound
+  // now and then: the detection requirement is planned with 30 % to spare.
+  const double needed = std::max(
+      plan_factor, kDetectionSlack * DetectableNoncentrality(10 * (d + 2), d, alpha, 1.0 - beta));
 
   for (std::size_t s = 0; s < o.batch_sizes.size(); ++s) {
     const int M = o.batch_sizes[s];
@@ -225,39 +237,32 @@ VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
     const Sample p = run.Draw(s, 0, pilot, M);
     // Batches at which the bias bound fits the tolerance and T² detects δ (norm: via λ_max;
     // per component: the worst S_kk/δ_k²).
-    LargestEigenvalue(p.covariance, labels);  // refuses a singular covariance
+    const Eigenpair leading = LeadingEigenpair(p.covariance, labels);
     double spread = 0.0;  // the variance bound over the squared tolerance, worst direction
     if (relative) {
-      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(p.covariance);
-      spread = UpperVariance(p.centred * eig.eigenvectors().col(d - 1)) / (tolerance * tolerance);
+      spread = UpperVariance(p.centred * leading.vector) / (tolerance * tolerance);
     } else {
       for (Eigen::Index k = 0; k < d; ++k) {
-        spread = std::max(spread, UpperVariance(p.centred.col(k)) / (per_component(k) * per_component(k)));
+        spread = std::max(spread, UpperVariance(p.centred.col(k)) /
+                                      (per_component(k) * per_component(k)));
       }
     }
-    // The test's own λ_max, the largest of d noisy eigenvalues, runs above the pilot's bound
-    // now and then: the detection requirement is planned with 30 % to spare.
-    const double needed =
-        std::max(plan_factor, kDetectionSlack * DetectableNoncentrality(10 * (d + 2), d, alpha,
-                                                                        1.0 - beta));
     v.planned_batches =
         std::max<long long>(d + 2, static_cast<long long>(std::ceil(needed * spread)));
     v.batches = std::min(v.planned_batches, available);
 
     const Sample t = run.Draw(s, 1, v.batches, M);
     const double n = v.batches;
-    const double lambda_max = LargestEigenvalue(t.covariance, labels);
+    const double lambda_max = LeadingEigenpair(t.covariance, labels).value;
     const Eigen::VectorXd error = t.mean - target;
-    const double statistic = n * error.dot(t.covariance.llt().solve(error));
-    const double scale = dd * (n - 1.0) / (n - dd);
-    v.p_value = boost::math::cdf(boost::math::complement(
-        boost::math::fisher_f_distribution<double>(dd, n - dd), statistic / scale));
+    v.p_value = HotellingT2Test(t.estimates, target, alpha).p_value;
     v.mean = t.mean;
     v.z_scores = error.array() / (t.covariance.diagonal().array() / n).sqrt();
     const double c_beta = HotellingQuantile(n, dd, beta);
     v.bias_bound = relative
                        ? (error.norm() + std::sqrt(c_beta * lambda_max / n)) / tolerance
-                       : ((error.array().abs() + (c_beta * t.covariance.diagonal().array() / n).sqrt()) /
+                       : ((error.array().abs() +
+                           (c_beta * t.covariance.diagonal().array() / n).sqrt()) /
                           per_component.array())
                              .maxCoeff();
     // T²'s noncentrality for a bias b is n·bᵀS⁻¹b ≥ n‖b‖²/λ_max, and ≥ n·b_k²/S_kk for a bias
