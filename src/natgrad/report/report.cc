@@ -129,7 +129,7 @@ ReportResult WriteReport(const ReportOptions& o, std::ostream& progress, bool te
   StagedReportDirectory directory(o.out_dir);
   ReportResult result = WriteInto(directory.staging(), o, suite, statistical, progress, terminal);
   directory.Commit();
-  result.directory = fs::absolute(o.out_dir).lexically_normal().string();
+  result.directory = directory.target().string();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

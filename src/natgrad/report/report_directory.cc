@@ -56,7 +56,7 @@ void RequireReplaceable(const fs::path& target) {
                               fs::exists(target / "fig1_cost.csv");
   if (fs::exists(target / kReportMarker) || earlier_report || fs::is_empty(target, error)) return;
   Fail(target, "exists and is not a natgrad report (no " + std::string(kReportMarker) +
-                   " marker): refusing to replace it; choose another --out or remove it");
+                   " marker): refusing to replace it; choose another directory or remove it");
 }
 
 }  // namespace

@@ -30,6 +30,8 @@ class StagedReportDirectory {
   StagedReportDirectory(const StagedReportDirectory&) = delete;
   StagedReportDirectory& operator=(const StagedReportDirectory&) = delete;
 
+  // The target as an absolute, normal path without a trailing separator.
+  const std::filesystem::path& target() const { return target_; }
   const std::filesystem::path& staging() const { return staging_; }
   // Puts the staged report in the target's place in one step.
   // @throws std::invalid_argument naming the target if the swap fails (the old report stays).
