@@ -1,7 +1,6 @@
 #include "atomic_file.h"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -32,6 +31,19 @@ std::string FreshName(const std::filesystem::path& target) {
   return (target.parent_path() / (name += suffix)).string();
 }
 
+// Creates an entry under a fresh name with create(name) (0 on success, else errno), trying
+// again while the name is taken. @returns the name. @throws naming `path` on other errors.
+template <typename Create>
+std::string UnderFreshName(const std::filesystem::path& target, const std::string& path,
+                           Create create) {
+  for (;;) {
+    const std::string name = FreshName(target);
+    const int error = create(name);
+    if (error == 0) return name;
+    if (error != EEXIST) Fail(path, std::strerror(error));
+  }
+}
+
 struct Descriptor {
   int fd = -1;
   ~Descriptor() {
@@ -55,14 +67,10 @@ void WriteAll(int fd, const std::string& contents, const std::string& path) {
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
   const std::filesystem::path target = std::filesystem::absolute(path);
   const std::string directory = target.parent_path().string();
-  const mode_t mode = [] {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    return static_cast<mode_t>(0666 & ~mask);
-  }();
+  constexpr mode_t kMode = 0666;  // open() applies the umask
 
   Descriptor file;
-  file.fd = ::open(directory.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, mode);
+  file.fd = ::open(directory.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, kMode);
   const bool unnamed = file.fd >= 0;
   std::string temporary;
   std::optional<ScopedCleanupPath> cleanup;
@@ -70,24 +78,21 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL) {
       Fail(path, directory + ": " + std::strerror(errno));
     }
-    do {
-      temporary = FreshName(target);
-      file.fd = ::open(temporary.c_str(), O_CREAT | O_EXCL | O_NOFOLLOW | O_WRONLY | O_CLOEXEC,
-                       mode);
-    } while (file.fd < 0 && errno == EEXIST);
-    if (file.fd < 0) Fail(path, std::strerror(errno));
+    temporary = UnderFreshName(target, path, [&file](const std::string& name) {
+      file.fd = ::open(name.c_str(), O_CREAT | O_EXCL | O_NOFOLLOW | O_WRONLY | O_CLOEXEC, kMode);
+      return file.fd >= 0 ? 0 : errno;
+    });
     cleanup.emplace(temporary);
   }
   try {
     WriteAll(file.fd, contents, path);
     if (unnamed) {
       const std::string self = "/proc/self/fd/" + std::to_string(file.fd);
-      int linked;
-      do {
-        temporary = FreshName(target);
-        linked = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temporary.c_str(), AT_SYMLINK_FOLLOW);
-      } while (linked != 0 && errno == EEXIST);
-      if (linked != 0) Fail(path, std::strerror(errno));
+      temporary = UnderFreshName(target, path, [&self](const std::string& name) {
+        return ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0
+                   ? 0
+                   : errno;
+      });
       cleanup.emplace(temporary);
     }
     if (std::rename(temporary.c_str(), target.c_str()) != 0) Fail(path, std::strerror(errno));
