@@ -207,31 +207,32 @@ simdjson::padded_string ReadWholeFile(const std::string& path, const std::string
     int fd;
     ~Closer() { ::close(fd); }
   } closer{fd};
+  // Up to `size` bytes into `into`, fewer only at the end of the file.
+  const auto read_into = [&](char* into, std::size_t size) {
+    std::size_t filled = 0;
+    while (filled < size) {
+      const ssize_t got = ::read(fd, into + filled, size - filled);
+      if (got == 0) break;
+      if (got < 0 && errno == EINTR) continue;
+      if (got < 0) FailToRead(path, what, std::strerror(errno));
+      filled += static_cast<std::size_t>(got);
+    }
+    return filled;
+  };
   struct stat info {};
   if (::fstat(fd, &info) != 0) FailToRead(path, what, std::strerror(errno));
   if (S_ISDIR(info.st_mode)) FailToRead(path, what, "it is a directory");
-  // A regular file is read straight into the parser's padded buffer; a pipe grows a string.
-  const bool regular = S_ISREG(info.st_mode);
-  std::string grown;
-  simdjson::padded_string text(regular ? static_cast<std::size_t>(info.st_size) : 0);
-  std::size_t filled = 0;
-  char chunk[1 << 16];
-  for (;;) {
-    char* into = regular ? text.data() + filled : chunk;
-    const std::size_t room = regular ? text.size() - filled : sizeof chunk;
-    if (room == 0) break;
-    const ssize_t got = ::read(fd, into, room);
-    if (got == 0) break;
-    if (got < 0) {
-      if (errno == EINTR) continue;
-      FailToRead(path, what, std::strerror(errno));
+  if (S_ISREG(info.st_mode)) {  // straight into the parser's padded buffer
+    simdjson::padded_string text(static_cast<std::size_t>(info.st_size));
+    if (read_into(text.data(), text.size()) != text.size()) {
+      FailToRead(path, what, "the file changed while it was read");
     }
-    filled += static_cast<std::size_t>(got);
-    if (!regular) grown.append(chunk, static_cast<std::size_t>(got));
+    return text;
   }
-  if (!regular) return simdjson::padded_string(grown);
-  if (filled != text.size()) FailToRead(path, what, "the file changed while it was read");
-  return text;
+  std::string grown;  // a pipe or device: its size is known only at its end
+  char chunk[1 << 16];
+  while (const std::size_t got = read_into(chunk, sizeof chunk)) grown.append(chunk, got);
+  return simdjson::padded_string(grown);
 }
 
 }  // namespace natgrad
