@@ -3,7 +3,6 @@
 #include <stdexcept>
 #include <string>
 
-
 #include "natgrad/reference/fisher_solve.h"
 #include "natgrad/reference/sparse_lu.h"
 

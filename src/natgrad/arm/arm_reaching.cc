@@ -55,19 +55,17 @@ ArmReachingResult LearnArmReach(const HumanoidArm& arm, const Eigen::Vector3d& t
   // The arm (upper arm, forearm and hand of a 1.80 m human, about 0.8 m) cannot move its hand
   // further than twice its length from the rest position: farther targets are refused before
   // the inverse kinematics is asked (it would work on infinite residuals).
+  const std::string named = "target (" + FormatNumber(target(0)) + ", " +
+                            FormatNumber(target(1)) + ", " + FormatNumber(target(2)) + ") m is ";
   const double distance = (target - arm.HandPosition(ArmRestPosture())).norm();
   if (!(distance <= kMaxTargetDistance)) {
-    throw std::invalid_argument("target (" + FormatNumber(target(0)) + ", " +
-                                FormatNumber(target(1)) + ", " + FormatNumber(target(2)) +
-                                ") m is " + FormatNumber(distance) +
+    throw std::invalid_argument(named + FormatNumber(distance) +
                                 " m from the hand's rest position; the arm reaches less than " +
                                 FormatNumber(kMaxTargetDistance) + " m from it");
   }
   const InverseKinematicsResult ik = SolveInverseKinematics(arm, target, ArmRestPosture(), kGoalMargin);
   if (!ik.reached) {
-    throw std::invalid_argument("target (" + FormatNumber(target(0)) + ", " +
-                                FormatNumber(target(1)) + ", " + FormatNumber(target(2)) +
-                                ") m is out of the arm's reach: the closest hand position "
+    throw std::invalid_argument(named + "out of the arm's reach: the closest hand position "
                                 "inside the joint ranges is " +
                                 FormatNumber(ik.position_error) + " m away");
   }
