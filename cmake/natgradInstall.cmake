@@ -2,7 +2,8 @@
 include(CMakePackageConfigHelpers)
 set(NATGRAD_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/natgrad")
 
-install(TARGETS natgrad_model natgrad_reference natgrad_core natgrad_verify natgrad_dmp natgrad_arm
+install(TARGETS natgrad_model natgrad_reference natgrad_core natgrad_verify natgrad_verify_reaching natgrad_dmp
+                natgrad_arm
                 natgrad_report natgrad_warnings
         EXPORT natgradTargets
         ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"

@@ -28,7 +28,10 @@ RC_GTEST_PROP(GEqualsF, TrajectoryScoreOuterProductOnRandomMdps, ()) {
   const std::uint64_t seed = *rc::gen::arbitrary<std::uint64_t>();
   const MdpSampler sampler(r.mdp, r.policy);
   const reference::EpisodicMdpReference ref(r.mdp, r.policy, horizon);
-  const double gamma = r.mdp.gamma();
+  // The score summed with γ^t has eNAC's E[ψψᵀ] = Σ_t γ^{2t}F_t; summed plainly, the trajectory's
+  // Fisher matrix F_N = Σ_t F_t (with γ = 1 the two coincide).
+  const bool discounted = *rc::gen::arbitrary<bool>();
+  const double gamma = discounted ? r.mdp.gamma() : 1.0;
   const Eigen::Index k = r.policy.ParameterCount();
   const verify::MeanTestResult result = verify::CheckSymmetricMeanOfBatches(
       [&](int b) {
@@ -42,7 +45,7 @@ RC_GTEST_PROP(GEqualsF, TrajectoryScoreOuterProductOnRandomMdps, ()) {
         }
         return mean;
       },
-      ref.EpisodicNacFisher(), kBatches, kRate);
+      discounted ? ref.EpisodicNacFisher() : ref.Fisher(), kBatches, kRate);
   RC_ASSERT(!result.rejected);
 }
 

@@ -6,7 +6,8 @@ set(NATGRAD_UNIT_TESTS
   episodic_nac step_rule angle_window learners regularised_solve
   transition_stream all_action finite_difference sparse_solve mean_tests sample_size
   movement_primitive reaching_task reaching_learner dmp_fit humanoid_arm
-  inverse_kinematics arm_reaching report nac_diagnostics fisher_solve mdp_file verdict)
+  inverse_kinematics arm_reaching report nac_diagnostics fisher_solve mdp_file verdict problem
+  consistency)
 foreach(unit IN LISTS NATGRAD_UNIT_TESTS)
   add_executable(${unit}_test ${unit}_test.cc)
   target_link_libraries(${unit}_test
@@ -16,6 +17,8 @@ foreach(unit IN LISTS NATGRAD_UNIT_TESTS)
                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
 
+# The reaching task's Problem is a component of its own.
+target_link_libraries(problem_test PRIVATE natgrad::verify_reaching)
 # The file readers' tests read JSON themselves.
 target_link_libraries(system_file_test PRIVATE simdjson::simdjson)
 target_link_libraries(report_test PRIVATE simdjson::simdjson)

@@ -5,11 +5,13 @@
 // biased estimator (offset by twice the detectable bias) are not uniform. The verdicts' pass
 // and fail rates are checked against α and β below.
 #include <array>
+#include <functional>
 #include <iostream>
 
 #include <boost/math/distributions/chi_squared.hpp>
 #include <gtest/gtest.h>
 
+#include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/random_lq_problem.h"
@@ -22,7 +24,7 @@ namespace {
 constexpr int kRepetitions = 400;
 constexpr int kBins = 10;
 
-EpisodicLqProblem Problem() {
+EpisodicLqProblem CalibrationProblem() {
   RandomEngine engine = RandomStream(130, 0);
   RandomLqProblem lq =
       DrawRandomLqProblem({.state_dim = 2, .action_dim = 1, .gamma = 0.9}, engine);
@@ -39,7 +41,7 @@ Eigen::VectorXd Reinforce(const std::vector<Episode>& e, const GaussianLinearPol
 }
 
 double UniformityPValue(const EpisodicGradientEstimator& estimator) {
-  const EpisodicLqProblem problem = Problem();
+  const EpisodicLqProblem problem = CalibrationProblem();
   std::array<int, kBins> counts{};
   for (int r = 0; r < kRepetitions; ++r) {
     const MeanTestResult result =
@@ -63,7 +65,7 @@ TEST(Calibration, PValuesOfACorrectEstimatorAreUniform) {
 
 TEST(Calibration, NegativeControlPValuesOfABiasedEstimatorAreNot) {
   // The bias: twice the test's detectable bias (its ≈ 50 %-power bias, from a pilot run).
-  const Eigen::VectorXd bias = 2.0 * CheckUnbiased(&Reinforce, Problem(), Options(1)).detectable_bias;
+  const Eigen::VectorXd bias = 2.0 * CheckUnbiased(&Reinforce, CalibrationProblem(), Options(1)).detectable_bias;
   EXPECT_LT(UniformityPValue([&](const auto& e, const auto& p, double g) {
               return Eigen::VectorXd(Reinforce(e, p, g) + bias);
             }),
@@ -87,29 +89,66 @@ VerdictOptions CalibrationOptions(std::uint64_t seed) {
   return o;
 }
 
-std::array<int, 3> VerdictCounts(const EpisodicGradientEstimator& estimator) {
+// Counts of pass, fail and inconclusive over kVerdicts seeds of `verdict`.
+std::array<int, 3> VerdictCounts(const std::function<VerdictReport(const VerdictOptions&)>& verdict,
+                                 std::vector<int> batch_sizes = {2, 20}) {
   std::array<int, 3> counts{};  // pass, fail, inconclusive
   for (int r = 0; r < kVerdicts; ++r) {
-    const VerdictReport report = VerifyUnbiased(estimator, testing::DoubleIntegrator(),
-                                                CalibrationOptions(5000 + static_cast<std::uint64_t>(r)));
-    ++counts[static_cast<std::size_t>(report.verdict)];
+    VerdictOptions o = CalibrationOptions(5000 + static_cast<std::uint64_t>(r));
+    o.batch_sizes = batch_sizes;
+    ++counts[static_cast<std::size_t>(verdict(o).verdict)];
   }
   std::cout << "verdicts: " << counts[0] << " pass, " << counts[1] << " fail, " << counts[2]
             << " inconclusive\n";
   return counts;
 }
 
+// δ = 30 %: the estimate scaled by 1.3 is biased by exactly δ·‖target‖.
+Eigen::VectorXd ScaledByOnePlusDelta(const Eigen::VectorXd& estimate) { return 1.3 * estimate; }
+
 TEST(Calibration, ACorrectEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {
-  const std::array<int, 3> counts = VerdictCounts(testing::HandReinforce{});
+  const Problem problem = testing::DoubleIntegrator();
+  const std::array<int, 3> counts = VerdictCounts(
+      [&](const VerdictOptions& o) { return VerifyUnbiased(testing::HandReinforce{}, problem, o); });
   EXPECT_LE(counts[1], kMaxBinomialCount);
   EXPECT_LE(counts[2], 0.05 * kVerdicts);
 }
 
 TEST(Calibration, AnEstimatorBiasedByExactlyDeltaPassesAtMostBeta) {
-  const std::array<int, 3> counts =
-      VerdictCounts([](const auto& episodes, const auto& policy, double gamma) {
-        return Eigen::VectorXd(1.3 * testing::HandReinforce{}(episodes, policy, gamma));
-      });
+  const Problem problem = testing::DoubleIntegrator();
+  const std::array<int, 3> counts = VerdictCounts([&](const VerdictOptions& o) {
+    return VerifyUnbiased(
+        [](const EpisodeBatch& b) { return ScaledByOnePlusDelta(testing::HandReinforce{}(b)); },
+        problem, o);
+  });
+  EXPECT_LE(counts[0], kMaxBinomialCount);
+}
+
+// The consistency verdict at the same rates: eNAC at n = 20 against its exact limit, and the
+// same eNAC scaled by 1 + δ (its limit then off by exactly δ).
+Eigen::VectorXd Enac(const EpisodeBatch& batch) {
+  return EstimateEpisodicNac(batch.scored, batch.gamma, Baseline::kOptimal).w;
+}
+
+TEST(Calibration, AConsistentEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {
+  const Problem problem = testing::DoubleIntegrator();
+  const std::array<int, 3> counts = VerdictCounts(
+      [&](const VerdictOptions& o) {
+        return VerifyConsistent(&Enac, problem, problem.targets().episodic_nac_limit, o);
+      },
+      {20});
+  EXPECT_LE(counts[1], kMaxBinomialCount);
+  EXPECT_LE(counts[2], 0.05 * kVerdicts);
+}
+
+TEST(Calibration, AnEstimatorConvergingDeltaAwayPassesAtMostBeta) {
+  const Problem problem = testing::DoubleIntegrator();
+  const std::array<int, 3> counts = VerdictCounts(
+      [&](const VerdictOptions& o) {
+        return VerifyConsistent([](const EpisodeBatch& b) { return ScaledByOnePlusDelta(Enac(b)); },
+                                problem, problem.targets().episodic_nac_limit, o);
+      },
+      {20});
   EXPECT_LE(counts[0], kMaxBinomialCount);
 }
 

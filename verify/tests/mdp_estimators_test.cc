@@ -19,6 +19,7 @@
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/richardson_gradient.h"
 #include "support/matrix_expect.h"
+#include "support/tabular_critic.h"
 #include "natgrad/verify/seed.h"
 
 namespace natgrad {
@@ -211,13 +212,7 @@ TEST_F(MdpEstimators, LstdqStatisticsHaveTheirClosedFormMeansWhoseSolutionIsTheE
   const auto statistics = [&](int batch) {
     LstdqCritic critic(3, 3, {.gamma = mdp.gamma(), .lambda = kLambda});
     RandomEngine engine = RandomStream(Seed(), static_cast<std::uint64_t>(batch));
-    Eigen::Index s = stationary_sampler.StartState(engine);
-    for (int t = 0; t < kTransitions; ++t) {
-      const MdpTransition step = stationary_sampler.Step(s, engine);
-      critic.Update(Eigen::VectorXd::Unit(3, s), policy.Score(s, step.action), step.cost,
-                    Eigen::VectorXd::Unit(3, step.next_state));
-      s = step.next_state;
-    }
+    testing::FeedTabularCritic(critic, stationary_sampler, policy, kTransitions, engine);
     Eigen::VectorXd v(42);
     v << critic.A().reshaped() / kTransitions, critic.b() / kTransitions;
     return v;

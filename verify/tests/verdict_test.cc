@@ -15,6 +15,7 @@
 #include "natgrad/verify/random_mdp.h"
 #include "natgrad/verify/seed.h"
 #include "support/double_integrator.h"
+#include "support/refusal.h"
 
 namespace natgrad::verify {
 namespace {
@@ -31,19 +32,19 @@ VerdictOptions Options() {
 }
 
 TEST(Verdict, CorrectEstimatorsPass) {
-  const EpisodicLqProblem problem = DoubleIntegrator();
+  const Problem problem = DoubleIntegrator();
   const VerdictReport hand = VerifyUnbiased(HandReinforce{}, problem, Options());
   EXPECT_EQ(hand.verdict, Verdict::kPass) << hand.Describe();
   const VerdictReport gpomdp = VerifyUnbiased(
-      [](const auto& episodes, const auto& policy, double gamma) {
-        return EstimateGpomdp(episodes, policy, gamma, Baseline::kOptimal).gradient;
+      [](const EpisodeBatch& batch) {
+        return EstimateGpomdp(batch.scored, Baseline::kOptimal).gradient;
       },
       problem, Options());
   EXPECT_EQ(gpomdp.verdict, Verdict::kPass) << gpomdp.Describe();
 }
 
 TEST(Verdict, RealisticBugsFail) {
-  const EpisodicLqProblem problem = DoubleIntegrator();
+  const Problem problem = DoubleIntegrator();
   for (const HandReinforce& bug : {HandReinforce{.discount = false},
                                    HandReinforce{.same_sample_mean = true},
                                    HandReinforce{.score_to_last = false}}) {
@@ -58,9 +59,9 @@ TEST(Verdict, OnAFiniteMdpReinforceIsRightAndALongGradientIsNot) {
   // the planted bias, a gradient 50 % too long, is twice that.
   RandomEngine engine = RandomStream(31, 0);
   RandomMdp random = DrawRandomMdp({.states = 10, .actions = 3, .features = 4}, engine);
-  const EpisodicMdpProblem problem{std::move(random.mdp), std::move(random.policy), 10};
-  const auto reinforce = [](const std::vector<EpisodeScores>& batch) {
-    return EstimateReinforce(batch, Baseline::kOptimal).gradient;
+  const Problem problem = Problem::EpisodicMdp(random.mdp, random.policy, 10);
+  const auto reinforce = [](const EpisodeBatch& batch) {
+    return EstimateReinforce(batch.scored, Baseline::kOptimal).gradient;
   };
   VerdictOptions o = Options();
   o.relative_tolerance = 0.25;
@@ -68,9 +69,7 @@ TEST(Verdict, OnAFiniteMdpReinforceIsRightAndALongGradientIsNot) {
   EXPECT_EQ(good.verdict, Verdict::kPass) << good.Describe();
   EXPECT_EQ(good.labels.front(), "theta[0]");
   const VerdictReport longer = VerifyUnbiased(
-      [&](const std::vector<EpisodeScores>& batch) {
-        return Eigen::VectorXd(1.5 * reinforce(batch));
-      },
+      [&](const EpisodeBatch& batch) { return Eigen::VectorXd(1.5 * reinforce(batch)); },
       problem, o);
   EXPECT_EQ(longer.verdict, Verdict::kFail) << longer.Describe();
 }
@@ -87,40 +86,24 @@ TEST(Verdict, ABudgetTooSmallForTheToleranceIsInconclusiveNeverPass) {
 TEST(Verdict, OneSeedReplaysTheSameReport) {
   VerdictOptions o = Options();
   o.max_episodes = 100'000;
-  const EpisodicLqProblem problem = DoubleIntegrator();
+  const Problem problem = DoubleIntegrator();
   EXPECT_EQ(VerifyUnbiased(HandReinforce{}, problem, o).Describe(),
             VerifyUnbiased(HandReinforce{}, problem, o).Describe());
 }
 
 TEST(Verdict, MessagesNameTheOptionOrTheEntry) {
-  const EpisodicLqProblem problem = DoubleIntegrator();
+  const Problem problem = DoubleIntegrator();
   VerdictOptions o = Options();
   o.false_pass_rate = 1.5;
-  EXPECT_THROW(
-      {
-        try {
-          (void)VerifyUnbiased(HandReinforce{}, problem, o);
-        } catch (const std::invalid_argument& e) {
-          EXPECT_STREQ(e.what(), "false_pass_rate: must lie in (0, 1), got 1.5");
-          throw;
-        }
-      },
-      std::invalid_argument);
-  const auto nan_in_eta = [](const auto& episodes, const auto& policy, double gamma) {
-    Eigen::VectorXd g = HandReinforce{}(episodes, policy, gamma);
+  EXPECT_EQ(testing::RefusalOf([&] { (void)VerifyUnbiased(HandReinforce{}, problem, o); }),
+            "false_pass_rate: must lie in (0, 1), got 1.5");
+  const auto nan_in_eta = [](const EpisodeBatch& batch) {
+    Eigen::VectorXd g = HandReinforce{}(batch);
     g(2) = std::nan("");
     return g;
   };
-  EXPECT_THROW(
-      {
-        try {
-          (void)VerifyUnbiased(nan_in_eta, problem, Options());
-        } catch (const std::invalid_argument& e) {
-          EXPECT_STREQ(e.what(), "batch 0 of 2 episodes: entry eta[0] = nan is not finite");
-          throw;
-        }
-      },
-      std::invalid_argument);
+  EXPECT_EQ(testing::RefusalOf([&] { (void)VerifyUnbiased(nan_in_eta, problem, Options()); }),
+            "batch 0 of 2 episodes: entry eta[0] = nan is not finite");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // How to get a verdict on an estimator of your own: write it as a function from a batch of
-// episodes to a gradient estimate, choose an LQ problem, say what bias must be detected (δ)
-// and with which error rates (α, β), and call VerifyUnbiased. Built against an installed
+// episodes to a gradient estimate, choose a problem (here an LQ system with a finite
+// horizon), say what bias must be detected (δ) and with which error rates (α, β), and call
+// VerifyUnbiased. Built against an installed
 // natgrad and run by the test suite (installed_examples); exits 0 if the estimator passes and
 // the deliberately broken one fails.
 #include <iostream>
@@ -14,6 +15,7 @@ namespace {
 // A user's estimator: REINFORCE, ∇J_N ≈ mean over episodes of (Σ_t ∇log π_t)·(R − b), with
 // R = Σ_t γ^t c_t and b the mean return of the *other* episodes (so that b is independent of
 // the episode it multiplies: the estimate stays unbiased).
+// The batch holds the raw episodes (states, actions, costs), the policy and γ.
 Eigen::VectorXd MyReinforce(const std::vector<natgrad::Episode>& episodes,
                             const natgrad::GaussianLinearPolicy& policy, double gamma) {
   const double M = static_cast<double>(episodes.size());
@@ -50,7 +52,8 @@ int main() {
                                               0.01 * I, Eigen::Vector2d(1, 0), 0.9);
   const natgrad::GaussianLinearPolicy policy(Eigen::RowVector2d(-1, -0.5),
                                              Eigen::VectorXd::Constant(1, -2.0), 0.1);
-  const natgrad::verify::EpisodicLqProblem problem{system, policy, 5};
+  const natgrad::verify::Problem problem =
+      natgrad::verify::Problem::FiniteHorizonLq(system, policy, 5);
 
   natgrad::verify::VerdictOptions options;
   options.relative_tolerance = 0.1;   // δ: detect a bias of 10 % of ‖∇J_N‖
@@ -58,14 +61,17 @@ int main() {
   options.false_pass_rate = 0.05;     // β: a bias beyond δ passes at most once in 20 runs
   options.seed = natgrad::verify::SeedFromEnvironment(7);  // NATGRAD_SEED=… replays another
 
-  const natgrad::verify::VerdictReport good =
-      natgrad::verify::VerifyUnbiased(&MyReinforce, problem, options);
+  const natgrad::verify::VerdictReport good = natgrad::verify::VerifyUnbiased(
+      [](const natgrad::verify::EpisodeBatch& batch) {
+        return MyReinforce(batch.episodes, *batch.policy, batch.gamma);
+      },
+      problem, options);
   std::cout << good.Describe() << "\n\n";
 
   // The same estimator with the discount forgotten.
   const natgrad::verify::VerdictReport broken = natgrad::verify::VerifyUnbiased(
-      [](const auto& episodes, const auto& policy, double) {
-        return MyReinforce(episodes, policy, 1.0);
+      [](const natgrad::verify::EpisodeBatch& batch) {
+        return MyReinforce(batch.episodes, *batch.policy, 1.0);
       },
       problem, options);
   std::cout << broken.Describe() << "\n";

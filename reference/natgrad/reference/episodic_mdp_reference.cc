@@ -33,7 +33,7 @@ EpisodicMdpReference::EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPoli
   J_ = mdp.start().dot(pi.cwiseProduct(Q[horizon]).rowwise().sum());
 
   gradient_ = episodic_gradient_ = Eigen::VectorXd::Zero(k);
-  episodic_fisher_ = Eigen::MatrixXd::Zero(k, k);
+  fisher_ = episodic_fisher_ = Eigen::MatrixXd::Zero(k, k);
   Eigen::VectorXd p = mdp.start();
   double discount = 1.0;
   for (int t = 0; t <= horizon; ++t, discount *= gamma) {
@@ -48,9 +48,14 @@ EpisodicMdpReference::EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPoli
     }
     gradient_ += discount * g;
     episodic_gradient_ += discount * discount * g;
+    fisher_ += F;
     episodic_fisher_ += discount * discount * F;
     p = P_pi.transpose() * p;
   }
+}
+
+Eigen::VectorXd EpisodicMdpReference::NaturalGradient() const {
+  return SolveFisherSystem(fisher_, gradient_, "episodic MDP");
 }
 
 Eigen::VectorXd EpisodicMdpReference::EpisodicNacLimit() const {

@@ -24,6 +24,10 @@ class EpisodicMdpReference {
 
   double J() const { return J_; }
   const Eigen::VectorXd& Gradient() const { return gradient_; }
+  // F_N = Σ_{t=0}^{N} F_t = E[∇log p(τ)∇log p(τ)ᵀ] of the trajectory τ, and F_N⁻¹∇J_N.
+  const Eigen::MatrixXd& Fisher() const { return fisher_; }
+  // @throws std::invalid_argument if F_N is singular.
+  Eigen::VectorXd NaturalGradient() const;
   // @throws std::invalid_argument if Σ_t γ^{2t}F_t is singular.
   Eigen::VectorXd EpisodicNacLimit() const;
   // eNAC's statistics' expectations: E[ψψᵀ] = Σ_t γ^{2t}F_t and E[ψR] = Σ_t γ^{2t}g_t.
@@ -33,7 +37,7 @@ class EpisodicMdpReference {
  private:
   double J_ = 0.0;
   Eigen::VectorXd gradient_, episodic_gradient_;
-  Eigen::MatrixXd episodic_fisher_;
+  Eigen::MatrixXd fisher_, episodic_fisher_;
 };
 
 }  // namespace natgrad::reference

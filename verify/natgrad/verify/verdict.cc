@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -75,17 +76,19 @@ struct Sample {
 
 class Run {
  public:
-  Run(const BatchDraw& draw, const Eigen::VectorXd& target, const std::vector<std::string>& labels)
-      : draw_(draw), target_(target), labels_(labels) {}
+  Run(const BatchDraw& draw, const Eigen::VectorXd& target, const std::vector<std::string>& labels,
+      int streams)
+      : draw_(draw), target_(target), labels_(labels), streams_(streams) {}
 
   Sample Draw(std::size_t size_index, int phase, long long batches, int episodes) {
     Eigen::MatrixXd estimates(batches, target_.size());
     for (long long b = 0; b < batches; ++b) {
-      const Eigen::VectorXd g = draw_(FirstStream(size_index, phase, b, episodes), episodes);
+      const Eigen::VectorXd g =
+          draw_(FirstStream(size_index, phase, b, streams_ * episodes), episodes);
       Require(g, b, episodes);
       estimates.row(b) = g.transpose();
     }
-    episodes_ += batches * episodes;
+    episodes_ += batches * episodes * streams_;
     Sample s;
     s.mean = estimates.colwise().mean().transpose();
     s.centred = estimates.rowwise() - s.mean.transpose();
@@ -117,6 +120,7 @@ class Run {
   const BatchDraw& draw_;
   const Eigen::VectorXd& target_;
   const std::vector<std::string>& labels_;
+  const int streams_;
   long long episodes_ = 0;
 };
 
@@ -177,8 +181,14 @@ void VerdictOptions::Validate(Eigen::Index dimension) const {
   if (max_episodes < 1) fail("max_episodes: must be >= 1, got " + std::to_string(max_episodes));
 }
 
-VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
-                         std::vector<std::string> labels, const VerdictOptions& o) {
+namespace {
+
+// VerifyMean's procedure on a statistic each of whose draws at size M uses `streams` · M
+// episodes (the streams first … first + streams·M − 1): 1 for a batch estimate, 3 for the
+// Richardson pair of VerifyLimit.
+VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
+                     std::vector<std::string> labels, const VerdictOptions& o, int streams,
+                     std::string statistic) {
   const Eigen::Index d = target.size();
   o.Validate(d);
   if (d < 1 || !target.allFinite()) {
@@ -206,7 +216,8 @@ VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
   report.target = target;
   report.tolerance = tolerance;
   report.seed = o.seed;
-  Run run(draw, target, report.labels);
+  report.statistic = std::move(statistic);
+  Run run(draw, target, report.labels, streams);
   const double dd = static_cast<double>(d);
   const double alpha = o.false_failure_rate / static_cast<double>(o.batch_sizes.size());
   const double beta = o.false_pass_rate;
@@ -228,7 +239,7 @@ VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
     v.episodes_per_batch = M;
     v.false_failure_rate = alpha;
     const long long pilot = std::max<long long>(o.pilot_batches, d + 2);
-    const long long available = budget / M - pilot;
+    const long long available = budget / (static_cast<long long>(streams) * M) - pilot;
     if (available < d + 2) {
       v.planned_batches = -1;
       report.sizes.push_back(v);
@@ -326,10 +337,35 @@ VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
   return report;
 }
 
+}  // namespace
+
+VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
+                         std::vector<std::string> labels, const VerdictOptions& options) {
+  return Verify(draw, target, std::move(labels), options, 1, "the batch estimate");
+}
+
+VerdictReport VerifyLimit(const BatchDraw& draw, const Eigen::VectorXd& limit,
+                          std::vector<std::string> labels, const VerdictOptions& options) {
+  return Verify(
+      [&draw](std::uint64_t first, int n) -> Eigen::VectorXd {
+        const Eigen::VectorXd twice = draw(first, 2 * n);
+        const Eigen::VectorXd once = draw(first + 2 * static_cast<std::uint64_t>(n), n);
+        if (twice.size() != once.size()) {
+          throw std::invalid_argument("the estimates from " + std::to_string(2 * n) + " and " +
+                                      std::to_string(n) + " episodes have " +
+                                      std::to_string(twice.size()) + " and " +
+                                      std::to_string(once.size()) + " entries");
+        }
+        return 2.0 * twice - once;
+      },
+      limit, std::move(labels), options, 3, "the extrapolated limit 2·ĝ(2n) − ĝ(n)");
+}
+
 std::string VerdictReport::Describe() const {
   std::ostringstream out;
   out.precision(4);
   out << "verdict: " << VerdictName(verdict) << " — " << reason << "\n";
+  out << "tested: " << statistic << "\n";
   out << "target norm " << target.norm();
   if (tolerance > 0.0) out << ", tolerance ‖bias‖ <= " << tolerance;
   out << "; " << episodes << " episodes, seed " << seed << "\n";
@@ -343,8 +379,13 @@ std::string VerdictReport::Describe() const {
         << " planned), p-value " << v.p_value << " (alpha " << v.false_failure_rate
         << "), bias bound " << 100.0 * v.bias_bound << " % and detectable bias "
         << 100.0 * v.detectable_bias << " % of the tolerance";
-    out << "\n    z:";
-    for (Eigen::Index k = 0; k < v.z_scores.size(); ++k) {
+    out << "\n    z (largest first):";
+    std::vector<Eigen::Index> order(static_cast<std::size_t>(v.z_scores.size()));
+    std::iota(order.begin(), order.end(), Eigen::Index{0});
+    std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+      return std::abs(v.z_scores(a)) > std::abs(v.z_scores(b));
+    });
+    for (const Eigen::Index k : order) {
       out << " " << labels[static_cast<std::size_t>(k)] << " " << v.z_scores(k);
     }
     out << "\n";

@@ -70,6 +70,7 @@ struct SizeVerdict {
 struct VerdictReport {
   Verdict verdict = Verdict::kInconclusive;
   std::string reason;                 // one sentence: why this verdict
+  std::string statistic;              // what was tested against the target
   std::vector<std::string> labels;    // the components' names, in order
   Eigen::VectorXd target;
   double tolerance = 0.0;             // δ·‖target‖ (relative), or 0 with absolute tolerances
@@ -93,6 +94,20 @@ using BatchDraw = std::function<Eigen::VectorXd(std::uint64_t first_stream, int 
 [[nodiscard]] VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
                                        std::vector<std::string> labels,
                                        const VerdictOptions& options);
+
+// Consistency: the verdict on lim_{n→∞} E[draw(·, n)] = limit, for an estimator that is not
+// unbiased but converges, with a bias b(n) = c/n + O(1/n²) (any smooth function of sample
+// means: regressions such as eNAC's w and LSTD-Q's critic, ratio and self-normalised
+// estimators). The error's fall towards the limit is tested at doubling sizes: the Richardson
+// combination 2·ĝ(2n) − ĝ(n) of two independent estimates (3n episodes) cancels the c/n term,
+// and VerifyMean's procedure is applied to it, n running over options.batch_sizes (choose the
+// sizes at which the estimator is used: the O(1/n²) remainder must lie well below δ there, or
+// a correct estimator may fail). An estimator converging to another limit fails once δ is
+// resolved; one whose bias falls slower than 1/n fails where what remains exceeds δ.
+// @throws std::invalid_argument as VerifyMean, or if the estimates at n and 2n differ in size.
+[[nodiscard]] VerdictReport VerifyLimit(const BatchDraw& draw, const Eigen::VectorXd& limit,
+                                        std::vector<std::string> labels,
+                                        const VerdictOptions& options);
 
 }  // namespace natgrad::verify
 

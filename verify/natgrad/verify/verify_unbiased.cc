@@ -1,59 +1,68 @@
 #include "natgrad/verify/verify_unbiased.h"
 
-#include "natgrad/reference/episodic_mdp_reference.h"
-#include "natgrad/reference/finite_horizon_lq_reference.h"
-#include "natgrad/rollout/episode.h"
-#include "natgrad/rollout/mdp_sampler.h"
+#include <cmath>
+#include <stdexcept>
+
+#include "natgrad/model/matrix_checks.h"
 
 namespace natgrad::verify {
+namespace {
 
-std::vector<std::string> ThetaLabels(const GaussianLinearPolicy& policy) {
-  std::vector<std::string> labels;
-  for (Eigen::Index i = 0; i < policy.action_dim(); ++i) {
-    for (Eigen::Index j = 0; j < policy.state_dim(); ++j) {
-      labels.push_back("K[" + std::to_string(i) + "][" + std::to_string(j) + "]");
-    }
-  }
-  for (Eigen::Index i = 0; i < policy.action_dim(); ++i) {
-    labels.push_back("eta[" + std::to_string(i) + "]");
-  }
-  return labels;
+// The truncation's shift as a fraction of the tolerance beyond which it refuses.
+constexpr double kTruncationShare = 0.01;
+
+BatchDraw Draw(const BatchEstimator& estimator, const Problem& problem,
+               const VerdictOptions& options) {
+  return [&estimator, &problem, seed = options.seed](std::uint64_t first, int episodes) {
+    return estimator(problem.Sample(seed, first, episodes));
+  };
 }
 
-VerdictReport VerifyUnbiased(const EpisodicGradientEstimator& estimator,
-                             const EpisodicLqProblem& p, const VerdictOptions& o) {
-  const reference::FiniteHorizonLqReference reference(p.system, p.policy, p.horizon);
-  const EpisodeSampler sampler(p.system, p.policy);
-  return VerifyMean(
-      [&](std::uint64_t first_stream, int episodes) {
-        std::vector<Episode> batch;
-        for (int e = 0; e < episodes; ++e) {
-          RandomEngine engine = RandomStream(o.seed, first_stream + static_cast<std::uint64_t>(e));
-          batch.push_back(sampler.Sample(p.horizon, engine));
-        }
-        return estimator(batch, p.policy, p.system.gamma());
-      },
-      reference.Gradient(), ThetaLabels(p.policy), o);
+void RequireTarget(const Eigen::VectorXd& target, const Problem& problem) {
+  if (target.size() != static_cast<Eigen::Index>(problem.labels().size())) {
+    throw std::invalid_argument(problem.description() + ": the target has " +
+                                std::to_string(target.size()) + " entries, the parameters " +
+                                std::to_string(problem.labels().size()) +
+                                (target.size() == 0 ? " (a target that needs a regular Fisher "
+                                                      "matrix is empty where it is singular)"
+                                                    : ""));
+  }
 }
 
-VerdictReport VerifyUnbiased(const ScoredGradientEstimator& estimator,
-                             const EpisodicMdpProblem& p, const VerdictOptions& o) {
-  const reference::EpisodicMdpReference reference(p.mdp, p.policy, p.horizon);
-  const MdpSampler sampler(p.mdp, p.policy);
-  std::vector<std::string> labels;
-  for (Eigen::Index k = 0; k < p.policy.ParameterCount(); ++k) {
-    labels.push_back("theta[" + std::to_string(k) + "]");
+// Refuses a truncation whose shift the test could see (see VerifyUnbiased).
+void RequireShortTruncation(const Problem& problem, const VerdictOptions& o) {
+  const Eigen::VectorXd& shift = problem.targets().truncation_bias;
+  const double share =
+      o.absolute_tolerance.size() == 0
+          ? shift.norm() / (o.relative_tolerance * problem.targets().gradient.norm())
+          : shift.cwiseAbs().cwiseQuotient(o.absolute_tolerance).maxCoeff();
+  if (share > kTruncationShare) {
+    throw std::invalid_argument(
+        problem.description() + ": the truncation shifts ∇J_N from ∇J by " +
+        FormatNumber(100.0 * share) +
+        " % of the tolerance (at most 1 % is allowed): lengthen the episodes");
   }
-  return VerifyMean(
-      [&](std::uint64_t first_stream, int episodes) {
-        std::vector<EpisodeScores> batch;
-        for (int e = 0; e < episodes; ++e) {
-          RandomEngine engine = RandomStream(o.seed, first_stream + static_cast<std::uint64_t>(e));
-          batch.push_back(sampler.SampleEpisode(p.horizon, p.mdp.gamma(), engine));
-        }
-        return estimator(batch);
-      },
-      reference.Gradient(), std::move(labels), o);
+}
+
+}  // namespace
+
+VerdictReport VerifyUnbiased(const BatchEstimator& estimator, const Problem& problem,
+                             const VerdictOptions& options) {
+  options.Validate(problem.targets().gradient.size());
+  RequireShortTruncation(problem, options);
+  return VerifyExpectation(estimator, problem, problem.targets().gradient, options);
+}
+
+VerdictReport VerifyExpectation(const BatchEstimator& estimator, const Problem& problem,
+                                const Eigen::VectorXd& target, const VerdictOptions& options) {
+  RequireTarget(target, problem);
+  return VerifyMean(Draw(estimator, problem, options), target, problem.labels(), options);
+}
+
+VerdictReport VerifyConsistent(const BatchEstimator& estimator, const Problem& problem,
+                               const Eigen::VectorXd& limit, const VerdictOptions& options) {
+  RequireTarget(limit, problem);
+  return VerifyLimit(Draw(estimator, problem, options), limit, problem.labels(), options);
 }
 
 }  // namespace natgrad::verify

@@ -1,46 +1,52 @@
-// The verdict on an episodic gradient estimator: is it unbiased for the exact ∇_θ J_N of its
-// problem, to within the tolerance of the options (verdict.h)? For an LQ problem the estimator
-// sees raw episodes (states, actions, costs) and the policy; for a finite MDP it sees episodes
-// scored by MdpSampler (∇log π(a_t|s_t) per step and γ^t c_t). Batches of episodes are drawn
-// with streams of the options' seed, so a report is replayed by its seed.
+// Point the harness at an estimator of one's own: an estimator is a function of one batch of a
+// Problem's episodes (problem.h); the checks below draw batches with streams of the options'
+// seed and give a verdict with power (verdict.h) against the problem's exact targets:
+//
+//   VerifyUnbiased     E[estimate] = ∇J (targets().gradient);
+//   VerifyExpectation  E[estimate] = any exact vector (eNAC's E[ψR], a gradient of another
+//                      criterion);
+//   VerifyConsistent   estimates converge to an exact limit as the batch grows (eNAC's w to
+//                      targets().episodic_nac_limit, a regression to its population solution).
+//
+// natgrad's own estimators fit without adapters beyond binding their options, e.g.
+//   [](const EpisodeBatch& b) { return EstimateGpomdp(b.scored, Baseline::kOptimal).gradient; }
 #ifndef NATGRAD_VERIFY_VERIFY_UNBIASED_H_
 #define NATGRAD_VERIFY_VERIFY_UNBIASED_H_
 
-#include <string>
-#include <vector>
+#include <functional>
 
-#include "natgrad/estimators/score_sums.h"
-#include "natgrad/model/finite_mdp.h"
-#include "natgrad/model/gaussian_linear_policy.h"
-#include "natgrad/verify/check_unbiased.h"
+#include <Eigen/Core>
+
+#include "natgrad/verify/problem.h"
 #include "natgrad/verify/verdict.h"
 
 namespace natgrad::verify {
 
-// The names of θ = [vec K (row-major); η]: "K[i][j]", then "eta[i]".
-[[nodiscard]] std::vector<std::string> ThetaLabels(const GaussianLinearPolicy& policy);
+// Maps one batch of episodes to an estimate with one entry per parameter.
+using BatchEstimator = std::function<Eigen::VectorXd(const EpisodeBatch&)>;
 
-// @throws std::invalid_argument as VerifyMean, or for a horizon < 0.
-[[nodiscard]] VerdictReport VerifyUnbiased(const EpisodicGradientEstimator& estimator,
-                                           const EpisodicLqProblem& problem,
-                                           const VerdictOptions& options);
+// The verdict on E[estimate] = targets().gradient, batches of options.batch_sizes episodes.
+// For a problem whose episodes truncate an infinite horizon, the horizon must be long enough
+// that the truncation's exact shift of an unbiased ∇J_N estimator stays within 1 % of the
+// tolerance (a larger shift would be a bias the test could see: false failures).
+// @throws std::invalid_argument as VerifyMean, or for a horizon too short, naming the shift.
+[[nodiscard]] VerdictReport VerifyUnbiased(const BatchEstimator& estimator,
+                                           const Problem& problem, const VerdictOptions& options);
 
-// A finite MDP with a Gibbs policy, episodes of costs c_0 … c_N.
-struct EpisodicMdpProblem {
-  FiniteMdp mdp;
-  GibbsPolicy policy;
-  int horizon;
-};
+// The verdict on E[estimate] = target, any exact vector of the problem's parameter count.
+// @throws std::invalid_argument as VerifyMean.
+[[nodiscard]] VerdictReport VerifyExpectation(const BatchEstimator& estimator,
+                                              const Problem& problem,
+                                              const Eigen::VectorXd& target,
+                                              const VerdictOptions& options);
 
-// Maps one batch of scored episodes to an estimate of ∇_θ J_N.
-using ScoredGradientEstimator =
-    std::function<Eigen::VectorXd(const std::vector<EpisodeScores>&)>;
-
-// The target is EpisodicMdpReference's ∇J_N; the components are named theta[0], theta[1], ….
-// @throws std::invalid_argument as VerifyMean, or for a horizon < 0.
-[[nodiscard]] VerdictReport VerifyUnbiased(const ScoredGradientEstimator& estimator,
-                                           const EpisodicMdpProblem& problem,
-                                           const VerdictOptions& options);
+// VerifyLimit's verdict on lim E[estimate of n episodes] = limit, n over options.batch_sizes
+// (each tested by the pair of batches of 2n and n episodes).
+// @throws std::invalid_argument as VerifyLimit, or for an empty limit (a target the problem
+//   could not compute because its Fisher matrix is singular).
+[[nodiscard]] VerdictReport VerifyConsistent(const BatchEstimator& estimator,
+                                             const Problem& problem, const Eigen::VectorXd& limit,
+                                             const VerdictOptions& options);
 
 }  // namespace natgrad::verify
 

@@ -1,0 +1,197 @@
+#include "natgrad/verify/problem.h"
+
+#include <stdexcept>
+#include <utility>
+
+#include "natgrad/reference/discounted_lq_reference.h"
+#include "natgrad/reference/episodic_mdp_reference.h"
+#include "natgrad/reference/finite_horizon_lq_reference.h"
+#include "natgrad/reference/finite_mdp_reference.h"
+#include "natgrad/rollout/mdp_sampler.h"
+
+namespace natgrad::verify {
+namespace {
+
+// "<family>, N = 5" or "<family>, infinite horizon (episodes truncated at N = 5)"; refuses N < 0.
+std::string Description(const char* family, int horizon, bool truncated) {
+  if (horizon < 0) {
+    std::string rule = "horizon: must be >= 0, got ";
+    throw std::invalid_argument(rule += std::to_string(horizon));
+  }
+  std::string text = family;
+  text += truncated ? ", infinite horizon (episodes truncated at N = " : ", N = ";
+  text += std::to_string(horizon);
+  if (truncated) text += ")";
+  return text;
+}
+
+// A solve that needs a regular Fisher matrix; empty where that matrix is singular, so that a
+// problem whose ∇J exists can still be built (a check against the empty target says why).
+template <class Solve>
+Eigen::VectorXd IfRegular(const Solve& solve) {
+  try {
+    return solve();
+  } catch (const std::invalid_argument&) {
+    return {};
+  }
+}
+
+Problem::Sampler LqSampler(const LinearQuadraticSystem& system,
+                           const GaussianLinearPolicy& policy, int horizon) {
+  auto shared = std::make_shared<const GaussianLinearPolicy>(policy);
+  const EpisodeSampler sampler(system, policy);
+  const double gamma = system.gamma();
+  return [shared, sampler, gamma, horizon](std::uint64_t seed, std::uint64_t first, int count) {
+    EpisodeBatch batch{.scored = {}, .episodes = {}, .gamma = gamma, .policy = shared};
+    for (int e = 0; e < count; ++e) {
+      RandomEngine engine = RandomStream(seed, first + static_cast<std::uint64_t>(e));
+      batch.episodes.push_back(sampler.Sample(horizon, engine));
+      batch.scored.push_back(ScoreEpisode(batch.episodes.back(), *shared, gamma));
+    }
+    return batch;
+  };
+}
+
+// The draws of MdpSampler::SampleEpisode, kept in both forms.
+Problem::Sampler MdpEpisodeSampler(const FiniteMdp& mdp, const GibbsPolicy& policy,
+                                   int horizon) {
+  struct Model {
+    FiniteMdp mdp;
+    GibbsPolicy policy;
+  };
+  auto model = std::make_shared<const Model>(Model{mdp, policy});
+  return [model, horizon](std::uint64_t seed, std::uint64_t first, int count) {
+    const MdpSampler sampler(model->mdp, model->policy);
+    const double gamma = model->mdp.gamma();
+    EpisodeBatch batch{.scored = {}, .episodes = {}, .gamma = gamma, .policy = nullptr};
+    for (int e = 0; e < count; ++e) {
+      RandomEngine engine = RandomStream(seed, first + static_cast<std::uint64_t>(e));
+      Episode raw;
+      EpisodeScores scored{.scores = Eigen::MatrixXd(model->policy.ParameterCount(), horizon + 1),
+                           .discounted_costs = Eigen::VectorXd(horizon + 1),
+                           .start_features = {}};
+      Eigen::Index s = sampler.StartState(engine);
+      double discount = 1.0;
+      for (int t = 0; t <= horizon; ++t, discount *= gamma) {
+        const MdpTransition step = sampler.Step(s, engine);
+        raw.states.push_back(Eigen::VectorXd::Constant(1, static_cast<double>(step.state)));
+        raw.actions.push_back(Eigen::VectorXd::Constant(1, static_cast<double>(step.action)));
+        raw.costs.push_back(step.cost);
+        scored.scores.col(t) = model->policy.Score(step.state, step.action);
+        scored.discounted_costs(t) = discount * step.cost;
+        s = step.next_state;
+      }
+      raw.states.push_back(Eigen::VectorXd::Constant(1, static_cast<double>(s)));
+      batch.episodes.push_back(std::move(raw));
+      batch.scored.push_back(std::move(scored));
+    }
+    return batch;
+  };
+}
+
+}  // namespace
+
+Problem::Problem(std::string description, std::vector<std::string> labels,
+                 ProblemTargets targets, Sampler sampler)
+    : description_(std::move(description)),
+      labels_(std::move(labels)),
+      targets_(std::move(targets)),
+      sampler_(std::move(sampler)) {
+  const Eigen::Index d = targets_.gradient.size();
+  const auto fits = [d](Eigen::Index size) { return size == 0 || size == d; };
+  if (d < 1 || static_cast<Eigen::Index>(labels_.size()) != d ||
+      !fits(targets_.natural_gradient.size()) || !fits(targets_.episodic_nac_limit.size()) ||
+      !fits(targets_.truncation_bias.size()) ||
+      !(targets_.fisher.size() == 0 || (targets_.fisher.rows() == d && targets_.fisher.cols() == d))) {
+    throw std::invalid_argument(
+        "Problem: the gradient (" + std::to_string(d) + " entries), the labels (" +
+        std::to_string(labels_.size()) +
+        ") and every other target must have one entry per parameter (>= 1)");
+  }
+  if (targets_.truncation_bias.size() == 0) targets_.truncation_bias = Eigen::VectorXd::Zero(d);
+  if (!sampler_) throw std::invalid_argument("Problem: the sampler is empty");
+}
+
+Problem Problem::FiniteHorizonLq(const LinearQuadraticSystem& system,
+                                 const GaussianLinearPolicy& policy, int horizon) {
+  const reference::FiniteHorizonLqReference ref(system, policy, horizon);
+  return Problem(Description("LQ system", horizon, false), ThetaLabels(policy),
+                 {.gradient = ref.Gradient(),
+                  .fisher = ref.Fisher(),
+                  .natural_gradient = IfRegular([&] { return ref.NaturalGradient(); }),
+                  .episodic_nac_limit = IfRegular([&] { return ref.EpisodicNacLimit(); }),
+                  .truncation_bias = {}},
+                 LqSampler(system, policy, horizon));
+}
+
+Problem Problem::DiscountedLq(const LinearQuadraticSystem& system,
+                              const GaussianLinearPolicy& policy, int horizon) {
+  const reference::DiscountedLqReference infinite(system, policy);
+  const reference::FiniteHorizonLqReference finite(system, policy, horizon);
+  return Problem(Description("LQ system", horizon, true),
+                 ThetaLabels(policy),
+                 {.gradient = infinite.Gradient(),
+                  .fisher = infinite.Fisher(),
+                  .natural_gradient = IfRegular([&] { return infinite.NaturalGradient(); }),
+                  .episodic_nac_limit = IfRegular([&] { return finite.EpisodicNacLimit(); }),
+                  .truncation_bias = finite.Gradient() - infinite.Gradient()},
+                 LqSampler(system, policy, horizon));
+}
+
+Problem Problem::EpisodicMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {
+  const reference::EpisodicMdpReference ref(mdp, policy, horizon);
+  return Problem(Description("finite MDP", horizon, false),
+                 IndexLabels("theta", policy.ParameterCount()),
+                 {.gradient = ref.Gradient(),
+                  .fisher = ref.Fisher(),
+                  .natural_gradient = IfRegular([&] { return ref.NaturalGradient(); }),
+                  .episodic_nac_limit = IfRegular([&] { return ref.EpisodicNacLimit(); }),
+                  .truncation_bias = {}},
+                 MdpEpisodeSampler(mdp, policy, horizon));
+}
+
+Problem Problem::DiscountedMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {
+  const reference::FiniteMdpReference infinite(mdp, policy);
+  const reference::EpisodicMdpReference finite(mdp, policy, horizon);
+  return Problem(
+      Description("finite MDP", horizon, true),
+      IndexLabels("theta", policy.ParameterCount()),
+      {.gradient = infinite.Gradient(),
+       .fisher = infinite.Fisher(),
+       .natural_gradient = IfRegular([&] { return infinite.NaturalGradient(); }),
+       .episodic_nac_limit = IfRegular([&] { return finite.EpisodicNacLimit(); }),
+       .truncation_bias = finite.Gradient() - infinite.Gradient()},
+      MdpEpisodeSampler(mdp, policy, horizon));
+}
+
+EpisodeBatch Problem::Sample(std::uint64_t seed, std::uint64_t first_stream, int episodes) const {
+  if (episodes < 1) {
+    throw std::invalid_argument("a batch needs >= 1 episode, got " + std::to_string(episodes));
+  }
+  return sampler_(seed, first_stream, episodes);
+}
+
+std::vector<std::string> ThetaLabels(const GaussianLinearPolicy& policy) {
+  std::vector<std::string> labels;
+  for (Eigen::Index i = 0; i < policy.action_dim(); ++i) {
+    for (Eigen::Index j = 0; j < policy.state_dim(); ++j) {
+      labels.push_back("K[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+    }
+  }
+  for (const std::string& eta : IndexLabels("eta", policy.action_dim())) labels.push_back(eta);
+  return labels;
+}
+
+std::vector<std::string> IndexLabels(const std::string& name, Eigen::Index count) {
+  std::vector<std::string> labels;
+  for (Eigen::Index k = 0; k < count; ++k) {
+    std::string label = name;
+    label += '[';
+    label += std::to_string(k);
+    label += ']';
+    labels.push_back(std::move(label));
+  }
+  return labels;
+}
+
+}  // namespace natgrad::verify
