@@ -8,6 +8,8 @@ add_library(natgrad_verify
   natgrad/verify/seed.cc
   natgrad/verify/verdict.cc
   natgrad/verify/problem.cc
+  natgrad/verify/dependent_entries.cc
+  natgrad/verify/matrix_entries.cc
   natgrad/verify/verify_unbiased.cc)
 add_library(natgrad::verify ALIAS natgrad_verify)
 set_target_properties(natgrad_verify PROPERTIES EXPORT_NAME verify)

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/QR>
-
 #include "natgrad/model/matrix_checks.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
+#include "natgrad/verify/dependent_entries.h"
+#include "natgrad/verify/matrix_entries.h"
 
 namespace natgrad::verify {
 namespace {
@@ -66,15 +66,6 @@ Eigen::MatrixXd Collect(const BatchEstimate& estimate_batch, Eigen::Index size, 
   return estimates;
 }
 
-Eigen::VectorXd UpperTriangle(const Eigen::MatrixXd& M) {
-  Eigen::VectorXd v(M.rows() * (M.rows() + 1) / 2);
-  Eigen::Index k = 0;
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    for (Eigen::Index j = i; j < M.cols(); ++j) v(k++) = M(i, j);
-  }
-  return v;
-}
-
 }  // namespace
 
 MeanTestResult CheckMeanOfBatches(const BatchEstimate& estimate_batch,
@@ -88,37 +79,14 @@ MeanTestResult CheckMeanOfDependentBatches(const BatchEstimate& estimate_batch,
                                            const Eigen::VectorXd& target, int batches,
                                            double false_failure_rate) {
   const Eigen::MatrixXd estimates = Collect(estimate_batch, target.size(), batches);
-  // Some entries are exact functions of others (a constant F_ηη, a gain block proportional
-  // to another action's, a score confined to A − 1 directions, a structural zero): a
-  // rank-revealing QR of the centred estimates picks a linearly independent set to test; every
-  // other entry is an affine function of that set in every batch, and the target must obey the
-  // same relation.
-  const Eigen::RowVectorXd mean = estimates.colwise().mean();
-  const Eigen::MatrixXd centred = estimates.rowwise() - mean;
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(centred.rows(), centred.cols());
-  qr.setThreshold(1e-9);  // pivots below 1e-9 of the largest count as dependence
-  qr.compute(centred);
-  const Eigen::Index rank = qr.rank();
-  std::vector<Eigen::Index> independent;
-  for (Eigen::Index k = 0; k < rank; ++k) independent.push_back(qr.colsPermutation().indices()(k));
-  Eigen::MatrixXd tested(batches, rank), basis(batches, rank);
-  Eigen::VectorXd tested_target(rank), tested_mean(rank);
-  for (Eigen::Index k = 0; k < rank; ++k) {
-    tested.col(k) = estimates.col(independent[k]);
-    basis.col(k) = centred.col(independent[k]);
-    tested_target(k) = target(independent[k]);
-    tested_mean(k) = mean(independent[k]);
-  }
-  bool relations_hold = true;
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> basis_qr(basis);
-  for (Eigen::Index j = 0; j < target.size(); ++j) {
-    const Eigen::VectorXd beta = basis_qr.solve(Eigen::VectorXd(centred.col(j)));
-    const double predicted = mean(j) + beta.dot(tested_target - tested_mean);
-    relations_hold = relations_hold && std::abs(predicted - target(j)) <=
-                                           1e-8 * std::max(1.0, std::abs(target(j)));
-  }
-  MeanTestResult result = rank > 0 ? HotellingT2Test(tested, tested_target, false_failure_rate)
-                                   : MeanTestResult{};
+  const EntryDependence dependence = FindEntryDependence(estimates);
+  const bool relations_hold = dependence.FirstBrokenRelation(target) < 0;
+  const auto rank = static_cast<Eigen::Index>(dependence.independent.size());
+  MeanTestResult result =
+      rank > 0 ? HotellingT2Test(SelectColumns(estimates, dependence.independent),
+                                 SelectEntries(target, dependence.independent),
+                                 false_failure_rate)
+               : MeanTestResult{};
   if (!relations_hold) {
     result.rejected = true;
     result.p_value = 0.0;

@@ -3,16 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/fisher_f.hpp>
 
 #include "natgrad/model/matrix_checks.h"
+#include "natgrad/verify/dependent_entries.h"
 #include "natgrad/verify/mean_tests.h"
+#include "natgrad/verify/problem.h"
 #include "natgrad/verify/sample_size.h"
 
 namespace natgrad::verify {
@@ -183,6 +185,150 @@ void VerdictOptions::Validate(Eigen::Index dimension) const {
 
 namespace {
 
+// What the run is judged on, shared by every batch size.
+struct Plan {
+  bool relative;
+  double tolerance;                // δ·‖target‖ (relative)
+  Eigen::VectorXd per_component;   // δ_k (absolute)
+  double alpha, beta;
+  long long budget;                // episodes per batch size
+  long long pilot;                 // pilot batches
+  int streams;
+};
+
+// The planning factor max(c_plan, 1.3·λ*) for r tested entries (see kDetectionSlack).
+double NeededNoncentrality(const Plan& plan, Eigen::Index r) {
+  const double rr = static_cast<double>(r);
+  const double plan_factor = std::pow(
+      std::sqrt(ChiSquareQuantile(rr, 1.0 - plan.beta)) +
+          std::sqrt(ChiSquareQuantile(plan.relative ? rr : 1.0,
+                                      plan.relative ? kPlanningCoverage
+                                                    : 1.0 - (1.0 - kPlanningCoverage) / rr)),
+      2);
+  // The test's own λ_max, the largest of r noisy eigenvalues, runs above the pilot's bound
+  // now and then: the detection requirement is planned with 30 % to spare.
+  return std::max(plan_factor, kDetectionSlack * DetectableNoncentrality(10 * (r + 2), r,
+                                                                         plan.alpha, 1.0 - plan.beta));
+}
+
+// The norm ‖L‖₂ of the map from the tested entries' bias to the whole bias: dependent entry j
+// moves by coefficients.row(j) times the tested ones. A bias of the tested entries within
+// tolerance/‖L‖ keeps the whole bias within the tolerance, and a whole bias of the tolerance
+// shows as at least tolerance/‖L‖ on the tested entries.
+double EmbeddingNorm(const EntryDependence& dependence) {
+  const auto r = static_cast<Eigen::Index>(dependence.independent.size());
+  Eigen::MatrixXd L(r + dependence.coefficients.rows(), r);
+  L << Eigen::MatrixXd::Identity(r, r), dependence.coefficients;
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(L).singularValues()(0);
+}
+
+// (mean − target)/standard error of the tested entries; NaN for the dependent ones, whose
+// standard error is zero or implied by the others (their relations are checked instead).
+Eigen::VectorXd ZScores(const Sample& t, const Eigen::VectorXd& target,
+                        const std::vector<Eigen::Index>& tested) {
+  const double n = static_cast<double>(t.estimates.rows());
+  Eigen::VectorXd z = Eigen::VectorXd::Constant(target.size(), std::nan(""));
+  for (const Eigen::Index k : tested) {
+    z(k) = (t.mean(k) - target(k)) / std::sqrt(t.covariance(k, k) / n);
+  }
+  return z;
+}
+
+// One batch size: pilot, plan, test. Entries that the pilot shows to be exact affine functions
+// of others are checked as relations (the target must obey them, or the size fails); the rest
+// is tested by T².
+SizeVerdict TestSize(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& target,
+                     const std::vector<std::string>& labels, const Plan& plan) {
+  SizeVerdict v;
+  v.episodes_per_batch = M;
+  v.false_failure_rate = plan.alpha;
+  const Eigen::Index d = target.size();
+  const long long available =
+      plan.budget / (static_cast<long long>(plan.streams) * M) - plan.pilot;
+  if (available < d + 2) {
+    v.planned_batches = -1;  // the budget does not even allow a test at this size
+    return v;
+  }
+  const Sample p = run.Draw(size_index, 0, plan.pilot, M);
+  const EntryDependence dependence = FindEntryDependence(p.estimates);
+  const std::vector<Eigen::Index>& tested = dependence.independent;
+  const auto r = static_cast<Eigen::Index>(tested.size());
+  if (!dependence.dependent.empty() && !plan.relative) {
+    throw std::invalid_argument(
+        "entry " + labels[static_cast<std::size_t>(dependence.dependent.front())] +
+        " is an exact function of the others: give relative_tolerance, not absolute_tolerance, "
+        "for an estimate with dependent entries");
+  }
+  if (r == 0) {
+    throw std::invalid_argument("every entry is the same in all batches: compare the estimate "
+                                "with the target directly");
+  }
+  std::vector<std::string> tested_labels;
+  for (const Eigen::Index k : tested) tested_labels.push_back(labels[static_cast<std::size_t>(k)]);
+  const double tolerance = plan.tolerance / EmbeddingNorm(dependence);
+  const Eigen::VectorXd per_component = SelectEntries(plan.per_component, tested);
+
+  // Batches at which the bias bound fits the tolerance and T² detects δ (norm: via λ_max;
+  // per component: the worst S_kk/δ_k²).
+  const Eigen::MatrixXd pilot_centred = SelectColumns(p.centred, tested);
+  double spread = 0.0;  // the variance bound over the squared tolerance, worst direction
+  if (plan.relative) {
+    const Eigenpair leading =
+        LeadingEigenpair(p.covariance(tested, tested), tested_labels);
+    spread = UpperVariance(pilot_centred * leading.vector) / (tolerance * tolerance);
+  } else {
+    for (Eigen::Index k = 0; k < r; ++k) {
+      spread = std::max(spread, UpperVariance(pilot_centred.col(k)) /
+                                    (per_component(k) * per_component(k)));
+    }
+  }
+  v.planned_batches = std::max<long long>(
+      d + 2, static_cast<long long>(std::ceil(NeededNoncentrality(plan, r) * spread)));
+  v.batches = std::min(v.planned_batches, available);
+
+  const Sample t = run.Draw(size_index, 1, v.batches, M);
+  const Eigen::Index broken_in_sample = dependence.FirstBrokenRelation(t.mean);
+  if (broken_in_sample >= 0) {
+    throw std::invalid_argument("entry " + labels[static_cast<std::size_t>(broken_in_sample)] +
+                                " was fixed by the others in the pilot batches but not in the "
+                                "tested ones");
+  }
+  const double n = static_cast<double>(v.batches);
+  const Eigen::MatrixXd S = t.covariance(tested, tested);
+  const double lambda_max = LeadingEigenpair(S, tested_labels).value;
+  const Eigen::VectorXd error = SelectEntries(t.mean - target, tested);
+  v.mean = t.mean;
+  v.z_scores = ZScores(t, target, tested);
+  v.p_value =
+      HotellingT2Test(SelectColumns(t.estimates, tested), SelectEntries(target, tested), plan.alpha)
+          .p_value;
+  const Eigen::Index broken = dependence.FirstBrokenRelation(target);
+  if (broken >= 0) {
+    v.p_value = 0.0;
+    v.broken_relation = labels[static_cast<std::size_t>(broken)];
+  }
+  const double c_beta = HotellingQuantile(n, static_cast<double>(r), plan.beta);
+  v.bias_bound = plan.relative
+                     ? (error.norm() + std::sqrt(c_beta * lambda_max / n)) / tolerance
+                     : ((error.array().abs() + (c_beta * S.diagonal().array() / n).sqrt()) /
+                        per_component.array())
+                           .maxCoeff();
+  // T²'s noncentrality for a bias b is n·bᵀS⁻¹b ≥ n‖b‖²/λ_max, and ≥ n·b_k²/S_kk for a bias
+  // in component k alone: the detectable bias, relative to the tolerance, from those bounds.
+  const double detectable =
+      DetectableNoncentrality(static_cast<Eigen::Index>(v.batches), r, plan.alpha, 1.0 - plan.beta);
+  v.detectable_bias =
+      plan.relative ? std::sqrt(detectable * lambda_max / n) / tolerance
+                    : (detectable * S.diagonal().array() / n)
+                          .sqrt()
+                          .cwiseQuotient(per_component.array())
+                          .maxCoeff();
+  v.verdict = v.p_value < plan.alpha                               ? Verdict::kFail
+              : v.bias_bound <= 1.0 && v.detectable_bias <= 1.0 ? Verdict::kPass
+                                                                 : Verdict::kInconclusive;
+  return v;
+}
+
 // VerifyMean's procedure on a statistic each of whose draws at size M uses `streams` · M
 // episodes (the streams first … first + streams·M − 1): 1 for a batch estimate, 3 for the
 // Richardson pair of VerifyLimit.
@@ -195,99 +341,35 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
     throw std::invalid_argument("the target must have >= 1 finite entry, got " +
                                 FormatMatrix(target));
   }
-  if (labels.empty()) {
-    for (Eigen::Index k = 0; k < d; ++k) labels.push_back("[" + std::to_string(k) + "]");
-  }
+  if (labels.empty()) labels = IndexLabels("", d);
   if (static_cast<Eigen::Index>(labels.size()) != d) {
     throw std::invalid_argument("labels: need one per component (" + std::to_string(d) +
                                 "), got " + std::to_string(labels.size()));
   }
   const bool relative = o.absolute_tolerance.size() == 0;
-  const double tolerance = relative ? o.relative_tolerance * target.norm() : 0.0;
-  if (relative && !(tolerance > 0.0)) {
+  const Plan plan{
+      .relative = relative,
+      .tolerance = relative ? o.relative_tolerance * target.norm() : 0.0,
+      .per_component = relative ? Eigen::VectorXd::Constant(d, 1.0) : o.absolute_tolerance,
+      .alpha = o.false_failure_rate / static_cast<double>(o.batch_sizes.size()),
+      .beta = o.false_pass_rate,
+      .budget = o.max_episodes / static_cast<long long>(o.batch_sizes.size()),
+      .pilot = std::max<long long>(o.pilot_batches, d + 2),
+      .streams = streams};
+  if (relative && !(plan.tolerance > 0.0)) {
     throw std::invalid_argument("relative_tolerance needs a target != 0; give "
                                 "absolute_tolerance for a zero target");
   }
-  const Eigen::VectorXd per_component =
-      relative ? Eigen::VectorXd::Constant(d, 1.0) : o.absolute_tolerance;
 
   VerdictReport report;
   report.labels = labels;
   report.target = target;
-  report.tolerance = tolerance;
+  report.tolerance = plan.tolerance;
   report.seed = o.seed;
   report.statistic = std::move(statistic);
   Run run(draw, target, report.labels, streams);
-  const double dd = static_cast<double>(d);
-  const double alpha = o.false_failure_rate / static_cast<double>(o.batch_sizes.size());
-  const double beta = o.false_pass_rate;
-  const long long budget = o.max_episodes / static_cast<long long>(o.batch_sizes.size());
-  const double plan_factor =
-      std::pow(std::sqrt(ChiSquareQuantile(dd, 1.0 - beta)) +
-                   std::sqrt(ChiSquareQuantile(relative ? dd : 1.0,
-                                               relative ? kPlanningCoverage
-                                                        : 1.0 - (1.0 - kPlanningCoverage) / dd)),
-               2);
-  // The test's own λ_max, the largest of d noisy eigenvalues, runs above the pilot's bound
-  // now and then: the detection requirement is planned with 30 % to spare.
-  const double needed = std::max(
-      plan_factor, kDetectionSlack * DetectableNoncentrality(10 * (d + 2), d, alpha, 1.0 - beta));
-
   for (std::size_t s = 0; s < o.batch_sizes.size(); ++s) {
-    const int M = o.batch_sizes[s];
-    SizeVerdict v;
-    v.episodes_per_batch = M;
-    v.false_failure_rate = alpha;
-    const long long pilot = std::max<long long>(o.pilot_batches, d + 2);
-    const long long available = budget / (static_cast<long long>(streams) * M) - pilot;
-    if (available < d + 2) {
-      v.planned_batches = -1;
-      report.sizes.push_back(v);
-      continue;  // the budget does not even allow a test at this size
-    }
-    const Sample p = run.Draw(s, 0, pilot, M);
-    // Batches at which the bias bound fits the tolerance and T² detects δ (norm: via λ_max;
-    // per component: the worst S_kk/δ_k²).
-    const Eigenpair leading = LeadingEigenpair(p.covariance, labels);
-    double spread = 0.0;  // the variance bound over the squared tolerance, worst direction
-    if (relative) {
-      spread = UpperVariance(p.centred * leading.vector) / (tolerance * tolerance);
-    } else {
-      for (Eigen::Index k = 0; k < d; ++k) {
-        spread = std::max(spread, UpperVariance(p.centred.col(k)) /
-                                      (per_component(k) * per_component(k)));
-      }
-    }
-    v.planned_batches =
-        std::max<long long>(d + 2, static_cast<long long>(std::ceil(needed * spread)));
-    v.batches = std::min(v.planned_batches, available);
-
-    const Sample t = run.Draw(s, 1, v.batches, M);
-    const double n = v.batches;
-    const double lambda_max = LeadingEigenpair(t.covariance, labels).value;
-    const Eigen::VectorXd error = t.mean - target;
-    v.p_value = HotellingT2Test(t.estimates, target, alpha).p_value;
-    v.mean = t.mean;
-    v.z_scores = error.array() / (t.covariance.diagonal().array() / n).sqrt();
-    const double c_beta = HotellingQuantile(n, dd, beta);
-    v.bias_bound = relative
-                       ? (error.norm() + std::sqrt(c_beta * lambda_max / n)) / tolerance
-                       : ((error.array().abs() +
-                           (c_beta * t.covariance.diagonal().array() / n).sqrt()) /
-                          per_component.array())
-                             .maxCoeff();
-    // T²'s noncentrality for a bias b is n·bᵀS⁻¹b ≥ n‖b‖²/λ_max, and ≥ n·b_k²/S_kk for a bias
-    // in component k alone: the detectable bias, relative to the tolerance, from those bounds.
-    const double detectable = DetectableNoncentrality(static_cast<Eigen::Index>(v.batches), d,
-                                                      alpha, 1.0 - beta);
-    v.detectable_bias =
-        relative ? std::sqrt(detectable * lambda_max / n) / tolerance
-                 : (detectable * t.covariance.diagonal().array() / n).sqrt().cwiseQuotient(
-                       per_component.array()).maxCoeff();
-    v.verdict = v.p_value < alpha                                  ? Verdict::kFail
-                : v.bias_bound <= 1.0 && v.detectable_bias <= 1.0 ? Verdict::kPass
-                                                                   : Verdict::kInconclusive;
-    report.sizes.push_back(v);
+    report.sizes.push_back(TestSize(run, s, o.batch_sizes[s], target, report.labels, plan));
   }
   report.episodes = run.episodes();
 
@@ -298,7 +380,14 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
   const auto open = std::find_if(report.sizes.begin(), report.sizes.end(), [](const SizeVerdict& v) {
     return v.verdict != Verdict::kPass;
   });
-  if (failing != report.sizes.end()) {
+  const double beta = plan.beta;
+  if (failing != report.sizes.end() && !failing->broken_relation.empty()) {
+    report.verdict = Verdict::kFail;
+    std::snprintf(text, sizeof text,
+                  "at %d episodes per batch entry %s is fixed by the others, and the target "
+                  "breaks that relation",
+                  failing->episodes_per_batch, failing->broken_relation.c_str());
+  } else if (failing != report.sizes.end()) {
     report.verdict = Verdict::kFail;
     std::snprintf(text, sizeof text,
                   "at %d episodes per batch the mean differs from the target: T² p-value %.3g < "
@@ -379,14 +468,24 @@ std::string VerdictReport::Describe() const {
         << " planned), p-value " << v.p_value << " (alpha " << v.false_failure_rate
         << "), bias bound " << 100.0 * v.bias_bound << " % and detectable bias "
         << 100.0 * v.detectable_bias << " % of the tolerance";
+    if (!v.broken_relation.empty()) {
+      out << "\n    " << v.broken_relation
+          << " is fixed by the other entries in every batch; the target breaks that relation";
+    }
     out << "\n    z (largest first):";
-    std::vector<Eigen::Index> order(static_cast<std::size_t>(v.z_scores.size()));
-    std::iota(order.begin(), order.end(), Eigen::Index{0});
+    std::vector<Eigen::Index> order, fixed;
+    for (Eigen::Index k = 0; k < v.z_scores.size(); ++k) {
+      (std::isnan(v.z_scores(k)) ? fixed : order).push_back(k);
+    }
     std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
       return std::abs(v.z_scores(a)) > std::abs(v.z_scores(b));
     });
     for (const Eigen::Index k : order) {
       out << " " << labels[static_cast<std::size_t>(k)] << " " << v.z_scores(k);
+    }
+    if (!fixed.empty()) {
+      out << "\n    fixed by the others in every batch (checked as relations):";
+      for (const Eigen::Index k : fixed) out << " " << labels[static_cast<std::size_t>(k)];
     }
     out << "\n";
   }

@@ -53,10 +53,15 @@ struct SizeVerdict {
   Verdict verdict = Verdict::kInconclusive;
   long long batches = 0;         // tested (after the pilot)
   long long planned_batches = 0; // what δ needs at this size, from the pilot; −1: untested
-  double p_value = 1.0;          // of T² against "bias = 0"
+  double p_value = 1.0;          // of T² against "bias = 0"; 0 if a relation is broken
+  // An entry that is an exact affine function of others in every batch (found from the pilot;
+  // the others are tested by T²) whose target breaks that relation: the size fails.
+  std::string broken_relation;
   double false_failure_rate = 0; // α of this size
   Eigen::VectorXd mean;          // of the batch estimates
-  Eigen::VectorXd z_scores;      // (mean_k − target_k) / standard error_k
+  // (mean_k − target_k) / standard error_k; NaN for an entry fixed by the others (tested as a
+  // relation, see broken_relation).
+  Eigen::VectorXd z_scores;
   // The largest bias compatible with the data at confidence 1 − β, as a fraction of the
   // tolerance (in norm, or the worst component): a pass needs it ≤ 1.
   double bias_bound = 0.0;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "natgrad/model/matrix_checks.h"
+#include "natgrad/verify/matrix_entries.h"
 
 namespace natgrad::verify {
 namespace {
@@ -63,6 +64,24 @@ VerdictReport VerifyConsistent(const BatchEstimator& estimator, const Problem& p
                                const Eigen::VectorXd& limit, const VerdictOptions& options) {
   RequireTarget(limit, problem);
   return VerifyLimit(Draw(estimator, problem, options), limit, problem.labels(), options);
+}
+
+VerdictReport VerifyFisher(const MatrixEstimator& estimator, const Problem& problem,
+                           const VerdictOptions& options) {
+  const Eigen::MatrixXd& F = problem.targets().fisher;
+  if (F.size() == 0) throw std::invalid_argument(problem.description() + ": no Fisher matrix");
+  return VerifyMean(
+      [&estimator, &problem, &F, seed = options.seed](std::uint64_t first, int episodes) {
+        const Eigen::MatrixXd estimate = estimator(problem.Sample(seed, first, episodes));
+        if (estimate.rows() != F.rows() || estimate.cols() != F.cols()) {
+          throw std::invalid_argument(
+              "the Fisher estimate of " + std::to_string(episodes) + " episodes at stream " +
+              std::to_string(first) + " is " + std::to_string(estimate.rows()) + "x" +
+              std::to_string(estimate.cols()) + ", the parameters " + std::to_string(F.rows()));
+        }
+        return UpperTriangle(estimate);
+      },
+      UpperTriangle(F), UpperTriangleLabels(problem.labels()), options);
 }
 
 }  // namespace natgrad::verify

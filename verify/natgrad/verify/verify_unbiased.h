@@ -6,7 +6,9 @@
 //   VerifyExpectation  E[estimate] = any exact vector (eNAC's E[ψR], a gradient of another
 //                      criterion);
 //   VerifyConsistent   estimates converge to an exact limit as the batch grows (eNAC's w to
-//                      targets().episodic_nac_limit, a regression to its population solution).
+//                      targets().episodic_nac_limit, a regression to its population solution);
+//   VerifyFisher       E[matrix estimate] = targets().fisher, on the upper triangle, entries
+//                      named by parameter pairs "(K[0][1], eta[0])" in row order.
 //
 // natgrad's own estimators fit without adapters beyond binding their options, e.g.
 //   [](const EpisodeBatch& b) { return EstimateGpomdp(b.scored, Baseline::kOptimal).gradient; }
@@ -24,6 +26,8 @@ namespace natgrad::verify {
 
 // Maps one batch of episodes to an estimate with one entry per parameter.
 using BatchEstimator = std::function<Eigen::VectorXd(const EpisodeBatch&)>;
+// Maps one batch of episodes to a symmetric d × d estimate (d parameters).
+using MatrixEstimator = std::function<Eigen::MatrixXd(const EpisodeBatch&)>;
 
 // The verdict on E[estimate] = targets().gradient, batches of options.batch_sizes episodes.
 // For a problem whose episodes truncate an infinite horizon, the horizon must be long enough
@@ -47,6 +51,17 @@ using BatchEstimator = std::function<Eigen::VectorXd(const EpisodeBatch&)>;
 [[nodiscard]] VerdictReport VerifyConsistent(const BatchEstimator& estimator,
                                              const Problem& problem, const Eigen::VectorXd& limit,
                                              const VerdictOptions& options);
+
+// The verdict on E[estimate] = targets().fisher (F_N for the finite-horizon families and the
+// reaching task; for the truncating families the normalised F of eq. 18, which a per-episode
+// estimate reaches up to O(γ^N)). Entries that are exact affine functions of others in every
+// batch (a constant F_ηη of a summed point Fisher, proportional gain blocks, the symmetric
+// structure of the score) are checked as relations, the rest by T² (VerifyMean); the tolerance
+// is relative, to the norm of the upper triangle.
+// @throws std::invalid_argument as VerifyMean, if an estimate is not d × d (naming the batch
+//   and the shape), or for absolute tolerances with dependent entries.
+[[nodiscard]] VerdictReport VerifyFisher(const MatrixEstimator& estimator, const Problem& problem,
+                                         const VerdictOptions& options);
 
 }  // namespace natgrad::verify
 
