@@ -14,6 +14,7 @@
 #include "natgrad/verify/random_lq_problem.h"
 #include "natgrad/verify/sample_size.h"
 #include "natgrad/verify/seed.h"
+#include "support/fisher_estimates.h"
 
 namespace natgrad::verify {
 namespace {
@@ -50,13 +51,6 @@ Eigen::VectorXd ShiftedGpomdp(const std::vector<Episode>& episodes,
   return g / static_cast<double>(episodes.size());
 }
 
-// Σ_t F(θ, x_t): the unbiased per-episode estimate of F_N.
-Eigen::MatrixXd SummedPointFisher(const Episode& e, const GaussianLinearPolicy& policy) {
-  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(policy.ParameterCount(), policy.ParameterCount());
-  for (std::size_t t = 0; t < e.costs.size(); ++t) F += policy.PointFisher(e.states[t]);
-  return F;
-}
-
 TEST(CheckUnbiased, AcceptsReinforceAndGpomdp) {
   const EpisodicLqProblem problem = Problem();
   for (Baseline b : {Baseline::kNone, Baseline::kOptimal}) {
@@ -74,7 +68,7 @@ TEST(CheckUnbiased, AcceptsReinforceAndGpomdp) {
 }
 
 TEST(CheckUnbiased, AcceptsTheSummedPointFisher) {
-  const MeanTestResult r = CheckFisherUnbiased(&SummedPointFisher, Problem(), Options());
+  const MeanTestResult r = CheckFisherUnbiased(&testing::SummedPointFisher, Problem(), Options());
   EXPECT_FALSE(r.rejected) << r.Describe();
 }
 
@@ -105,18 +99,8 @@ TEST(CheckUnbiased, NegativeControlWrongSignOfTheEtaScore) {
 }
 
 TEST(CheckUnbiased, NegativeControlFisherFromTheOuterProductOfSums) {
-  // (Σ_t x_t)(Σ_t x_t)ᵀ/σ² in place of Σ_t x_t x_tᵀ/σ² for the gain block.
-  const MeanTestResult r = CheckFisherUnbiased(
-      [](const Episode& e, const GaussianLinearPolicy& policy) {
-        Eigen::MatrixXd F = SummedPointFisher(e, policy);
-        Eigen::VectorXd sum = Eigen::VectorXd::Zero(policy.state_dim());
-        for (std::size_t t = 0; t < e.costs.size(); ++t) sum += e.states[t];
-        const double sigma = policy.Sigma()(0);
-        F.topLeftCorner(policy.state_dim(), policy.state_dim()) =
-            sum * sum.transpose() / (sigma * sigma);
-        return F;
-      },
-      Problem(), Options());
+  const MeanTestResult r =
+      CheckFisherUnbiased(&testing::OuterProductOfStateSums, Problem(), Options());
   EXPECT_TRUE(r.rejected) << r.Describe();
 }
 
@@ -132,9 +116,9 @@ TEST(CheckMeanOfBatches, NamesTheBatchAndTheEntryOfABadEstimate) {
   EXPECT_EQ(message([](int b) {
               return Eigen::VectorXd(Eigen::Vector3d(1, b == 4 ? std::nan("") : 0.0, 2));
             }),
-            "batch 4 estimate: entry 1 = nan is not finite");
+            "batch 4: entry [1] = nan is not finite");
   EXPECT_EQ(message([](int) { return Eigen::VectorXd(Eigen::Vector2d(1, 2)); }),
-            "batch 0 estimate must have 3 entries, got 2");
+            "batch 0: the estimate has 2 entries, the target 3");
 }
 
 TEST(CheckEstimateMean, RejectsEnacsStatisticAgainstTheVanillaGradient) {

@@ -11,9 +11,14 @@
 #include "natgrad/verify/seed.h"
 #include "natgrad/verify/verify_unbiased.h"
 #include "support/double_integrator.h"
+#include "support/fisher_estimates.h"
 
 namespace natgrad::verify {
 namespace {
+
+using testing::OuterProductOfStateSums;
+using testing::SummedPointFisher;
+using testing::SummedScoreOuterProducts;
 
 VerdictOptions Options() {
   VerdictOptions o;
@@ -34,23 +39,6 @@ MatrixEstimator Averaged(PerEpisode per_episode) {
   };
 }
 
-// Σ_t F(θ, x_t) (eq. 19 at each visited state).
-Eigen::MatrixXd SummedPointFisher(const Episode& e, const GaussianLinearPolicy& policy) {
-  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(policy.ParameterCount(), policy.ParameterCount());
-  for (std::size_t t = 0; t < e.costs.size(); ++t) F += policy.PointFisher(e.states[t]);
-  return F;
-}
-
-// Σ_t ∇log π_t ∇log π_tᵀ: the sampled form.
-Eigen::MatrixXd SummedScoreOuterProducts(const Episode& e, const GaussianLinearPolicy& policy) {
-  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(policy.ParameterCount(), policy.ParameterCount());
-  for (std::size_t t = 0; t < e.costs.size(); ++t) {
-    const Eigen::VectorXd s = policy.Score(e.states[t], e.actions[t]);
-    F += s * s.transpose();
-  }
-  return F;
-}
-
 TEST(FisherVerdict, UnbiasedEstimatesPassWithEntriesNamedByParameterPairs) {
   const Problem problem = testing::DoubleIntegrator();
   const VerdictReport sampled = VerifyFisher(Averaged(&SummedScoreOuterProducts), problem, Options());
@@ -63,17 +51,8 @@ TEST(FisherVerdict, UnbiasedEstimatesPassWithEntriesNamedByParameterPairs) {
 }
 
 TEST(FisherVerdict, TheOuterProductOfStateSumsFails) {
-  const VerdictReport r = VerifyFisher(
-      Averaged([](const Episode& e, const GaussianLinearPolicy& policy) {
-        Eigen::MatrixXd F = SummedPointFisher(e, policy);
-        Eigen::VectorXd sum = Eigen::VectorXd::Zero(policy.state_dim());
-        for (std::size_t t = 0; t < e.costs.size(); ++t) sum += e.states[t];
-        const double sigma = policy.Sigma()(0);
-        F.topLeftCorner(policy.state_dim(), policy.state_dim()) =
-            sum * sum.transpose() / (sigma * sigma);
-        return F;
-      }),
-      testing::DoubleIntegrator(), Options());
+  const VerdictReport r =
+      VerifyFisher(Averaged(&OuterProductOfStateSums), testing::DoubleIntegrator(), Options());
   EXPECT_EQ(r.verdict, Verdict::kFail) << r.Describe();
 }
 

@@ -40,27 +40,13 @@ void RequireBatches(int batches) {
   }
 }
 
-void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size, const std::string& what) {
-  if (estimate.size() != size) {
-    throw std::invalid_argument(what + " estimate must have " +
-                                std::to_string(size) + " entries, got " +
-                                std::to_string(estimate.size()));
-  }
-  for (Eigen::Index k = 0; k < size; ++k) {
-    if (!std::isfinite(estimate(k))) {
-      throw std::invalid_argument(what + " estimate: entry " + std::to_string(k) +
-                                  " = " + FormatNumber(estimate(k)) + " is not finite");
-    }
-  }
-}
-
 // Row b: estimate_batch(b), b = 0 … batches − 1, each checked for size and finiteness.
 Eigen::MatrixXd Collect(const BatchEstimate& estimate_batch, Eigen::Index size, int batches) {
   RequireBatches(batches);
   Eigen::MatrixXd estimates(batches, size);
   for (int b = 0; b < batches; ++b) {
     const Eigen::VectorXd g = estimate_batch(b);
-    RequireEstimate(g, size, "batch " + std::to_string(b));
+    RequireEstimate(g, size, "batch " + std::to_string(b), {});
     estimates.row(b) = g.transpose();
   }
   return estimates;
@@ -128,7 +114,7 @@ MeanTestResult CheckSymmetricMeanOfBatches(const BatchMatrixEstimate& estimate_b
   return CheckMeanOfDependentBatches(
       [&](int b) {
         const Eigen::MatrixXd F = estimate_batch(b);
-        RequireEstimate(F.reshaped(), d * d, "matrix");
+        RequireEstimate(F.reshaped(), d * d, "batch " + std::to_string(b) + " (matrix)", {});
         return UpperTriangle(F);
       },
       UpperTriangle(target_matrix), batches, false_failure_rate);

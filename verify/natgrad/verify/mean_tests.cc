@@ -1,5 +1,6 @@
 #include "natgrad/verify/mean_tests.h"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -98,6 +99,28 @@ MeanTestResult ChiSquareMeanTest(const Eigen::MatrixXd& samples, const Eigen::Ve
   r.rejected = r.statistic > r.threshold;
   r.detectable_bias = (r.threshold * covariance.diagonal() / static_cast<double>(r.n)).cwiseSqrt();
   return r;
+}
+
+void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size,
+                     const std::string& context, const std::vector<std::string>& labels) {
+  if (estimate.size() != size) {
+    throw std::invalid_argument(context + ": the estimate has " + std::to_string(estimate.size()) +
+                                " entries, the target " + std::to_string(size));
+  }
+  for (Eigen::Index k = 0; k < size; ++k) {
+    if (!std::isfinite(estimate(k))) {
+      std::string label;
+      if (labels.empty()) {
+        label = '[';
+        label += std::to_string(k);
+        label += ']';
+      } else {
+        label = labels[static_cast<std::size_t>(k)];
+      }
+      throw std::invalid_argument(context + ": entry " + label + " = " +
+                                  FormatNumber(estimate(k)) + " is not finite");
+    }
+  }
 }
 
 }  // namespace natgrad::verify

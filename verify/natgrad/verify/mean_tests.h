@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -47,6 +48,12 @@ MeanTestResult HotellingT2Test(const Eigen::MatrixXd& samples, const Eigen::Vect
 [[nodiscard]]
 MeanTestResult ChiSquareMeanTest(const Eigen::MatrixXd& samples, const Eigen::VectorXd& reference,
                                  const Eigen::MatrixXd& covariance, double false_failure_rate);
+
+// One estimate fit for a mean test: `size` finite entries.
+// @throws std::invalid_argument "<context>: the estimate has E entries, the target N" or
+//   "<context>: entry <label> = v is not finite" (labels empty: "[k]").
+void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size,
+                     const std::string& context, const std::vector<std::string>& labels);
 
 }  // namespace natgrad::verify
 

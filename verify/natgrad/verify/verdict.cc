@@ -87,7 +87,9 @@ class Run {
     for (long long b = 0; b < batches; ++b) {
       const Eigen::VectorXd g =
           draw_(FirstStream(size_index, phase, b, streams_ * episodes), episodes);
-      Require(g, b, episodes);
+      RequireEstimate(g, target_.size(),
+                      "batch " + std::to_string(b) + " of " + std::to_string(episodes) + " episodes",
+                      labels_);
       estimates.row(b) = g.transpose();
     }
     episodes_ += batches * episodes * streams_;
@@ -102,23 +104,6 @@ class Run {
   long long episodes() const { return episodes_; }
 
  private:
-  void Require(const Eigen::VectorXd& g, long long batch, int episodes) const {
-    if (g.size() != target_.size()) {
-      throw std::invalid_argument("batch " + std::to_string(batch) + " of " +
-                                  std::to_string(episodes) + " episodes: the estimate has " +
-                                  std::to_string(g.size()) + " entries, the target " +
-                                  std::to_string(target_.size()));
-    }
-    for (Eigen::Index k = 0; k < g.size(); ++k) {
-      if (!std::isfinite(g(k))) {
-        throw std::invalid_argument("batch " + std::to_string(batch) + " of " +
-                                    std::to_string(episodes) + " episodes: entry " +
-                                    labels_[static_cast<std::size_t>(k)] + " = " +
-                                    FormatNumber(g(k)) + " is not finite");
-      }
-    }
-  }
-
   const BatchDraw& draw_;
   const Eigen::VectorXd& target_;
   const std::vector<std::string>& labels_;
