@@ -21,9 +21,9 @@ option(NATGRAD_BUILD_BENCHMARKS "Build natgrad's Google Benchmarks" ${NATGRAD_TO
 add_library(natgrad_warnings INTERFACE)
 target_compile_options(natgrad_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-add_subdirectory(src/natgrad/model)
-add_subdirectory(reference)
+include(natgradLibrary)
 add_subdirectory(src/natgrad)
+add_subdirectory(reference)
 add_subdirectory(src/natgrad/dmp)
 add_subdirectory(src/natgrad/arm)
 add_subdirectory(src/natgrad/report)

@@ -3,11 +3,11 @@
 // (60 states, 30 actions, 1830 policy parameters), infinite and finite horizon.
 #include <benchmark/benchmark.h>
 
+#include "natgrad/math/stein_equation.h"
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/reference/riccati_equation.h"
-#include "natgrad/reference/stein_equation.h"
 #include "natgrad/verify/random_lq_problem.h"
 
 namespace natgrad {
@@ -23,9 +23,9 @@ void BM_SteinSolve(benchmark::State& state) {
   const Eigen::Index n = state.range(0);
   RandomEngine engine = RandomStream(1, 0);
   Eigen::MatrixXd F = StandardNormalVector(n * n, engine).reshaped(n, n);
-  F *= 0.95 / reference::SpectralRadius(F);
+  F *= 0.95 / SpectralRadius(F);
   const Eigen::MatrixXd C = verify::RandomSpd(n, engine);
-  for (auto _ : state) benchmark::DoNotOptimize(reference::SolveStein(F, C));
+  for (auto _ : state) benchmark::DoNotOptimize(SolveStein(F, C));
   state.SetComplexityN(n);
 }
 BENCHMARK(BM_SteinSolve)->RangeMultiplier(2)->Range(4, 128)->Complexity(benchmark::oNCubed);

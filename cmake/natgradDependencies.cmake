@@ -17,3 +17,4 @@ find_package(nlohmann_json 3 REQUIRED)    # locating a JSON syntax error (line, 
 find_package(pugixml 1.11 REQUIRED)       # CTest JUnit files for the report
 find_package(mujoco 2.2 REQUIRED)            # natgrad::arm: the humanoid arm's physics
 find_package(Ceres 2.1 REQUIRED)             # natgrad::dmp: nonlinear least squares
+include(natgradCeresBlas)

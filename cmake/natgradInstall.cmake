@@ -2,8 +2,9 @@
 include(CMakePackageConfigHelpers)
 set(NATGRAD_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/natgrad")
 
-install(TARGETS natgrad_model natgrad_reference natgrad_core natgrad_verify natgrad_verify_reaching natgrad_dmp
-                natgrad_arm
+install(TARGETS natgrad_math natgrad_model natgrad_rollout natgrad_reference natgrad_estimators
+                natgrad_learners natgrad_io natgrad_core natgrad_verify natgrad_verify_reaching
+                natgrad_dmp natgrad_arm
                 natgrad_report natgrad_warnings
         EXPORT natgradTargets
         ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
@@ -25,4 +26,5 @@ install(FILES "${PROJECT_BINARY_DIR}/natgradConfig.cmake"
               "${PROJECT_SOURCE_DIR}/cmake/FindCHOLMOD.cmake"
               "${PROJECT_SOURCE_DIR}/cmake/FindUMFPACK.cmake"
               "${PROJECT_SOURCE_DIR}/cmake/natgradSuiteSparseComponent.cmake"
+              "${PROJECT_SOURCE_DIR}/cmake/natgradCeresBlas.cmake"
         DESTINATION "${NATGRAD_CMAKE_DIR}")

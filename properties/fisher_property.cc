@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include "natgrad/math/stein_equation.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/reference/lq_quantities.h"
-#include "natgrad/reference/stein_equation.h"
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/sample_size.h"
 #include "support/lq_generators.h"
@@ -94,7 +94,7 @@ RC_GTEST_PROP(GEqualsF, TimeAverageConvergesToTheStationaryFisher, ()) {
   c.options.discounted_radius = std::min(c.options.discounted_radius, 0.8 * std::sqrt(c.options.gamma));
   const verify::RandomLqProblem p = c.Draw();
   const reference::ClosedLoop loop(p.system, p.policy);
-  const Eigen::MatrixXd X = reference::SolveStein(loop.A_K, loop.W).X;
+  const Eigen::MatrixXd X = SolveStein(loop.A_K, loop.W).X;
   const Eigen::MatrixXd stationary = p.policy.StateMomentFisher(X, 1.0);
   const auto gap = [&](int horizon) {
     return (reference::FiniteHorizonLqReference(p.system, p.policy, horizon).Fisher() /

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "natgrad/reference/stein_equation.h"
+#include "natgrad/math/stein_equation.h"
 #include "natgrad/verify/kronecker_stein.h"
 #include "natgrad/verify/random_lq_problem.h"
 
@@ -18,9 +18,9 @@ RC_GTEST_PROP(SteinEquation, SchurSolverAgreesWithKroneckerOracle, ()) {
   const double radius = *rc::gen::element(0.1, 0.5, 0.9, 0.99);
   RandomEngine engine = RandomStream(*rc::gen::arbitrary<std::uint64_t>(), 0);
   Eigen::MatrixXd F = StandardNormalVector(n * n, engine).reshaped(n, n);
-  F *= radius / reference::SpectralRadius(F);
+  F *= radius / SpectralRadius(F);
   const Eigen::MatrixXd C = verify::RandomSpd(n, engine);
-  const reference::SteinSolution solution = reference::SolveStein(F, C);
+  const SteinSolution solution = SolveStein(F, C);
   const Eigen::MatrixXd oracle = verify::KroneckerStein(F, C);
   RC_ASSERT(solution.relative_residual <= kResidualTolerance);
   RC_ASSERT((solution.X - oracle).norm() <= kOracleTolerance * oracle.norm());

@@ -16,7 +16,8 @@ set_target_properties(natgrad_verify PROPERTIES EXPORT_NAME verify)
 target_compile_features(natgrad_verify PUBLIC cxx_std_20)
 target_include_directories(natgrad_verify PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
-target_link_libraries(natgrad_verify PUBLIC natgrad::core Boost::headers PRIVATE natgrad_warnings)
+target_link_libraries(natgrad_verify PUBLIC natgrad::estimators natgrad::reference Boost::headers
+                      PRIVATE natgrad_warnings)
 
 # The reaching task as a harness Problem: apart, so that the harness itself needs no dmp.
 add_library(natgrad_verify_reaching natgrad/verify/reaching_problem.cc)

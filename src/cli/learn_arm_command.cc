@@ -10,6 +10,7 @@
 #include "atomic_file.h"
 #include "natgrad/arm/arm_reaching.h"
 #include "natgrad/io/json_writer.h"
+#include "natgrad/math/angles.h"
 
 namespace natgrad::cli {
 
@@ -27,7 +28,6 @@ const char kLearnArmUsage[] =
 
 namespace {
 
-constexpr double kDegrees = 180.0 / std::numbers::pi;
 
 ArmReachingOptions ParseOptions(const Arguments& arguments) {
   ArmReachingOptions o;
@@ -183,7 +183,7 @@ void RunLearnArm(const std::vector<std::string>& args, std::ostream& out) {
                 t.saturated_steps, (hand - target).norm());
   out << line << "joint goals (deg):";
   for (int j = 0; j < kArmJoints; ++j) {
-    out << ' ' << HumanoidArm::JointNames()[j] << ' ' << r.goal(j) * kDegrees;
+    out << ' ' << HumanoidArm::JointNames()[j] << ' ' << Degrees(r.goal(j));
   }
   out << "\n";
 }

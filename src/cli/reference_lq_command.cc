@@ -10,12 +10,12 @@
 #include "arguments.h"
 #include "fields_output.h"
 #include "natgrad/io/system_file.h"
+#include "natgrad/math/stein_equation.h"
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/model/gaussian_linear_policy.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/reference/riccati_equation.h"
-#include "natgrad/reference/stein_equation.h"
 
 namespace natgrad::cli {
 
@@ -104,7 +104,7 @@ void RunReferenceLq(const std::vector<std::string>& args, std::ostream& out) {
       theta, system.state_dim(), system.action_dim(), problem.sigma_min);
   const std::optional<long long> horizon = arguments.Integer("--horizon");
 
-  const double rho = reference::SpectralRadius(system.A() + system.B() * policy.K());
+  const double rho = SpectralRadius(system.A() + system.B() * policy.K());
   Fields fields = {{"system", problem.name},
                    {"gamma", system.gamma()},
                    {"sigma_min", problem.sigma_min},

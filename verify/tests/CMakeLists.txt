@@ -44,9 +44,12 @@ add_test(NAME cli_exit_codes
 add_test(NAME installed_examples
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install_examples_test.sh"
                  "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/docs/examples")
+# The layering of docs/architecture.md, on the tree and against planted violations.
+add_test(NAME layering
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh" "${PROJECT_SOURCE_DIR}")
 add_test(NAME interrupted_runs
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh" "$<TARGET_FILE:natgrad>")
-set_tests_properties(cli_exit_codes installed_examples interrupted_runs
+set_tests_properties(cli_exit_codes installed_examples interrupted_runs layering
                      PROPERTIES LABELS fast)
 add_test(NAME report_in_browser
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh" "$<TARGET_FILE:natgrad>")

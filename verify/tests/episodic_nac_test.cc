@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "natgrad/learners/angle_window.h"
+#include "natgrad/math/angles.h"
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/verify/random_lq_problem.h"

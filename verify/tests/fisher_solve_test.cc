@@ -1,4 +1,4 @@
-#include "natgrad/reference/fisher_solve.h"
+#include "natgrad/math/fisher_solve.h"
 
 #include <limits>
 #include <stdexcept>

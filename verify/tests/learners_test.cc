@@ -8,10 +8,10 @@
 
 #include "natgrad/learners/cart_pole_experiment.h"
 #include "natgrad/learners/true_gradient_learner.h"
+#include "natgrad/math/stein_equation.h"
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/riccati_equation.h"
-#include "natgrad/reference/stein_equation.h"
 
 namespace natgrad {
 namespace {
@@ -25,7 +25,7 @@ TEST(CartPoleExperiment, InitialPoliciesFollowThePapersDrawAndAreStable) {
     EXPECT_LE((p.K() - centre).cwiseAbs().maxCoeff(), 400.0);
     EXPECT_GE(p.Sigma()(0), 0.1);
     EXPECT_LE(p.Sigma()(0), 0.9);
-    EXPECT_LT(std::sqrt(0.95) * reference::SpectralRadius(system.A() + system.B() * p.K()), 1.0);
+    EXPECT_LT(std::sqrt(0.95) * SpectralRadius(system.A() + system.B() * p.K()), 1.0);
   }
   // Reproducible from the seed alone.
   EXPECT_EQ(DrawPaperInitialPolicies(system, 50, 3)[17].Theta(), policies[17].Theta());

@@ -1,4 +1,4 @@
-#include "natgrad/reference/sparse_lu.h"
+#include "natgrad/math/sparse_lu.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "natgrad/estimators/sparse_solve.h"
+#include "natgrad/math/sparse_solve.h"
 
 #include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "natgrad/estimators/regularised_solve.h"
+#include "natgrad/math/regularised_solve.h"
 #include "natgrad/rollout/random_stream.h"
 #include "support/matrix_expect.h"
 

@@ -1,4 +1,4 @@
-#include "natgrad/reference/stein_equation.h"
+#include "natgrad/math/stein_equation.h"
 
 #include <cmath>
 #include <stdexcept>

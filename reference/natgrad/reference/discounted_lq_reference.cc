@@ -6,8 +6,8 @@
 
 #include <Eigen/Dense>
 
-#include "natgrad/model/matrix_checks.h"
-#include "natgrad/reference/stein_equation.h"
+#include "natgrad/math/matrix_checks.h"
+#include "natgrad/math/stein_equation.h"
 
 namespace natgrad::reference {
 namespace {

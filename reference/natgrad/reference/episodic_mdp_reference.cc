@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "natgrad/reference/fisher_solve.h"
+#include "natgrad/math/fisher_solve.h"
 
 namespace natgrad::reference {
 

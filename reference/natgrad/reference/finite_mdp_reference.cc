@@ -3,8 +3,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "natgrad/reference/fisher_solve.h"
-#include "natgrad/reference/sparse_lu.h"
+#include "natgrad/math/fisher_solve.h"
+#include "natgrad/math/sparse_lu.h"
 
 namespace natgrad::reference {
 

@@ -5,7 +5,7 @@
 
 #include <Eigen/Dense>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad::reference {
 namespace {

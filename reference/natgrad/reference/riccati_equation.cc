@@ -9,7 +9,7 @@
 
 #include <Eigen/Dense>
 
-#include "natgrad/reference/stein_equation.h"
+#include "natgrad/math/stein_equation.h"
 
 extern "C" {
 // LAPACK: ordered real generalised Schur decomposition (column-major, Fortran calling

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "natgrad/arm/inverse_kinematics.h"
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad {
 namespace {

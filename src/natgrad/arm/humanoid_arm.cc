@@ -8,7 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/angles.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad {
 namespace internal {
@@ -41,7 +42,7 @@ mjModel* LoadBuiltInModel() {
 
 // The sample's value of joint j in degrees too, for messages.
 std::string Angle(double rad) {
-  return FormatNumber(rad) + " rad (" + FormatNumber(rad * 180.0 / std::numbers::pi) + " deg)";
+  return FormatNumber(rad) + " rad (" + FormatNumber(Degrees(rad)) + " deg)";
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 
 #include <ceres/ceres.h>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad {
 namespace {

@@ -9,4 +9,5 @@ set_target_properties(natgrad_dmp PROPERTIES EXPORT_NAME dmp)
 target_compile_features(natgrad_dmp PUBLIC cxx_std_20)
 target_include_directories(natgrad_dmp PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
-target_link_libraries(natgrad_dmp PUBLIC natgrad::core PRIVATE Ceres::ceres OpenMP::OpenMP_CXX natgrad_warnings)
+target_link_libraries(natgrad_dmp PUBLIC natgrad::estimators natgrad::reference
+                      PRIVATE Ceres::ceres OpenMP::OpenMP_CXX natgrad_warnings)

@@ -9,7 +9,7 @@
 #include <ceres/ceres.h>
 #include <Eigen/QR>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad {
 namespace {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad {
 

@@ -8,7 +8,8 @@
 
 #include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/estimators/likelihood_ratio.h"
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
+#include "natgrad/math/quantiles.h"
 #include "natgrad/reference/open_loop_lq_reference.h"
 
 namespace natgrad {
@@ -93,15 +94,14 @@ int TrialsToReach(const ReachingRun& run, double level) {
 namespace {
 
 std::optional<int> MedianTrials(const std::vector<ReachingRun>& runs, double level) {
-  std::vector<int> trials;
+  std::vector<double> trials;  // a run that never gets there: +∞
   for (const ReachingRun& run : runs) {
     const int t = TrialsToReach(run, level);
-    trials.push_back(t < 0 ? std::numeric_limits<int>::max() : t);
+    trials.push_back(t < 0 ? std::numeric_limits<double>::infinity() : t);
   }
-  std::sort(trials.begin(), trials.end());
-  const int median = trials[(trials.size() - 1) / 2];  // the lower median
-  if (median == std::numeric_limits<int>::max()) return std::nullopt;
-  return median;
+  const double median = Quantile(trials, 0.5, QuantileRule::kLower);
+  if (!std::isfinite(median)) return std::nullopt;
+  return static_cast<int>(median);
 }
 
 }  // namespace

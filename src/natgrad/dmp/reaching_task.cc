@@ -6,7 +6,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad {
 

@@ -20,9 +20,9 @@
 #include <Eigen/Core>
 
 #include "natgrad/dmp/movement_primitive.h"
-#include "natgrad/estimators/score_sums.h"
 #include "natgrad/reference/open_loop_lq_reference.h"
 #include "natgrad/rollout/random_stream.h"
+#include "natgrad/rollout/scored_episode.h"
 
 namespace natgrad {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "natgrad/estimators/score_sums.h"
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad {
 

@@ -20,8 +20,8 @@
 #include <Eigen/Core>
 
 #include "natgrad/estimators/likelihood_ratio.h"
-#include "natgrad/estimators/regularised_solve.h"
 #include "natgrad/estimators/score_sums.h"
+#include "natgrad/math/regularised_solve.h"
 #include "natgrad/model/gaussian_linear_policy.h"
 #include "natgrad/rollout/episode.h"
 

@@ -18,7 +18,7 @@
 
 #include <Eigen/Core>
 
-#include "natgrad/estimators/regularised_solve.h"
+#include "natgrad/math/regularised_solve.h"
 
 namespace natgrad {
 

@@ -9,16 +9,9 @@
 
 #include "natgrad/model/gaussian_linear_policy.h"
 #include "natgrad/rollout/episode.h"
+#include "natgrad/rollout/scored_episode.h"
 
 namespace natgrad {
-
-struct EpisodeScores {
-  Eigen::MatrixXd scores;           // column t: ∇log π(u_t|x_t), t = 0 … N
-  Eigen::VectorXd discounted_costs;  // γ^t c_t
-  // φ(x_0), features of the start state for eNAC's start-state baseline: the quadratic
-  // monomials and 1 of x_0 for LQ episodes (ScoreEpisode); empty where the sampler has none.
-  Eigen::VectorXd start_features;
-};
 
 // @throws std::invalid_argument if the policy does not fit the episode's states and actions.
 EpisodeScores ScoreEpisode(const Episode& episode, const GaussianLinearPolicy& policy,

@@ -7,13 +7,9 @@
 
 #include <Eigen/Core>
 
-namespace natgrad {
+#include "natgrad/math/angles.h"
 
-// The angle between a and b in [0, π]; π/2 if either is zero.
-double Angle(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
-// The same in the metric M (symmetric positive semi-definite, e.g. a Fisher matrix, where a
-// natural gradient is the steepest direction): acos(aᵀMb/(‖a‖_M‖b‖_M)); π/2 if a norm is 0.
-double MetricAngle(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::MatrixXd& M);
+namespace natgrad {
 
 class AngleWindow {
  public:

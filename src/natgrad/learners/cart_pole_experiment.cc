@@ -9,8 +9,9 @@
 #include <boost/random/uniform_real_distribution.hpp>
 
 #include "natgrad/learners/true_gradient_learner.h"
+#include "natgrad/math/matrix_checks.h"
+#include "natgrad/math/quantiles.h"
 #include "natgrad/model/cart_pole.h"
-#include "natgrad/model/matrix_checks.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/riccati_equation.h"
 
@@ -29,22 +30,6 @@ constexpr MethodName kMethodNames[] = {
     {CartPoleMethod::kNac, "nac"},         {CartPoleMethod::kVanilla, "vanilla"},
     {CartPoleMethod::kNatural, "natural"}, {CartPoleMethod::kEnac, "enac"},
     {CartPoleMethod::kReinforce, "reinforce"}, {CartPoleMethod::kGpomdp, "gpomdp"}};
-
-// The q-quantile with linear interpolation between order statistics (Hyndman & Fan type 7);
-// NaN counts as +∞ (a sort with NaN would be undefined).
-double Quantile(std::vector<double> values, double q) {
-  for (double& v : values) {
-    if (std::isnan(v)) v = std::numeric_limits<double>::infinity();
-  }
-  std::sort(values.begin(), values.end());
-  const double position = q * static_cast<double>(values.size() - 1);
-  const std::size_t below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(below + 1, values.size() - 1);
-  const double fraction = position - static_cast<double>(below);
-  if (fraction == 0.0) return values[below];
-  if (!std::isfinite(values[above])) return values[above];  // ∞ − ∞ would be NaN
-  return values[below] + fraction * (values[above] - values[below]);
-}
 
 double Median(const std::vector<double>& values) { return Quantile(values, 0.5); }
 

@@ -7,8 +7,8 @@
 
 #include "natgrad/estimators/lstdq_critic.h"
 #include "natgrad/estimators/quadratic_features.h"
-#include "natgrad/learners/angle_window.h"
 #include "natgrad/learners/nac_learner.h"
+#include "natgrad/math/angles.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 
 namespace natgrad {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "natgrad/math/stein_equation.h"
 #include "natgrad/reference/discounted_lq_reference.h"
-#include "natgrad/reference/stein_equation.h"
 
 namespace natgrad {
 
@@ -12,7 +12,7 @@ bool DiscountedCostExists(const LinearQuadraticSystem& system,
                           const GaussianLinearPolicy& policy) {
   return system.gamma() < 1.0 &&
          std::sqrt(system.gamma()) *
-                 reference::SpectralRadius(system.A() + system.B() * policy.K()) <
+                 SpectralRadius(system.A() + system.B() * policy.K()) <
              1.0;
 }
 

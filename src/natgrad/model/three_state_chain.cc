@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad {
 

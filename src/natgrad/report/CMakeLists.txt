@@ -17,5 +17,5 @@ set_target_properties(natgrad_report PROPERTIES EXPORT_NAME report)
 target_compile_features(natgrad_report PUBLIC cxx_std_20)
 target_include_directories(natgrad_report PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
-target_link_libraries(natgrad_report PUBLIC natgrad::arm
+target_link_libraries(natgrad_report PUBLIC natgrad::arm natgrad::core
                       PRIVATE OpenMP::OpenMP_CXX pugixml::pugixml natgrad_warnings)

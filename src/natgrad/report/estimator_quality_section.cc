@@ -9,7 +9,8 @@
 #include "natgrad/dmp/reaching_task.h"
 #include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/estimators/likelihood_ratio.h"
-#include "natgrad/learners/angle_window.h"
+#include "natgrad/math/angles.h"
+#include "natgrad/math/quantiles.h"
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/reference/open_loop_lq_reference.h"
@@ -47,20 +48,15 @@ DataTable Angles(const Problem& p, int repetitions, std::uint64_t seed) {
             seed, (static_cast<std::uint64_t>(i) * repetitions + r) * 1000000 + e);
         batch.push_back(p.sample(engine));
       }
-      const double degrees = 180.0 / std::numbers::pi;
-      angles[0].push_back(degrees * Angle(EstimateReinforce(batch, Baseline::kOptimal).gradient,
-                                          p.gradient));
-      angles[1].push_back(degrees * Angle(EstimateGpomdp(batch, Baseline::kOptimal).gradient,
-                                          p.gradient));
-      angles[2].push_back(degrees * MetricAngle(EstimateEpisodicNac(batch, p.gamma,
-                                                                    Baseline::kOptimal).w,
-                                                p.natural, p.fisher));
+      angles[0].push_back(
+          Degrees(Angle(EstimateReinforce(batch, Baseline::kOptimal).gradient, p.gradient)));
+      angles[1].push_back(
+          Degrees(Angle(EstimateGpomdp(batch, Baseline::kOptimal).gradient, p.gradient)));
+      angles[2].push_back(Degrees(MetricAngle(
+          EstimateEpisodicNac(batch, p.gamma, Baseline::kOptimal).w, p.natural, p.fisher)));
     }
     table.rows[i][0] = p.sizes[i];
-    for (int k = 0; k < 3; ++k) {
-      std::sort(angles[k].begin(), angles[k].end());
-      table.rows[i][k + 1] = angles[k][(angles[k].size() - 1) / 2];
-    }
+    for (int k = 0; k < 3; ++k) table.rows[i][k + 1] = Quartiles(angles[k])[1];
   }
   return table;
 }

@@ -8,7 +8,7 @@
 #include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/estimators/lstdq_critic.h"
-#include "natgrad/learners/angle_window.h"
+#include "natgrad/math/angles.h"
 #include "natgrad/model/three_state_chain.h"
 #include "natgrad/reference/episodic_mdp_reference.h"
 #include "natgrad/reference/finite_mdp_reference.h"
@@ -21,7 +21,6 @@ constexpr int kEpisodeSteps = 50;
 constexpr const char* kNames[] = {"REINFORCE", "GPOMDP", "eNAC", "NAC (LSTD-Q(0.5))"};
 constexpr const char* kKeys[] = {"reinforce", "gpomdp", "enac", "nac"};
 
-double Degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
 
 }  // namespace

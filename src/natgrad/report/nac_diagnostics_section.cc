@@ -9,13 +9,13 @@
 
 #include "natgrad/learners/cart_pole_experiment.h"
 #include "natgrad/learners/nac_diagnostics.h"
+#include "natgrad/math/angles.h"
 #include "natgrad/model/cart_pole.h"
 
 namespace natgrad::report {
 namespace {
 
 constexpr double kGamma = 0.99;
-constexpr double kDegrees = 180.0 / std::numbers::pi;
 
 struct NoiseLevel {
   const char* label;  // headline key part
@@ -32,9 +32,9 @@ std::string Percent(double share) {
   return std::to_string(static_cast<int>(100.0 * share + 0.5)) + " %";
 }
 
-std::string Degrees(double radians) {
+std::string DegreesText(double radians) {
   char text[16];
-  std::snprintf(text, sizeof text, "%.1f°", kDegrees * radians);
+  std::snprintf(text, sizeof text, "%.1f°", Degrees(radians));
   return text;
 }
 
@@ -75,16 +75,16 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
       std::vector<double> at_k;
       for (const std::vector<double>& a : angles) at_k.push_back(a[k]);
       critic.rows[k][0] = static_cast<double>(checkpoints[k]);
-      critic.rows[k][c + 1] = kDegrees * Quartiles(at_k)[1];
+      critic.rows[k][c + 1] = Degrees(Quartiles(at_k)[1]);
     }
-    const double median = critic.rows.back()[c + 1] / kDegrees;
+    const double median = critic.rows.back()[c + 1] / Degrees(1.0);
     const double within =
         static_cast<double>(std::count_if(
             angles.begin(), angles.end(),
             [](const std::vector<double>& a) { return a.back() <= std::numbers::pi / 4; })) /
         policies;
-    budget.rows.push_back({noise.name, Degrees(median), Percent(within)});
-    s.headline[std::string("critic_") + noise.label + "_median_deg"] = kDegrees * median;
+    budget.rows.push_back({noise.name, DegreesText(median), Percent(within)});
+    s.headline[std::string("critic_") + noise.label + "_median_deg"] = Degrees(median);
     s.headline[std::string("critic_") + noise.label + "_within_45deg_share"] = within;
   }
   s.headline["critic_transitions"] = static_cast<double>(checkpoints.back());
@@ -143,11 +143,11 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     char length_text[16];
     std::snprintf(length_text, sizeof length_text, "%.2f", length);
     steps.rows.push_back({noise.name, std::to_string(angles.size() / o.policies),
-                          Degrees(q[0]) + ", " + Degrees(q[1]) + ", " + Degrees(q[2]), length_text,
+                          DegreesText(q[0]) + ", " + DegreesText(q[1]) + ", " + DegreesText(q[2]), length_text,
                           Percent(ascent), Percent(e.summary.fraction_within_1pct_10min),
                           std::to_string(unstable) + " of " + std::to_string(o.policies)});
     s.headline[std::string("steps_") + noise.label + "_median_fisher_length"] = length;
-    s.headline[std::string("steps_") + noise.label + "_median_deg"] = kDegrees * q[1];
+    s.headline[std::string("steps_") + noise.label + "_median_deg"] = Degrees(q[1]);
     s.headline[std::string("steps_") + noise.label + "_ascent_share"] = ascent;
   }
   s.tables.push_back(std::move(steps));

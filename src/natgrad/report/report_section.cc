@@ -6,12 +6,6 @@
 
 namespace natgrad::report {
 
-std::array<double, 3> Quartiles(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t last = values.size() - 1;
-  return {values[last / 4], values[last / 2], values[3 * last / 4]};
-}
-
 std::optional<double> FirstRowAtMost(const DataTable& table, std::size_t column, double level) {
   for (const std::vector<double>& row : table.rows) {
     if (row[column] <= level) return row[0];

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "natgrad/math/quantiles.h"
+
 namespace natgrad::report {
 
 // A plotted series: written as <name>.csv with a header row.
@@ -30,9 +32,6 @@ struct Figure {
   std::string caption;  // HTML
   std::string script;
 };
-
-// The 25 %, 50 % and 75 % order statistics (lower ones; +∞ sorts last) of a non-empty sample.
-std::array<double, 3> Quartiles(std::vector<double> values);
 
 // Column 0 of the first row of `table` whose `column` is ≤ level (rows in increasing order of
 // column 0, e.g. sample sizes), if any: "how many samples until within 45°".

@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
-#include "natgrad/estimators/score_sums.h"
 #include "natgrad/model/finite_mdp.h"
 #include "natgrad/rollout/random_stream.h"
+#include "natgrad/rollout/scored_episode.h"
 
 namespace natgrad {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/verify/dependent_entries.h"
 #include "natgrad/verify/matrix_entries.h"

@@ -8,7 +8,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/fisher_f.hpp>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad::verify {
 namespace {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "natgrad/estimators/score_sums.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/episodic_mdp_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"

@@ -28,11 +28,11 @@
 
 #include <Eigen/Core>
 
-#include "natgrad/estimators/score_sums.h"
 #include "natgrad/model/finite_mdp.h"
 #include "natgrad/model/gaussian_linear_policy.h"
 #include "natgrad/model/linear_quadratic_system.h"
 #include "natgrad/rollout/episode.h"
+#include "natgrad/rollout/scored_episode.h"
 
 namespace natgrad::verify {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "natgrad/reference/stein_equation.h"
+#include "natgrad/math/stein_equation.h"
 
 namespace natgrad::verify {
 namespace {
@@ -31,7 +31,7 @@ RandomLqProblem DrawRandomLqProblem(const RandomLqOptions& o, RandomEngine& engi
   // Draw the closed loop, scale it to the wanted radius, and set A = A_K − BK.
   Eigen::MatrixXd closed_loop = RandomMatrix(n, n, engine);
   closed_loop *= o.discounted_radius /
-                 (std::sqrt(o.gamma) * reference::SpectralRadius(closed_loop));
+                 (std::sqrt(o.gamma) * SpectralRadius(closed_loop));
   const Eigen::VectorXd mu0 = StandardNormalVector(n, engine);
   const Eigen::VectorXd eta = StandardNormalVector(m, engine);
   LinearQuadraticSystem system(closed_loop - B * K, B, RandomSpd(n, engine),

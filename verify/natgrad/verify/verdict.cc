@@ -11,7 +11,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/fisher_f.hpp>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 #include "natgrad/verify/dependent_entries.h"
 #include "natgrad/verify/mean_tests.h"
 #include "natgrad/verify/problem.h"

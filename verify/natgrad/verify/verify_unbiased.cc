@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 #include "natgrad/verify/matrix_entries.h"
 
 namespace natgrad::verify {

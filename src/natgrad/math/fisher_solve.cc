@@ -1,4 +1,4 @@
-#include "natgrad/reference/fisher_solve.h"
+#include "natgrad/math/fisher_solve.h"
 
 #include <cmath>
 #include <limits>
@@ -6,9 +6,9 @@
 
 #include <Eigen/Cholesky>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
-namespace natgrad::reference {
+namespace natgrad {
 namespace {
 
 constexpr double kSingularPivot = 1e-12;  // relative LDLT pivot below which F is singular
@@ -39,4 +39,4 @@ Eigen::VectorXd SolveFisherSystem(const Eigen::MatrixXd& F, const Eigen::VectorX
   return ldlt.solve(scale * g);
 }
 
-}  // namespace natgrad::reference
+}  // namespace natgrad

@@ -3,15 +3,15 @@
 // MDP reference had to factorise I − γP_π twice (for V and for the occupancy); UMFPACK's own
 // UMFPACK_At solve reuses the one factorisation, which dominates the cost at scale
 // (docs/benchmarks.md).
-#ifndef NATGRAD_REFERENCE_SPARSE_LU_H_
-#define NATGRAD_REFERENCE_SPARSE_LU_H_
+#ifndef NATGRAD_MATH_SPARSE_LU_H_
+#define NATGRAD_MATH_SPARSE_LU_H_
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <memory>
 #include <string>
 
-namespace natgrad::reference {
+namespace natgrad {
 
 class SparseLu {
  public:
@@ -34,6 +34,6 @@ class SparseLu {
   std::unique_ptr<void, NumericDeleter> numeric_;
 };
 
-}  // namespace natgrad::reference
+}  // namespace natgrad
 
-#endif  // NATGRAD_REFERENCE_SPARSE_LU_H_
+#endif  // NATGRAD_MATH_SPARSE_LU_H_

@@ -1,7 +1,7 @@
 // Validation helpers shared by the model constructors: each throws std::invalid_argument
 // whose message names the field and the rule it broke, with the offending value.
-#ifndef NATGRAD_MODEL_MATRIX_CHECKS_H_
-#define NATGRAD_MODEL_MATRIX_CHECKS_H_
+#ifndef NATGRAD_MATH_MATRIX_CHECKS_H_
+#define NATGRAD_MATH_MATRIX_CHECKS_H_
 
 #include <string>
 
@@ -32,4 +32,4 @@ void RequirePositiveDefinite(const std::string& field, const Eigen::MatrixXd& M)
 
 }  // namespace natgrad
 
-#endif  // NATGRAD_MODEL_MATRIX_CHECKS_H_
+#endif  // NATGRAD_MATH_MATRIX_CHECKS_H_

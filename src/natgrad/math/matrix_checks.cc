@@ -1,4 +1,4 @@
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
 #include <algorithm>
 #include <cmath>

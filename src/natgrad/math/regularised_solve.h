@@ -3,8 +3,8 @@
 // solve is Tikhonov-regularised, x = Σ_i s_i/(s_i² + λ²)·(u_iᵀb)·v_i with
 // λ = s_max/√kMaxCondition, and λ is reported. An estimator never returns NaN silently:
 // non-finite input is refused.
-#ifndef NATGRAD_ESTIMATORS_REGULARISED_SOLVE_H_
-#define NATGRAD_ESTIMATORS_REGULARISED_SOLVE_H_
+#ifndef NATGRAD_MATH_REGULARISED_SOLVE_H_
+#define NATGRAD_MATH_REGULARISED_SOLVE_H_
 
 #include <Eigen/Core>
 
@@ -30,4 +30,4 @@ RegularisedSolution RegularisedSolve(const Eigen::MatrixXd& A, const Eigen::Vect
 
 }  // namespace natgrad
 
-#endif  // NATGRAD_ESTIMATORS_REGULARISED_SOLVE_H_
+#endif  // NATGRAD_MATH_REGULARISED_SOLVE_H_

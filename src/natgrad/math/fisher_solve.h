@@ -4,14 +4,14 @@
 // below DBL_MIN, where Eigen's LDLT would treat every pivot as zero and return 0). F and g are
 // first scaled by one power of two (exact, and F⁻¹g is unchanged) so that F's largest entry
 // is about 1.
-#ifndef NATGRAD_REFERENCE_FISHER_SOLVE_H_
-#define NATGRAD_REFERENCE_FISHER_SOLVE_H_
+#ifndef NATGRAD_MATH_FISHER_SOLVE_H_
+#define NATGRAD_MATH_FISHER_SOLVE_H_
 
 #include <string>
 
 #include <Eigen/Core>
 
-namespace natgrad::reference {
+namespace natgrad {
 
 // @throws std::invalid_argument "<what>: the Fisher matrix is singular (…)" if its smallest
 //   LDLT pivot is at most 1e-12 of the largest, or "<what>: the Fisher matrix has underflowed
@@ -19,6 +19,6 @@ namespace natgrad::reference {
 Eigen::VectorXd SolveFisherSystem(const Eigen::MatrixXd& F, const Eigen::VectorXd& g,
                                   const std::string& what);
 
-}  // namespace natgrad::reference
+}  // namespace natgrad
 
-#endif  // NATGRAD_REFERENCE_FISHER_SOLVE_H_
+#endif  // NATGRAD_MATH_FISHER_SOLVE_H_

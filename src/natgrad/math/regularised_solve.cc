@@ -1,4 +1,4 @@
-#include "natgrad/estimators/regularised_solve.h"
+#include "natgrad/math/regularised_solve.h"
 
 #include <cmath>
 #include <limits>

@@ -5,13 +5,13 @@
 // λI with λ = 1e-10·max_i A_ii is added and the solve retried (then ×10, up to 1e-4·max A_ii);
 // λ is reported. The condition number of the factorised matrix is estimated by 30 steps of
 // power iteration on it and of inverse iteration through the factor.
-#ifndef NATGRAD_ESTIMATORS_SPARSE_SOLVE_H_
-#define NATGRAD_ESTIMATORS_SPARSE_SOLVE_H_
+#ifndef NATGRAD_MATH_SPARSE_SOLVE_H_
+#define NATGRAD_MATH_SPARSE_SOLVE_H_
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
-#include "natgrad/estimators/regularised_solve.h"
+#include "natgrad/math/regularised_solve.h"
 
 namespace natgrad {
 
@@ -22,4 +22,4 @@ RegularisedSolution SparseRegularisedSolve(const Eigen::SparseMatrix<double>& A,
 
 }  // namespace natgrad
 
-#endif  // NATGRAD_ESTIMATORS_SPARSE_SOLVE_H_
+#endif  // NATGRAD_MATH_SPARSE_SOLVE_H_

@@ -2,12 +2,12 @@
 // (Barraud 1977; the discrete analogue of Bartels–Stewart): F = U T Uᵀ with Eigen's real
 // Schur form, then Y = UᵀXU solved block by block from the bottom right of the
 // quasi-triangular T, O(n³) in all. For X = FᵀXF + C pass Fᵀ.
-#ifndef NATGRAD_REFERENCE_STEIN_EQUATION_H_
-#define NATGRAD_REFERENCE_STEIN_EQUATION_H_
+#ifndef NATGRAD_MATH_STEIN_EQUATION_H_
+#define NATGRAD_MATH_STEIN_EQUATION_H_
 
 #include <Eigen/Core>
 
-namespace natgrad::reference {
+namespace natgrad {
 
 struct SteinSolution {
   Eigen::MatrixXd X;               // symmetric
@@ -23,6 +23,6 @@ SteinSolution SolveStein(const Eigen::MatrixXd& F, const Eigen::MatrixXd& C);
 // Spectral radius ρ(F) = max |λ_i(F)|.
 double SpectralRadius(const Eigen::MatrixXd& F);
 
-}  // namespace natgrad::reference
+}  // namespace natgrad
 
-#endif  // NATGRAD_REFERENCE_STEIN_EQUATION_H_
+#endif  // NATGRAD_MATH_STEIN_EQUATION_H_

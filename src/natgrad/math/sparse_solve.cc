@@ -1,4 +1,4 @@
-#include "natgrad/estimators/sparse_solve.h"
+#include "natgrad/math/sparse_solve.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 
 #include <Eigen/CholmodSupport>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad {
 namespace {

@@ -1,4 +1,4 @@
-#include "natgrad/reference/sparse_lu.h"
+#include "natgrad/math/sparse_lu.h"
 
 #include <sys/mman.h>
 
@@ -12,7 +12,7 @@
 #include <SuiteSparse_config.h>
 #include <umfpack.h>
 
-namespace natgrad::reference {
+namespace natgrad {
 namespace {
 
 // UMFPACK's factorisation of a 10⁶-state gridworld touches about 1.5 GB of fresh memory, and on
@@ -104,4 +104,4 @@ Eigen::VectorXd SparseLu::SolveTransposed(const Eigen::VectorXd& b) const {
   return SolveSystem(UMFPACK_At, b);
 }
 
-}  // namespace natgrad::reference
+}  // namespace natgrad

@@ -1,4 +1,4 @@
-#include "natgrad/reference/stein_equation.h"
+#include "natgrad/math/stein_equation.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -8,9 +8,9 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 
-#include "natgrad/model/matrix_checks.h"
+#include "natgrad/math/matrix_checks.h"
 
-namespace natgrad::reference {
+namespace natgrad {
 namespace {
 
 struct Block {
@@ -105,4 +105,4 @@ SteinSolution SolveStein(const Eigen::MatrixXd& F, const Eigen::MatrixXd& C) {
   return {std::move(X), rho, residual};
 }
 
-}  // namespace natgrad::reference
+}  // namespace natgrad

@@ -1,0 +1,15 @@
+# natgrad_library(<layer> ROOT <include root> SOURCES … [PUBLIC …] [PRIVATE …])
+# One layer of the library: the target natgrad_<layer>, exported as natgrad::<layer>, whose
+# headers are included as "natgrad/<layer>/…" from ROOT. Its link line is the layering: a
+# layer can include only the headers of the layers it links (cmake/natgradLayering.cmake and
+# scripts/check_layering.sh hold the table the tests enforce).
+function(natgrad_library layer)
+  cmake_parse_arguments(ARG "" "ROOT" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(natgrad_${layer} ${ARG_SOURCES})
+  add_library(natgrad::${layer} ALIAS natgrad_${layer})
+  set_target_properties(natgrad_${layer} PROPERTIES EXPORT_NAME ${layer})
+  target_compile_features(natgrad_${layer} PUBLIC cxx_std_20)
+  target_include_directories(natgrad_${layer} PUBLIC
+    "$<BUILD_INTERFACE:${ARG_ROOT}>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+  target_link_libraries(natgrad_${layer} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE} natgrad_warnings)
+endfunction()
