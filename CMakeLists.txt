@@ -8,7 +8,6 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
-include(natgradDependencies)
 
 set(NATGRAD_TOP_LEVEL OFF)
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
@@ -16,6 +15,10 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
 endif()
 option(NATGRAD_BUILD_TESTS "Build natgrad's tests" ${NATGRAD_TOP_LEVEL})
 option(NATGRAD_BUILD_BENCHMARKS "Build natgrad's Google Benchmarks" ${NATGRAD_TOP_LEVEL})
+option(NATGRAD_BUILD_APPLICATIONS
+       "Build the natgrad program and its convergence report (they need the dmp and arm components)"
+       ON)
+include(natgradDependencies)
 
 # Compiler warnings for natgrad's own targets only.
 add_library(natgrad_warnings INTERFACE)
@@ -24,10 +27,16 @@ target_compile_options(natgrad_warnings INTERFACE -Wall -Wextra -Wpedantic)
 include(natgradLibrary)
 add_subdirectory(src/natgrad)
 add_subdirectory(reference)
-add_subdirectory(src/natgrad/dmp)
-add_subdirectory(src/natgrad/arm)
-add_subdirectory(src/natgrad/report)
-add_subdirectory(src/cli)
+if(Ceres_FOUND)
+  add_subdirectory(src/natgrad/dmp)  # the dmp component
+endif()
+if(Ceres_FOUND AND mujoco_FOUND)
+  add_subdirectory(src/natgrad/arm)  # the arm component
+endif()
+if(NATGRAD_BUILD_APPLICATIONS)
+  add_subdirectory(src/natgrad/report)
+  add_subdirectory(src/cli)
+endif()
 
 if(NATGRAD_BUILD_TESTS)
   enable_testing()

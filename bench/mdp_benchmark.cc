@@ -2,10 +2,9 @@
 // UMFPACK factorisation, for 10⁴, 9·10⁴ and 10⁶ states (the last timed once per repetition);
 // and the policy-evaluation solve (I − γP_π)V = c_π sparse (UMFPACK) against dense (LU) on
 // mid-size gridworlds.
-#include <benchmark/benchmark.h>
-
 #include <Eigen/LU>
 #include <Eigen/UmfPackSupport>
+#include <benchmark/benchmark.h>
 
 #include "natgrad/model/gridworld.h"
 #include "natgrad/reference/finite_mdp_reference.h"

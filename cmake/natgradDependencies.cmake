@@ -14,7 +14,19 @@ find_package(CHOLMOD REQUIRED)             # SuiteSparse: sparse critic solves
 find_package(UMFPACK REQUIRED)             # SuiteSparse: finite-MDP references
 find_package(simdjson 3 REQUIRED)         # input files: strict, non-recursive JSON parsing
 find_package(nlohmann_json 3 REQUIRED)    # locating a JSON syntax error (line, column)
-find_package(pugixml 1.11 REQUIRED)       # CTest JUnit files for the report
-find_package(mujoco 2.2 REQUIRED)            # natgrad::arm: the humanoid arm's physics
-find_package(Ceres 2.1 REQUIRED)             # natgrad::dmp: nonlinear least squares
-include(natgradCeresBlas)
+# The optional components: dmp needs Ceres, arm needs MuJoCo and dmp. Without them natgrad is
+# the references, estimators, learners and the harness; the applications (the natgrad program
+# and its report), the tests and the benchmarks need both.
+if(NATGRAD_BUILD_APPLICATIONS OR NATGRAD_BUILD_TESTS OR NATGRAD_BUILD_BENCHMARKS)
+  set(NATGRAD_COMPONENT_DEPENDENCY REQUIRED)
+else()
+  set(NATGRAD_COMPONENT_DEPENDENCY QUIET)
+endif()
+find_package(Ceres 2.1 ${NATGRAD_COMPONENT_DEPENDENCY})   # natgrad::dmp: nonlinear least squares
+find_package(mujoco 2.2 ${NATGRAD_COMPONENT_DEPENDENCY})  # natgrad::arm: the arm's physics
+if(Ceres_FOUND)
+  include(natgradCeresBlas)
+endif()
+if(NATGRAD_BUILD_APPLICATIONS)
+  find_package(pugixml 1.11 REQUIRED)     # CTest JUnit files for the report
+endif()

@@ -1,21 +1,39 @@
-# Installs natgrad's libraries, headers and an exported CMake package (natgradConfig.cmake).
+# Installs natgrad's libraries, headers and an exported CMake package (natgradConfig.cmake)
+# with optional components: the library's layers and the harness (natgradTargets), dmp and
+# verify_reaching (natgradDmpTargets: need Ceres), arm (natgradArmTargets: needs MuJoCo). The
+# report is an application of the library and is not installed; the natgrad program is.
 include(CMakePackageConfigHelpers)
 set(NATGRAD_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/natgrad")
 
-install(TARGETS natgrad_math natgrad_model natgrad_rollout natgrad_reference natgrad_estimators
-                natgrad_learners natgrad_io natgrad_core natgrad_verify natgrad_verify_reaching
-                natgrad_dmp natgrad_arm
-                natgrad_report natgrad_warnings
-        EXPORT natgradTargets
-        ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-        LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-        INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
-install(TARGETS natgrad RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+function(natgrad_install_targets export)
+  install(TARGETS ${ARGN} EXPORT ${export}
+          ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+          LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+          INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+  install(EXPORT ${export} NAMESPACE natgrad:: DESTINATION "${NATGRAD_CMAKE_DIR}")
+endfunction()
+
+natgrad_install_targets(natgradTargets natgrad_math natgrad_model natgrad_rollout
+  natgrad_reference natgrad_estimators natgrad_learners natgrad_io natgrad_core natgrad_verify
+  natgrad_warnings)
+set(NATGRAD_HEADER_EXCLUDES REGEX "io/json_reader\\.h$" EXCLUDE  # the readers' simdjson helpers
+                            REGEX "/report($|/)" EXCLUDE)
+if(TARGET natgrad_dmp)
+  natgrad_install_targets(natgradDmpTargets natgrad_dmp natgrad_verify_reaching)
+else()
+  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/dmp($|/)" EXCLUDE REGEX "reaching_problem\\.h$" EXCLUDE)
+endif()
+if(TARGET natgrad_arm)
+  natgrad_install_targets(natgradArmTargets natgrad_arm)
+else()
+  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/arm($|/)" EXCLUDE)
+endif()
+if(TARGET natgrad)
+  install(TARGETS natgrad RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif()
 install(DIRECTORY src/natgrad/ reference/natgrad/ verify/natgrad/
         DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/natgrad"
-        FILES_MATCHING PATTERN "*.h"
-        REGEX "io/json_reader\\.h$" EXCLUDE)  # internal: the file readers' simdjson helpers
-install(EXPORT natgradTargets NAMESPACE natgrad:: DESTINATION "${NATGRAD_CMAKE_DIR}")
+        FILES_MATCHING PATTERN "*.h" ${NATGRAD_HEADER_EXCLUDES})
 
 configure_package_config_file(cmake/natgradConfig.cmake.in
   "${PROJECT_BINARY_DIR}/natgradConfig.cmake" INSTALL_DESTINATION "${NATGRAD_CMAKE_DIR}")

@@ -2,7 +2,6 @@
 #include <cmath>
 
 #include <Eigen/Cholesky>
-
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -50,15 +49,18 @@ RC_GTEST_PROP(Compatibility, LeastSquaresWeightsAreTheClosedForm, ()) {
   const reference::DiscountedLqReference ref(p.system, p.policy);
   const Eigen::Index n = p.system.state_dim();
   const Eigen::VectorXd m = ref.StateMean();
-  const Eigen::MatrixXd L = Eigen::MatrixXd(
-      (ref.StateSecondMoment() - m * m.transpose()).llt().matrixL());
+  const Eigen::MatrixXd L =
+      Eigen::MatrixXd((ref.StateSecondMoment() - m * m.transpose()).llt().matrixL());
   Eigen::VectorXd projection = Eigen::VectorXd::Zero(p.policy.ParameterCount());
   for (Eigen::Index i = 0; i < n; ++i) {
     for (const double sign : {-1.0, 1.0}) {
       const Eigen::VectorXd x = m + sign * std::sqrt(static_cast<double>(n)) * L.col(i);
-      projection += ExpectOverAction(p.policy, x, [&](const Eigen::VectorXd& u) {
-                      return Eigen::MatrixXd(p.policy.Score(x, u) * ref.A(x, u));
-                    }).col(0) / (2.0 * n);
+      projection += ExpectOverAction(p.policy, x,
+                                     [&](const Eigen::VectorXd& u) {
+                                       return Eigen::MatrixXd(p.policy.Score(x, u) * ref.A(x, u));
+                                     })
+                        .col(0) /
+                    (2.0 * n);
     }
   }
   const Eigen::VectorXd w = ref.Fisher().ldlt().solve(projection);
@@ -73,9 +75,12 @@ RC_GTEST_PROP(Compatibility, BaselineDoesNotChangeThePolicyGradientTerm, ()) {
   const Eigen::VectorXd x = StandardNormalVector(p.system.state_dim(), engine);
   const double b = 100.0 * StandardNormalVector(1, engine)(0);
   const auto term = [&](double baseline) -> Eigen::VectorXd {  // a copy, not a view of a temporary
-    return ExpectOverAction(p.policy, x, [&](const Eigen::VectorXd& u) {
-             return Eigen::MatrixXd(p.policy.Score(x, u) * (ref.Q(x, u) - baseline));
-           }).col(0);
+    return ExpectOverAction(
+               p.policy, x,
+               [&](const Eigen::VectorXd& u) {
+                 return Eigen::MatrixXd(p.policy.Score(x, u) * (ref.Q(x, u) - baseline));
+               })
+        .col(0);
   };
   const Eigen::VectorXd without = term(0.0), with = term(b);
   const double scale = std::max(1.0, std::abs(b) + std::abs(ref.V(x))) *

@@ -20,7 +20,8 @@ RC_GTEST_PROP(Consistency, LstdqIsExactForDeterministicTransitions, ()) {
   // A stable closed loop, ρ(A + BK) ≤ 0.8: with ρ > 1 (allowed for γ < 1) 20 steps grow the
   // quadratic features by up to 10⁶ and A's condition number beyond what LU can certify.
   LqCase c = *GenLqCase(4, 1);
-  c.options.discounted_radius = std::min(c.options.discounted_radius, 0.8 * std::sqrt(c.options.gamma));
+  c.options.discounted_radius =
+      std::min(c.options.discounted_radius, 0.8 * std::sqrt(c.options.gamma));
   const verify::RandomLqProblem p = c.Draw();
   const LinearQuadraticSystem& s = p.system;
   const LinearQuadraticSystem deterministic =

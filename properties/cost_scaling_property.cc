@@ -29,8 +29,8 @@ double RelativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }
 
 LinearQuadraticSystem WithCostsScaled(const LinearQuadraticSystem& s, double c) {
-  return LinearQuadraticSystem(s.A(), s.B(), c * s.Q(), c * s.R(), s.Sigma0(), s.SigmaT(),
-                               s.mu0(), s.gamma());
+  return LinearQuadraticSystem(s.A(), s.B(), c * s.Q(), c * s.R(), s.Sigma0(), s.SigmaT(), s.mu0(),
+                               s.gamma());
 }
 
 RC_GTEST_PROP(CostScaling, ClosedFormsScaleWithTheCostsAndTheOptimalGainDoesNot, ()) {

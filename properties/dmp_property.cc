@@ -27,9 +27,8 @@ rc::Gen<Case> Cases() {
         return Case{tau_ms / 1000.0, y0_mrad / 1000.0, (y0_mrad + reach) / 1000.0,
                     scale * StandardNormalVector(10, engine)};
       },
-      rc::gen::inRange(200, 2001), rc::gen::inRange(-2000, 2001),
-      rc::gen::inRange(-2000, 2001), rc::gen::element(0.0, 10.0, 300.0, 3000.0),
-      rc::gen::arbitrary<std::uint64_t>());
+      rc::gen::inRange(200, 2001), rc::gen::inRange(-2000, 2001), rc::gen::inRange(-2000, 2001),
+      rc::gen::element(0.0, 10.0, 300.0, 3000.0), rc::gen::arbitrary<std::uint64_t>());
 }
 
 MovementPrimitive Primitive(double tau, double dt, int steps) {
@@ -61,7 +60,8 @@ RC_GTEST_PROP(MovementPrimitive, ZeroWeightsGiveTheCriticallyDampedResponse, ())
     double worst = 0.0;
     for (int k = 0; k <= steps; ++k) {
       const double s = omega * k * p.dt();
-      worst = std::max(worst, std::abs(t.position(k) - c.g - (c.y0 - c.g) * (1 + s) * std::exp(-s)));
+      worst =
+          std::max(worst, std::abs(t.position(k) - c.g - (c.y0 - c.g) * (1 + s) * std::exp(-s)));
     }
     return worst;
   };

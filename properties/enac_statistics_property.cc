@@ -23,8 +23,8 @@ const double kRate = verify::BonferroniRate(1e-4, 400);
 
 // ψ = Σ_t γ^t ∇log π_t and R = Σ_t γ^t c_t of one episode.
 std::pair<Eigen::VectorXd, double> ScoreSumAndReturn(const Episode& e,
-                                                    const GaussianLinearPolicy& policy,
-                                                    double gamma) {
+                                                     const GaussianLinearPolicy& policy,
+                                                     double gamma) {
   const EpisodeScores s = ScoreEpisode(e, policy, gamma);
   return {DiscountedScoreSum(s, gamma), s.discounted_costs.sum()};
 }
@@ -34,22 +34,23 @@ RC_GTEST_PROP(EpisodicNac, ItsStatisticsHaveTheClosedFormMeans, ()) {
   const int horizon = *rc::gen::inRange(0, 10);
   const reference::FiniteHorizonLqReference ref(p.system, p.policy, horizon);
   const verify::EpisodicLqProblem problem{p.system, p.policy, horizon};
-  const verify::UnbiasedCheckOptions options{.batches = 60, .episodes_per_batch = 10,
+  const verify::UnbiasedCheckOptions options{.batches = 60,
+                                             .episodes_per_batch = 10,
                                              .false_failure_rate = kRate,
                                              .seed = *rc::gen::arbitrary<std::uint64_t>()};
   const double gamma = p.system.gamma();
-  RC_ASSERT(!verify::CheckEstimateMean(
-                 [&](const std::vector<Episode>& episodes, const GaussianLinearPolicy& policy,
-                     double) {
-                   Eigen::VectorXd mean = Eigen::VectorXd::Zero(policy.ParameterCount());
-                   for (const Episode& e : episodes) {
-                     const auto [psi, R] = ScoreSumAndReturn(e, policy, gamma);
-                     mean += psi * R / static_cast<double>(episodes.size());
-                   }
-                   return mean;
-                 },
-                 problem, ref.EpisodicNacGradient(), options)
-                 .rejected);
+  RC_ASSERT(
+      !verify::CheckEstimateMean(
+           [&](const std::vector<Episode>& episodes, const GaussianLinearPolicy& policy, double) {
+             Eigen::VectorXd mean = Eigen::VectorXd::Zero(policy.ParameterCount());
+             for (const Episode& e : episodes) {
+               const auto [psi, R] = ScoreSumAndReturn(e, policy, gamma);
+               mean += psi * R / static_cast<double>(episodes.size());
+             }
+             return mean;
+           },
+           problem, ref.EpisodicNacGradient(), options)
+           .rejected);
   RC_ASSERT(!verify::CheckFisherMean(
                  [&](const Episode& e, const GaussianLinearPolicy& policy) {
                    const Eigen::VectorXd psi = ScoreSumAndReturn(e, policy, gamma).first;

@@ -19,7 +19,8 @@ RC_GTEST_PROP(Estimators, ReinforceAndGpomdpAreUnbiased, ()) {
   verify::RandomLqProblem p = (*GenLqCase(4, 2)).Draw();
   const verify::EpisodicLqProblem problem{std::move(p.system), std::move(p.policy),
                                           *rc::gen::inRange(0, 10)};
-  const verify::UnbiasedCheckOptions options{.batches = 60, .episodes_per_batch = 10,
+  const verify::UnbiasedCheckOptions options{.batches = 60,
+                                             .episodes_per_batch = 10,
                                              .false_failure_rate = kRate,
                                              .seed = *rc::gen::arbitrary<std::uint64_t>()};
   const Baseline baseline = *rc::gen::element(Baseline::kNone, Baseline::kOptimal);
@@ -29,12 +30,11 @@ RC_GTEST_PROP(Estimators, ReinforceAndGpomdpAreUnbiased, ()) {
                  },
                  problem, options)
                  .rejected);
-  RC_ASSERT(!verify::CheckUnbiased(
-                 [&](const auto& e, const auto& pol, double g) {
-                   return EstimateGpomdp(e, pol, g, baseline).gradient;
-                 },
-                 problem, options)
-                 .rejected);
+  RC_ASSERT(
+      !verify::CheckUnbiased([&](const auto& e, const auto& pol,
+                                 double g) { return EstimateGpomdp(e, pol, g, baseline).gradient; },
+                             problem, options)
+           .rejected);
 }
 
 }  // namespace

@@ -41,7 +41,8 @@ RC_GTEST_PROP(GEqualsF, OuterProductOfTheTrajectoryScore, ()) {
   const auto result = verify::CheckFisherUnbiased(
       [](const Episode& e, const GaussianLinearPolicy& policy) {
         Eigen::VectorXd score = Eigen::VectorXd::Zero(policy.ParameterCount());
-        for (std::size_t t = 0; t < e.costs.size(); ++t) score += policy.Score(e.states[t], e.actions[t]);
+        for (std::size_t t = 0; t < e.costs.size(); ++t)
+          score += policy.Score(e.states[t], e.actions[t]);
         return Eigen::MatrixXd(score * score.transpose());
       },
       SmallProblem(c, horizon), Options(*rc::gen::arbitrary<std::uint64_t>()));
@@ -55,7 +56,8 @@ RC_GTEST_PROP(GEqualsF, NegativeHessianOfTheTrajectoryLogDensity, ()) {
   const auto result = verify::CheckFisherUnbiased(
       [](const Episode& e, const GaussianLinearPolicy& policy) {
         Eigen::MatrixXd H = Eigen::MatrixXd::Zero(policy.ParameterCount(), policy.ParameterCount());
-        for (std::size_t t = 0; t < e.costs.size(); ++t) H -= policy.ScoreHessian(e.states[t], e.actions[t]);
+        for (std::size_t t = 0; t < e.costs.size(); ++t)
+          H -= policy.ScoreHessian(e.states[t], e.actions[t]);
         return H;
       },
       SmallProblem(c, horizon), Options(*rc::gen::arbitrary<std::uint64_t>()));
@@ -91,14 +93,17 @@ RC_GTEST_PROP(GEqualsF, TimeAverageConvergesToTheStationaryFisher, ()) {
   // Σ_t (X_t − X_∞)/(N + 1) = O(1/N): quadrupling N must cut it by 4 (to 10 % for the
   // geometric transient).
   LqCase c = *GenLqCase(4, 2);
-  c.options.discounted_radius = std::min(c.options.discounted_radius, 0.8 * std::sqrt(c.options.gamma));
+  c.options.discounted_radius =
+      std::min(c.options.discounted_radius, 0.8 * std::sqrt(c.options.gamma));
   const verify::RandomLqProblem p = c.Draw();
   const reference::ClosedLoop loop(p.system, p.policy);
   const Eigen::MatrixXd X = SolveStein(loop.A_K, loop.W).X;
   const Eigen::MatrixXd stationary = p.policy.StateMomentFisher(X, 1.0);
   const auto gap = [&](int horizon) {
     return (reference::FiniteHorizonLqReference(p.system, p.policy, horizon).Fisher() /
-                (horizon + 1.0) - stationary).norm();
+                (horizon + 1.0) -
+            stationary)
+        .norm();
   };
   const double at_500 = gap(500), at_2000 = gap(2000);
   RC_ASSERT(at_2000 <= 0.275 * at_500 + 1e-12 * stationary.norm());
@@ -130,9 +135,8 @@ RC_GTEST_PROP(Score, HasMeanZero, ()) {
   const verify::RandomLqProblem p = c.Draw();
   RandomEngine engine = RandomStream(c.seed, 2);
   const Eigen::VectorXd x = StandardNormalVector(p.policy.state_dim(), engine);
-  const Eigen::MatrixXd mean = ExpectOverAction(p.policy, x, [&](const Eigen::VectorXd& u) {
-    return Eigen::MatrixXd(p.policy.Score(x, u));
-  });
+  const Eigen::MatrixXd mean = ExpectOverAction(
+      p.policy, x, [&](const Eigen::VectorXd& u) { return Eigen::MatrixXd(p.policy.Score(x, u)); });
   const Eigen::VectorXd scale = p.policy.PointFisher(x).diagonal().cwiseSqrt();
   RC_ASSERT(mean.col(0).cwiseAbs().maxCoeff() <= kQuadratureTolerance * scale.maxCoeff());
 }

@@ -42,8 +42,8 @@ RC_GTEST_PROP(FiniteMdp, CompatibleWeightsProjectTheAdvantage, ()) {
     const Eigen::MatrixXd scores = r.policy.Scores(s);
     RC_ASSERT((scores * p).norm() <= kIdentityTolerance * std::max(1.0, scores.norm()));
     for (Eigen::Index a = 0; a < p.size(); ++a) {
-      projection += ref.StateDistribution()(s) * p(a) * (ref.Q()(s, a) - ref.V()(s)) *
-                    scores.col(a);
+      projection +=
+          ref.StateDistribution()(s) * p(a) * (ref.Q()(s, a) - ref.V()(s)) * scores.col(a);
     }
   }
   const Eigen::VectorXd scaled = (1.0 - r.mdp.gamma()) * ref.Gradient();

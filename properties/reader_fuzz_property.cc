@@ -44,14 +44,37 @@ constexpr char kJunit[] = R"(<?xml version="1.0" encoding="UTF-8"?>
   <testcase name="b" classname="b" time="1.0" status="fail"><failure message="x"/></testcase>
 </testsuite>)";
 
-const std::vector<std::string> kTokens = {
-    "1e400", "1e-400", "-0", "\"1\"", "null", "true", "{}", "[]", "99999999999999999999",
-    "NaN", "-1", "2.5", "1e308", "5e-324", "\"states\": 7,", ",", "]", "}", "\"", "\\u0000",
-    "<testcase status=\"run\"/>", "<!--", "]]>", "&amp;", "<a>", "</testsuite>", "\xff\xfe"};
+const std::vector<std::string> kTokens = {"1e400",
+                                          "1e-400",
+                                          "-0",
+                                          "\"1\"",
+                                          "null",
+                                          "true",
+                                          "{}",
+                                          "[]",
+                                          "99999999999999999999",
+                                          "NaN",
+                                          "-1",
+                                          "2.5",
+                                          "1e308",
+                                          "5e-324",
+                                          "\"states\": 7,",
+                                          ",",
+                                          "]",
+                                          "}",
+                                          "\"",
+                                          "\\u0000",
+                                          "<testcase status=\"run\"/>",
+                                          "<!--",
+                                          "]]>",
+                                          "&amp;",
+                                          "<a>",
+                                          "</testsuite>",
+                                          "\xff\xfe"};
 // What a number is replaced by: extreme numbers, and values of the wrong type.
 const std::vector<std::string> kReplacements = {
-    "0",    "-1",   "1e308", "-1e308", "5e-324", "1e-400", "99999999", "100000001", "2.5",
-    "1e15", "-0",   "\"1\"", "null",   "true",   "[1]",    "{}",       "[]",        "[[1, 2]]"};
+    "0",    "-1", "1e308", "-1e308", "5e-324", "1e-400", "99999999", "100000001", "2.5",
+    "1e15", "-0", "\"1\"", "null",   "true",   "[1]",    "{}",       "[]",        "[[1, 2]]"};
 
 // Positions of the numbers in a document (maximal runs of number characters).
 std::vector<std::pair<std::size_t, std::size_t>> Numbers(const std::string& text) {
@@ -78,7 +101,8 @@ std::string Mutate(std::string text) {
   const std::size_t length = *rc::gen::inRange<std::size_t>(0, 40);
   switch (kind) {
     case 0:  // overwrite one byte
-      if (at < text.size()) text[at] = *rc::gen::elementOf(std::string("[]{}\",:0-9e.x \n\0\x80", 18));
+      if (at < text.size())
+        text[at] = *rc::gen::elementOf(std::string("[]{}\",:0-9e.x \n\0\x80", 18));
       break;
     case 1:  // delete a range
       text.erase(at, length);
@@ -132,8 +156,8 @@ RC_GTEST_PROP(ReaderFuzz, SystemFileReadsOrRefuses, ()) {
     std::istringstream in(document);
     const SystemFile file = ParseSystemFile(in, "fuzz.json");
     const Eigen::Index n = file.system.state_dim(), m = file.system.action_dim();
-    const GaussianLinearPolicy policy = GaussianLinearPolicy::FromTheta(
-        Eigen::VectorXd::Zero(m * n + m), n, m, file.sigma_min);
+    const GaussianLinearPolicy policy =
+        GaussianLinearPolicy::FromTheta(Eigen::VectorXd::Zero(m * n + m), n, m, file.sigma_min);
     const reference::FiniteHorizonLqReference finite(file.system, policy, 5);
     finite.NaturalGradient();
     if (file.system.gamma() < 1.0) reference::SolveDiscountedRiccati(file.system);

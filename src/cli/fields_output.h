@@ -14,8 +14,8 @@
 
 namespace natgrad::cli {
 
-using Field = std::variant<std::nullptr_t, double, long long, std::string, Eigen::VectorXd,
-                           Eigen::MatrixXd>;
+using Field =
+    std::variant<std::nullptr_t, double, long long, std::string, Eigen::VectorXd, Eigen::MatrixXd>;
 using Fields = std::vector<std::pair<std::string, Field>>;
 
 void WriteFields(const Fields& fields, bool json, std::ostream& out);

@@ -28,7 +28,6 @@ const char kLearnArmUsage[] =
 
 namespace {
 
-
 ArmReachingOptions ParseOptions(const Arguments& arguments) {
   ArmReachingOptions o;
   const auto method = arguments.Text("--method");
@@ -50,10 +49,9 @@ ArmReachingOptions ParseOptions(const Arguments& arguments) {
   }
   if (const auto trials = arguments.Integer("--trials")) {
     if (*trials < o.learning.episodes_per_update || *trials > 1000000) {
-      throw std::invalid_argument("--trials: must be in [" +
-                                  std::to_string(o.learning.episodes_per_update) +
-                                  ", 1000000] (one update takes that many), got " +
-                                  std::to_string(*trials));
+      throw std::invalid_argument(
+          "--trials: must be in [" + std::to_string(o.learning.episodes_per_update) +
+          ", 1000000] (one update takes that many), got " + std::to_string(*trials));
     }
     o.learning.trials = static_cast<int>(*trials);
   }
@@ -87,11 +85,16 @@ std::string Csv(const ArmReachingResult& r, const std::string& method) {
 void Tracking(JsonWriter& json, const TrackingReport& t) {
   const Eigen::Index last = t.hand_path.rows() - 1;
   json.BeginObject()
-      .Key("max_abs_error_rad").Value(t.max_abs_error)
-      .Key("rms_error_rad").Value(t.rms_error)
-      .Key("max_abs_torque_Nm").Value(t.max_abs_torque)
-      .Key("saturated_steps").Value(static_cast<long long>(t.saturated_steps))
-      .Key("hand_end_m").Value(Eigen::VectorXd(t.hand_path.row(last).transpose()))
+      .Key("max_abs_error_rad")
+      .Value(t.max_abs_error)
+      .Key("rms_error_rad")
+      .Value(t.rms_error)
+      .Key("max_abs_torque_Nm")
+      .Value(t.max_abs_torque)
+      .Key("saturated_steps")
+      .Value(static_cast<long long>(t.saturated_steps))
+      .Key("hand_end_m")
+      .Value(Eigen::VectorXd(t.hand_path.row(last).transpose()))
       .EndObject();
 }
 
@@ -107,18 +110,30 @@ void Json(const ArmReachingResult& r, const ArmReachingOptions& o, const std::st
           std::ostream& out) {
   JsonWriter json(out);
   json.BeginObject()
-      .Key("method").Value(method)
-      .Key("seed").Value(static_cast<long long>(o.seed))
-      .Key("runs").Value(static_cast<long long>(o.runs))
-      .Key("trials").Value(static_cast<long long>(o.learning.trials))
-      .Key("step").Value(o.learning.step)
-      .Key("cost").Value(o.velocity_per_sample ? "per-sample" : "integral")
-      .Key("target_m").Value(Eigen::VectorXd(r.target))
-      .Key("start_rad").Value(r.start)
-      .Key("goal_rad").Value(r.goal)
-      .Key("ik_error_m").Value(r.ik_error)
-      .Key("initial_cost").Value(r.experiment.initial_cost)
-      .Key("optimal_cost").Value(r.experiment.optimal_cost)
+      .Key("method")
+      .Value(method)
+      .Key("seed")
+      .Value(static_cast<long long>(o.seed))
+      .Key("runs")
+      .Value(static_cast<long long>(o.runs))
+      .Key("trials")
+      .Value(static_cast<long long>(o.learning.trials))
+      .Key("step")
+      .Value(o.learning.step)
+      .Key("cost")
+      .Value(o.velocity_per_sample ? "per-sample" : "integral")
+      .Key("target_m")
+      .Value(Eigen::VectorXd(r.target))
+      .Key("start_rad")
+      .Value(r.start)
+      .Key("goal_rad")
+      .Value(r.goal)
+      .Key("ik_error_m")
+      .Value(r.ik_error)
+      .Key("initial_cost")
+      .Value(r.experiment.initial_cost)
+      .Key("optimal_cost")
+      .Value(r.experiment.optimal_cost)
       .Key("median_trials_to_low_cost");
   OptionalTrials(json, r.experiment.median_trials_to_low_cost);
   json.Key("median_trials_to_converged");

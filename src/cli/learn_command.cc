@@ -67,11 +67,16 @@ void WriteTraces(JsonWriter& json, const std::vector<Trace>& traces) {
     json.BeginObject().Key("policy").Value(static_cast<long long>(i)).Key("points").BeginArray();
     for (const TracePoint& p : traces[i]) {
       json.BeginObject()
-          .Key("update").Value(p.update)
-          .Key("samples").Value(p.samples)
-          .Key("minutes").Value(p.seconds / 60.0)
-          .Key("J").Value(p.J)
-          .Key("theta").Value(p.theta)
+          .Key("update")
+          .Value(p.update)
+          .Key("samples")
+          .Value(p.samples)
+          .Key("minutes")
+          .Value(p.seconds / 60.0)
+          .Key("J")
+          .Value(p.J)
+          .Key("theta")
+          .Value(p.theta)
           .EndObject();
     }
     json.EndArray().EndObject();
@@ -82,14 +87,22 @@ void WriteTraces(JsonWriter& json, const std::vector<Trace>& traces) {
 void Json(const CartPoleExperiment& e, const CartPoleExperimentOptions& o, std::ostream& out) {
   JsonWriter json(out);
   json.BeginObject()
-      .Key("method").Value(CartPoleMethodName(o.method))
-      .Key("gamma").Value(o.gamma)
-      .Key("seed").Value(static_cast<long long>(o.seed))
-      .Key("policies").Value(o.policies)
-      .Key("minutes").Value(o.minutes)
-      .Key("noise_scale").Value(o.noise_scale)
-      .Key("J_opt").Value(e.summary.J_opt)
-      .Key("summary").BeginObject();
+      .Key("method")
+      .Value(CartPoleMethodName(o.method))
+      .Key("gamma")
+      .Value(o.gamma)
+      .Key("seed")
+      .Value(static_cast<long long>(o.seed))
+      .Key("policies")
+      .Value(o.policies)
+      .Key("minutes")
+      .Value(o.minutes)
+      .Key("noise_scale")
+      .Value(o.noise_scale)
+      .Key("J_opt")
+      .Value(e.summary.J_opt)
+      .Key("summary")
+      .BeginObject();
   WriteSummary(json, e.summary);
   json.Key("vanilla_step");
   OptionalValue(json, o.method == CartPoleMethod::kVanilla
@@ -124,7 +137,8 @@ std::string Describe(const ConvergenceSummary& s) {
     return std::string(buffer);
   };
   char line[256];
-  std::snprintf(line, sizeof line, "within 1%% of J* by 10 minutes: %.1f%%; minutes to 1%%: "
+  std::snprintf(line, sizeof line,
+                "within 1%% of J* by 10 minutes: %.1f%%; minutes to 1%%: "
                 "median %s (quartiles %s, %s)",
                 100.0 * s.fraction_within_1pct_10min, text(s.median_minutes_to_1pct).c_str(),
                 text(s.q25_minutes_to_1pct).c_str(), text(s.q75_minutes_to_1pct).c_str());
@@ -134,10 +148,10 @@ std::string Describe(const ConvergenceSummary& s) {
 }  // namespace
 
 void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
-  const Arguments arguments(
-      args, {"--method", "--seed", "--policies", "--gamma", "--minutes", "--noise-scale",
-             "--episodes", "--out"},
-      {"--json", "--paired", "--start-state-baseline"});
+  const Arguments arguments(args,
+                            {"--method", "--seed", "--policies", "--gamma", "--minutes",
+                             "--noise-scale", "--episodes", "--out"},
+                            {"--json", "--paired", "--start-state-baseline"});
   CartPoleExperimentOptions options;
   const auto method = arguments.Text("--method");
   if (!method) throw std::invalid_argument("--method: required (see --help)");
@@ -167,8 +181,10 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
   if (const auto noise = arguments.Number("--noise-scale")) options.noise_scale = *noise;
   if (arguments.Has("--paired")) {
     if (options.method != CartPoleMethod::kNac) {
-      throw std::invalid_argument("--paired: pairs the true gradients with NAC's update times, "
-                                  "so it needs --method nac, got --method " + *method);
+      throw std::invalid_argument(
+          "--paired: pairs the true gradients with NAC's update times, "
+          "so it needs --method nac, got --method " +
+          *method);
     }
     options.paired_baselines = true;
   }
@@ -177,17 +193,19 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
                         options.method == CartPoleMethod::kGpomdp;
   if (const auto episodes = arguments.Integer("--episodes")) {
     if (!episodic || *episodes < 2 || *episodes > 100000) {
-      throw std::invalid_argument("--episodes: needs --method enac, reinforce or gpomdp and a "
-                                  "count in [2, 100000], got " +
-                                  arguments.Text("--episodes").value() + " with --method " +
-                                  *method);
+      throw std::invalid_argument(
+          "--episodes: needs --method enac, reinforce or gpomdp and a "
+          "count in [2, 100000], got " +
+          arguments.Text("--episodes").value() + " with --method " + *method);
     }
     options.episodic.episodes_per_update = static_cast<int>(*episodes);
   }
   if (arguments.Has("--start-state-baseline")) {
     if (options.method != CartPoleMethod::kEnac) {
-      throw std::invalid_argument("--start-state-baseline: eNAC's baseline, so it needs --method "
-                                  "enac, got --method " + *method);
+      throw std::invalid_argument(
+          "--start-state-baseline: eNAC's baseline, so it needs --method "
+          "enac, got --method " +
+          *method);
     }
     options.episodic.enac_baseline = Baseline::kStartState;
   }

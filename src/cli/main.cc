@@ -64,8 +64,8 @@ int Run(const std::vector<std::string>& args) {
     std::cout << out.str();
     return 0;
   }
-  throw std::invalid_argument("unknown command '" + args[0] + (args.size() > 1 ? " " + args[1] : "") +
-                              "' (see natgrad --help)");
+  throw std::invalid_argument("unknown command '" + args[0] +
+                              (args.size() > 1 ? " " + args[1] : "") + "' (see natgrad --help)");
 }
 
 }  // namespace

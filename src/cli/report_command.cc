@@ -34,8 +34,10 @@ void RunReport(const std::vector<std::string>& args, std::ostream& out) {
   if (const auto tests = arguments.Text("--statistical-tests")) options.statistical_junit = *tests;
   const report::ReportResult r = report::WriteReport(options, std::cerr, isatty(STDERR_FILENO));
   char line[512];
-  std::snprintf(line, sizeof line, "report written to %s/index.html: %d figures%s, %d CSV files, "
-                "summary.json; %.1f s\n", r.directory.c_str(), r.figures,
+  std::snprintf(line, sizeof line,
+                "report written to %s/index.html: %d figures%s, %d CSV files, "
+                "summary.json; %.1f s\n",
+                r.directory.c_str(), r.figures,
                 r.plots ? "" : " (plots skipped: gnuplot not found)", r.data_files, r.seconds);
   out << line;
 }

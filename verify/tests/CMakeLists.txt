@@ -47,10 +47,15 @@ add_test(NAME installed_examples
 # The layering of docs/architecture.md, on the tree and against planted violations.
 add_test(NAME layering
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh" "${PROJECT_SOURCE_DIR}")
+# Every C++ file formatted by .clang-format.
+add_test(NAME format COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check_format.sh" "${PROJECT_SOURCE_DIR}")
+# The library without its optional components (no Ceres, no MuJoCo), installed and used.
+add_test(NAME minimal_install
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/minimal_install_test.sh" "${PROJECT_SOURCE_DIR}")
 add_test(NAME interrupted_runs
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh" "$<TARGET_FILE:natgrad>")
-set_tests_properties(cli_exit_codes installed_examples interrupted_runs layering
-                     PROPERTIES LABELS fast)
+set_tests_properties(cli_exit_codes installed_examples interrupted_runs layering minimal_install
+                     format PROPERTIES LABELS fast)
 add_test(NAME report_in_browser
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh" "$<TARGET_FILE:natgrad>")
 set_tests_properties(report_in_browser PROPERTIES LABELS "fast;browser")

@@ -26,8 +26,7 @@ constexpr int kBins = 10;
 
 EpisodicLqProblem CalibrationProblem() {
   RandomEngine engine = RandomStream(130, 0);
-  RandomLqProblem lq =
-      DrawRandomLqProblem({.state_dim = 2, .action_dim = 1, .gamma = 0.9}, engine);
+  RandomLqProblem lq = DrawRandomLqProblem({.state_dim = 2, .action_dim = 1, .gamma = 0.9}, engine);
   return {std::move(lq.system), std::move(lq.policy), 8};
 }
 
@@ -51,8 +50,8 @@ double UniformityPValue(const EpisodicGradientEstimator& estimator) {
   const double expected = static_cast<double>(kRepetitions) / kBins;
   double chi2 = 0.0;
   for (int c : counts) chi2 += (c - expected) * (c - expected) / expected;
-  const double uniformity = boost::math::cdf(boost::math::complement(
-      boost::math::chi_squared_distribution<double>(kBins - 1), chi2));
+  const double uniformity = boost::math::cdf(
+      boost::math::complement(boost::math::chi_squared_distribution<double>(kBins - 1), chi2));
   std::cout << "p-value histogram:";
   for (int c : counts) std::cout << ' ' << c;
   std::cout << "  (chi2 " << chi2 << ", p " << uniformity << ")\n";
@@ -65,7 +64,8 @@ TEST(Calibration, PValuesOfACorrectEstimatorAreUniform) {
 
 TEST(Calibration, NegativeControlPValuesOfABiasedEstimatorAreNot) {
   // The bias: twice the test's detectable bias (its ≈ 50 %-power bias, from a pilot run).
-  const Eigen::VectorXd bias = 2.0 * CheckUnbiased(&Reinforce, CalibrationProblem(), Options(1)).detectable_bias;
+  const Eigen::VectorXd bias =
+      2.0 * CheckUnbiased(&Reinforce, CalibrationProblem(), Options(1)).detectable_bias;
   EXPECT_LT(UniformityPValue([&](const auto& e, const auto& p, double g) {
               return Eigen::VectorXd(Reinforce(e, p, g) + bias);
             }),
@@ -75,8 +75,9 @@ TEST(Calibration, NegativeControlPValuesOfABiasedEstimatorAreNot) {
 // The verdicts' error rates: 300 verdicts at α = β = 0.1 and δ = 30 % (to keep each verdict
 // near 0.1 s) on the double integrator. A correct estimator must fail at most as often as
 // Binomial(300, α) allows at rate 1e-3 (≤ 47 fails) and be inconclusive at most 5 % of the
-// time (the plan aims at a decisive verdict in ≥ 99.9 %); one biased by exactly δ — its estimate scaled by 1 + δ, a bias of
-// δ·‖∇J_N‖ — must pass at most as often as Binomial(300, β) allows (≤ 47 passes).
+// time (the plan aims at a decisive verdict in ≥ 99.9 %); one biased by exactly δ — its estimate
+// scaled by 1 + δ, a bias of δ·‖∇J_N‖ — must pass at most as often as Binomial(300, β) allows (≤ 47
+// passes).
 constexpr int kVerdicts = 300;
 constexpr int kMaxBinomialCount = 47;  // P(Binomial(300, 0.1) > 47) = 8.0e-4
 
@@ -108,8 +109,9 @@ Eigen::VectorXd ScaledByOnePlusDelta(const Eigen::VectorXd& estimate) { return 1
 
 TEST(Calibration, ACorrectEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {
   const Problem problem = testing::DoubleIntegrator();
-  const std::array<int, 3> counts = VerdictCounts(
-      [&](const VerdictOptions& o) { return VerifyUnbiased(testing::HandReinforce{}, problem, o); });
+  const std::array<int, 3> counts = VerdictCounts([&](const VerdictOptions& o) {
+    return VerifyUnbiased(testing::HandReinforce{}, problem, o);
+  });
   EXPECT_LE(counts[1], kMaxBinomialCount);
   EXPECT_LE(counts[2], 0.05 * kVerdicts);
 }

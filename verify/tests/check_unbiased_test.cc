@@ -15,6 +15,7 @@
 #include "natgrad/verify/sample_size.h"
 #include "natgrad/verify/seed.h"
 #include "support/fisher_estimates.h"
+#include "support/refusal.h"
 
 namespace natgrad::verify {
 namespace {
@@ -26,13 +27,14 @@ const double kRate = BonferroniRate(1e-4, 5);
 EpisodicLqProblem Problem() {
   // Provenance: a random 3-state, 1-action system (radius 0.8, γ = 0.9, μ_0 ≠ 0), N = 10.
   RandomEngine engine = RandomStream(120, 0);
-  RandomLqProblem p =
-      DrawRandomLqProblem({.state_dim = 3, .action_dim = 1, .gamma = 0.9}, engine);
+  RandomLqProblem p = DrawRandomLqProblem({.state_dim = 3, .action_dim = 1, .gamma = 0.9}, engine);
   return {std::move(p.system), std::move(p.policy), 10};
 }
 
 UnbiasedCheckOptions Options() {
-  return {.batches = 200, .episodes_per_batch = 20, .false_failure_rate = kRate,
+  return {.batches = 200,
+          .episodes_per_batch = 20,
+          .false_failure_rate = kRate,
           .seed = verify::SeedFromEnvironment(121)};
 }
 
@@ -54,16 +56,16 @@ Eigen::VectorXd ShiftedGpomdp(const std::vector<Episode>& episodes,
 TEST(CheckUnbiased, AcceptsReinforceAndGpomdp) {
   const EpisodicLqProblem problem = Problem();
   for (Baseline b : {Baseline::kNone, Baseline::kOptimal}) {
-    const MeanTestResult reinforce = CheckUnbiased(
-        [b](const auto& e, const auto& p, double g) { return EstimateReinforce(e, p, g, b).gradient; },
-        problem, Options());
+    const MeanTestResult reinforce =
+        CheckUnbiased([b](const auto& e, const auto& p,
+                          double g) { return EstimateReinforce(e, p, g, b).gradient; },
+                      problem, Options());
     EXPECT_FALSE(reinforce.rejected) << reinforce.Describe();
   }
-  const MeanTestResult gpomdp = CheckUnbiased(
-      [](const auto& e, const auto& p, double g) {
-        return EstimateGpomdp(e, p, g, Baseline::kOptimal).gradient;
-      },
-      problem, Options());
+  const MeanTestResult gpomdp =
+      CheckUnbiased([](const auto& e, const auto& p,
+                       double g) { return EstimateGpomdp(e, p, g, Baseline::kOptimal).gradient; },
+                    problem, Options());
   EXPECT_FALSE(gpomdp.rejected) << gpomdp.Describe();
 }
 
@@ -73,11 +75,10 @@ TEST(CheckUnbiased, AcceptsTheSummedPointFisher) {
 }
 
 TEST(CheckUnbiased, NegativeControlMissingDiscount) {
-  const MeanTestResult r = CheckUnbiased(
-      [](const auto& e, const auto& p, double) {
-        return EstimateGpomdp(e, p, 1.0, Baseline::kOptimal).gradient;
-      },
-      Problem(), Options());
+  const MeanTestResult r =
+      CheckUnbiased([](const auto& e, const auto& p,
+                       double) { return EstimateGpomdp(e, p, 1.0, Baseline::kOptimal).gradient; },
+                    Problem(), Options());
   EXPECT_TRUE(r.rejected) << r.Describe();
 }
 
@@ -106,12 +107,8 @@ TEST(CheckUnbiased, NegativeControlFisherFromTheOuterProductOfSums) {
 
 TEST(CheckMeanOfBatches, NamesTheBatchAndTheEntryOfABadEstimate) {
   const auto message = [](const BatchEstimate& estimate) {
-    try {
-      (void)CheckMeanOfBatches(estimate, Eigen::VectorXd::Zero(3), 10, 1e-4);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return testing::RefusalOf(
+        [&] { (void)CheckMeanOfBatches(estimate, Eigen::VectorXd::Zero(3), 10, 1e-4); });
   };
   EXPECT_EQ(message([](int b) {
               return Eigen::VectorXd(Eigen::Vector3d(1, b == 4 ? std::nan("") : 0.0, 2));

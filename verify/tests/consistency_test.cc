@@ -38,8 +38,7 @@ TEST(Consistency, EnacConvergesToItsLimitAndNotToTheNaturalGradient) {
   const Problem problem = testing::DoubleIntegrator();
   const ProblemTargets& t = problem.targets();
   // The two limits differ by more than twice δ, so the control has room to fail.
-  ASSERT_GT((t.episodic_nac_limit - t.natural_gradient).norm(),
-            0.2 * t.episodic_nac_limit.norm());
+  ASSERT_GT((t.episodic_nac_limit - t.natural_gradient).norm(), 0.2 * t.episodic_nac_limit.norm());
   // At 20 episodes the remainder after extrapolation is out of sight (at 10 it showed as
   // z ≈ 2.4 over 5·10⁴ batches at one seed: a size to avoid at α = 1e-4).
   const VerdictOptions o = Options({20});
@@ -55,7 +54,8 @@ TEST(Consistency, TheRichardsonPairRemovesEnacsSmallSampleBias) {
   // own limit at a budget where the extrapolated pair passes (above).
   const Problem problem = testing::DoubleIntegrator();
   VerdictOptions o = Options({10});
-  const VerdictReport raw = VerifyExpectation(&Enac, problem, problem.targets().episodic_nac_limit, o);
+  const VerdictReport raw =
+      VerifyExpectation(&Enac, problem, problem.targets().episodic_nac_limit, o);
   EXPECT_EQ(raw.verdict, Verdict::kFail) << raw.Describe();
 }
 

@@ -11,6 +11,7 @@
 #include "natgrad/verify/random_lq_problem.h"
 #include "natgrad/verify/richardson_gradient.h"
 #include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad::reference {
 namespace {
@@ -20,12 +21,11 @@ constexpr double kGradientTolerance = 1e-6;
 // Two closed-form routes to the same number differ only by round-off of O(n³) solves.
 constexpr double kRoundOff = 1e-10;
 
-
 double ClosedFormJ(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
                    const Eigen::VectorXd& theta) {
-  return DiscountedLqReference(system, GaussianLinearPolicy::FromTheta(
-                                           theta, policy.state_dim(), policy.action_dim(),
-                                           policy.sigma_min()))
+  return DiscountedLqReference(
+             system, GaussianLinearPolicy::FromTheta(theta, policy.state_dim(), policy.action_dim(),
+                                                     policy.sigma_min()))
       .J();
 }
 
@@ -39,7 +39,8 @@ void ExpectGradientMatchesRichardson(const LinearQuadraticSystem& system,
 }
 
 TEST(DiscountedLqReference, GradientMatchesRichardsonOnTheCartPole) {
-  for (double gamma : {0.95, 0.99}) ExpectGradientMatchesRichardson(CartPole(gamma), CartPoleCentrePolicy());
+  for (double gamma : {0.95, 0.99})
+    ExpectGradientMatchesRichardson(CartPole(gamma), CartPoleCentrePolicy());
 }
 
 TEST(DiscountedLqReference, GradientMatchesRichardsonOnRandomSystems) {
@@ -48,8 +49,8 @@ TEST(DiscountedLqReference, GradientMatchesRichardsonOnRandomSystems) {
   for (Eigen::Index n : {1, 3, 5}) {
     for (Eigen::Index m : {1, 2}) {
       for (double gamma : {0.5, 0.9, 0.99}) {
-        const verify::RandomLqProblem p = verify::DrawRandomLqProblem(
-            {.state_dim = n, .action_dim = m, .gamma = gamma}, engine);
+        const verify::RandomLqProblem p =
+            verify::DrawRandomLqProblem({.state_dim = n, .action_dim = m, .gamma = gamma}, engine);
         SCOPED_TRACE(::testing::Message() << "n=" << n << " m=" << m << " gamma=" << gamma);
         ASSERT_GT(p.system.mu0().norm(), 0.0);
         ExpectGradientMatchesRichardson(p.system, p.policy);
@@ -135,13 +136,12 @@ TEST(DiscountedLqReference, FisherIsTheAverageOfPointFishers) {
 
 TEST(DiscountedLqReference, RefusesAPolicyWhoseCostDoesNotExist) {
   // Provenance: K = [100, 15, −90, −25] gives ρ(A+BK) = 1.0318 > 1/√0.95 = 1.0260.
-  const GaussianLinearPolicy policy(Eigen::RowVector4d(100, 15, -90, -25),
-                                    Eigen::VectorXd::Zero(1), kPaperSigmaMin);
-  try {
-    DiscountedLqReference(CartPole(), policy);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    const std::string message = e.what();
+  const GaussianLinearPolicy policy(Eigen::RowVector4d(100, 15, -90, -25), Eigen::VectorXd::Zero(1),
+                                    kPaperSigmaMin);
+  {
+    const std::string refusal =
+        testing::RefusalOf([&] { DiscountedLqReference(CartPole(), policy); });
+    const std::string& message = refusal;
     EXPECT_NE(message.find("rho(A+BK) = 1.03184"), std::string::npos) << message;
     EXPECT_NE(message.find("1/sqrt(gamma) = 1.02598"), std::string::npos) << message;
   }

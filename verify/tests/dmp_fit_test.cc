@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad {
 namespace {
@@ -40,8 +41,7 @@ TEST(DmpFit, GlobalRegressionRecoversTheWeightsOfAPrimitivesOwnRollout) {
   const MovementPrimitive p = Primitive(0.5);
   const DmpTrajectory demo = p.Rollout(0.1, 0.9, SomeWeights());
   // The forcing targets are exact (round-off), and Φ has full column rank.
-  EXPECT_MATRICES_NEAR(FitByRegression(p, demo, 0.9, RegressionKind::kGlobal), SomeWeights(),
-                       1e-8);
+  EXPECT_MATRICES_NEAR(FitByRegression(p, demo, 0.9, RegressionKind::kGlobal), SomeWeights(), 1e-8);
 }
 
 TEST(DmpFit, CeresFindsTheExactLeastSquaresFitOfAMinimumJerkTemplate) {
@@ -99,12 +99,8 @@ TEST(DmpFit, FittingTheWidthsNeverFitsWorse) {
 TEST(DmpFit, RejectsATemplateThatDoesNotFit) {
   const MovementPrimitive p = Primitive(0.5);
   DmpTrajectory demo = MinimumJerkTemplate(p, 0.0, 1.0);
-  try {
-    FitByRegression(p, demo, 0.0, RegressionKind::kGlobal);
-    FAIL() << "a goal equal to the start was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "a template must start away from a finite goal, got start 0 and goal 0");
-  }
+  EXPECT_EQ(testing::RefusalOf([&] { FitByRegression(p, demo, 0.0, RegressionKind::kGlobal); }),
+            "a template must start away from a finite goal, got start 0 and goal 0");
   demo.position.conservativeResize(50);
   EXPECT_THROW(FitWithCeres(p, demo, 1.0), std::invalid_argument);
 }

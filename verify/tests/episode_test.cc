@@ -7,7 +7,6 @@
 namespace natgrad {
 namespace {
 
-
 TEST(EpisodeSampler, EpisodeHasNPlusOneStepsAndConsistentCosts) {
   const LinearQuadraticSystem system = CartPole();
   const EpisodeSampler sampler(system, CartPoleCentrePolicy());

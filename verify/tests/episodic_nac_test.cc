@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <iostream>
 #include <numbers>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>

@@ -17,16 +17,15 @@ namespace {
 constexpr double kGradientTolerance = 1e-6;  // analytic vs Richardson FD: natgrad's bound
 constexpr double kRoundOff = 1e-10;          // two closed-form routes, O(N·n³) flops each
 
-
 void ExpectGradientMatchesRichardson(const LinearQuadraticSystem& system,
                                      const GaussianLinearPolicy& policy, int horizon) {
   const FiniteHorizonLqReference ref(system, policy, horizon);
   const verify::RichardsonGradient fd = verify::RichardsonDifferentiate(
       [&](const Eigen::VectorXd& theta) {
         return FiniteHorizonLqReference(
-                   system, GaussianLinearPolicy::FromTheta(theta, policy.state_dim(),
-                                                           policy.action_dim(),
-                                                           policy.sigma_min()),
+                   system,
+                   GaussianLinearPolicy::FromTheta(theta, policy.state_dim(), policy.action_dim(),
+                                                   policy.sigma_min()),
                    horizon)
             .J();
       },
@@ -47,11 +46,11 @@ TEST(FiniteHorizonLqReference, GradientMatchesRichardsonOnRandomSystems) {
   for (Eigen::Index n : {2, 4}) {
     for (Eigen::Index m : {1, 3}) {
       for (double gamma : {0.7, 0.99}) {
-        const verify::RandomLqProblem p = verify::DrawRandomLqProblem(
-            {.state_dim = n, .action_dim = m, .gamma = gamma}, engine);
+        const verify::RandomLqProblem p =
+            verify::DrawRandomLqProblem({.state_dim = n, .action_dim = m, .gamma = gamma}, engine);
         for (int horizon : {0, 1, 25}) {
-          SCOPED_TRACE(::testing::Message() << "n=" << n << " m=" << m << " gamma=" << gamma
-                                          << " N=" << horizon);
+          SCOPED_TRACE(::testing::Message()
+                       << "n=" << n << " m=" << m << " gamma=" << gamma << " N=" << horizon);
           ExpectGradientMatchesRichardson(p.system, p.policy, horizon);
         }
       }
@@ -75,8 +74,9 @@ TEST(FiniteHorizonLqReference, HorizonZeroIsOneExpectedCost) {
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   const Eigen::MatrixXd K = policy.K();
   const double sigma = policy.Sigma()(0);
-  const double expected = ((system.Q() + K.transpose() * system.R() * K) * system.Sigma0()).trace() +
-                          system.R()(0, 0) * sigma * sigma;
+  const double expected =
+      ((system.Q() + K.transpose() * system.R() * K) * system.Sigma0()).trace() +
+      system.R()(0, 0) * sigma * sigma;
   EXPECT_NEAR(FiniteHorizonLqReference(system, policy, 0).J(), expected, kRoundOff * expected);
 }
 
@@ -97,8 +97,8 @@ TEST(FiniteHorizonLqReference, SummedFisherIsTheSumOfPointFishers) {
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   const FiniteHorizonLqReference ref(CartPole(), policy, 10);
   const double sigma = policy.Sigma()(0);
-  EXPECT_MATRICES_NEAR(ref.Fisher().topLeftCorner(4, 4),
-                       ref.SummedStateMoment() / (sigma * sigma), kRoundOff);
+  EXPECT_MATRICES_NEAR(ref.Fisher().topLeftCorner(4, 4), ref.SummedStateMoment() / (sigma * sigma),
+                       kRoundOff);
   const double ratio = policy.SigmaDerivative()(0) / sigma;
   EXPECT_NEAR(ref.Fisher()(4, 4), 11 * 2 * ratio * ratio, kRoundOff);
   EXPECT_MATRICES_NEAR(ref.Fisher() * ref.NaturalGradient(), ref.Gradient(), kRoundOff);

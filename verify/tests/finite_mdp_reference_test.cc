@@ -1,26 +1,26 @@
 #include "natgrad/reference/finite_mdp_reference.h"
 
-#include "natgrad/model/gridworld.h"
-
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "natgrad/model/gridworld.h"
 #include "natgrad/rollout/mdp_sampler.h"
 #include "natgrad/rollout/random_stream.h"
-#include "natgrad/verify/richardson_gradient.h"
 #include "natgrad/verify/random_mdp.h"
-#include "support/matrix_expect.h"
+#include "natgrad/verify/richardson_gradient.h"
 #include "natgrad/verify/seed.h"
+#include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad::reference {
 namespace {
 
-constexpr double kRoundOff = 1e-10;           // sparse LU vs dense routes, S ≤ 50
-constexpr double kGradientTolerance = 1e-6;   // analytic vs Richardson FD
-constexpr double kCriticalZ = 3.891;          // two-sided, false-failure rate 1e-4
+constexpr double kRoundOff = 1e-10;          // sparse LU vs dense routes, S ≤ 50
+constexpr double kGradientTolerance = 1e-6;  // analytic vs Richardson FD
+constexpr double kCriticalZ = 3.891;         // two-sided, false-failure rate 1e-4
 
 using verify::RandomMdp;
 
@@ -62,8 +62,8 @@ TEST(FiniteMdpReference, CompatibleWeightsProjectTheAdvantage) {
   for (Eigen::Index s = 0; s < 20; ++s) {
     const Eigen::VectorXd pi = r.policy.Probabilities(s);
     for (Eigen::Index a = 0; a < 4; ++a) {
-      projection += ref.StateDistribution()(s) * pi(a) * (ref.Q()(s, a) - ref.V()(s)) *
-                    r.policy.Score(s, a);
+      projection +=
+          ref.StateDistribution()(s) * pi(a) * (ref.Q()(s, a) - ref.V()(s)) * r.policy.Score(s, a);
     }
   }
   EXPECT_MATRICES_NEAR(ref.Fisher() * ref.CompatibleWeights(), projection, kRoundOff);
@@ -89,20 +89,15 @@ TEST(FiniteMdpReference, MonteCarloCostAgreesWithTheExactJ) {
   const double se = std::sqrt((sum_sq - episodes * mean * mean) / (episodes - 1) / episodes);
   EXPECT_LE(std::abs(mean - ref.J()) / se, kCriticalZ)
       << "seed " << seed << ": MC " << mean << " ± " << se << ", exact " << ref.J();
-  const FiniteMdp wrong(
-      {r.mdp.P(0), r.mdp.P(1)}, r.mdp.costs(), r.mdp.start(), 0.92);
+  const FiniteMdp wrong({r.mdp.P(0), r.mdp.P(1)}, r.mdp.costs(), r.mdp.start(), 0.92);
   EXPECT_GT(std::abs(mean - FiniteMdpReference(wrong, r.policy).J()) / se, kCriticalZ);
 }
 
 TEST(FiniteMdp, RefusesAPolicyOfAnotherShapeNamingBothCounts) {
   const RandomMdp r = MakeRandomMdp(5, 3, 2, 0.9, 6);
   const RandomMdp other = MakeRandomMdp(4, 3, 2, 0.9, 7);
-  try {
-    FiniteMdpReference(r.mdp, other.policy);
-    FAIL() << "a 4-state policy was accepted for a 5-state MDP";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "policy has 4 states and 3 actions, the MDP 5 and 3");
-  }
+  EXPECT_EQ(testing::RefusalOf([&] { FiniteMdpReference(r.mdp, other.policy); }),
+            "policy has 4 states and 3 actions, the MDP 5 and 3");
   EXPECT_THROW(MdpSampler(r.mdp, other.policy), std::invalid_argument);
 }
 
@@ -111,12 +106,10 @@ TEST(FiniteMdp, RefusesInvalidModelsNamingTheRule) {
   P.insert(0, 0) = 0.5;
   P.insert(0, 1) = 0.4;  // row 0 sums to 0.9
   P.insert(1, 1) = 1.0;
-  try {
-    FiniteMdp({P}, Eigen::MatrixXd::Zero(2, 1), Eigen::Vector2d(0.5, 0.5), 0.9);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "transitions[0] row 0 must sum to 1, sums to 0.9");
-  }
+  EXPECT_EQ(testing::RefusalOf([&] {
+              FiniteMdp({P}, Eigen::MatrixXd::Zero(2, 1), Eigen::Vector2d(0.5, 0.5), 0.9);
+            }),
+            "transitions[0] row 0 must sum to 1, sums to 0.9");
   P.coeffRef(0, 1) = 0.5;
   EXPECT_THROW(FiniteMdp({P}, Eigen::MatrixXd::Zero(2, 1), Eigen::Vector2d(0.6, 0.6), 0.9),
                std::invalid_argument);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad::reference {
 namespace {
@@ -14,12 +15,7 @@ namespace {
 constexpr double kRoundOff = 1e-14;  // a 2×2 LDLT solve of a well-conditioned matrix
 
 std::string ErrorOf(const Eigen::MatrixXd& F, const Eigen::VectorXd& g) {
-  try {
-    SolveFisherSystem(F, g, "test");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::RefusalOf([&] { SolveFisherSystem(F, g, "test"); });
 }
 
 TEST(SolveFisherSystem, IsExactUnderAScaleOfFAndGTogether) {
@@ -38,17 +34,20 @@ TEST(SolveFisherSystem, RefusesAnUnderflowedOrSingularFisherMatrix) {
   // Provenance: the two-state MDP of docs/examples at θ = (1e300, −1e300) has F ≈ diag(6.8e-310,
   // 4.9e-309), subnormal, for which the earlier solve printed a natural gradient of 0.
   const Eigen::Matrix2d subnormal = Eigen::Vector2d(6.8e-310, 4.9e-309).asDiagonal();
-  EXPECT_EQ(ErrorOf(subnormal, Eigen::Vector2d(-2e-308, 2.5e-307)).find(
-                "test: the Fisher matrix has underflowed (largest entry 4.9e-309 < 1.00208e-292)"),
-            0u);
-  EXPECT_EQ(ErrorOf(Eigen::Matrix2d::Zero(), Eigen::Vector2d(1, 1)).find("test: the Fisher matrix "
-                                                                        "has underflowed"),
+  EXPECT_EQ(
+      ErrorOf(subnormal, Eigen::Vector2d(-2e-308, 2.5e-307))
+          .find("test: the Fisher matrix has underflowed (largest entry 4.9e-309 < 1.00208e-292)"),
+      0u);
+  EXPECT_EQ(ErrorOf(Eigen::Matrix2d::Zero(), Eigen::Vector2d(1, 1))
+                .find("test: the Fisher matrix "
+                      "has underflowed"),
             0u);
   const Eigen::Matrix2d singular = (Eigen::Matrix2d() << 1, 1, 1, 1).finished();
   EXPECT_EQ(ErrorOf(singular, Eigen::Vector2d(1, 1)).find("test: the Fisher matrix is singular"),
             0u);
-  EXPECT_EQ(ErrorOf(1e-250 * singular, Eigen::Vector2d(1, 1)).find("test: the Fisher matrix is "
-                                                                   "singular"),
+  EXPECT_EQ(ErrorOf(1e-250 * singular, Eigen::Vector2d(1, 1))
+                .find("test: the Fisher matrix is "
+                      "singular"),
             0u);
 }
 

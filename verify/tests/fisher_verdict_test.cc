@@ -41,11 +41,12 @@ MatrixEstimator Averaged(PerEpisode per_episode) {
 
 TEST(FisherVerdict, UnbiasedEstimatesPassWithEntriesNamedByParameterPairs) {
   const Problem problem = testing::DoubleIntegrator();
-  const VerdictReport sampled = VerifyFisher(Averaged(&SummedScoreOuterProducts), problem, Options());
+  const VerdictReport sampled =
+      VerifyFisher(Averaged(&SummedScoreOuterProducts), problem, Options());
   EXPECT_EQ(sampled.verdict, Verdict::kPass) << sampled.Describe();
   EXPECT_EQ(sampled.labels, (std::vector<std::string>{"(K[0][0], K[0][0])", "(K[0][0], K[0][1])",
-                                                       "(K[0][0], eta[0])", "(K[0][1], K[0][1])",
-                                                       "(K[0][1], eta[0])", "(eta[0], eta[0])"}));
+                                                      "(K[0][0], eta[0])", "(K[0][1], K[0][1])",
+                                                      "(K[0][1], eta[0])", "(eta[0], eta[0])"}));
   const VerdictReport analytic = VerifyFisher(Averaged(&SummedPointFisher), problem, Options());
   EXPECT_EQ(analytic.verdict, Verdict::kPass) << analytic.Describe();
 }
@@ -59,13 +60,13 @@ TEST(FisherVerdict, TheOuterProductOfStateSumsFails) {
 TEST(FisherVerdict, AConstantEntryOffItsTargetFailsByName) {
   // F_ηη of the summed point Fisher is 2(N + 1) in every batch: 1 % more breaks the relation
   // that T² cannot see.
-  const VerdictReport r = VerifyFisher(
-      Averaged([](const Episode& e, const GaussianLinearPolicy& policy) {
-        Eigen::MatrixXd F = SummedPointFisher(e, policy);
-        F(2, 2) *= 1.01;
-        return F;
-      }),
-      testing::DoubleIntegrator(), Options());
+  const VerdictReport r =
+      VerifyFisher(Averaged([](const Episode& e, const GaussianLinearPolicy& policy) {
+                     Eigen::MatrixXd F = SummedPointFisher(e, policy);
+                     F(2, 2) *= 1.01;
+                     return F;
+                   }),
+                   testing::DoubleIntegrator(), Options());
   EXPECT_EQ(r.verdict, Verdict::kFail) << r.Describe();
   ASSERT_FALSE(r.sizes.empty());
   EXPECT_EQ(r.sizes.front().broken_relation, "(eta[0], eta[0])") << r.Describe();

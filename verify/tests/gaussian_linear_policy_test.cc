@@ -10,11 +10,12 @@
 
 #include "natgrad/verify/richardson_gradient.h"
 #include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad {
 namespace {
 
-constexpr double kDerivativeTolerance = 1e-8;  // analytic vs Richardson FD of smooth terms
+constexpr double kDerivativeTolerance = 1e-8;   // analytic vs Richardson FD of smooth terms
 constexpr double kQuadratureTolerance = 1e-10;  // 61-point Gauss–Kronrod on Gaussian moments
 
 // Provenance: two actions, three states, η of both signs.
@@ -76,8 +77,8 @@ TEST(GaussianLinearPolicy, ScoreHessianIsTheJacobianOfTheScore) {
 TEST(GaussianLinearPolicy, PointFisherIsTheActionIntegralOfScoreOuterProducts) {
   // Eq. 19 for one action: ∫ π(u|x) ∇log π ∇log πᵀ du and −∫ π ∇² log π du by adaptive
   // Gauss–Kronrod quadrature over u ∈ (−∞, ∞), against the closed form.
-  const GaussianLinearPolicy policy(Eigen::RowVector2d(0.8, -0.3), Eigen::VectorXd::Constant(1, 0.4),
-                                    0.1);
+  const GaussianLinearPolicy policy(Eigen::RowVector2d(0.8, -0.3),
+                                    Eigen::VectorXd::Constant(1, 0.4), 0.1);
   const Eigen::Vector2d x(1.5, -0.7);
   const Eigen::MatrixXd closed_form = policy.PointFisher(x);
   const double inf = std::numeric_limits<double>::infinity();
@@ -85,7 +86,7 @@ TEST(GaussianLinearPolicy, PointFisherIsTheActionIntegralOfScoreOuterProducts) {
     for (Eigen::Index b = 0; b < 3; ++b) {
       const auto integrate = [&](auto integrand) {
         return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(integrand, -inf, inf,
-                                                                              15, 1e-13);
+                                                                             15, 1e-13);
       };
       const double outer = integrate([&](double u) {
         const Eigen::VectorXd action = Eigen::VectorXd::Constant(1, u);
@@ -107,11 +108,10 @@ TEST(GaussianLinearPolicy, RefusesBadParameters) {
                std::invalid_argument);
   EXPECT_THROW(GaussianLinearPolicy(Eigen::RowVector2d(1, 2), Eigen::VectorXd::Zero(1), 0.0),
                std::invalid_argument);
-  try {
-    GaussianLinearPolicy::FromTheta(Eigen::Vector3d(1, 2, 3), 4, 1, 0.1);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("must have length 5, got 3"), std::string::npos);
+  {
+    const std::string refusal = testing::RefusalOf(
+        [&] { GaussianLinearPolicy::FromTheta(Eigen::Vector3d(1, 2, 3), 4, 1, 0.1); });
+    EXPECT_NE(refusal.find("must have length 5, got 3"), std::string::npos);
   }
 }
 

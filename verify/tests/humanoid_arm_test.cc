@@ -10,6 +10,7 @@
 
 #include "natgrad/dmp/dmp_fit.h"
 #include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad {
 namespace {
@@ -41,8 +42,8 @@ TEST(HumanoidArm, HasTheDocumentedJointsRangesAndMasses) {
 TEST(HumanoidArm, HandPositionMatchesAPlanarChainInTheSagittalPlane) {
   // With only SFE and EB moving, the hand moves in the x-z plane: a two-link chain.
   const HumanoidArm arm;
-  for (const auto& [sfe, eb] : {std::pair{0.0, 0.0}, {90 * kDeg, 0.0}, {30 * kDeg, 60 * kDeg},
-                                {-40 * kDeg, 120 * kDeg}}) {
+  for (const auto& [sfe, eb] :
+       {std::pair{0.0, 0.0}, {90 * kDeg, 0.0}, {30 * kDeg, 60 * kDeg}, {-40 * kDeg, 120 * kDeg}}) {
     const double a = sfe, b = sfe + eb, l2 = kForearm + kHandSite;
     const Eigen::Vector3d chain(kUpperArm * std::sin(a) + l2 * std::sin(b), 0.0,
                                 -kUpperArm * std::cos(a) - l2 * std::cos(b));
@@ -144,13 +145,12 @@ TEST(HumanoidArm, RefusesATrajectoryOutsideTheJointRanges) {
   Eigen::VectorXd from = Eigen::VectorXd::Zero(kArmJoints), to = from;
   from(3) = 10 * kDeg;
   to(3) = 170 * kDeg;  // elbow beyond 150°
-  try {
-    arm.Track(MinimumJerkReach(from, to));
-    FAIL() << "an elbow beyond its range was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("joint EB at sample "), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("leaves its range [0 rad (0 deg), 2.61799 rad (150 deg)]"),
-              std::string::npos) << e.what();
+  {
+    const std::string refusal = testing::RefusalOf([&] { arm.Track(MinimumJerkReach(from, to)); });
+    EXPECT_NE(refusal.find("joint EB at sample "), std::string::npos) << refusal;
+    EXPECT_NE(refusal.find("leaves its range [0 rad (0 deg), 2.61799 rad (150 deg)]"),
+              std::string::npos)
+        << refusal;
   }
   ArmTrajectory bad = MinimumJerkReach(from, from);
   bad.dt = 0.0025;

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/refusal.h"
+
 namespace natgrad {
 namespace {
 
@@ -22,7 +24,8 @@ TEST(InverseKinematics, HitsTargetsThatForwardKinematicsMade) {
   const HumanoidArm arm;
   for (const Eigen::VectorXd& degrees :
        {Eigen::VectorXd((Eigen::VectorXd(kArmJoints) << 60, 30, 20, 90, 30, 20, 10).finished()),
-        Eigen::VectorXd((Eigen::VectorXd(kArmJoints) << 120, 80, -40, 40, -60, 50, -10).finished())}) {
+        Eigen::VectorXd(
+            (Eigen::VectorXd(kArmJoints) << 120, 80, -40, 40, -60, 50, -10).finished())}) {
     const Eigen::Vector3d target = arm.HandPosition(degrees * kDeg);
     const InverseKinematicsResult ik = SolveInverseKinematics(arm, target, RestPosture());
     EXPECT_TRUE(ik.reached) << ik.message;
@@ -47,12 +50,11 @@ TEST(InverseKinematics, RejectsARestPostureOutsideTheRanges) {
   const HumanoidArm arm;
   Eigen::VectorXd rest = RestPosture();
   rest(3) = -0.1;
-  try {
-    SolveInverseKinematics(arm, Eigen::Vector3d(0.3, 0.0, -0.3), rest);
-    FAIL() << "an elbow below 0 was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("joint EB of the rest posture = -0.1 rad"),
-              std::string::npos) << e.what();
+  {
+    const std::string refusal = testing::RefusalOf(
+        [&] { SolveInverseKinematics(arm, Eigen::Vector3d(0.3, 0.0, -0.3), rest); });
+    EXPECT_NE(refusal.find("joint EB of the rest posture = -0.1 rad"), std::string::npos)
+        << refusal;
   }
   EXPECT_THROW(SolveInverseKinematics(arm, Eigen::Vector3d(NAN, 0.0, 0.0), RestPosture()),
                std::invalid_argument);

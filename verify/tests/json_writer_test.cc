@@ -26,14 +26,25 @@ TEST(JsonWriter, WritesNestedObjectsNumbersAndMatrices) {
   Eigen::Matrix2d M;
   M << 1, 0.5, -2, 1e-20;
   json.BeginObject()
-      .Key("name").Value("a \"quoted\"\n")
-      .Key("x").Value(0.1)
-      .Key("n").Value(3)
-      .Key("v").Value(Eigen::VectorXd(Eigen::Vector2d(1, 2)))
-      .Key("M").Value(Eigen::MatrixXd(M))
-      .Key("missing").Null()
-      .Key("nan").Value(std::numeric_limits<double>::quiet_NaN())
-      .Key("inner").BeginObject().Key("ok").Value(true).EndObject()
+      .Key("name")
+      .Value("a \"quoted\"\n")
+      .Key("x")
+      .Value(0.1)
+      .Key("n")
+      .Value(3)
+      .Key("v")
+      .Value(Eigen::VectorXd(Eigen::Vector2d(1, 2)))
+      .Key("M")
+      .Value(Eigen::MatrixXd(M))
+      .Key("missing")
+      .Null()
+      .Key("nan")
+      .Value(std::numeric_limits<double>::quiet_NaN())
+      .Key("inner")
+      .BeginObject()
+      .Key("ok")
+      .Value(true)
+      .EndObject()
       .EndObject();
   EXPECT_EQ(out.str(),
             "{\n  \"name\": \"a \\\"quoted\\\"\\n\",\n  \"x\": 0.10000000000000001,\n"

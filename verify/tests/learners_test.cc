@@ -2,9 +2,8 @@
 #include <cmath>
 #include <set>
 
-#include <omp.h>
-
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "natgrad/learners/cart_pole_experiment.h"
 #include "natgrad/learners/true_gradient_learner.h"
@@ -50,8 +49,8 @@ TEST(TrueGradientLearner, NaturalGradientReachesTheRiccatiOptimum) {
                                       NacOptions().step, schedule, kCartPoleTimeStep);
   // It converges (no limit cycle): over the last 1 000 updates J stays within 1e-6 of J*,
   // and K within 0.1 % of K*.
-  const double J_opt = reference::DiscountedCost(system, optimum.K,
-                                                 Eigen::VectorXd::Constant(1, kPaperSigmaMin));
+  const double J_opt =
+      reference::DiscountedCost(system, optimum.K, Eigen::VectorXd::Constant(1, kPaperSigmaMin));
   for (std::size_t k = trace.size() - 1000; k < trace.size(); ++k) {
     ASSERT_LT(trace[k].J, (1.0 + 1e-6) * J_opt) << "update " << k;
   }

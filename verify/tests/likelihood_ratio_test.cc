@@ -10,7 +10,6 @@
 
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/verify/random_lq_problem.h"
-
 #include "natgrad/verify/seed.h"
 
 namespace natgrad {
@@ -34,8 +33,8 @@ struct Problem {
 Problem MakeProblem() {
   // Provenance: a random 4-state, 1-action system (closed loop radius 0.8, γ = 0.9, μ_0 ≠ 0).
   RandomEngine engine = RandomStream(60, 0);
-  verify::RandomLqProblem lq = verify::DrawRandomLqProblem(
-      {.state_dim = 4, .action_dim = 1, .gamma = kGamma}, engine);
+  verify::RandomLqProblem lq =
+      verify::DrawRandomLqProblem({.state_dim = 4, .action_dim = 1, .gamma = kGamma}, engine);
   const Eigen::VectorXd gradient =
       reference::FiniteHorizonLqReference(lq.system, lq.policy, kHorizon).Gradient();
   return {std::move(lq), gradient};
@@ -66,10 +65,9 @@ void ExpectUnbiased(const char* name, const Problem& p,
                     const std::pair<Eigen::VectorXd, Eigen::VectorXd>& stats) {
   const Eigen::VectorXd z = (stats.first - p.gradient).cwiseQuotient(stats.second);
   EXPECT_LE(z.cwiseAbs().maxCoeff(), kCriticalZ)
-      << name << ": seed " << Seed() << ", n = " << kBatches << " batches of "
-      << kEpisodesPerBatch << "\nestimate " << stats.first.transpose() << "\nclosed form "
-      << p.gradient.transpose() << "\nz " << z.transpose() << "\ndetectable bias "
-      << (kCriticalZ * stats.second).transpose();
+      << name << ": seed " << Seed() << ", n = " << kBatches << " batches of " << kEpisodesPerBatch
+      << "\nestimate " << stats.first.transpose() << "\nclosed form " << p.gradient.transpose()
+      << "\nz " << z.transpose() << "\ndetectable bias " << (kCriticalZ * stats.second).transpose();
 }
 
 TEST(LikelihoodRatio, ReinforceAndGpomdpAreUnbiased) {

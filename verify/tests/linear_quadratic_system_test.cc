@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/refusal.h"
+
 namespace natgrad {
 namespace {
 
@@ -19,12 +21,8 @@ struct Fields {
   double gamma = 0.9;
 
   std::string Error() const {
-    try {
-      LinearQuadraticSystem(A, B, Q, R, Sigma0, SigmaT, mu0, gamma);
-    } catch (const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "";
+    return testing::RefusalOf(
+        [&] { LinearQuadraticSystem(A, B, Q, R, Sigma0, SigmaT, mu0, gamma); });
   }
 };
 

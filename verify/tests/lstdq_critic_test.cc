@@ -70,7 +70,8 @@ TEST(LstdqCritic, ErrorShrinksLikeOneOverRootN) {
   // of the 8 ratios must lie in [0.3, 0.75] (the expected 0.5 with room for 8-seed scatter).
   const LinearQuadraticSystem system = CartPoleWithNoiseScale(0.95, 1e-3);
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
-  const Eigen::VectorXd target = reference::DiscountedLqReference(system, policy).CompatibleWeights();
+  const Eigen::VectorXd target =
+      reference::DiscountedLqReference(system, policy).CompatibleWeights();
   std::vector<double> ratios;
   for (int seed = 0; seed < 8; ++seed) {
     LstdqCritic critic(QuadraticFeatureCount(4), 5, {.gamma = 0.95});

@@ -5,17 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include "support/refusal.h"
+
 namespace natgrad {
 namespace {
 
 std::string MessageOf(void (*check)(const std::string&, const Eigen::MatrixXd&),
                       const Eigen::MatrixXd& M) {
-  try {
-    check("Q", M);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::RefusalOf([&] { check("Q", M); });
 }
 
 TEST(MatrixChecks, NameTheFieldAndTheRule) {
@@ -53,12 +50,8 @@ TEST(MatrixChecks, DefinitenessIsJudgedRelativeToTheMatrixsOwnScale) {
 }
 
 TEST(MatrixChecks, ShapeMessageGivesBothShapes) {
-  try {
-    RequireShape("B", Eigen::MatrixXd::Zero(3, 1), 4, 1);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "B must be 4x1, got 3x1");
-  }
+  EXPECT_EQ(testing::RefusalOf([&] { RequireShape("B", Eigen::MatrixXd::Zero(3, 1), 4, 1); }),
+            "B must be 4x1, got 3x1");
 }
 
 }  // namespace

@@ -18,9 +18,9 @@
 #include "natgrad/rollout/mdp_sampler.h"
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/richardson_gradient.h"
+#include "natgrad/verify/seed.h"
 #include "support/matrix_expect.h"
 #include "support/tabular_critic.h"
-#include "natgrad/verify/seed.h"
 
 namespace natgrad {
 namespace {
@@ -35,7 +35,8 @@ const Eigen::Vector3d kTheta(0.3, -0.2, 0.5);
 std::vector<EpisodeScores> Batch(const MdpSampler& sampler, double gamma, int b) {
   std::vector<EpisodeScores> batch;
   for (int e = 0; e < kEpisodesPerBatch; ++e) {
-    RandomEngine engine = RandomStream(Seed(), static_cast<std::uint64_t>(b) * kEpisodesPerBatch + e);
+    RandomEngine engine =
+        RandomStream(Seed(), static_cast<std::uint64_t>(b) * kEpisodesPerBatch + e);
     batch.push_back(sampler.SampleEpisode(kHorizon, gamma, engine));
   }
   return batch;
@@ -76,12 +77,12 @@ TEST_F(MdpEstimators, MonteCarloCostIsJ) {
     for (const EpisodeScores& e : Batch(sampler, mdp.gamma(), b)) total += e.discounted_costs.sum();
     return Eigen::VectorXd::Constant(1, total / kEpisodesPerBatch);
   };
-  const verify::MeanTestResult ok = verify::CheckMeanOfBatches(
-      cost, Eigen::VectorXd::Constant(1, ref.J()), kBatches, kRate);
+  const verify::MeanTestResult ok =
+      verify::CheckMeanOfBatches(cost, Eigen::VectorXd::Constant(1, ref.J()), kBatches, kRate);
   EXPECT_FALSE(ok.rejected) << ok.Describe();
   const reference::EpisodicMdpReference longer(mdp, policy, kHorizon + 5);  // control
-  const verify::MeanTestResult control = verify::CheckMeanOfBatches(
-      cost, Eigen::VectorXd::Constant(1, longer.J()), kBatches, kRate);
+  const verify::MeanTestResult control =
+      verify::CheckMeanOfBatches(cost, Eigen::VectorXd::Constant(1, longer.J()), kBatches, kRate);
   EXPECT_TRUE(control.rejected) << control.Describe();
 }
 
@@ -228,8 +229,8 @@ TEST_F(MdpEstimators, LstdqStatisticsHaveTheirClosedFormMeansWhoseSolutionIsTheE
   // Control: the textbook trace z ← γλz + φ̂ instead of Table 1's z ← λz + φ̂.
   const verify::MeanTestResult control = verify::CheckMeanOfDependentBatches(
       statistics,
-      target(ClosedFormLstdqMeans(mdp, policy, mu, mdp.gamma() * kLambda, kTransitions)),
-      kBatches, kRate);
+      target(ClosedFormLstdqMeans(mdp, policy, mu, mdp.gamma() * kLambda, kTransitions)), kBatches,
+      kRate);
   EXPECT_TRUE(control.rejected) << control.Describe();
 }
 

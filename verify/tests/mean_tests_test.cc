@@ -67,9 +67,9 @@ TEST(MeanTests, RefusesWhatTheyCannotTest) {
   Eigen::MatrixXd constant = FiveSamples();
   constant.col(1).setConstant(2.0);
   EXPECT_THROW(HotellingT2Test(constant, Eigen::Vector2d::Zero(), 0.05), std::invalid_argument);
-  EXPECT_THROW(ChiSquareMeanTest(FiveSamples(), Eigen::Vector2d::Zero(),
-                                 Eigen::Matrix2d::Zero(), 0.05),
-               std::invalid_argument);
+  EXPECT_THROW(
+      ChiSquareMeanTest(FiveSamples(), Eigen::Vector2d::Zero(), Eigen::Matrix2d::Zero(), 0.05),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/rollout/episode.h"
-
 #include "natgrad/verify/seed.h"
 
 namespace natgrad {
@@ -42,7 +41,6 @@ Estimate MonteCarloCost(const LinearQuadraticSystem& system, const GaussianLinea
   const double variance = (sum_sq - kEpisodes * mean * mean) / (kEpisodes - 1);
   return {mean, std::sqrt(variance / kEpisodes)};
 }
-
 
 TEST(MonteCarloCost, ClosedFormJLiesWithinTheStandardError) {
   const LinearQuadraticSystem system = CartPole();

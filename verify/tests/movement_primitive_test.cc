@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad {
 namespace {
@@ -36,35 +37,24 @@ TEST(GaussianBasis, NormalisedFeaturesSumToThePhase) {
 
 TEST(GaussianBasis, RejectsBadInputWithTheRuleItBroke) {
   EXPECT_THROW(GaussianBasis::EvenlyTimed(1, 1.0), std::invalid_argument);
-  try {
-    GaussianBasis(Eigen::Vector2d(0.5, 1.5), Eigen::Vector2d(1.0, 1.0));
-    FAIL() << "a centre outside (0, 1] was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "basis centre c_1 = 1.5 is not in (0, 1]");
-  }
-  try {
-    GaussianBasis(Eigen::Vector2d(0.5, 1.0), Eigen::Vector2d(1.0, -2.0));
-    FAIL() << "a negative width was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "basis width h_1 must be finite and > 0, got -2");
-  }
+  EXPECT_EQ(testing::RefusalOf(
+                [&] { GaussianBasis(Eigen::Vector2d(0.5, 1.5), Eigen::Vector2d(1.0, 1.0)); }),
+            "basis centre c_1 = 1.5 is not in (0, 1]");
+  EXPECT_EQ(testing::RefusalOf(
+                [&] { GaussianBasis(Eigen::Vector2d(0.5, 1.0), Eigen::Vector2d(1.0, -2.0)); }),
+            "basis width h_1 must be finite and > 0, got -2");
   EXPECT_THROW(GaussianBasis::EvenlyTimed(3, 1.0).Features(0.0), std::invalid_argument);
 }
 
 TEST(MovementPrimitive, RejectsBadInputWithTheRuleItBroke) {
-  try {
-    Primitive(-0.5, 0.005, 100);
-    FAIL() << "a negative tau was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "movement duration tau must be finite and > 0, got -0.5");
-  }
+  EXPECT_EQ(testing::RefusalOf([&] { Primitive(-0.5, 0.005, 100); }),
+            "movement duration tau must be finite and > 0, got -0.5");
   EXPECT_THROW(Primitive(0.5, 0.005, 0), std::invalid_argument);
   EXPECT_THROW(Primitive(0.5, 0.005, 10).Rollout(0.0, 1.0, Eigen::VectorXd::Zero(3)),
                std::invalid_argument);
   Eigen::VectorXd forcing = Eigen::VectorXd::Zero(11);
   forcing(4) = NAN;
-  EXPECT_THROW(Primitive(0.5, 0.005, 10).RolloutForcing(0.0, 1.0, forcing),
-               std::invalid_argument);
+  EXPECT_THROW(Primitive(0.5, 0.005, 10).RolloutForcing(0.0, 1.0, forcing), std::invalid_argument);
 }
 
 TEST(MovementPrimitive, TransitionMatricesReproduceTheRollout) {

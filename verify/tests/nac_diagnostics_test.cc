@@ -1,9 +1,9 @@
 #include "natgrad/learners/nac_diagnostics.h"
 
-#include <gtest/gtest.h>
-
 #include <numbers>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 #include "natgrad/learners/nac_learner.h"
 #include "natgrad/learners/true_gradient_learner.h"

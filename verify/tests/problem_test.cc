@@ -21,9 +21,9 @@
 #include "natgrad/verify/reaching_problem.h"
 #include "natgrad/verify/seed.h"
 #include "natgrad/verify/verify_unbiased.h"
-#include "support/refusal.h"
 #include "support/double_integrator.h"
 #include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad::verify {
 namespace {
@@ -48,8 +48,7 @@ void ExpectVerdicts(const Problem& problem, const VerdictOptions& o) {
   EXPECT_EQ(good.verdict, Verdict::kPass) << problem.description() << "\n" << good.Describe();
   const VerdictReport longer = VerifyUnbiased(
       [](const EpisodeBatch& b) { return Eigen::VectorXd(1.5 * Gpomdp(b)); }, problem, o);
-  EXPECT_EQ(longer.verdict, Verdict::kFail) << problem.description() << "\n"
-                                            << longer.Describe();
+  EXPECT_EQ(longer.verdict, Verdict::kFail) << problem.description() << "\n" << longer.Describe();
 }
 
 RandomMdp TenStateMdp(double gamma = 0.9) {
@@ -112,7 +111,8 @@ TEST(Problem, TargetsAreTheReferencesClosedForms) {
   EXPECT_EQ(p.targets().episodic_nac_limit, finite.EpisodicNacLimit());
   EXPECT_EQ(p.targets().truncation_bias, finite.Gradient() - infinite.Gradient());
   EXPECT_EQ(p.labels(), (std::vector<std::string>{"K[0][0]", "K[0][1]", "eta[0]"}));
-  const Problem q = Problem::FiniteHorizonLq(DoubleIntegratorSystem(), DoubleIntegratorPolicy(), 30);
+  const Problem q =
+      Problem::FiniteHorizonLq(DoubleIntegratorSystem(), DoubleIntegratorPolicy(), 30);
   EXPECT_EQ(q.targets().gradient, finite.Gradient());
   EXPECT_EQ(q.targets().truncation_bias, Eigen::VectorXd::Zero(3));
 }
@@ -120,8 +120,8 @@ TEST(Problem, TargetsAreTheReferencesClosedForms) {
 TEST(Problem, ATruncationTooShortForTheToleranceIsRefused) {
   const Problem short_episodes =
       Problem::DiscountedLq(DoubleIntegratorSystem(), DoubleIntegratorPolicy(), 5);
-  const std::string error = testing::RefusalOf(
-      [&] { (void)VerifyUnbiased(&Gpomdp, short_episodes, Options()); });
+  const std::string error =
+      testing::RefusalOf([&] { (void)VerifyUnbiased(&Gpomdp, short_episodes, Options()); });
   EXPECT_NE(error.find("the truncation shifts ∇J_N from ∇J by"), std::string::npos) << error;
   EXPECT_NE(error.find("lengthen the episodes"), std::string::npos) << error;
 }
@@ -131,8 +131,11 @@ TEST(Problem, ABadProblemIsRefusedWithItsRule) {
                std::invalid_argument);
   const std::string error = testing::RefusalOf([] {
     (void)Problem("p", {"a"},
-                  {.gradient = Eigen::Vector2d(1, 2), .fisher = {}, .natural_gradient = {},
-                   .episodic_nac_limit = {}, .truncation_bias = {}},
+                  {.gradient = Eigen::Vector2d(1, 2),
+                   .fisher = {},
+                   .natural_gradient = {},
+                   .episodic_nac_limit = {},
+                   .truncation_bias = {}},
                   [](std::uint64_t, std::uint64_t, int) { return EpisodeBatch{}; });
   });
   EXPECT_NE(error.find("one entry per parameter"), std::string::npos) << error;
@@ -143,8 +146,8 @@ TEST(Problem, ABadProblemIsRefusedWithItsRule) {
 TEST(Problem, FiniteHorizonLqVerdicts) { ExpectVerdicts(testing::DoubleIntegrator(), Options()); }
 
 TEST(Problem, DiscountedLqVerdicts) {
-  ExpectVerdicts(
-      Problem::DiscountedLq(DoubleIntegratorSystem(0.6), DoubleIntegratorPolicy(), 20), Options());
+  ExpectVerdicts(Problem::DiscountedLq(DoubleIntegratorSystem(0.6), DoubleIntegratorPolicy(), 20),
+                 Options());
 }
 
 TEST(Problem, EpisodicMdpVerdicts) {

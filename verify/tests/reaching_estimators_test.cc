@@ -24,8 +24,8 @@ std::uint64_t Seed() { return verify::SeedFromEnvironment(4242); }
 ReachingTask Task(ForcingExploration exploration) {
   const DmpConstants c;
   return ReachingTask(
-      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100), 0.0,
-      1.0, ReachingCostWeights{}, exploration, 3.0);
+      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100), 0.0, 1.0,
+      ReachingCostWeights{}, exploration, 3.0);
 }
 
 Eigen::VectorXd HalfwayWeights(const reference::OpenLoopLqReference& ref) {
@@ -35,7 +35,8 @@ Eigen::VectorXd HalfwayWeights(const reference::OpenLoopLqReference& ref) {
 std::vector<EpisodeScores> Batch(const ReachingTask& task, const Eigen::VectorXd& w, int b) {
   std::vector<EpisodeScores> batch;
   for (int e = 0; e < kEpisodesPerBatch; ++e) {
-    RandomEngine engine = RandomStream(Seed(), static_cast<std::uint64_t>(b) * kEpisodesPerBatch + e);
+    RandomEngine engine =
+        RandomStream(Seed(), static_cast<std::uint64_t>(b) * kEpisodesPerBatch + e);
     batch.push_back(task.Sample(w, engine).scored);
   }
   return batch;
@@ -74,8 +75,8 @@ TEST_P(ReachingEstimators, ReinforceIsUnbiasedForTheVanillaGradient) {
       verify::CheckMeanOfBatches(estimate, ref.Gradient(w), kBatches, kFalseFailureRate);
   EXPECT_FALSE(ok.rejected) << ok.Describe();
   // Negative control: a gradient 25 % too long (a mis-scaled score, say).
-  const verify::MeanTestResult control = verify::CheckMeanOfBatches(
-      estimate, 1.25 * ref.Gradient(w), kBatches, kFalseFailureRate);
+  const verify::MeanTestResult control =
+      verify::CheckMeanOfBatches(estimate, 1.25 * ref.Gradient(w), kBatches, kFalseFailureRate);
   EXPECT_TRUE(control.rejected) << control.Describe();
 }
 

@@ -2,12 +2,13 @@
 // regression tests at a fixed seed (docs/dmp.md has the measured figures), and reproducibility.
 #include "natgrad/dmp/reaching_learner.h"
 
-#include <omp.h>
-
 #include <cmath>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <omp.h>
+
+#include "support/refusal.h"
 
 namespace natgrad {
 namespace {
@@ -28,9 +29,9 @@ std::vector<ReachingTask> SevenDofReach() {
 }
 
 TEST(ReachingLearner, EnacReachesLowCostInUnder100TrialsAndConvergesBy400) {
-  const ReachingExperiment e = RunReachingExperiment(
-      SevenDofReach(), ReachingMethod::kEnac, {.trials = 400, .episodes_per_update = 15}, kSeed,
-      kRuns);
+  const ReachingExperiment e =
+      RunReachingExperiment(SevenDofReach(), ReachingMethod::kEnac,
+                            {.trials = 400, .episodes_per_update = 15}, kSeed, kRuns);
   ASSERT_TRUE(e.median_trials_to_low_cost.has_value());
   ASSERT_TRUE(e.median_trials_to_converged.has_value());
   EXPECT_LT(*e.median_trials_to_low_cost, 100);   // measured 60
@@ -76,12 +77,10 @@ TEST(ReachingLearner, DivergingStepsEndTheRunWithInfiniteCost) {
 TEST(ReachingLearner, RejectsBadOptionsWithTheRuleTheyBroke) {
   const std::vector<ReachingTask> dofs = SevenDofReach();
   EXPECT_THROW(LearnReaching({}, ReachingMethod::kEnac, {}, kSeed, 0), std::invalid_argument);
-  try {
-    LearnReaching(dofs, ReachingMethod::kReinforce, {.episodes_per_update = 1}, kSeed, 0);
-    FAIL() << "a one-episode REINFORCE batch was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "reaching needs >= 1 trial and >= 2 episodes per update, got 400 and 1");
-  }
+  EXPECT_EQ(testing::RefusalOf([&] {
+              LearnReaching(dofs, ReachingMethod::kReinforce, {.episodes_per_update = 1}, kSeed, 0);
+            }),
+            "reaching needs >= 1 trial and >= 2 episodes per update, got 400 and 1");
   EXPECT_THROW(LearnReaching(dofs, ReachingMethod::kEnac, {.step = -1.0}, kSeed, 0),
                std::invalid_argument);
   EXPECT_THROW(LearnReaching(dofs, ReachingMethod::kEnac, {.beta = 1.5}, kSeed, 0),

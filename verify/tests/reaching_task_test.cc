@@ -10,6 +10,7 @@
 #include "natgrad/reference/open_loop_lq_reference.h"
 #include "natgrad/verify/richardson_gradient.h"
 #include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad {
 namespace {
@@ -22,8 +23,9 @@ constexpr double kDifferenceTolerance = 1e-6;
 
 ReachingTask Task(ForcingExploration exploration, ReachingCostWeights weights = {}) {
   const DmpConstants c;
-  return ReachingTask(MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100),
-                      0.2, 1.1, weights, exploration, 3.0);
+  return ReachingTask(
+      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100), 0.2, 1.1,
+      weights, exploration, 3.0);
 }
 
 Eigen::VectorXd SomeWeights() {
@@ -37,8 +39,7 @@ TEST(ReachingTask, NoiseFreeCostEqualsTheReferenceWithoutExploration) {
     for (bool per_sample : {true, false}) {
       const ReachingTask task = Task(e, {.velocity_per_sample = per_sample});
       const reference::OpenLoopLqReference ref(task.LqProblem());
-      for (const Eigen::VectorXd& w :
-           {Eigen::VectorXd(Eigen::VectorXd::Zero(10)), SomeWeights()}) {
+      for (const Eigen::VectorXd& w : {Eigen::VectorXd(Eigen::VectorXd::Zero(10)), SomeWeights()}) {
         EXPECT_NEAR(task.Cost(w), ref.J(w) - ref.ExplorationCost(), kRouteTolerance * ref.J(w));
       }
     }
@@ -70,8 +71,8 @@ TEST(ReachingTask, MinimiserZeroesTheGradientAndBeatsItsNeighbours) {
   const Eigen::VectorXd w_star = ref.Minimiser();
   const double J_star = ref.J(w_star);
   for (int i = 0; i < 10; ++i) {
-    const Eigen::VectorXd step = 1e-3 * std::max(1.0, std::abs(w_star(i))) *
-                                 Eigen::VectorXd::Unit(10, i);
+    const Eigen::VectorXd step =
+        1e-3 * std::max(1.0, std::abs(w_star(i))) * Eigen::VectorXd::Unit(10, i);
     EXPECT_GT(ref.J(w_star + step), J_star);
     EXPECT_GT(ref.J(w_star - step), J_star);
   }
@@ -95,12 +96,9 @@ TEST(ReachingTask, BothExplorationsHaveTheFisherOfTheForcingTerm) {
 TEST(ReachingTask, RejectsBadInputWithTheRuleItBroke) {
   const DmpConstants c;
   const MovementPrimitive dmp(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100);
-  try {
-    ReachingTask(dmp, 1.0, 1.0, {}, ForcingExploration::kPerStep, 1.0);
-    FAIL() << "start = goal was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "a reaching task needs finite start and goal that differ, got 1 and 1");
-  }
+  EXPECT_EQ(testing::RefusalOf(
+                [&] { ReachingTask(dmp, 1.0, 1.0, {}, ForcingExploration::kPerStep, 1.0); }),
+            "a reaching task needs finite start and goal that differ, got 1 and 1");
   EXPECT_THROW(ReachingTask(dmp, 0.0, 1.0, {-1.0, 1000.0}, ForcingExploration::kPerStep, 1.0),
                std::invalid_argument);
   EXPECT_THROW(ReachingTask(dmp, 0.0, 1.0, {}, ForcingExploration::kPerStep, 0.0),

@@ -3,7 +3,7 @@
 // still writes CSV and JSON, and the JUnit reader counts a CTest file.
 #include "natgrad/report/report.h"
 
-#include <omp.h>
+#include <simdjson.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -14,7 +14,7 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
-#include <simdjson.h>
+#include <omp.h>
 
 #include "natgrad/report/paper_section.h"
 #include "natgrad/report/report_directory.h"
@@ -25,8 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("natgrad_report_test_" + std::to_string(getpid()) + "_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("natgrad_report_test_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   return dir;
 }

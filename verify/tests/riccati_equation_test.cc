@@ -10,12 +10,13 @@
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/verify/random_lq_problem.h"
 #include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad::reference {
 namespace {
 
-constexpr double kResidualTolerance = 1e-12;   // round-off of the QZ solve plus a Hewer step
-constexpr double kPaperGainTolerance = 0.01;   // "within 1 %" of the paper's K*, per component
+constexpr double kResidualTolerance = 1e-12;       // round-off of the QZ solve plus a Hewer step
+constexpr double kPaperGainTolerance = 0.01;       // "within 1 %" of the paper's K*, per component
 constexpr double kValueIterationTolerance = 1e-9;  // value iteration stopped at 1e-14 change
 // |∇_K J(K*)| against |∇_K J(1.01·K*)|: ∇J is linear near K*, so the 1% offset gives a
 // gradient ~1e-2 of the scale, while round-off in K* and the Lyapunov solves gives ~1e-12.
@@ -30,7 +31,8 @@ Eigen::MatrixXd ValueIteration(const LinearQuadraticSystem& s) {
     const Eigen::MatrixXd H = s.R() + s.gamma() * s.B().transpose() * P * s.B();
     const Eigen::MatrixXd K = -s.gamma() * H.ldlt().solve(s.B().transpose() * P * s.A());
     const Eigen::MatrixXd A_K = s.A() + s.B() * K;
-    Eigen::MatrixXd next = s.Q() + K.transpose() * s.R() * K + s.gamma() * A_K.transpose() * P * A_K;
+    Eigen::MatrixXd next =
+        s.Q() + K.transpose() * s.R() * K + s.gamma() * A_K.transpose() * P * A_K;
     next = 0.5 * (next + next.transpose()).eval();
     const double change = (next - P).norm() / next.norm();
     P = next;
@@ -116,12 +118,9 @@ TEST(DiscountedRiccati, RefusesAnUnstabilisableSystem) {
   const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
   const LinearQuadraticSystem system(A, B, I, Eigen::MatrixXd::Identity(1, 1), I, 0.01 * I,
                                      Eigen::Vector2d::Zero(), 0.9);
-  try {
-    SolveDiscountedRiccati(system);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("no stabilising solution"), std::string::npos)
-        << e.what();
+  {
+    const std::string refusal = testing::RefusalOf([&] { SolveDiscountedRiccati(system); });
+    EXPECT_NE(refusal.find("no stabilising solution"), std::string::npos) << refusal;
   }
 }
 

@@ -1,14 +1,15 @@
 #include "natgrad/math/sparse_lu.h"
 
-#include <gtest/gtest.h>
-
-#include <Eigen/LU>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
 #include "natgrad/rollout/random_stream.h"
 #include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad::reference {
 namespace {
@@ -43,12 +44,7 @@ TEST(SparseLu, SolvesTheSystemAndItsTransposeWithOneFactorisation) {
 }
 
 std::string MessageOf(const Eigen::SparseMatrix<double>& M) {
-  try {
-    const SparseLu lu(M, "the test matrix");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::RefusalOf([&] { const SparseLu lu(M, "the test matrix"); });
 }
 
 TEST(SparseLu, RefusesASingularMatrixNamingIt) {

@@ -9,6 +9,7 @@
 #include "natgrad/verify/kronecker_stein.h"
 #include "natgrad/verify/random_lq_problem.h"
 #include "support/matrix_expect.h"
+#include "support/refusal.h"
 
 namespace natgrad::reference {
 namespace {
@@ -42,9 +43,8 @@ TEST(SteinEquation, HandlesComplexEigenvaluePairs) {
   // Provenance: a rotation by 1 rad scaled to 0.9 (one 2×2 Schur block) beside a real
   // eigenvalue −0.5, conjugated by a fixed non-orthogonal basis.
   Eigen::Matrix3d D;
-  D << 0.9 * std::cos(1.0), -0.9 * std::sin(1.0), 0,
-       0.9 * std::sin(1.0), 0.9 * std::cos(1.0), 0,
-       0, 0, -0.5;
+  D << 0.9 * std::cos(1.0), -0.9 * std::sin(1.0), 0, 0.9 * std::sin(1.0), 0.9 * std::cos(1.0), 0, 0,
+      0, -0.5;
   Eigen::Matrix3d V;
   V << 1, 2, 0, 0, 1, 3, 1, 0, 1;
   const Eigen::MatrixXd F = V * D * V.inverse();
@@ -64,11 +64,10 @@ TEST(SteinEquation, ResidualIsRoundOffForLargeSystems) {
 
 TEST(SteinEquation, RefusesSpectralRadiusAtLeastOneNamingIt) {
   const Eigen::MatrixXd F = Eigen::Vector2d(1.5, 0.2).asDiagonal();
-  try {
-    SolveStein(F, Eigen::MatrixXd::Identity(2, 2));
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("ρ(F) = 1.5"), std::string::npos) << e.what();
+  {
+    const std::string refusal =
+        testing::RefusalOf([&] { SolveStein(F, Eigen::MatrixXd::Identity(2, 2)); });
+    EXPECT_NE(refusal.find("ρ(F) = 1.5"), std::string::npos) << refusal;
   }
 }
 

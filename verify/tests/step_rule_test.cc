@@ -23,8 +23,8 @@ TEST(StepRule, NormalisedStepHasTheRequestedFisherLength) {
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   const Eigen::MatrixXd F = Eigen::Vector<double, 5>(1, 4, 9, 16, 25).asDiagonal();
   const Eigen::VectorXd d = (Eigen::VectorXd(5) << 1, 1, 1, 1, 0.01).finished();
-  const Eigen::VectorXd step = StepFor({StepRule::Kind::kFisherNormalised, 2.0, 1.0, 0.0},
-                                       policy, d, F);
+  const Eigen::VectorXd step =
+      StepFor({StepRule::Kind::kFisherNormalised, 2.0, 1.0, 0.0}, policy, d, F);
   EXPECT_NEAR(std::sqrt(step.dot(F * step)), 2.0, 1e-12);
 }
 
@@ -43,8 +43,8 @@ TEST(StepRule, EtaMovesAtMostMaxEtaStepAndStaysBounded) {
   const Eigen::VectorXd step =
       StepFor({StepRule::Kind::kFixed, 1.0, 1.0, 0.0}, policy, d, Eigen::MatrixXd::Identity(5, 5));
   EXPECT_DOUBLE_EQ(step(4), -1.0);  // θ − Δθ raises η by 1, not by 100
-  const GaussianLinearPolicy saturated(Eigen::RowVector4d::Zero(), Eigen::VectorXd::Constant(1, 29.5),
-                                       kPaperSigmaMin);
+  const GaussianLinearPolicy saturated(Eigen::RowVector4d::Zero(),
+                                       Eigen::VectorXd::Constant(1, 29.5), kPaperSigmaMin);
   const Eigen::VectorXd capped = StepFor({StepRule::Kind::kFixed, 1.0, 1.0, 0.0}, saturated, d,
                                          Eigen::MatrixXd::Identity(5, 5));
   EXPECT_DOUBLE_EQ(29.5 - capped(4), kMaxAbsEta);

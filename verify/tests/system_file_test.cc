@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "support/document_errors.h"
-
 #include "natgrad/model/cart_pole.h"
+#include "support/document_errors.h"
+#include "support/refusal.h"
 
 namespace natgrad {
 namespace {
@@ -98,12 +98,7 @@ TEST(SystemFile, DeepNestingIsRefusedWithoutRecursion) {
 
 TEST(SystemFile, UnreadableFilesAreNamedWithTheReason) {
   const auto error = [](const std::string& path) {
-    try {
-      ReadSystemFile(path);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return testing::RefusalOf([&] { ReadSystemFile(path); });
   };
   EXPECT_EQ(error("/nonexistent/system.json"),
             "/nonexistent/system.json: cannot read the system file: No such file or directory");

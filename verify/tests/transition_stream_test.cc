@@ -26,8 +26,8 @@ TEST(TransitionStream, FollowsTheDynamicsAndChainsStates) {
 TEST(TransitionStream, ResetsWhenTheStateLeavesTheRegion) {
   // A region no state can stay in: every transition resets, and the next one starts at a
   // fresh draw from p(x_0), not at x_{t+1}.
-  TransitionStream stream(CartPole(), [](const Eigen::VectorXd&) { return false; },
-                          RandomStream(82, 0));
+  TransitionStream stream(
+      CartPole(), [](const Eigen::VectorXd&) { return false; }, RandomStream(82, 0));
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   Transition previous = stream.Next(policy);
   EXPECT_TRUE(previous.reset);

@@ -3,8 +3,6 @@
 // "inconclusive", never a pass. (On this system with N = 20 a fixed 200 × 20 check said "ok"
 // to all three bugs; here N = 5 and little start noise keep each verdict to about 10⁵
 // episodes per batch size, a second or two.)
-#include "natgrad/verify/verify_unbiased.h"
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -14,6 +12,7 @@
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/random_mdp.h"
 #include "natgrad/verify/seed.h"
+#include "natgrad/verify/verify_unbiased.h"
 #include "support/double_integrator.h"
 #include "support/refusal.h"
 
@@ -45,9 +44,9 @@ TEST(Verdict, CorrectEstimatorsPass) {
 
 TEST(Verdict, RealisticBugsFail) {
   const Problem problem = DoubleIntegrator();
-  for (const HandReinforce& bug : {HandReinforce{.discount = false},
-                                   HandReinforce{.same_sample_mean = true},
-                                   HandReinforce{.score_to_last = false}}) {
+  for (const HandReinforce& bug :
+       {HandReinforce{.discount = false}, HandReinforce{.same_sample_mean = true},
+        HandReinforce{.score_to_last = false}}) {
     const VerdictReport r = VerifyUnbiased(bug, problem, Options());
     EXPECT_EQ(r.verdict, Verdict::kFail) << r.Describe();
   }
@@ -69,8 +68,8 @@ TEST(Verdict, OnAFiniteMdpReinforceIsRightAndALongGradientIsNot) {
   EXPECT_EQ(good.verdict, Verdict::kPass) << good.Describe();
   EXPECT_EQ(good.labels.front(), "theta[0]");
   const VerdictReport longer = VerifyUnbiased(
-      [&](const EpisodeBatch& batch) { return Eigen::VectorXd(1.5 * reinforce(batch)); },
-      problem, o);
+      [&](const EpisodeBatch& batch) { return Eigen::VectorXd(1.5 * reinforce(batch)); }, problem,
+      o);
   EXPECT_EQ(longer.verdict, Verdict::kFail) << longer.Describe();
 }
 

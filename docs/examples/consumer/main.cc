@@ -8,6 +8,5 @@
 int main() {
   const natgrad::reference::DiscountedLqReference reference(natgrad::CartPole(),
                                                             natgrad::CartPoleCentrePolicy());
-  std::cout << "J = " << reference.J() << "\ngrad J = " << reference.Gradient().transpose()
-            << "\n";
+  std::cout << "J = " << reference.J() << "\ngrad J = " << reference.Gradient().transpose() << "\n";
 }

@@ -87,8 +87,7 @@ double DiscountedLqReference::V(const Eigen::VectorXd& x) const {
 double DiscountedLqReference::Q(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   // Q^π(x,u) = c(x,u) + γ E[V(Ax + Bu + w)] = c(x,u) + γ(mᵀPm + tr(PΣ_T) + c), m = Ax + Bu.
   const Eigen::VectorXd next_mean = system_.A() * x + system_.B() * u;
-  return system_.Cost(x, u) +
-         gamma_ * (V(next_mean) + P_.cwiseProduct(system_.SigmaT()).sum());
+  return system_.Cost(x, u) + gamma_ * (V(next_mean) + P_.cwiseProduct(system_.SigmaT()).sum());
 }
 
 double DiscountedLqReference::A(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {

@@ -10,8 +10,8 @@
 namespace natgrad::reference {
 
 FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& system,
-                                                   const GaussianLinearPolicy& policy,
-                                                   int horizon, double moment_memory)
+                                                   const GaussianLinearPolicy& policy, int horizon,
+                                                   double moment_memory)
     : policy_(policy), horizon_(horizon) {
   if (horizon < 0) {
     throw std::invalid_argument("horizon N must be >= 0, got " + std::to_string(horizon));

@@ -4,10 +4,10 @@
 // to 64 MiB (by default), O(√N·n²) beyond (checkpoints of the forward pass), with
 // X_t = E[x_t x_tᵀ] and cost-to-go P_t:
 //
-//   X_0 = Σ_0 + μ_0μ_0ᵀ,  X_{t+1} = A_K X_t A_Kᵀ + W;   P_{N+1} = 0,  P_t = Q + KᵀRK + γA_KᵀP_{t+1}A_K
-//   J_N(θ) = E[Σ_{t=0}^{N} γ^t c_t] = Σ_t γ^t (tr((Q + KᵀRK)X_t) + tr(RΣ_σ))
-//   ∇_K J_N = Σ_t γ^t 2(RK + γBᵀP_{t+1}A_K) X_t,  ∂J_N/∂σ_i² = Σ_t γ^t (R + γBᵀP_{t+1}B)_ii
-//   F_N(θ) = Σ_{t=0}^{N} E[F(θ, x_t)]   (summed, undiscounted: blocks Σ_t X_t/σ_i²,
+//   X_0 = Σ_0 + μ_0μ_0ᵀ,  X_{t+1} = A_K X_t A_Kᵀ + W;   P_{N+1} = 0,  P_t = Q + KᵀRK +
+//   γA_KᵀP_{t+1}A_K J_N(θ) = E[Σ_{t=0}^{N} γ^t c_t] = Σ_t γ^t (tr((Q + KᵀRK)X_t) + tr(RΣ_σ)) ∇_K
+//   J_N = Σ_t γ^t 2(RK + γBᵀP_{t+1}A_K) X_t,  ∂J_N/∂σ_i² = Σ_t γ^t (R + γBᵀP_{t+1}B)_ii F_N(θ) =
+//   Σ_{t=0}^{N} E[F(θ, x_t)]   (summed, undiscounted: blocks Σ_t X_t/σ_i²,
 //            (N+1)·2(σ_i'/σ_i)²; it is the Fisher information of the trajectory, section 3.1).
 #ifndef NATGRAD_REFERENCE_FINITE_HORIZON_LQ_REFERENCE_H_
 #define NATGRAD_REFERENCE_FINITE_HORIZON_LQ_REFERENCE_H_
@@ -25,9 +25,8 @@ class FiniteHorizonLqReference {
   // The moments X_0 … X_N are all kept if they fit in `moment_memory` bytes, else
   // recomputed from checkpoints (same results, bit for bit).
   // @throws std::invalid_argument if N < 0 or the dimensions of policy and system differ.
-  FiniteHorizonLqReference(const LinearQuadraticSystem& system,
-                           const GaussianLinearPolicy& policy, int horizon,
-                           double moment_memory = kDefaultMomentMemory);
+  FiniteHorizonLqReference(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
+                           int horizon, double moment_memory = kDefaultMomentMemory);
   static constexpr double kDefaultMomentMemory = 64.0 * 1024 * 1024;
 
   int horizon() const { return horizon_; }

@@ -21,8 +21,7 @@ FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& 
 
   Eigen::SparseMatrix<double> identity(S, S);
   identity.setIdentity();
-  const SparseLu lu(identity - gamma_ * Eigen::SparseMatrix<double>(P_pi),
-                    "finite MDP's I − γP_π");
+  const SparseLu lu(identity - gamma_ * Eigen::SparseMatrix<double>(P_pi), "finite MDP's I − γP_π");
   V_ = lu.Solve(c_pi);
   const Eigen::VectorXd occupancy = lu.SolveTransposed(mdp.start());
   d_ = (1.0 - gamma_) * occupancy;

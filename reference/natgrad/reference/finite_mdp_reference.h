@@ -24,7 +24,7 @@ class FiniteMdpReference {
 
   double J() const { return J_; }
   const Eigen::VectorXd& V() const { return V_; }
-  const Eigen::MatrixXd& Q() const { return Q_; }                   // S×A
+  const Eigen::MatrixXd& Q() const { return Q_; }                  // S×A
   const Eigen::VectorXd& StateDistribution() const { return d_; }  // normalised d^π
   const Eigen::VectorXd& Gradient() const { return gradient_; }    // ∇_θ J
   const Eigen::MatrixXd& Fisher() const { return fisher_; }        // F(θ), eq. 18

@@ -67,20 +67,22 @@ Eigen::VectorXd SolveFisher(const GaussianLinearPolicy& policy, const Eigen::Mat
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
   const double pivot_floor = kSingularPivot * ldlt.vectorD().cwiseAbs().maxCoeff();
   if (ldlt.info() != Eigen::Success || ldlt.vectorD().minCoeff() <= pivot_floor) {
-    throw std::invalid_argument("Fisher matrix is singular: the state second moment has "
-                                "smallest LDLT pivot " + FormatNumber(ldlt.vectorD().minCoeff()));
+    throw std::invalid_argument(
+        "Fisher matrix is singular: the state second moment has "
+        "smallest LDLT pivot " +
+        FormatNumber(ldlt.vectorD().minCoeff()));
   }
   Eigen::VectorXd d(g.size());
   for (Eigen::Index i = 0; i < policy.action_dim(); ++i) {
     const Eigen::Index k = GaussianLinearPolicy::GainIndex(i, 0, n);
     d.segment(k, n) = sigma(i) * sigma(i) * ldlt.solve(g.segment(k, n));
     if (dsigma(i) == 0.0) {
-      throw std::invalid_argument("Fisher matrix is singular in eta_" + std::to_string(i) +
-                                  " = " + FormatNumber(policy.eta()(i)) +
-                                  ": dsigma/deta underflows to 0");
+      throw std::invalid_argument("Fisher matrix is singular in eta_" + std::to_string(i) + " = " +
+                                  FormatNumber(policy.eta()(i)) + ": dsigma/deta underflows to 0");
     }
     const double ratio = dsigma(i) / sigma(i);
-    d(policy.EtaIndex(i)) = g(policy.EtaIndex(i)) / (count * 2.0 * ratio) / ratio;  // no ratio² underflow
+    d(policy.EtaIndex(i)) =
+        g(policy.EtaIndex(i)) / (count * 2.0 * ratio) / ratio;  // no ratio² underflow
   }
   return d;
 }

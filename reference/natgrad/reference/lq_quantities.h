@@ -20,12 +20,12 @@ struct ClosedLoop {
   ClosedLoop(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy)
       : ClosedLoop(system, policy.K(), policy.Sigma()) {}
 
-  Eigen::MatrixXd A_K;            // A + BK
-  Eigen::MatrixXd stage_cost;     // Q + KᵀRK
-  Eigen::MatrixXd W;              // B diag(σ²) Bᵀ + Σ_T
-  Eigen::MatrixXd initial_moment; // E[x_0 x_0ᵀ] = Σ_0 + μ_0μ_0ᵀ
-  Eigen::VectorXd sigma;          // σ(η)
-  double exploration_cost;        // tr(R diag(σ²))
+  Eigen::MatrixXd A_K;             // A + BK
+  Eigen::MatrixXd stage_cost;      // Q + KᵀRK
+  Eigen::MatrixXd W;               // B diag(σ²) Bᵀ + Σ_T
+  Eigen::MatrixXd initial_moment;  // E[x_0 x_0ᵀ] = Σ_0 + μ_0μ_0ᵀ
+  Eigen::VectorXd sigma;           // σ(η)
+  double exploration_cost;         // tr(R diag(σ²))
 };
 
 // ∂/∂K of E[c(x,u) + γ x'ᵀP'x' | x] = 2(RK + γBᵀP'A_K) x xᵀ: the factor 2(RK + γBᵀP'A_K).
@@ -39,8 +39,8 @@ Eigen::VectorXd ExplorationSensitivity(const LinearQuadraticSystem& system,
 Eigen::VectorXd ThetaGradient(const GaussianLinearPolicy& policy, const Eigen::MatrixXd& dJ_dK,
                               const Eigen::VectorXd& dJ_dsigma2);
 
-// Solves F d = g for the block-diagonal F = policy.StateMomentFisher(M, count) (M symmetric positive
-// semi-definite): rows of K by an LDLT of M, η in closed form.
+// Solves F d = g for the block-diagonal F = policy.StateMomentFisher(M, count) (M symmetric
+// positive semi-definite): rows of K by an LDLT of M, η in closed form.
 // @throws std::invalid_argument if M is singular on g's K-part or σ_i' underflows to 0 (the
 //   Fisher matrix is then singular; the message names the block and η_i).
 Eigen::VectorXd SolveFisher(const GaussianLinearPolicy& policy, const Eigen::MatrixXd& M,

@@ -15,8 +15,9 @@ namespace {
 void Validate(const OpenLoopLqProblem& p) {
   const Eigen::Index n = p.A.rows(), N = p.Phi.rows();
   if (n == 0 || N == 0 || p.Phi.cols() == 0 || p.L.cols() == 0) {
-    throw std::invalid_argument("an open-loop LQ problem needs a state, inputs, features and "
-                                "an exploration factor");
+    throw std::invalid_argument(
+        "an open-loop LQ problem needs a state, inputs, features and "
+        "an exploration factor");
   }
   RequireShape("A", p.A, n, n);
   RequireShape("B", p.B, n, 1);
@@ -35,8 +36,7 @@ void Validate(const OpenLoopLqProblem& p) {
 
 }  // namespace
 
-OpenLoopLqReference::OpenLoopLqReference(const OpenLoopLqProblem& problem)
-    : problem_(problem) {
+OpenLoopLqReference::OpenLoopLqReference(const OpenLoopLqProblem& problem) : problem_(problem) {
   Validate(problem_);
   const Eigen::Index n = problem_.A.rows(), N = problem_.Phi.rows();
   // G (nN × N): block row k − 1 holds A^{k−1−j}B for j < k.
@@ -68,17 +68,17 @@ OpenLoopLqReference::OpenLoopLqReference(const OpenLoopLqProblem& problem)
 
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(problem_.L);
   if (qr.rank() < problem_.L.cols()) {
-    throw std::invalid_argument("exploration factor L (" + std::to_string(N) + "x" +
-                                std::to_string(problem_.L.cols()) +
-                                ") must have full column rank, has rank " +
-                                std::to_string(qr.rank()));
+    throw std::invalid_argument(
+        "exploration factor L (" + std::to_string(N) + "x" + std::to_string(problem_.L.cols()) +
+        ") must have full column rank, has rank " + std::to_string(qr.rank()));
   }
   const Eigen::MatrixXd LpPhi = qr.solve(problem_.Phi);  // L⁺Φ
   const double residual = (problem_.L * LpPhi - problem_.Phi).norm();
   if (residual > 1e-8 * std::max(1.0, problem_.Phi.norm())) {
-    throw std::invalid_argument("features Phi leave the span of the exploration factor L "
-                                "(residual " + FormatNumber(residual) +
-                                "): the exploration cannot identify w");
+    throw std::invalid_argument(
+        "features Phi leave the span of the exploration factor L "
+        "(residual " +
+        FormatNumber(residual) + "): the exploration cannot identify w");
   }
   F_ = LpPhi.transpose() * LpPhi;
 }
@@ -100,8 +100,9 @@ Eigen::VectorXd OpenLoopLqReference::NaturalGradient(const Eigen::VectorXd& w) c
 Eigen::VectorXd OpenLoopLqReference::Minimiser() const {
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(H_);
   if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0.0)) {
-    throw std::invalid_argument("the cost Hessian H is singular: the features do not all "
-                                "change the cost");
+    throw std::invalid_argument(
+        "the cost Hessian H is singular: the features do not all "
+        "change the cost");
   }
   return -ldlt.solve(b_);
 }

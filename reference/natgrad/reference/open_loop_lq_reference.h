@@ -22,11 +22,11 @@
 namespace natgrad::reference {
 
 struct OpenLoopLqProblem {
-  Eigen::MatrixXd A, B;      // n × n, n × 1: one input per step
-  Eigen::VectorXd s0;        // s_0
-  Eigen::MatrixXd Phi;       // N × p
-  Eigen::MatrixXd L;         // N × r
-  Eigen::MatrixXd Q, Q_N;    // n × n, symmetric positive semi-definite
+  Eigen::MatrixXd A, B;    // n × n, n × 1: one input per step
+  Eigen::VectorXd s0;      // s_0
+  Eigen::MatrixXd Phi;     // N × p
+  Eigen::MatrixXd L;       // N × r
+  Eigen::MatrixXd Q, Q_N;  // n × n, symmetric positive semi-definite
 };
 
 class OpenLoopLqReference {

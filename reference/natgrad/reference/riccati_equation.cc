@@ -18,8 +18,8 @@ using LapackSelect = int (*)(const double*, const double*, const double*);
 void dgges_(const char* jobvsl, const char* jobvsr, const char* sort, LapackSelect selctg,
             const int* n, double* a, const int* lda, double* b, const int* ldb, int* sdim,
             double* alphar, double* alphai, double* beta, double* vsl, const int* ldvsl,
-            double* vsr, const int* ldvsr, double* work, const int* lwork, int* bwork,
-            int* info, std::size_t, std::size_t, std::size_t);
+            double* vsr, const int* ldvsr, double* work, const int* lwork, int* bwork, int* info,
+            std::size_t, std::size_t, std::size_t);
 // LAPACK: balancing of a matrix pencil by diagonal row and column scalings.
 void dggbal_(const char* job, const int* n, double* a, const int* lda, double* b, const int* ldb,
              int* ilo, int* ihi, double* lscale, double* rscale, double* work, int* info,
@@ -72,8 +72,8 @@ Eigen::MatrixXd SchurSolution(const LinearQuadraticSystem& s) {
   // column norms; the right deflating subspace of the original is D_r times the balanced one.
   int ilo = 0, ihi = 0, info_balance = 0;
   std::vector<double> lscale(two_n), rscale(two_n), balance_work(6 * two_n);
-  dggbal_("S", &two_n, M.data(), &two_n, L.data(), &two_n, &ilo, &ihi, lscale.data(),
-          rscale.data(), balance_work.data(), &info_balance, 1);
+  dggbal_("S", &two_n, M.data(), &two_n, L.data(), &two_n, &ilo, &ihi, lscale.data(), rscale.data(),
+          balance_work.data(), &info_balance, 1);
 
   int sdim = 0, info = 0, lwork = -1;
   std::vector<double> alphar(two_n), alphai(two_n), beta(two_n);
@@ -82,31 +82,35 @@ Eigen::MatrixXd SchurSolution(const LinearQuadraticSystem& s) {
   double work_query = 0.0;
   const auto call = [&](double* work) {
     dgges_("N", "V", "S", &InsideUnitCircle, &two_n, M.data(), &two_n, L.data(), &two_n, &sdim,
-           alphar.data(), alphai.data(), beta.data(), VSL.data(), &two_n, VSR.data(), &two_n,
-           work, &lwork, bwork.data(), &info, 1, 1, 1);
+           alphar.data(), alphai.data(), beta.data(), VSL.data(), &two_n, VSR.data(), &two_n, work,
+           &lwork, bwork.data(), &info, 1, 1, 1);
   };
   call(&work_query);
   lwork = static_cast<int>(work_query);
   std::vector<double> work(static_cast<std::size_t>(std::max(lwork, 1)));
   call(work.data());
   if (info != 0 && info != two_n + 2) {
-    throw std::invalid_argument("Riccati: the generalised Schur decomposition failed (dgges "
-                                "info = " + std::to_string(info) + ")");
+    throw std::invalid_argument(
+        "Riccati: the generalised Schur decomposition failed (dgges "
+        "info = " +
+        std::to_string(info) + ")");
   }
   if (sdim != n) {
     throw std::invalid_argument(
         "Riccati: (sqrt(gamma)·A, sqrt(gamma)·B) has no stabilising solution: the symplectic "
-        "pencil has " + std::to_string(sdim) + " eigenvalues inside the unit circle, needs " +
-        std::to_string(n) + " (an unstabilisable or undetectable mode on or outside it)");
+        "pencil has " +
+        std::to_string(sdim) + " eigenvalues inside the unit circle, needs " + std::to_string(n) +
+        " (an unstabilisable or undetectable mode on or outside it)");
   }
-  const Eigen::MatrixXd U = Eigen::Map<const Eigen::VectorXd>(rscale.data(), two_n).asDiagonal() *
-                            VSR.leftCols(n);
+  const Eigen::MatrixXd U =
+      Eigen::Map<const Eigen::VectorXd>(rscale.data(), two_n).asDiagonal() * VSR.leftCols(n);
   const Eigen::MatrixXd U1 = U.topRows(n);
   const Eigen::MatrixXd U2 = U.bottomRows(n);
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(U1.transpose());
   if (!lu.isInvertible()) {
-    throw std::invalid_argument("Riccati: the stable deflating subspace is not a graph "
-                                "(U1 singular), no stabilising solution");
+    throw std::invalid_argument(
+        "Riccati: the stable deflating subspace is not a graph "
+        "(U1 singular), no stabilising solution");
   }
   // P = U₂U₁⁻¹, i.e. U₁ᵀPᵀ = U₂ᵀ.
   const Eigen::MatrixXd P = alpha * lu.solve(U2.transpose()).transpose();
@@ -139,8 +143,7 @@ RiccatiSolution SolveDiscountedRiccati(const LinearQuadraticSystem& s) {
     const Eigen::MatrixXd closed_loop = root_gamma * (s.A() + s.B() * K);
     if (!(SpectralRadius(closed_loop) < 1.0)) break;  // Hewer needs a stabilising gain
     const Eigen::MatrixXd stage = s.Q() + K.transpose() * s.R() * K;
-    Eigen::MatrixXd next =
-        SolveStein(closed_loop.transpose(), 0.5 * (stage + stage.transpose())).X;
+    Eigen::MatrixXd next = SolveStein(closed_loop.transpose(), 0.5 * (stage + stage.transpose())).X;
     const double next_residual = relative_residual(next);
     if (!(next_residual < residual)) break;
     P = std::move(next);

@@ -24,10 +24,10 @@ namespace natgrad::reference {
 inline constexpr double kMaxRelativeResidual = 1e-8;
 
 struct RiccatiSolution {
-  Eigen::MatrixXd P;               // value matrix of K*: V*(x) = xᵀPx + const
-  Eigen::MatrixXd K;               // optimal gain K* (m×n)
-  double closed_loop_radius;       // √γ·ρ(A + BK*) < 1
-  double relative_residual;        // ‖P − Ric(P)‖_F / ‖P‖_F
+  Eigen::MatrixXd P;          // value matrix of K*: V*(x) = xᵀPx + const
+  Eigen::MatrixXd K;          // optimal gain K* (m×n)
+  double closed_loop_radius;  // √γ·ρ(A + BK*) < 1
+  double relative_residual;   // ‖P − Ric(P)‖_F / ‖P‖_F
 };
 
 // @throws std::invalid_argument if (√γA, √γB) has no stabilising solution (the pencil

@@ -55,17 +55,19 @@ ArmReachingResult LearnArmReach(const HumanoidArm& arm, const Eigen::Vector3d& t
   // The arm (upper arm, forearm and hand of a 1.80 m human, about 0.8 m) cannot move its hand
   // further than twice its length from the rest position: farther targets are refused before
   // the inverse kinematics is asked (it would work on infinite residuals).
-  const std::string named = "target (" + FormatNumber(target(0)) + ", " +
-                            FormatNumber(target(1)) + ", " + FormatNumber(target(2)) + ") m is ";
+  const std::string named = "target (" + FormatNumber(target(0)) + ", " + FormatNumber(target(1)) +
+                            ", " + FormatNumber(target(2)) + ") m is ";
   const double distance = (target - arm.HandPosition(ArmRestPosture())).norm();
   if (!(distance <= kMaxTargetDistance)) {
     throw std::invalid_argument(named + FormatNumber(distance) +
                                 " m from the hand's rest position; the arm reaches less than " +
                                 FormatNumber(kMaxTargetDistance) + " m from it");
   }
-  const InverseKinematicsResult ik = SolveInverseKinematics(arm, target, ArmRestPosture(), kGoalMargin);
+  const InverseKinematicsResult ik =
+      SolveInverseKinematics(arm, target, ArmRestPosture(), kGoalMargin);
   if (!ik.reached) {
-    throw std::invalid_argument(named + "out of the arm's reach: the closest hand position "
+    throw std::invalid_argument(named +
+                                "out of the arm's reach: the closest hand position "
                                 "inside the joint ranges is " +
                                 FormatNumber(ik.position_error) + " m away");
   }
@@ -86,14 +88,16 @@ ArmReachingResult LearnArmReach(const HumanoidArm& arm, const Eigen::Vector3d& t
   if (tasks.empty()) throw std::invalid_argument("the target is the rest posture's hand position");
   r.experiment = RunReachingExperiment(tasks, o.method, o.learning, o.seed, o.runs);
   std::vector<Eigen::VectorXd> zero;
-  for (const ReachingTask& t : tasks) zero.push_back(Eigen::VectorXd::Zero(t.primitive().weight_count()));
+  for (const ReachingTask& t : tasks)
+    zero.push_back(Eigen::VectorXd::Zero(t.primitive().weight_count()));
   r.initial = Movement(r, tasks, zero);
   const ReachingRun& executed = r.experiment.runs.front();
   if (!std::isfinite(executed.trace.back().cost)) {
     throw std::invalid_argument(
         "run 0 diverged after " + std::to_string(executed.trace.back().trials) +
         " trials (its cost passed 10⁶ times the initial one): the step size " +
-        FormatNumber(o.learning.step) + " is too large, and there is no movement to execute "
+        FormatNumber(o.learning.step) +
+        " is too large, and there is no movement to execute "
         "on the arm");
   }
   r.learned = Movement(r, tasks, executed.weights);

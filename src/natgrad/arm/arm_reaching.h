@@ -1,8 +1,9 @@
 // The paper's experiment 4.2 on the arm: a Cartesian target becomes joint goals g_k by inverse
-// kinematics from the rest posture q_r = y_0 (goals kept 5° inside the ranges); each DOF gets a movement primitive (τ = 0.5 s,
-// dt = 5 ms, 10 weights) and the reaching task (docs/dmp.md); eNAC or episodic REINFORCE
-// learns all DOFs from w = 0 over R runs; run 0's learned movement is executed on the MuJoCo
-// arm. A DOF whose goal equals its start (|g − y_0| < 1e-9 rad) has nothing to learn and holds.
+// kinematics from the rest posture q_r = y_0 (goals kept 5° inside the ranges); each DOF gets a
+// movement primitive (τ = 0.5 s, dt = 5 ms, 10 weights) and the reaching task (docs/dmp.md); eNAC
+// or episodic REINFORCE learns all DOFs from w = 0 over R runs; run 0's learned movement is
+// executed on the MuJoCo arm. A DOF whose goal equals its start (|g − y_0| < 1e-9 rad) has nothing
+// to learn and holds.
 #ifndef NATGRAD_ARM_ARM_REACHING_H_
 #define NATGRAD_ARM_ARM_REACHING_H_
 
@@ -27,11 +28,11 @@ struct ArmReachingOptions {
 
 struct ArmReachingResult {
   Eigen::Vector3d target;
-  Eigen::VectorXd start, goal;          // y_0 = q_r and the IK goals, rad
-  double ik_error;                      // ‖p(g) − target‖, m
-  std::vector<int> learned_joints;      // the DOFs that move, in joint order
-  ReachingExperiment experiment;        // over the moving DOFs
-  ArmTrajectory initial, learned;       // w = 0 and run 0's final weights, all 7 joints
+  Eigen::VectorXd start, goal;      // y_0 = q_r and the IK goals, rad
+  double ik_error;                  // ‖p(g) − target‖, m
+  std::vector<int> learned_joints;  // the DOFs that move, in joint order
+  ReachingExperiment experiment;    // over the moving DOFs
+  ArmTrajectory initial, learned;   // w = 0 and run 0's final weights, all 7 joints
   TrackingReport initial_tracking, learned_tracking;
 };
 

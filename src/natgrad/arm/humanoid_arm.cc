@@ -1,12 +1,12 @@
 #include "natgrad/arm/humanoid_arm.h"
 
-#include <mujoco/mujoco.h>
-
 #include <cmath>
 #include <cstring>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include <mujoco/mujoco.h>
 
 #include "natgrad/math/angles.h"
 #include "natgrad/math/matrix_checks.h"
@@ -133,13 +133,13 @@ Eigen::VectorXd HumanoidArm::GravityTorque(const Eigen::VectorXd& q) const {
 
 TrackingReport HumanoidArm::Track(const ArmTrajectory& desired) const {
   const Eigen::Index samples = desired.position.rows();
-  if (samples < 2 || desired.position.cols() != kArmJoints ||
-      desired.velocity.rows() != samples || desired.velocity.cols() != kArmJoints ||
-      desired.acceleration.rows() != samples || desired.acceleration.cols() != kArmJoints) {
-    throw std::invalid_argument("a desired arm trajectory needs >= 2 samples of 7 joints in "
-                                "position, velocity and acceleration, got " +
-                                std::to_string(samples) + "x" +
-                                std::to_string(desired.position.cols()));
+  if (samples < 2 || desired.position.cols() != kArmJoints || desired.velocity.rows() != samples ||
+      desired.velocity.cols() != kArmJoints || desired.acceleration.rows() != samples ||
+      desired.acceleration.cols() != kArmJoints) {
+    throw std::invalid_argument(
+        "a desired arm trajectory needs >= 2 samples of 7 joints in "
+        "position, velocity and acceleration, got " +
+        std::to_string(samples) + "x" + std::to_string(desired.position.cols()));
   }
   RequireFinite("desired velocities", desired.velocity);
   RequireFinite("desired accelerations", desired.acceleration);
@@ -161,8 +161,12 @@ TrackingReport HumanoidArm::Track(const ArmTrajectory& desired) const {
     d->qvel[j] = desired.velocity(0, j);
   }
   const int site = mj_name2id(m, mjOBJ_SITE, "hand");
-  TrackingReport report{Eigen::MatrixXd(samples, kArmJoints), Eigen::MatrixXd(samples, 3), 0.0,
-                        0.0, Eigen::VectorXd::Zero(kArmJoints), 0};
+  TrackingReport report{Eigen::MatrixXd(samples, kArmJoints),
+                        Eigen::MatrixXd(samples, 3),
+                        0.0,
+                        0.0,
+                        Eigen::VectorXd::Zero(kArmJoints),
+                        0};
   double squared_error = 0.0;
   const auto record = [&](Eigen::Index k) {
     mj_kinematics(m, d.get());

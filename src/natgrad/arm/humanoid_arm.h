@@ -33,12 +33,12 @@ struct ArmTrajectory {
 };
 
 struct TrackingReport {
-  Eigen::MatrixXd executed;     // q at the samples (rows) per joint (columns)
-  Eigen::MatrixXd hand_path;    // the hand site's position at the samples, m
-  double max_abs_error;         // max over samples and joints of |q − q_d|, rad
-  double rms_error;             // over samples and joints, rad
+  Eigen::MatrixXd executed;        // q at the samples (rows) per joint (columns)
+  Eigen::MatrixXd hand_path;       // the hand site's position at the samples, m
+  double max_abs_error;            // max over samples and joints of |q − q_d|, rad
+  double rms_error;                // over samples and joints, rad
   Eigen::VectorXd max_abs_torque;  // per joint, N·m
-  int saturated_steps;          // simulation steps where some motor was at its limit
+  int saturated_steps;             // simulation steps where some motor was at its limit
 };
 
 class HumanoidArm {

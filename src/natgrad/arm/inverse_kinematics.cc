@@ -75,8 +75,8 @@ ceres::Solver::Summary Solve(const HumanoidArm& arm, const Eigen::Vector3d& targ
 
 InverseKinematicsResult SolveInverseKinematics(const HumanoidArm& arm,
                                                const Eigen::Vector3d& target,
-                                               const Eigen::VectorXd& rest_posture,
-                                               double margin, double tolerance) {
+                                               const Eigen::VectorXd& rest_posture, double margin,
+                                               double tolerance) {
   RequireFinite("IK target", target);
   RequirePositive("IK tolerance", tolerance);
   const double narrowest = (arm.upper() - arm.lower()).minCoeff();

@@ -19,10 +19,10 @@
 namespace natgrad {
 
 struct InverseKinematicsResult {
-  Eigen::VectorXd q;        // the joint angles found, within the ranges
-  double position_error;    // ‖p(q) − p*‖, m
-  bool reached;             // position_error ≤ tolerance
-  std::string message;      // Ceres' report of stage 2
+  Eigen::VectorXd q;      // the joint angles found, within the ranges
+  double position_error;  // ‖p(q) − p*‖, m
+  bool reached;           // position_error ≤ tolerance
+  std::string message;    // Ceres' report of stage 2
 };
 
 // @throws std::invalid_argument if the target is not finite, q_r is outside the narrowed

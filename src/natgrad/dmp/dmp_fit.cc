@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <ceres/ceres.h>
 #include <Eigen/QR>
+#include <ceres/ceres.h>
 
 #include "natgrad/math/matrix_checks.h"
 
@@ -24,8 +24,7 @@ void RequireTemplate(const MovementPrimitive& p, const DmpTrajectory& demo, doub
   RequireFinite("template accelerations", demo.acceleration);
   if (!std::isfinite(goal) || demo.position(0) == goal) {
     throw std::invalid_argument("a template must start away from a finite goal, got start " +
-                                FormatNumber(demo.position(0)) + " and goal " +
-                                FormatNumber(goal));
+                                FormatNumber(demo.position(0)) + " and goal " + FormatNumber(goal));
   }
 }
 
@@ -71,8 +70,8 @@ class TrajectoryResidual {
 
 }  // namespace
 
-Eigen::VectorXd FitByRegression(const MovementPrimitive& p, const DmpTrajectory& demo,
-                                double g, RegressionKind kind) {
+Eigen::VectorXd FitByRegression(const MovementPrimitive& p, const DmpTrajectory& demo, double g,
+                                RegressionKind kind) {
   RequireTemplate(p, demo, g);
   const DmpConstants& c = p.constants();
   const double tau = p.tau(), y0 = demo.position(0);

@@ -42,10 +42,10 @@ struct DmpFitSummary {
   Eigen::VectorXd weights;
   double tau;
   Eigen::VectorXd widths;
-  bool converged;              // Ceres reported convergence
-  double rms_position_error;   // √(Σ_k (y_k − y_k^demo)²/N) at the solution
+  bool converged;             // Ceres reported convergence
+  double rms_position_error;  // √(Σ_k (y_k − y_k^demo)²/N) at the solution
   int iterations;
-  std::string message;         // Ceres' own report, one line
+  std::string message;  // Ceres' own report, one line
 };
 
 // @throws std::invalid_argument as FitByRegression.

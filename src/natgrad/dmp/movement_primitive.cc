@@ -62,8 +62,7 @@ DmpTrajectory MovementPrimitive::RolloutForcing(double y0, double g,
 
 Eigen::Matrix2d MovementPrimitive::TransitionMatrix() const {
   // z' = z + h(−k e − a z + f), e' = e + h z' with h = dt/τ, k = α_zβ_z, a = α_z.
-  const double h = dt_ / tau_, k = constants_.alpha_z * constants_.beta_z,
-               a = constants_.alpha_z;
+  const double h = dt_ / tau_, k = constants_.alpha_z * constants_.beta_z, a = constants_.alpha_z;
   Eigen::Matrix2d A;
   A << 1.0 - h * h * k, h - h * h * a, -h * k, 1.0 - h * a;
   return A;

@@ -38,8 +38,7 @@ struct DmpTrajectory {
 class MovementPrimitive {
  public:
   // @throws std::invalid_argument if a constant, τ or dt is not finite and > 0, or steps < 1.
-  MovementPrimitive(DmpConstants constants, GaussianBasis basis, double tau, double dt,
-                    int steps);
+  MovementPrimitive(DmpConstants constants, GaussianBasis basis, double tau, double dt, int steps);
 
   const DmpConstants& constants() const { return constants_; }
   const GaussianBasis& basis() const { return basis_; }

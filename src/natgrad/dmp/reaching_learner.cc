@@ -25,8 +25,8 @@ void RequireOptions(const std::vector<ReachingTask>& dofs, ReachingMethod method
   const int min_batch = method == ReachingMethod::kReinforce ? 2 : 1;
   if (o.trials < 1 || o.episodes_per_update < min_batch) {
     throw std::invalid_argument("reaching needs >= 1 trial and >= " + std::to_string(min_batch) +
-                                " episodes per update, got " + std::to_string(o.trials) +
-                                " and " + std::to_string(o.episodes_per_update));
+                                " episodes per update, got " + std::to_string(o.trials) + " and " +
+                                std::to_string(o.episodes_per_update));
   }
   RequirePositive("reaching step size", o.step);
   RequireInClosedInterval("forgetting factor beta", o.beta, 0.0, 1.0);
@@ -108,8 +108,8 @@ std::optional<int> MedianTrials(const std::vector<ReachingRun>& runs, double lev
 
 ReachingExperiment RunReachingExperiment(const std::vector<ReachingTask>& dofs,
                                          ReachingMethod method,
-                                         const ReachingLearningOptions& options,
-                                         std::uint64_t seed, int runs) {
+                                         const ReachingLearningOptions& options, std::uint64_t seed,
+                                         int runs) {
   RequireOptions(dofs, method, options);
   if (runs < 1) {
     throw std::invalid_argument("a reaching experiment needs >= 1 run, got " +

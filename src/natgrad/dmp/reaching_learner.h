@@ -11,8 +11,8 @@
 //               serve DOFs of every amplitude, as κ does for eNAC.
 //
 // The trace records the noise-free cost Σ_k C_k(w_k) after every update; a run whose cost
-// exceeds 10⁶ times its initial cost has diverged and ends there with cost +∞. DOF k of run r draws from RandomStream(seed,
-// r·K + k): one seed gives the same runs whatever the thread count.
+// exceeds 10⁶ times its initial cost has diverged and ends there with cost +∞. DOF k of run r draws
+// from RandomStream(seed, r·K + k): one seed gives the same runs whatever the thread count.
 #ifndef NATGRAD_DMP_REACHING_LEARNER_H_
 #define NATGRAD_DMP_REACHING_LEARNER_H_
 
@@ -32,7 +32,7 @@ struct ReachingLearningOptions {
   int trials = 400;
   int episodes_per_update = 15;
   double step = 120.0;  // κ for eNAC, α for REINFORCE (docs/dmp.md: best of grids, 120 and 30)
-  double beta = 0.0;   // eNAC's forgetting factor
+  double beta = 0.0;    // eNAC's forgetting factor
 };
 
 struct ReachingTracePoint {
@@ -69,8 +69,8 @@ struct ReachingExperiment {
 // @throws std::invalid_argument as LearnReaching, or if runs < 1.
 ReachingExperiment RunReachingExperiment(const std::vector<ReachingTask>& dofs,
                                          ReachingMethod method,
-                                         const ReachingLearningOptions& options,
-                                         std::uint64_t seed, int runs);
+                                         const ReachingLearningOptions& options, std::uint64_t seed,
+                                         int runs);
 
 }  // namespace natgrad
 

@@ -89,7 +89,8 @@ reference::OpenLoopLqProblem ReachingTask::LqProblem() const {
   if (exploration_ == ForcingExploration::kPerStep) {
     problem.L = sigma_ * Eigen::MatrixXd::Identity(N, N);
   } else {
-    problem.L = sigma_ * Lc_.triangularView<Eigen::Lower>().solve(problem.Phi.transpose()).transpose();
+    problem.L =
+        sigma_ * Lc_.triangularView<Eigen::Lower>().solve(problem.Phi.transpose()).transpose();
   }
   return problem;
 }

@@ -46,8 +46,8 @@ class ReachingTask {
  public:
   // @throws std::invalid_argument if start = goal (the forcing term vanishes), a cost weight is
   //   negative or not finite, or σ is not finite and > 0.
-  ReachingTask(MovementPrimitive primitive, double start, double goal,
-               ReachingCostWeights weights, ForcingExploration exploration, double sigma);
+  ReachingTask(MovementPrimitive primitive, double start, double goal, ReachingCostWeights weights,
+               ForcingExploration exploration, double sigma);
 
   const MovementPrimitive& primitive() const { return primitive_; }
   double start() const { return start_; }

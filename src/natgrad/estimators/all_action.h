@@ -17,8 +17,7 @@ namespace natgrad {
 // Σ_i ω_i F(θ, x_i) / Σ_i ω_i. @throws std::invalid_argument if the sizes differ, a weight is
 //   negative or all are zero.
 Eigen::MatrixXd AllActionFisher(const std::vector<Eigen::VectorXd>& states,
-                                const Eigen::VectorXd& weights,
-                                const GaussianLinearPolicy& policy);
+                                const Eigen::VectorXd& weights, const GaussianLinearPolicy& policy);
 
 // The same over episodes with the weights γ^t of d^π (x_0 … x_N of each episode).
 Eigen::MatrixXd AllActionFisher(const std::vector<Episode>& episodes,

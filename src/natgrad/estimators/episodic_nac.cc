@@ -45,9 +45,10 @@ void EpisodicNacCritic::Add(const EpisodeScores& scored, double gamma) {
       b_ = Eigen::VectorXd::Zero(A_.rows());
     }
     if (baseline_features.size() == 0 || p + baseline_features.size() != A_.rows()) {
-      throw std::invalid_argument("eNAC's start-state baseline needs the same number of start "
-                                  "features in every episode (at least one), got " +
-                                  std::to_string(baseline_features.size()));
+      throw std::invalid_argument(
+          "eNAC's start-state baseline needs the same number of start "
+          "features in every episode (at least one), got " +
+          std::to_string(baseline_features.size()));
     }
   }
   Eigen::VectorXd phi(A_.rows());
@@ -67,7 +68,8 @@ void EpisodicNacCritic::Forget(double beta) {
 EpisodicNacSolution EpisodicNacCritic::Solve() const {
   if (episodes_ == 0.0) throw std::invalid_argument("eNAC critic has no episodes to solve");
   const RegularisedSolution solution = RegularisedSolve(A_, b_);
-  return {solution.x.head(parameter_count_), solution.x.tail(A_.rows() - parameter_count_),
+  return {solution.x.head(parameter_count_),
+          solution.x.tail(A_.rows() - parameter_count_),
           {.samples = static_cast<Eigen::Index>(std::lround(episodes_)),
            .condition_number = solution.condition_number,
            .regularisation = solution.regularisation}};

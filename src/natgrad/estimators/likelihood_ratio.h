@@ -11,7 +11,8 @@
 // The optimal baselines are estimated leave-one-out: episode e's baseline comes from the
 // other M − 1 episodes, so it is independent of e and every estimate stays exactly unbiased
 // (the plain same-sample estimate is biased by O(1/M): measured −17 % and −23 % on two
-// components at M = 20 in verify/tests/likelihood_ratio_test.cc before this rule). kOptimal needs M ≥ 2.
+// components at M = 20 in verify/tests/likelihood_ratio_test.cc before this rule). kOptimal needs M
+// ≥ 2.
 #ifndef NATGRAD_ESTIMATORS_LIKELIHOOD_RATIO_H_
 #define NATGRAD_ESTIMATORS_LIKELIHOOD_RATIO_H_
 

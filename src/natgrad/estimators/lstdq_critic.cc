@@ -133,7 +133,7 @@ SolveDiagnostics LstdqCritic::Diagnostics() const {
   const Eigen::VectorXd& s = svd.singularValues();
   return {.samples = transitions_,
           .condition_number = s(s.size() - 1) > 0.0 ? s(0) / s(s.size() - 1)
-                                                     : std::numeric_limits<double>::infinity(),
+                                                    : std::numeric_limits<double>::infinity(),
           .regularisation = 0.0};
 }
 

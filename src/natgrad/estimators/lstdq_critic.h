@@ -60,8 +60,8 @@ class LstdqCritic {
 
  private:
   void UpdateInverse(const Eigen::VectorXd& difference);  // Sherman–Morrison or Refresh
-  void Refresh();                                          // A⁻¹ from A by LU, if invertible
-  void UpdateSolution();                                   // [v; w] = A⁻¹b
+  void Refresh();                                         // A⁻¹ from A by LU, if invertible
+  void UpdateSolution();                                  // [v; w] = A⁻¹b
 
   Eigen::Index value_features_;
   LstdqOptions options_;

@@ -49,13 +49,12 @@ void RequireCommonShape(const std::vector<EpisodeScores>& scored) {
   if (scored.empty()) throw std::invalid_argument("an estimator needs at least one episode");
   const Eigen::Index p = scored.front().scores.rows(), steps = scored.front().scores.cols();
   for (const EpisodeScores& s : scored) {
-    if (s.scores.rows() != p || s.scores.cols() != steps ||
-        s.discounted_costs.size() != steps) {
-      throw std::invalid_argument(
-          "scored episodes must share one shape: " + std::to_string(p) + " parameters × " +
-          std::to_string(steps) + " steps, got " + std::to_string(s.scores.rows()) + " × " +
-          std::to_string(s.scores.cols()) + " with " +
-          std::to_string(s.discounted_costs.size()) + " costs");
+    if (s.scores.rows() != p || s.scores.cols() != steps || s.discounted_costs.size() != steps) {
+      throw std::invalid_argument("scored episodes must share one shape: " + std::to_string(p) +
+                                  " parameters × " + std::to_string(steps) + " steps, got " +
+                                  std::to_string(s.scores.rows()) + " × " +
+                                  std::to_string(s.scores.cols()) + " with " +
+                                  std::to_string(s.discounted_costs.size()) + " costs");
     }
   }
 }

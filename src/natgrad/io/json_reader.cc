@@ -33,8 +33,7 @@ class SyntaxErrorLocator : public nlohmann::json_sax<nlohmann::json> {
   bool end_object() override { return true; }
   bool start_array(std::size_t) override { return true; }
   bool end_array() override { return true; }
-  bool parse_error(std::size_t, const std::string&,
-                   const nlohmann::detail::exception& e) override {
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
     message = e.what();
     // "[json.exception.parse_error.101] parse error at line 1, column 4: ..."
     const std::size_t at = message.find(" at line ");
@@ -76,8 +75,8 @@ std::string JsonValue::TypeName() const {
       return "the string \"" + std::string(text.substr(0, 40)) + (text.size() > 40 ? "…" : "") +
              "\"";
     }
-    case simdjson::dom::element_type::BOOL: return element_.get_bool().value_unsafe() ? "true"
-                                                                                      : "false";
+    case simdjson::dom::element_type::BOOL:
+      return element_.get_bool().value_unsafe() ? "true" : "false";
     case simdjson::dom::element_type::NULL_VALUE: return "null";
     default: return "a number";
   }
@@ -96,8 +95,8 @@ double JsonValue::Number() const {
 
 long long JsonValue::Index(long long limit) const {
   const double v = Number();
-  if (!(v >= 0.0 && v < static_cast<double>(limit) && v == static_cast<double>(
-                                                           static_cast<long long>(v)))) {
+  if (!(v >= 0.0 && v < static_cast<double>(limit) &&
+        v == static_cast<double>(static_cast<long long>(v)))) {
     std::ostringstream got;
     got.precision(17);
     got << v;
@@ -129,9 +128,8 @@ Eigen::MatrixXd JsonValue::Matrix() const {
     const std::vector<double> values = row.Numbers();
     if (M.size() == 0) M.resize(static_cast<Eigen::Index>(rows), values.size());
     if (static_cast<Eigen::Index>(values.size()) != M.cols()) {
-      Fail("rows must have equal length, row 0 has " + std::to_string(M.cols()) +
-           " entries, row " + std::to_string(row.index_) + " has " +
-           std::to_string(values.size()));
+      Fail("rows must have equal length, row 0 has " + std::to_string(M.cols()) + " entries, row " +
+           std::to_string(row.index_) + " has " + std::to_string(values.size()));
     }
     M.row(static_cast<Eigen::Index>(row.index_)) =
         Eigen::Map<const Eigen::RowVectorXd>(values.data(), M.cols());
@@ -175,8 +173,7 @@ JsonValue JsonObject::Require(std::string_view key) const {
 
 simdjson::dom::element ParseJsonRoot(simdjson::dom::parser& parser,
                                      const simdjson::padded_string& text) {
-  if (parser.allocate(std::max<std::size_t>(text.size(), 64), kMaxJsonDepth) !=
-      simdjson::SUCCESS) {
+  if (parser.allocate(std::max<std::size_t>(text.size(), 64), kMaxJsonDepth) != simdjson::SUCCESS) {
     throw std::bad_alloc();
   }
   simdjson::dom::element root;
@@ -189,9 +186,9 @@ simdjson::dom::element ParseJsonRoot(simdjson::dom::parser& parser,
   }
   if (error == simdjson::EMPTY) throw std::invalid_argument("malformed JSON: the file is empty");
   const std::string located = LocateSyntaxError(text);
-  throw std::invalid_argument("malformed JSON " +
-                              (located.empty() ? std::string(": ") + simdjson::error_message(error)
-                                               : located));
+  throw std::invalid_argument(
+      "malformed JSON " +
+      (located.empty() ? std::string(": ") + simdjson::error_message(error) : located));
 }
 
 simdjson::padded_string ReadWholeStream(std::istream& in, const std::string& source) {

@@ -9,6 +9,8 @@
 #ifndef NATGRAD_IO_JSON_READER_H_
 #define NATGRAD_IO_JSON_READER_H_
 
+#include <simdjson.h>
+
 #include <cstddef>
 #include <initializer_list>
 #include <istream>
@@ -19,7 +21,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <simdjson.h>
 
 namespace natgrad {
 

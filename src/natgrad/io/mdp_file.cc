@@ -28,8 +28,8 @@ void RequireRows(const JsonValue& value, Eigen::Index rows, const std::string& r
   }
 }
 
-std::vector<FiniteMdp::Transitions> ParseTransitions(const JsonValue& transitions,
-                                                     Eigen::Index S, Eigen::Index A) {
+std::vector<FiniteMdp::Transitions> ParseTransitions(const JsonValue& transitions, Eigen::Index S,
+                                                     Eigen::Index A) {
   std::vector<std::vector<Eigen::Triplet<double>>> entries(static_cast<std::size_t>(A));
   transitions.ForEachEntry([&](const JsonValue& quad) {
     if (quad.ArraySize() != 4) {

@@ -18,18 +18,20 @@
 namespace natgrad {
 namespace {
 
-constexpr double kWithin = 1.01;             // "within 1 % of the optimum"
-constexpr double kReportMinutes = 10.0;      // the paper's ten minutes
+constexpr double kWithin = 1.01;         // "within 1 % of the optimum"
+constexpr double kReportMinutes = 10.0;  // the paper's ten minutes
 constexpr double kSecondsPerStep = kCartPoleTimeStep;
 
 struct MethodName {
   CartPoleMethod method;
   const char* name;
 };
-constexpr MethodName kMethodNames[] = {
-    {CartPoleMethod::kNac, "nac"},         {CartPoleMethod::kVanilla, "vanilla"},
-    {CartPoleMethod::kNatural, "natural"}, {CartPoleMethod::kEnac, "enac"},
-    {CartPoleMethod::kReinforce, "reinforce"}, {CartPoleMethod::kGpomdp, "gpomdp"}};
+constexpr MethodName kMethodNames[] = {{CartPoleMethod::kNac, "nac"},
+                                       {CartPoleMethod::kVanilla, "vanilla"},
+                                       {CartPoleMethod::kNatural, "natural"},
+                                       {CartPoleMethod::kEnac, "enac"},
+                                       {CartPoleMethod::kReinforce, "reinforce"},
+                                       {CartPoleMethod::kGpomdp, "gpomdp"}};
 
 double Median(const std::vector<double>& values) { return Quantile(values, 0.5); }
 
@@ -88,8 +90,10 @@ CartPoleMethod ParseCartPoleMethod(const std::string& name) {
   for (const MethodName& m : kMethodNames) {
     if (name == m.name) return m.method;
   }
-  throw std::invalid_argument("--method: must be one of nac, vanilla, natural, enac, reinforce, "
-                              "gpomdp; got '" + name + "'");
+  throw std::invalid_argument(
+      "--method: must be one of nac, vanilla, natural, enac, reinforce, "
+      "gpomdp; got '" +
+      name + "'");
 }
 
 std::string CartPoleMethodName(CartPoleMethod method) {
@@ -135,8 +139,8 @@ ConvergenceSummary Summarise(const std::vector<Trace>& traces, double J_opt) {
   if (traces.empty()) throw std::invalid_argument("Summarise needs at least one trace");
   const std::vector<double> minutes = MinutesToOptimum(traces, J_opt);
   ConvergenceSummary s;
-  const auto within = std::count_if(minutes.begin(), minutes.end(),
-                                    [](double m) { return m <= kReportMinutes; });
+  const auto within =
+      std::count_if(minutes.begin(), minutes.end(), [](double m) { return m <= kReportMinutes; });
   s.fraction_within_1pct_10min = static_cast<double>(within) / static_cast<double>(minutes.size());
   s.q25_minutes_to_1pct = IfFinite(Quantile(minutes, 0.25));
   s.median_minutes_to_1pct = IfFinite(Quantile(minutes, 0.5));
@@ -165,8 +169,8 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
   const LinearQuadraticSystem system = CartPoleWithNoiseScale(o.gamma, o.noise_scale);
   const reference::RiccatiSolution optimum = reference::SolveDiscountedRiccati(system);
   CartPoleExperiment result;
-  result.summary.J_opt = reference::DiscountedCost(system, optimum.K,
-                                                   Eigen::VectorXd::Constant(1, kPaperSigmaMin));
+  result.summary.J_opt =
+      reference::DiscountedCost(system, optimum.K, Eigen::VectorXd::Constant(1, kPaperSigmaMin));
   result.initial = DrawPaperInitialPolicies(system, o.policies, o.seed);
   const auto& initial = result.initial;
   const long long transitions = std::llround(o.minutes * 60.0 / kSecondsPerStep);
@@ -178,15 +182,15 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
       nac.max_transitions = transitions;
       nac.seconds_per_transition = kSecondsPerStep;
       result.traces = ForEachPolicy(o.policies, [&](int i) {
-        return RunNac(system, initial[i], CartPoleAcceptableRegion{}, nac,
-                      RandomStream(o.seed, i)).trace;
+        return RunNac(system, initial[i], CartPoleAcceptableRegion{}, nac, RandomStream(o.seed, i))
+            .trace;
       });
       if (o.paired_baselines) {
         const StepRule vanilla{StepRule::Kind::kFixed, o.paired_vanilla_step, 1.0, 0.0};
         const auto paired = [&](TrueGradient kind, const StepRule& step) {
           return ForEachPolicy(o.policies, [&](int i) {
-            return RunTrueGradient(system, initial[i], kind, step,
-                                   UpdateSamples(result.traces[i]), kSecondsPerStep);
+            return RunTrueGradient(system, initial[i], kind, step, UpdateSamples(result.traces[i]),
+                                   kSecondsPerStep);
           });
         };
         result.paired_vanilla = paired(TrueGradient::kVanilla, vanilla);
@@ -208,8 +212,8 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
       for (double alpha : o.vanilla_grid) {
         const StepRule step{StepRule::Kind::kFixed, alpha, 1.0};
         std::vector<Trace> traces = ForEachPolicy(o.policies, [&](int i) {
-          return RunTrueGradient(system, initial[i], TrueGradient::kVanilla, step,
-                                 update_samples, kSecondsPerStep);
+          return RunTrueGradient(system, initial[i], TrueGradient::kVanilla, step, update_samples,
+                                 kSecondsPerStep);
         });
         std::vector<double> finals;
         for (const Trace& t : traces) finals.push_back(t.back().J);

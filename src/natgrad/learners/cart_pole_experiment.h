@@ -30,8 +30,8 @@ struct CartPoleExperimentOptions {
   double noise_scale = 1.0;  // Σ_T = noise_scale · 0.01Σ_0 (1: the paper; 0: deterministic)
   int policies = 100;
   std::uint64_t seed = 1;
-  double minutes = 10.0;          // simulated time per policy
-  NacOptions nac;                 // kNac (max_transitions is set from `minutes`)
+  double minutes = 10.0;  // simulated time per policy
+  NacOptions nac;         // kNac (max_transitions is set from `minutes`)
   // kVanilla, kNatural: transitions between updates (0.5 s, NAC's minimum), and the natural
   // gradient's step rule (NAC's: the true natural gradient is NAC with an exact critic).
   long long update_interval = 30;
@@ -44,7 +44,7 @@ struct CartPoleExperimentOptions {
   // inside the same Fisher trust region of length 2.
   EpisodicOptions episodic;
   StepRule likelihood_ratio_step{StepRule::Kind::kFixed, 1.0, 1.0, 2.0};
-  bool paired_baselines = false;   // kNac: also run the true gradients at NAC's update times
+  bool paired_baselines = false;     // kNac: also run the true gradients at NAC's update times
   double paired_vanilla_step = 1.0;  // the vanilla grid's best α at γ = 0.99 (docs/learners.md)
 };
 

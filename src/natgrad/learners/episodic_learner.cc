@@ -13,8 +13,9 @@ namespace natgrad {
 Trace RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
                   EpisodicMethod method, const EpisodicOptions& options, std::uint64_t seed) {
   if (options.horizon < 0 || options.episodes_per_update < 2 || options.updates < 0) {
-    throw std::invalid_argument("episodic learner needs horizon >= 0, >= 2 episodes per update "
-                                "and updates >= 0");
+    throw std::invalid_argument(
+        "episodic learner needs horizon >= 0, >= 2 episodes per update "
+        "and updates >= 0");
   }
   GaussianLinearPolicy policy = initial;
   EpisodicNacCritic critic(policy.ParameterCount(), options.enac_baseline);

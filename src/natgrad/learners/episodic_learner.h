@@ -18,10 +18,10 @@ namespace natgrad {
 enum class EpisodicMethod { kEnac, kReinforce, kGpomdp };
 
 struct EpisodicOptions {
-  int horizon = 59;              // N: costs c_0 … c_N (1 s of cart-pole)
+  int horizon = 59;  // N: costs c_0 … c_N (1 s of cart-pole)
   int episodes_per_update = 5;
   int updates = 100;
-  double beta = 0.0;             // eNAC's forgetting factor
+  double beta = 0.0;  // eNAC's forgetting factor
   // eNAC's baseline: the constant of Table 2, or kStartState, φ(x_0)ᵀv for random start
   // states, which needs more episodes per update (or forgetting) than unknowns (docs/learners.md).
   Baseline enac_baseline = Baseline::kOptimal;

@@ -47,9 +47,9 @@ NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& i
     }
     const Eigen::MatrixXd fisher =
         AllActionFisher(states, Eigen::VectorXd::Ones(states.size()), policy);
-    policy = GaussianLinearPolicy::FromTheta(
-        policy.Theta() - StepFor(options.step, policy, w, fisher), n, system.action_dim(),
-        policy.sigma_min());
+    policy =
+        GaussianLinearPolicy::FromTheta(policy.Theta() - StepFor(options.step, policy, w, fisher),
+                                        n, system.action_dim(), policy.sigma_min());
     critic.Forget(options.beta);
     window.Clear();
     states.clear();

@@ -9,9 +9,9 @@
 // Then each η_i moves by at most `max_eta_step` and stays within ±kMaxAbsEta; last, if
 // max_fisher_length > 0, a step longer than that in the Fisher metric is shortened to it
 // (a trust region: a bounded step far from the optimum, α·d near it, where a fixed length
-// would oscillate). The η guard exists because F_ηη = 2(σ'/σ)² vanishes as σ saturates, so an unguarded natural step in η
-// can be arbitrarily large (η → ±10³⁴ was seen) and F_ηη underflows (docs/learners.md).
-// In the result the η clamp applies to θ − Δθ.
+// would oscillate). The η guard exists because F_ηη = 2(σ'/σ)² vanishes as σ saturates, so an
+// unguarded natural step in η can be arbitrarily large (η → ±10³⁴ was seen) and F_ηη underflows
+// (docs/learners.md). In the result the η clamp applies to θ − Δθ.
 #ifndef NATGRAD_LEARNERS_STEP_RULE_H_
 #define NATGRAD_LEARNERS_STEP_RULE_H_
 

@@ -8,12 +8,9 @@
 
 namespace natgrad {
 
-bool DiscountedCostExists(const LinearQuadraticSystem& system,
-                          const GaussianLinearPolicy& policy) {
+bool DiscountedCostExists(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy) {
   return system.gamma() < 1.0 &&
-         std::sqrt(system.gamma()) *
-                 SpectralRadius(system.A() + system.B() * policy.K()) <
-             1.0;
+         std::sqrt(system.gamma()) * SpectralRadius(system.A() + system.B() * policy.K()) < 1.0;
 }
 
 double ClosedFormCostOrInfinity(const LinearQuadraticSystem& system,

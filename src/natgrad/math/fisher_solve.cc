@@ -22,11 +22,11 @@ Eigen::VectorXd SolveFisherSystem(const Eigen::MatrixXd& F, const Eigen::VectorX
                                   const std::string& what) {
   const double largest = F.cwiseAbs().maxCoeff();
   if (!(largest >= kSmallestAccurate)) {
-    throw std::invalid_argument(
-        what + ": the Fisher matrix has underflowed (largest entry " + FormatNumber(largest) +
-        " < " + FormatNumber(kSmallestAccurate) +
-        "): the policy is deterministic to double precision at this theta, and the natural gradient "
-        "cannot be computed");
+    throw std::invalid_argument(what + ": the Fisher matrix has underflowed (largest entry " +
+                                FormatNumber(largest) + " < " + FormatNumber(kSmallestAccurate) +
+                                "): the policy is deterministic to double precision at this theta, "
+                                "and the natural gradient "
+                                "cannot be computed");
   }
   const double scale = std::exp2(-std::round(std::log2(largest)));
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(scale * F);

@@ -66,8 +66,8 @@ void RequireShape(const std::string& field, const Eigen::MatrixXd& M, Eigen::Ind
                   Eigen::Index cols) {
   if (M.rows() != rows || M.cols() != cols) {
     throw std::invalid_argument(field + " must be " + std::to_string(rows) + "x" +
-                                std::to_string(cols) + ", got " + std::to_string(M.rows()) +
-                                "x" + std::to_string(M.cols()));
+                                std::to_string(cols) + ", got " + std::to_string(M.rows()) + "x" +
+                                std::to_string(M.cols()));
   }
 }
 
@@ -86,8 +86,7 @@ void RequirePositiveSemidefinite(const std::string& field, const Eigen::MatrixXd
   RequireSymmetric(field, M);
   const double lambda_min = SmallestEigenvalue(M);
   if (lambda_min < -kSemidefiniteTolerance * Scale(M)) {
-    Fail(field, "must be positive semi-definite, smallest eigenvalue " +
-                    FormatNumber(lambda_min),
+    Fail(field, "must be positive semi-definite, smallest eigenvalue " + FormatNumber(lambda_min),
          M);
   }
 }
@@ -96,8 +95,7 @@ void RequirePositiveDefinite(const std::string& field, const Eigen::MatrixXd& M)
   RequireSymmetric(field, M);
   const double lambda_min = SmallestEigenvalue(M);
   if (lambda_min <= kDefiniteMargin * Scale(M)) {
-    Fail(field, "must be positive definite, smallest eigenvalue " + FormatNumber(lambda_min),
-         M);
+    Fail(field, "must be positive definite, smallest eigenvalue " + FormatNumber(lambda_min), M);
   }
 }
 

@@ -11,8 +11,8 @@ namespace natgrad {
 double Quantile(std::vector<double> values, double q, QuantileRule rule) {
   if (values.empty() || !(q >= 0.0 && q <= 1.0)) {
     throw std::invalid_argument("a quantile needs values and q in [0, 1], got " +
-                                std::to_string(values.size()) + " values, q = " +
-                                std::to_string(q));
+                                std::to_string(values.size()) +
+                                " values, q = " + std::to_string(q));
   }
   for (double& v : values) {
     if (std::isnan(v)) v = std::numeric_limits<double>::infinity();

@@ -21,13 +21,11 @@ RegularisedSolution RegularisedSolve(const Eigen::MatrixXd& A, const Eigen::Vect
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd& s = svd.singularValues();
   const double s_max = s(0), s_min = s(s.size() - 1);
-  const double condition =
-      s_min > 0.0 ? s_max / s_min : std::numeric_limits<double>::infinity();
+  const double condition = s_min > 0.0 ? s_max / s_min : std::numeric_limits<double>::infinity();
   const double lambda = (condition > kMaxCondition) ? s_max / std::sqrt(kMaxCondition) : 0.0;
   const Eigen::VectorXd filter =
       s.array() / (s.array().square() + lambda * lambda).max(std::numeric_limits<double>::min());
-  const Eigen::VectorXd x =
-      svd.matrixV() * (filter.cwiseProduct(svd.matrixU().transpose() * b));
+  const Eigen::VectorXd x = svd.matrixV() * (filter.cwiseProduct(svd.matrixU().transpose() * b));
   return {x, condition, lambda};
 }
 

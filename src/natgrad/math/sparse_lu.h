@@ -6,10 +6,11 @@
 #ifndef NATGRAD_MATH_SPARSE_LU_H_
 #define NATGRAD_MATH_SPARSE_LU_H_
 
-#include <Eigen/Core>
-#include <Eigen/SparseCore>
 #include <memory>
 #include <string>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 namespace natgrad {
 

@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kFirstRidge = 1e-10;  // relative to max_i A_ii
 constexpr double kLastRidge = 1e-4;
-constexpr int kPowerIterations = 30;   // enough for the leading digit of κ
+constexpr int kPowerIterations = 30;  // enough for the leading digit of κ
 
 // The largest eigenvalue of a symmetric positive semi-definite operator by power iteration.
 template <typename Apply>
@@ -66,8 +66,10 @@ RegularisedSolution SparseRegularisedSolve(const Eigen::SparseMatrix<double>& A,
         [&](const Eigen::VectorXd& v) { return Eigen::VectorXd(llt.solve(v)); }, A.rows());
     return {x, lambda_max * inverse_lambda_min, ridge};
   }
-  throw std::invalid_argument("SparseRegularisedSolve: A cannot be factorised even with a ridge "
-                              "of " + FormatNumber(kLastRidge * scale));
+  throw std::invalid_argument(
+      "SparseRegularisedSolve: A cannot be factorised even with a ridge "
+      "of " +
+      FormatNumber(kLastRidge * scale));
 }
 
 }  // namespace natgrad

@@ -55,9 +55,7 @@ double SpectralRadiusOfSchur(const Eigen::MatrixXd& T) {
 
 }  // namespace
 
-double SpectralRadius(const Eigen::MatrixXd& F) {
-  return F.eigenvalues().cwiseAbs().maxCoeff();
-}
+double SpectralRadius(const Eigen::MatrixXd& F) { return F.eigenvalues().cwiseAbs().maxCoeff(); }
 
 SteinSolution SolveStein(const Eigen::MatrixXd& F, const Eigen::MatrixXd& C) {
   RequireShape("F", F, F.rows(), F.rows());
@@ -71,8 +69,10 @@ SteinSolution SolveStein(const Eigen::MatrixXd& F, const Eigen::MatrixXd& C) {
   const Eigen::MatrixXd& U = schur.matrixU();
   const double rho = SpectralRadiusOfSchur(T);
   if (!(rho < 1.0)) {
-    throw std::invalid_argument("Stein equation X = F X Fᵀ + C needs spectral radius ρ(F) < 1, "
-                                "got ρ(F) = " + FormatNumber(rho));
+    throw std::invalid_argument(
+        "Stein equation X = F X Fᵀ + C needs spectral radius ρ(F) < 1, "
+        "got ρ(F) = " +
+        FormatNumber(rho));
   }
 
   // Y = T Y Tᵀ + Ĉ with Ĉ = UᵀCU. For block (i, j), with row/column blocks k ≥ i, l ≥ j:
@@ -89,8 +89,7 @@ SteinSolution SolveStein(const Eigen::MatrixXd& F, const Eigen::MatrixXd& C) {
       const Eigen::Index sj = bj->start, zj = bj->size, tj = sj + zj;
       const Eigen::MatrixXd Tjj = T.block(sj, sj, zj, zj);
       // Z_il = Σ_{k≥i} T_ik Y_kl for the columns l > j, already known.
-      const Eigen::MatrixXd Z =
-          Tii * Y.block(si, tj, zi, n - tj) + Rrow.rightCols(n - tj);
+      const Eigen::MatrixXd Z = Tii * Y.block(si, tj, zi, n - tj) + Rrow.rightCols(n - tj);
       const Eigen::MatrixXd rhs = Chat.block(si, sj, zi, zj) +
                                   Z * T.block(sj, tj, zj, n - tj).transpose() +
                                   Rrow.block(0, sj, zi, zj) * Tjj.transpose();

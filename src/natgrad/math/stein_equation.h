@@ -10,9 +10,9 @@
 namespace natgrad {
 
 struct SteinSolution {
-  Eigen::MatrixXd X;               // symmetric
-  double spectral_radius;          // ρ(F)
-  double relative_residual;        // ‖X − FXFᵀ − C‖_F / max(‖X‖_F, ‖C‖_F)
+  Eigen::MatrixXd X;         // symmetric
+  double spectral_radius;    // ρ(F)
+  double relative_residual;  // ‖X − FXFᵀ − C‖_F / max(‖X‖_F, ‖C‖_F)
 };
 
 // @throws std::invalid_argument if F is not square, C not of F's size or not symmetric, an

@@ -10,16 +10,12 @@ namespace natgrad {
 LinearQuadraticSystem CartPole(double gamma) {
   constexpr double tau = kCartPoleTimeStep;
   Eigen::Matrix4d A;
-  A << 1, tau, 0, 0,
-       0, 1, 0, 0,
-       0, 0, 1, tau,
-       0, 0, kCartPoleNu * tau, 1;
+  A << 1, tau, 0, 0, 0, 1, 0, 0, 0, 0, 1, tau, 0, 0, kCartPoleNu * tau, 1;
   Eigen::Vector4d b(0, tau, 0, kCartPoleNu * tau / kGravity);
   const Eigen::Matrix4d Q = Eigen::Vector4d(1.25, 1, 12, 0.25).asDiagonal();
   const Eigen::Matrix<double, 1, 1> R = Eigen::Matrix<double, 1, 1>::Constant(0.01);
   const Eigen::Matrix4d Sigma0 = Eigen::Vector4d::Constant(0.1).asDiagonal();
-  return LinearQuadraticSystem(A, b, Q, R, Sigma0, 0.01 * Sigma0, Eigen::Vector4d::Zero(),
-                               gamma);
+  return LinearQuadraticSystem(A, b, Q, R, Sigma0, 0.01 * Sigma0, Eigen::Vector4d::Zero(), gamma);
 }
 
 LinearQuadraticSystem CartPoleWithNoiseScale(double gamma, double noise_scale) {

@@ -35,7 +35,7 @@ GaussianLinearPolicy CartPoleCentrePolicy();
 // start state drawn from p(x_0).
 struct CartPoleAcceptableRegion {
   double max_abs_angle = 3.14159265358979323846 / 6.0;  // rad
-  double max_abs_position = 1.5;                         // m
+  double max_abs_position = 1.5;                        // m
   bool Contains(const Eigen::VectorXd& x) const;
   // So that the region itself serves as a TransitionStream::Region.
   bool operator()(const Eigen::VectorXd& x) const { return Contains(x); }

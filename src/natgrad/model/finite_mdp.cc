@@ -39,15 +39,15 @@ FiniteMdp::FiniteMdp(std::vector<Transitions> transitions, Eigen::MatrixXd costs
       double sum = 0.0;
       for (Transitions::InnerIterator it(P, s); it; ++it) {
         if (!(it.value() >= 0.0) || !std::isfinite(it.value())) {
-          throw std::invalid_argument(field + " row " + std::to_string(s) +
-                                      " has an entry that is negative or not finite: " +
-                                      FormatNumber(it.value()));
+          throw std::invalid_argument(
+              field + " row " + std::to_string(s) +
+              " has an entry that is negative or not finite: " + FormatNumber(it.value()));
         }
         sum += it.value();
       }
       if (std::abs(sum - 1.0) > kStochasticTolerance) {
-        throw std::invalid_argument(field + " row " + std::to_string(s) + " must sum to 1, sums to " +
-                                    FormatNumber(sum));
+        throw std::invalid_argument(field + " row " + std::to_string(s) +
+                                    " must sum to 1, sums to " + FormatNumber(sum));
       }
     }
   }
@@ -101,10 +101,10 @@ Eigen::MatrixXd GibbsPolicy::Scores(Eigen::Index s) const {
 
 void RequirePolicyFits(const FiniteMdp& mdp, const GibbsPolicy& policy) {
   if (policy.state_count() != mdp.state_count() || policy.action_count() != mdp.action_count()) {
-    throw std::invalid_argument(
-        "policy has " + std::to_string(policy.state_count()) + " states and " +
-        std::to_string(policy.action_count()) + " actions, the MDP " +
-        std::to_string(mdp.state_count()) + " and " + std::to_string(mdp.action_count()));
+    throw std::invalid_argument("policy has " + std::to_string(policy.state_count()) +
+                                " states and " + std::to_string(policy.action_count()) +
+                                " actions, the MDP " + std::to_string(mdp.state_count()) + " and " +
+                                std::to_string(mdp.action_count()));
   }
 }
 

@@ -29,8 +29,7 @@ void RequireDimension(const std::string& field, Eigen::Index got, Eigen::Index w
 
 }  // namespace
 
-GaussianLinearPolicy::GaussianLinearPolicy(Eigen::MatrixXd K, Eigen::VectorXd eta,
-                                           double sigma_min)
+GaussianLinearPolicy::GaussianLinearPolicy(Eigen::MatrixXd K, Eigen::VectorXd eta, double sigma_min)
     : K_(std::move(K)), eta_(std::move(eta)), sigma_min_(sigma_min) {
   if (K_.size() == 0) throw std::invalid_argument("K must not be empty");
   RequireFinite("K", K_);
@@ -41,8 +40,7 @@ GaussianLinearPolicy::GaussianLinearPolicy(Eigen::MatrixXd K, Eigen::VectorXd et
 
 GaussianLinearPolicy GaussianLinearPolicy::FromTheta(const Eigen::VectorXd& theta,
                                                      Eigen::Index state_dim,
-                                                     Eigen::Index action_dim,
-                                                     double sigma_min) {
+                                                     Eigen::Index action_dim, double sigma_min) {
   RequireDimension("theta (m·n gains then m log-scale parameters η)", theta.size(),
                    action_dim * state_dim + action_dim);
   Eigen::MatrixXd K(action_dim, state_dim);
@@ -87,8 +85,7 @@ Eigen::VectorXd GaussianLinearPolicy::Action(const Eigen::VectorXd& x,
   return Mean(x) + Sigma().cwiseProduct(epsilon);
 }
 
-double GaussianLinearPolicy::LogDensity(const Eigen::VectorXd& x,
-                                        const Eigen::VectorXd& u) const {
+double GaussianLinearPolicy::LogDensity(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   RequireDimension("u", u.size(), action_dim());
   const Eigen::VectorXd sigma = Sigma();
   const Eigen::VectorXd z = (u - Mean(x)).cwiseQuotient(sigma);

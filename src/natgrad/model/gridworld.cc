@@ -17,8 +17,8 @@ constexpr int kDy[kActions] = {1, 0, -1, 0};
 
 FiniteMdp Gridworld(Eigen::Index W, Eigen::Index H, double slip, double gamma) {
   if (W < 1 || H < 1) {
-    throw std::invalid_argument("gridworld needs width and height >= 1, got " +
-                                std::to_string(W) + "x" + std::to_string(H));
+    throw std::invalid_argument("gridworld needs width and height >= 1, got " + std::to_string(W) +
+                                "x" + std::to_string(H));
   }
   RequireInClosedInterval("slip", slip, 0.0, 1.0);
   const Eigen::Index S = W * H, goal = S - 1;

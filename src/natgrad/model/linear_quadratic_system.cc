@@ -26,8 +26,7 @@ LinearQuadraticSystem::LinearQuadraticSystem(Eigen::MatrixXd A, Eigen::MatrixXd 
   if (n < 1 || m < 1) {
     throw std::invalid_argument("A must be n×n and B n×m with n, m ≥ 1, got A " +
                                 std::to_string(A_.rows()) + "x" + std::to_string(A_.cols()) +
-                                " and B " + std::to_string(B_.rows()) + "x" +
-                                std::to_string(m));
+                                " and B " + std::to_string(B_.rows()) + "x" + std::to_string(m));
   }
   RequireShape("A", A_, n, n);
   RequireShape("B", B_, n, m);

@@ -17,9 +17,9 @@ class LinearQuadraticSystem {
   //   n×m (n, m ≥ 1); Q, R, Σ_0, Σ_T, μ_0 have the wrong size or non-finite entries; Q, Σ_0 or
   //   Σ_T is not symmetric positive semi-definite; R is not symmetric positive definite;
   //   γ ∉ (0, 1].
-  LinearQuadraticSystem(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::MatrixXd Q,
-                        Eigen::MatrixXd R, Eigen::MatrixXd Sigma0, Eigen::MatrixXd SigmaT,
-                        Eigen::VectorXd mu0, double gamma);
+  LinearQuadraticSystem(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::MatrixXd Q, Eigen::MatrixXd R,
+                        Eigen::MatrixXd Sigma0, Eigen::MatrixXd SigmaT, Eigen::VectorXd mu0,
+                        double gamma);
 
   // The same system with another discount factor or transition noise covariance Σ_T.
   // @throws as the constructor.

@@ -66,8 +66,11 @@ ReportSection ArmSection(const ReportOptions& options) {
   ReportSection s;
   s.id = "arm";
   s.title = "Figure 3(a): motor primitives on the humanoid arm, eNAC against REINFORCE";
-  DataTable cost{"fig3a_cost", {"trials", "enac_q25", "enac_median", "enac_q75",
-                                "reinforce_q25", "reinforce_median", "reinforce_q75"}, {}, 0};
+  DataTable cost{"fig3a_cost",
+                 {"trials", "enac_q25", "enac_median", "enac_q75", "reinforce_q25",
+                  "reinforce_median", "reinforce_q75"},
+                 {},
+                 0};
   AddCostQuartiles(cost, a.experiment, 1);
   AddCostQuartiles(cost, b.experiment, 4);
   s.data.push_back(std::move(cost));
@@ -84,14 +87,16 @@ ReportSection ArmSection(const ReportOptions& options) {
       {"fig3a_cost",
        "Figure 3(a): the cost of the seven-DOF reach against trials (from the first update), "
        "median and interquartile "
-       "band over " + std::to_string(enac.runs) + " seeds; grey: the closed-form optimum C*.",
-       common + "set logscale x\nset logscale y\nset xlabel 'trials'\nset ylabel 'cost'\n"
-                "set style fill transparent solid 0.2 noborder\nplot "
-                "'fig3a_cost.csv' skip 1 every ::1 using 1:2:4 with filledcurves lc 1 notitle, "
-                "'' skip 1 every ::1 using 1:3 with lines lw 2 lc 1 title 'eNAC', "
-                "'' skip 1 every ::1 using 1:5:7 with filledcurves lc 2 notitle, "
-                "'' skip 1 every ::1 using 1:6 with lines lw 2 lc 2 title 'REINFORCE', " +
-                std::string(optimum) + " with lines dt 3 lc rgb 'gray' title 'C*'\n"});
+       "band over " +
+           std::to_string(enac.runs) + " seeds; grey: the closed-form optimum C*.",
+       common +
+           "set logscale x\nset logscale y\nset xlabel 'trials'\nset ylabel 'cost'\n"
+           "set style fill transparent solid 0.2 noborder\nplot "
+           "'fig3a_cost.csv' skip 1 every ::1 using 1:2:4 with filledcurves lc 1 notitle, "
+           "'' skip 1 every ::1 using 1:3 with lines lw 2 lc 1 title 'eNAC', "
+           "'' skip 1 every ::1 using 1:5:7 with filledcurves lc 2 notitle, "
+           "'' skip 1 every ::1 using 1:6 with lines lw 2 lc 2 title 'REINFORCE', " +
+           std::string(optimum) + " with lines dt 3 lc rgb 'gray' title 'C*'\n"});
   s.figures.push_back(
       {"fig3a_joints",
        "The joint trajectories of seed 0: zero weights (dashed) and learned by eNAC (solid).",
@@ -122,8 +127,8 @@ ReportSection ArmSection(const ReportOptions& options) {
       "tracked within %.2f mrad; its hand ends %.3f m from the target, because the printed "
       "cost's optimum stops short (docs/dmp.md).</p>",
       TrialsText(a.experiment.median_trials_to_low_cost, enac.learning.trials).c_str(),
-      TrialsText(a.experiment.median_trials_to_converged, enac.learning.trials).c_str(),
-      enac.runs, TrialsText(b.experiment.median_trials_to_low_cost, reinforce.learning.trials).c_str(),
+      TrialsText(a.experiment.median_trials_to_converged, enac.learning.trials).c_str(), enac.runs,
+      TrialsText(b.experiment.median_trials_to_low_cost, reinforce.learning.trials).c_str(),
       1e3 * a.learned_tracking.max_abs_error, miss);
   s.text = text;
   if (a.experiment.median_trials_to_low_cost) {

@@ -77,11 +77,12 @@ ReportSection CartPoleSection(const ReportOptions& options) {
   ReportSection s;
   s.id = "cartpole";
   s.title = "Figure 2: the cart-pole, NAC against the true gradients";
-  DataTable quartiles{"fig2c_cost",
-                      {"update", "nac_q25", "nac_median", "nac_q75", "vanilla_q25",
-                       "vanilla_median", "vanilla_q75", "natural_q25", "natural_median",
-                       "natural_q75"},
-                      {}, 0};
+  DataTable quartiles{
+      "fig2c_cost",
+      {"update", "nac_q25", "nac_median", "nac_q75", "vanilla_q25", "vanilla_median", "vanilla_q75",
+       "natural_q25", "natural_median", "natural_q75"},
+      {},
+      0};
   AddQuartiles(quartiles, e.traces, e.summary.J_opt, 1);
   AddQuartiles(quartiles, e.paired_vanilla, e.summary.J_opt, 4);
   AddQuartiles(quartiles, e.paired_natural, e.summary.J_opt, 7);
@@ -99,11 +100,13 @@ ReportSection CartPoleSection(const ReportOptions& options) {
        "Figure 2(b): the gains K<sub>1</sub>&hellip;K<sub>4</sub> of the first initial policy "
        "over simulated minutes, NAC (solid) and the true vanilla gradient at NAC's update times "
        "(dashed); grey dotted lines: K*.",
-       common + "set xlabel 'simulated minutes'\nset ylabel 'gain'\nplot "
-                "for [i=2:5] 'fig2b_nac.csv' skip 1 using 1:i with lines lw 2 lc i-1 "
-                "title sprintf('NAC K%d', i-1), "
-                "for [i=2:5] 'fig2b_vanilla.csv' skip 1 using 1:i with lines dt 2 lc i-1 "
-                "title sprintf('vanilla K%d', i-1)" + k_lines + "\n"});
+       common +
+           "set xlabel 'simulated minutes'\nset ylabel 'gain'\nplot "
+           "for [i=2:5] 'fig2b_nac.csv' skip 1 using 1:i with lines lw 2 lc i-1 "
+           "title sprintf('NAC K%d', i-1), "
+           "for [i=2:5] 'fig2b_vanilla.csv' skip 1 using 1:i with lines dt 2 lc i-1 "
+           "title sprintf('vanilla K%d', i-1)" +
+           k_lines + "\n"});
   s.figures.push_back(
       {"fig2b_sigma", "Figure 2(b), continued: the exploration &sigma; of the same run.",
        common + "set xlabel 'simulated minutes'\nset ylabel 'sigma'\nplot "
@@ -113,8 +116,7 @@ ReportSection CartPoleSection(const ReportOptions& options) {
       {"fig2c_cost",
        "Figure 2(c): the relative excess cost J/J* &minus; 1 against the number of updates over "
        "the " +
-           std::to_string(o.policies) +
-           " initial policies: median (line) and interquartile band.",
+           std::to_string(o.policies) + " initial policies: median (line) and interquartile band.",
        common + "set logscale y\nset xlabel 'updates'\nset ylabel 'J / J* - 1'\n"
                 "set style fill transparent solid 0.2 noborder\nplot "
                 "'fig2c_cost.csv' skip 1 using 1:2:4 with filledcurves lc 1 notitle, "
@@ -128,8 +130,8 @@ ReportSection CartPoleSection(const ReportOptions& options) {
            std::to_string(static_cast<int>(o.minutes)) +
            " simulated minutes each at 60 Hz, &gamma; = 0.99, deterministic transitions. NAC: " +
            Minutes(e.summary) + "; true vanilla gradient (&alpha; = 1) at NAC's update times: " +
-           Minutes(e.paired_vanilla_summary) + "; true natural gradient at the same times: " +
-           Minutes(e.paired_natural_summary) +
+           Minutes(e.paired_vanilla_summary) +
+           "; true natural gradient at the same times: " + Minutes(e.paired_natural_summary) +
            ". With the paper's transition noise NAC gets " + Minutes(n.summary) +
            ": its LSTD-Q critic's TD noise swamps the advantage (docs/learners.md).</p>";
   s.headline["J_opt"] = e.summary.J_opt;

@@ -29,8 +29,8 @@ struct SpawnSetup {
     posix_spawnattr_setsigmask(&attributes, &none);
     posix_spawnattr_setsigdefault(&attributes, &defaults);
     posix_spawnattr_setpgroup(&attributes, 0);
-    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF |
-                                              POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setflags(
+        &attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
@@ -57,8 +57,7 @@ ChildOutcome RunChild(const std::vector<std::string>& argv, const std::filesyste
   pid_t child = 0;
   // Spawned and registered under the cleanup's lock, so that an interrupt never misses it.
   std::unique_lock lock(InterruptCleanupMutex());
-  if (posix_spawnp(&child, args[0], &setup.actions, &setup.attributes, args.data(), environ) !=
-      0) {
+  if (posix_spawnp(&child, args[0], &setup.actions, &setup.attributes, args.data(), environ) != 0) {
     return outcome;
   }
   const ScopedCleanupChild cleanup(child);

@@ -32,7 +32,6 @@ struct Problem {
   std::vector<int> sizes;
 };
 
-
 // Median angles (degrees) per batch size; batch b of size i draws episode e from
 // RandomStream(seed, (i·R + b)·10⁶ + e).
 DataTable Angles(const Problem& p, int repetitions, std::uint64_t seed) {
@@ -44,8 +43,8 @@ DataTable Angles(const Problem& p, int repetitions, std::uint64_t seed) {
     for (int r = 0; r < repetitions; ++r) {
       std::vector<EpisodeScores> batch;
       for (int e = 0; e < p.sizes[i]; ++e) {
-        RandomEngine engine = RandomStream(
-            seed, (static_cast<std::uint64_t>(i) * repetitions + r) * 1000000 + e);
+        RandomEngine engine =
+            RandomStream(seed, (static_cast<std::uint64_t>(i) * repetitions + r) * 1000000 + e);
         batch.push_back(p.sample(engine));
       }
       angles[0].push_back(
@@ -66,8 +65,12 @@ Problem CartPoleProblem(bool quick) {
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   const reference::FiniteHorizonLqReference ref(system, policy, kCartPoleHorizon);
   const auto sampler = std::make_shared<EpisodeSampler>(system, policy);
-  return {"cartpole", "cart-pole, centre policy, 1 s episodes", kCartPoleGamma, ref.Gradient(),
-          ref.EpisodicNacLimit(), ref.Fisher(),
+  return {"cartpole",
+          "cart-pole, centre policy, 1 s episodes",
+          kCartPoleGamma,
+          ref.Gradient(),
+          ref.EpisodicNacLimit(),
+          ref.Fisher(),
           [sampler, policy](RandomEngine& engine) {
             return ScoreEpisode(sampler->Sample(kCartPoleHorizon, engine), policy, kCartPoleGamma);
           },
@@ -77,12 +80,16 @@ Problem CartPoleProblem(bool quick) {
 Problem ReachingProblem(bool quick) {
   const DmpConstants c;
   const auto task = std::make_shared<ReachingTask>(
-      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100), 0.0,
-      1.0, ReachingCostWeights{}, ForcingExploration::kFeatureSpan, 3.0);
+      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100), 0.0, 1.0,
+      ReachingCostWeights{}, ForcingExploration::kFeatureSpan, 3.0);
   const reference::OpenLoopLqReference ref(task->LqProblem());
   const Eigen::VectorXd w = 0.5 * ref.Minimiser();
-  return {"reaching", "reaching task, one DOF, w = w*/2", 1.0, ref.Gradient(w),
-          ref.NaturalGradient(w), ref.Fisher(),
+  return {"reaching",
+          "reaching task, one DOF, w = w*/2",
+          1.0,
+          ref.Gradient(w),
+          ref.NaturalGradient(w),
+          ref.Fisher(),
           [task, w](RandomEngine& engine) { return task->Sample(w, engine).scored; },
           quick ? std::vector<int>{12, 50} : std::vector<int>{12, 20, 50, 100, 200, 500, 1000}};
 }
@@ -110,7 +117,8 @@ ReportSection EstimatorQualitySection(const ReportOptions& options) {
              "; the dotted line is 45&deg;.",
          "set datafile separator ','\nset key outside right\nset logscale x\n"
          "set xlabel 'episodes'\nset ylabel 'angle (degrees)'\nset yrange [0:180]\nplot '" +
-             table.name + ".csv' skip 1 using 1:2 with linespoints lw 2 title 'REINFORCE', "
+             table.name +
+             ".csv' skip 1 using 1:2 with linespoints lw 2 title 'REINFORCE', "
              "'' skip 1 using 1:3 with linespoints lw 2 title 'GPOMDP', "
              "'' skip 1 using 1:4 with linespoints lw 2 title 'eNAC', "
              "45 with lines dt 3 lc rgb 'gray' notitle\n"});

@@ -21,8 +21,6 @@ constexpr int kEpisodeSteps = 50;
 constexpr const char* kNames[] = {"REINFORCE", "GPOMDP", "eNAC", "NAC (LSTD-Q(0.5))"};
 constexpr const char* kKeys[] = {"reinforce", "gpomdp", "enac", "nac"};
 
-
-
 }  // namespace
 
 ReportSection FootnoteTwoSection(const ReportOptions& options) {
@@ -33,12 +31,12 @@ ReportSection FootnoteTwoSection(const ReportOptions& options) {
   const Eigen::VectorXd enac_target = episodic.EpisodicNacLimit();
   const Eigen::VectorXd nac_target = infinite.CompatibleWeights();
   const MdpSampler sampler(mdp, policy);
-  const std::vector<int> samples = options.quick
-                                       ? std::vector<int>{100, 1000}
-                                       : std::vector<int>{100, 200, 500, 1000, 2000, 5000, 10000, 20000};
+  const std::vector<int> samples =
+      options.quick ? std::vector<int>{100, 1000}
+                    : std::vector<int>{100, 200, 500, 1000, 2000, 5000, 10000, 20000};
   const int repetitions = options.quick ? 5 : 51;
-  DataTable table{"footnote2_angles",
-                  {"samples", "reinforce_deg", "gpomdp_deg", "enac_deg", "nac_deg"}, {}, 0};
+  DataTable table{
+      "footnote2_angles", {"samples", "reinforce_deg", "gpomdp_deg", "enac_deg", "nac_deg"}, {}, 0};
   table.rows.assign(samples.size(), std::vector<double>(5, 0.0));
 #pragma omp parallel for schedule(dynamic)
   for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -54,9 +52,9 @@ ReportSection FootnoteTwoSection(const ReportOptions& options) {
           Angle(EstimateReinforce(batch, Baseline::kOptimal).gradient, episodic.Gradient())));
       angles[1].push_back(
           Degrees(Angle(EstimateGpomdp(batch, Baseline::kOptimal).gradient, episodic.Gradient())));
-      angles[2].push_back(Degrees(
-          MetricAngle(EstimateEpisodicNac(batch, mdp.gamma(), Baseline::kOptimal).w, enac_target,
-                      episodic.EpisodicNacFisher())));
+      angles[2].push_back(
+          Degrees(MetricAngle(EstimateEpisodicNac(batch, mdp.gamma(), Baseline::kOptimal).w,
+                              enac_target, episodic.EpisodicNacFisher())));
       // NAC's critic on one continuing stream of the same number of transitions.
       LstdqCritic critic(3, 3, {.gamma = mdp.gamma(), .lambda = 0.5});
       Eigen::Index s = sampler.StartState(engine);
@@ -86,13 +84,15 @@ ReportSection FootnoteTwoSection(const ReportOptions& options) {
   }
   s.tables.push_back(std::move(t));
   s.data.push_back(std::move(table));
-  s.text = "<p>ThreeStateChain(): three states in a row, actions right/left succeed with "
-           "probability 0.8, cost 1 per step outside the last state, &gamma; = 0.95, the "
-           "uniformly random Gibbs policy; a chain of that kind, not the exact MDP of Baxter et "
-           "al. Samples are transitions: episodes of 50 steps for REINFORCE, GPOMDP and eNAC, "
-           "one continuing stream for NAC's LSTD-Q(0.5) critic. Median over " +
-           std::to_string(repetitions) + " repetitions per size; targets and metrics as in the "
-           "estimator-quality section.</p>";
+  s.text =
+      "<p>ThreeStateChain(): three states in a row, actions right/left succeed with "
+      "probability 0.8, cost 1 per step outside the last state, &gamma; = 0.95, the "
+      "uniformly random Gibbs policy; a chain of that kind, not the exact MDP of Baxter et "
+      "al. Samples are transitions: episodes of 50 steps for REINFORCE, GPOMDP and eNAC, "
+      "one continuing stream for NAC's LSTD-Q(0.5) critic. Median over " +
+      std::to_string(repetitions) +
+      " repetitions per size; targets and metrics as in the "
+      "estimator-quality section.</p>";
   s.figures.push_back(
       {"footnote2_angles",
        "Median angle to the exact target against samples on the three-state chain; dotted: "

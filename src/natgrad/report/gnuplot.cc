@@ -31,9 +31,11 @@ bool GnuplotAvailable() {
 void DrawFigure(const std::filesystem::path& directory, const Figure& figure) {
   const std::string script =
       "set terminal svg size 820,520 dynamic enhanced font 'sans,12' background rgb 'white'\n"
-      "set output '" + figure.name + ".svg'\n" + figure.script +
+      "set output '" +
+      figure.name + ".svg'\n" + figure.script +
       "set terminal pngcairo size 820,520 enhanced font 'sans,10'\n"
-      "set output '" + figure.name + ".png'\nreplot\nunset output\n";
+      "set output '" +
+      figure.name + ".png'\nreplot\nunset output\n";
   std::ofstream(directory / (figure.name + ".gp")) << script;
   const std::filesystem::path log = directory / (figure.name + ".log");
   const ChildOutcome run =
@@ -42,11 +44,11 @@ void DrawFigure(const std::filesystem::path& directory, const Figure& figure) {
   std::stringstream text;
   text << messages.rdbuf();
   if (!run.started || run.exit_status != 0 || text.str().find("rror") != std::string::npos) {
-    throw std::runtime_error(
-        "gnuplot " + std::string(!run.started ? "could not be started"
-                                 : run.timed_out ? "was stopped after 60 s"
-                                                 : "failed") +
-        " on " + figure.name + ".gp: " + text.str());
+    throw std::runtime_error("gnuplot " +
+                             std::string(!run.started    ? "could not be started"
+                                         : run.timed_out ? "was stopped after 60 s"
+                                                         : "failed") +
+                             " on " + figure.name + ".gp: " + text.str());
   }
   std::filesystem::remove(log);
 }

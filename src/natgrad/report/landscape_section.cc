@@ -19,16 +19,17 @@ LinearQuadraticSystem ScalarSystem() {
 
 GaussianLinearPolicy Policy(double k, double sigma) {
   // σ = σ_min + 1/(1 + e^η)  ⇔  η = log(1/(σ − σ_min) − 1).
-  return GaussianLinearPolicy(Eigen::MatrixXd::Constant(1, 1, k),
-                              Eigen::VectorXd::Constant(1, std::log(1.0 / (sigma - kSigmaMin) - 1.0)),
-                              kSigmaMin);
+  return GaussianLinearPolicy(
+      Eigen::MatrixXd::Constant(1, 1, k),
+      Eigen::VectorXd::Constant(1, std::log(1.0 / (sigma - kSigmaMin) - 1.0)), kSigmaMin);
 }
 
 // A direction (dk, dσ) scaled to a fixed length in axis-relative units.
 std::vector<double> Arrow(double k, double sigma, double dk, double dsigma, double length) {
   const double u = dk / (kHighK - kLowK), v = dsigma / (kHighSigma - kLowSigma);
   const double norm = std::hypot(u, v);
-  return {k, sigma, length * u / norm * (kHighK - kLowK), length * v / norm * (kHighSigma - kLowSigma)};
+  return {k, sigma, length * u / norm * (kHighK - kLowK),
+          length * v / norm * (kHighSigma - kLowSigma)};
 }
 
 }  // namespace
@@ -41,7 +42,8 @@ ReportSection LandscapeSection(const ReportOptions& options) {
     for (int j = 0; j < grid; ++j) {
       const double k = kLowK + (kHighK - kLowK) * i / (grid - 1.0);
       const double sigma = kLowSigma + (kHighSigma - kLowSigma) * j / (grid - 1.0);
-      cost.rows.push_back({k, sigma, reference::DiscountedLqReference(system, Policy(k, sigma)).J()});
+      cost.rows.push_back(
+          {k, sigma, reference::DiscountedLqReference(system, Policy(k, sigma)).J()});
     }
   }
   DataTable vanilla{"fig1_vanilla", {"k", "sigma", "dk", "dsigma"}, {}, 0};
@@ -75,19 +77,26 @@ ReportSection LandscapeSection(const ReportOptions& options) {
       "gradient's point towards k* at every &sigma;.</p>";
   const std::string frame =
       "set datafile separator ','\nset key off\nset xlabel 'gain k'\nset ylabel 'sigma'\n"
-      "set xrange [" + std::to_string(kLowK) + ":" + std::to_string(kHighK) + "]\nset yrange [" +
-      std::to_string(kLowSigma) + ":" + std::to_string(kHighSigma) + "]\n"
+      "set xrange [" +
+      std::to_string(kLowK) + ":" + std::to_string(kHighK) + "]\nset yrange [" +
+      std::to_string(kLowSigma) + ":" + std::to_string(kHighSigma) +
+      "]\n"
       "set view map\nset pm3d map\nset palette rgb 33,13,10\nset logscale cb\n"
       "set cblabel 'J(k, sigma)'\n";
-  for (const auto& [name, label] : {std::pair{"fig1_vanilla", "vanilla gradient"},
-                                    {"fig1_natural", "natural gradient"}}) {
-    s.figures.push_back(
-        {name, std::string("Descent directions of the ") + label + " over J(k, &sigma;); "
-               "the cross marks k*.",
-         frame + "set title '" + label + "'\nsplot 'fig1_cost.csv' skip 1 using 1:2:3 with pm3d, "
-             "'" + name + ".csv' skip 1 using 1:2:(0):3:4:(0) with vectors head filled "
-             "lc rgb 'black', '+' using (" + std::to_string(k_star) + "):(" +
-             std::to_string(kLowSigma) + "):(0) with points pt 2 ps 3 lc rgb 'white'\n"});
+  for (const auto& [name, label] :
+       {std::pair{"fig1_vanilla", "vanilla gradient"}, {"fig1_natural", "natural gradient"}}) {
+    s.figures.push_back({name,
+                         std::string("Descent directions of the ") + label +
+                             " over J(k, &sigma;); "
+                             "the cross marks k*.",
+                         frame + "set title '" + label +
+                             "'\nsplot 'fig1_cost.csv' skip 1 using 1:2:3 with pm3d, "
+                             "'" +
+                             name +
+                             ".csv' skip 1 using 1:2:(0):3:4:(0) with vectors head filled "
+                             "lc rgb 'black', '+' using (" +
+                             std::to_string(k_star) + "):(" + std::to_string(kLowSigma) +
+                             "):(0) with points pt 2 ps 3 lc rgb 'white'\n"});
   }
   s.data = {std::move(cost), std::move(vanilla), std::move(natural)};
   s.headline["k_star"] = k_star;

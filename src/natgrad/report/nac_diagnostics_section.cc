@@ -143,8 +143,9 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     char length_text[16];
     std::snprintf(length_text, sizeof length_text, "%.2f", length);
     steps.rows.push_back({noise.name, std::to_string(angles.size() / o.policies),
-                          DegreesText(q[0]) + ", " + DegreesText(q[1]) + ", " + DegreesText(q[2]), length_text,
-                          Percent(ascent), Percent(e.summary.fraction_within_1pct_10min),
+                          DegreesText(q[0]) + ", " + DegreesText(q[1]) + ", " + DegreesText(q[2]),
+                          length_text, Percent(ascent),
+                          Percent(e.summary.fraction_within_1pct_10min),
                           std::to_string(unstable) + " of " + std::to_string(o.policies)});
     s.headline[std::string("steps_") + noise.label + "_median_fisher_length"] = length;
     s.headline[std::string("steps_") + noise.label + "_median_deg"] = Degrees(q[1]);

@@ -1,11 +1,10 @@
 #include "natgrad/report/paper_section.h"
 
 #include <cstdio>
+#include <pugixml.hpp>
 #include <stdexcept>
 #include <string_view>
 #include <tuple>
-
-#include <pugixml.hpp>
 
 namespace natgrad::report {
 namespace {
@@ -29,12 +28,11 @@ SuiteResults ReadCtestJunit(const std::string& path) {
   pugi::xml_document document;
   const pugi::xml_parse_result parsed = document.load_file(path.c_str());
   if (!parsed) {
-    throw std::invalid_argument(path + ": cannot read a CTest JUnit file: " +
-                                parsed.description() +
-                                (parsed.status == pugi::status_file_not_found ||
-                                         parsed.status == pugi::status_io_error
-                                     ? std::string()
-                                     : " at byte " + std::to_string(parsed.offset)));
+    throw std::invalid_argument(
+        path + ": cannot read a CTest JUnit file: " + parsed.description() +
+        (parsed.status == pugi::status_file_not_found || parsed.status == pugi::status_io_error
+             ? std::string()
+             : " at byte " + std::to_string(parsed.offset)));
   }
   const pugi::xml_node suite = document.child("testsuite");
   if (!suite) throw std::invalid_argument(path + ": no <testsuite> element at the top");
@@ -42,8 +40,8 @@ SuiteResults ReadCtestJunit(const std::string& path) {
   r.seconds = suite.attribute("time").as_double(0.0);
   for (const pugi::xml_node test : suite.children("testcase")) {
     ++r.tests;
-    const bool ok = std::string_view(test.attribute("status").value()) == "run" &&
-                    !test.child("failure");
+    const bool ok =
+        std::string_view(test.attribute("status").value()) == "run" && !test.child("failure");
     r.passed += ok ? 1 : 0;
     r.failed += ok ? 0 : 1;
   }

@@ -33,11 +33,10 @@ class Progress {
     ++done_;
     if (terminal_) {
       const int width = 24, filled = width * (done_ - 1) / phases_;
-      out_ << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
-           << done_ << "/" << phases_ << " " << phase << "\033[K" << std::flush;
+      out_ << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done_
+           << "/" << phases_ << " " << phase << "\033[K" << std::flush;
     } else {
-      out_ << "natgrad report: [" << done_ << "/" << phases_ << "] " << phase << "\n"
-           << std::flush;
+      out_ << "natgrad report: [" << done_ << "/" << phases_ << "] " << phase << "\n" << std::flush;
     }
   }
   void Finish() {
@@ -61,10 +60,14 @@ std::string SummaryJson(const ReportOptions& o, const std::vector<ReportSection>
   std::ostringstream out;
   JsonWriter json(out);
   json.BeginObject()
-      .Key("seed").Value(static_cast<long long>(o.seed))
-      .Key("quick").Value(o.quick)
-      .Key("plots").Value(plots)
-      .Key("sections").BeginObject();
+      .Key("seed")
+      .Value(static_cast<long long>(o.seed))
+      .Key("quick")
+      .Value(o.quick)
+      .Key("plots")
+      .Value(plots)
+      .Key("sections")
+      .BeginObject();
   for (const ReportSection& s : sections) {
     json.Key(s.id).BeginObject();
     for (const auto& [key, value] : s.headline) json.Key(key).Value(value);

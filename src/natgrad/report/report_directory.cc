@@ -47,8 +47,10 @@ void RequireReplaceable(const fs::path& target) {
   const fs::file_status status = fs::symlink_status(target, error);
   if (!fs::exists(status)) return;
   if (!fs::is_directory(status)) {
-    Fail(target, "exists and is not a directory; a report replaces only a directory that "
-                 "holds a natgrad report (marker " + std::string(kReportMarker) + ")");
+    Fail(target,
+         "exists and is not a directory; a report replaces only a directory that "
+         "holds a natgrad report (marker " +
+             std::string(kReportMarker) + ")");
   }
   // A report from before the marker existed has natgrad's summary.json beside its index.html.
   const bool earlier_report = fs::exists(target / "index.html") &&
@@ -72,8 +74,8 @@ StagedReportDirectory::StagedReportDirectory(const fs::path& target)
   }
   staging_ = pattern;
   cleanup_.emplace(staging_);
-  lock_fd_ = ::open((staging_ / kReportMarker).c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC,
-                    0644);
+  lock_fd_ =
+      ::open((staging_ / kReportMarker).c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0644);
   if (lock_fd_ < 0 || ::flock(lock_fd_, LOCK_EX) != 0) {
     const std::string reason = std::strerror(errno);
     std::error_code error;
@@ -95,8 +97,7 @@ void StagedReportDirectory::Commit() {
     return;  // the staging directory now holds the old report, which the destructor removes
   }
   if (errno == ENOENT) {  // no old report: the new one takes a free name
-    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_NOREPLACE) ==
-        0) {
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_NOREPLACE) == 0) {
       staging_.clear();
       return;
     }

@@ -10,7 +10,7 @@ namespace natgrad::report {
 struct ReportOptions {
   std::string out_dir = "report";
   std::uint64_t seed = 1;
-  bool quick = false;       // smaller runs for smoke tests (docs/report.md lists the sizes)
+  bool quick = false;  // smaller runs for smoke tests (docs/report.md lists the sizes)
   // CTest JUnit files (ctest --output-junit) of the suite's other and statistical tests, or empty.
   std::string tests_junit, statistical_junit;
 };

@@ -46,8 +46,7 @@ Episode EpisodeSampler::SampleFrom(const Eigen::VectorXd& x0, int horizon,
   episode.states.push_back(x0);
   for (int t = 0; t <= horizon; ++t) {
     const Eigen::VectorXd& x = episode.states.back();
-    Eigen::VectorXd u =
-        policy_.Action(x, StandardNormalVector(system_.action_dim(), engine));
+    Eigen::VectorXd u = policy_.Action(x, StandardNormalVector(system_.action_dim(), engine));
     episode.costs.push_back(system_.Cost(x, u));
     Eigen::VectorXd next = system_.A() * x + system_.B() * u + transition_noise_.Draw(engine);
     episode.actions.push_back(std::move(u));

@@ -9,7 +9,7 @@
 namespace natgrad {
 
 struct EpisodeScores {
-  Eigen::MatrixXd scores;           // column t: ∇log π(u_t|x_t), t = 0 … N
+  Eigen::MatrixXd scores;            // column t: ∇log π(u_t|x_t), t = 0 … N
   Eigen::VectorXd discounted_costs;  // γ^t c_t
   // φ(x_0), features of the start state for eNAC's start-state baseline: the quadratic
   // monomials and 1 of x_0 for LQ episodes (ScoreEpisode); empty where the sampler has none.

@@ -26,8 +26,8 @@ std::vector<Episode> Batch(const EpisodeSampler& sampler, const EpisodicLqProble
                            const UnbiasedCheckOptions& o, int batch) {
   std::vector<Episode> episodes;
   for (int e = 0; e < o.episodes_per_batch; ++e) {
-    RandomEngine engine = RandomStream(o.seed, static_cast<std::uint64_t>(batch) *
-                                                   o.episodes_per_batch + e);
+    RandomEngine engine =
+        RandomStream(o.seed, static_cast<std::uint64_t>(batch) * o.episodes_per_batch + e);
     episodes.push_back(sampler.Sample(p.horizon, engine));
   }
   return episodes;
@@ -35,8 +35,7 @@ std::vector<Episode> Batch(const EpisodeSampler& sampler, const EpisodicLqProble
 
 void RequireBatches(int batches) {
   if (batches < 2) {
-    throw std::invalid_argument("a mean check needs >= 2 batches, got " +
-                                std::to_string(batches));
+    throw std::invalid_argument("a mean check needs >= 2 batches, got " + std::to_string(batches));
   }
 }
 
@@ -70,8 +69,7 @@ MeanTestResult CheckMeanOfDependentBatches(const BatchEstimate& estimate_batch,
   const auto rank = static_cast<Eigen::Index>(dependence.independent.size());
   MeanTestResult result =
       rank > 0 ? HotellingT2Test(SelectColumns(estimates, dependence.independent),
-                                 SelectEntries(target, dependence.independent),
-                                 false_failure_rate)
+                                 SelectEntries(target, dependence.independent), false_failure_rate)
                : MeanTestResult{};
   if (!relations_hold) {
     result.rejected = true;
@@ -81,8 +79,8 @@ MeanTestResult CheckMeanOfDependentBatches(const BatchEstimate& estimate_batch,
   return result;
 }
 
-MeanTestResult CheckUnbiased(const EpisodicGradientEstimator& estimator,
-                             const EpisodicLqProblem& p, const UnbiasedCheckOptions& o) {
+MeanTestResult CheckUnbiased(const EpisodicGradientEstimator& estimator, const EpisodicLqProblem& p,
+                             const UnbiasedCheckOptions& o) {
   return CheckEstimateMean(
       estimator, p, reference::FiniteHorizonLqReference(p.system, p.policy, p.horizon).Gradient(),
       o);
@@ -94,17 +92,16 @@ MeanTestResult CheckEstimateMean(const EpisodicGradientEstimator& estimator,
   RequireOptions(o);
   const EpisodeSampler sampler(p.system, p.policy);
   MeanTestResult result = CheckMeanOfBatches(
-      [&](int b) { return estimator(Batch(sampler, p, o, b), p.policy, p.system.gamma()); },
-      target, o.batches, o.false_failure_rate);
+      [&](int b) { return estimator(Batch(sampler, p, o, b), p.policy, p.system.gamma()); }, target,
+      o.batches, o.false_failure_rate);
   result.seed = o.seed;
   return result;
 }
 
 MeanTestResult CheckFisherUnbiased(const EpisodicFisherEstimator& estimator,
                                    const EpisodicLqProblem& p, const UnbiasedCheckOptions& o) {
-  return CheckFisherMean(estimator, p,
-                         reference::FiniteHorizonLqReference(p.system, p.policy, p.horizon).Fisher(),
-                         o);
+  return CheckFisherMean(
+      estimator, p, reference::FiniteHorizonLqReference(p.system, p.policy, p.horizon).Fisher(), o);
 }
 
 MeanTestResult CheckSymmetricMeanOfBatches(const BatchMatrixEstimate& estimate_batch,
@@ -120,8 +117,8 @@ MeanTestResult CheckSymmetricMeanOfBatches(const BatchMatrixEstimate& estimate_b
       UpperTriangle(target_matrix), batches, false_failure_rate);
 }
 
-MeanTestResult CheckFisherMean(const EpisodicFisherEstimator& estimator,
-                               const EpisodicLqProblem& p, const Eigen::MatrixXd& target_matrix,
+MeanTestResult CheckFisherMean(const EpisodicFisherEstimator& estimator, const EpisodicLqProblem& p,
+                               const Eigen::MatrixXd& target_matrix,
                                const UnbiasedCheckOptions& o) {
   RequireOptions(o);
   const Eigen::Index d = p.policy.ParameterCount();

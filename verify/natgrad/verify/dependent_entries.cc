@@ -24,7 +24,8 @@ EntryDependence FindEntryDependence(const Eigen::MatrixXd& samples) {
   }
   std::sort(d.independent.begin(), d.independent.end());
   for (Eigen::Index k = 0; k < samples.cols(); ++k) {
-    if (!std::binary_search(d.independent.begin(), d.independent.end(), k)) d.dependent.push_back(k);
+    if (!std::binary_search(d.independent.begin(), d.independent.end(), k))
+      d.dependent.push_back(k);
   }
   const Eigen::MatrixXd basis = SelectColumns(centred, d.independent);
   d.coefficients.resize(static_cast<Eigen::Index>(d.dependent.size()), basis.cols());

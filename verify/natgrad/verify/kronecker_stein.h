@@ -13,8 +13,7 @@ inline Eigen::MatrixXd KroneckerStein(const Eigen::MatrixXd& F, const Eigen::Mat
   for (Eigen::Index a = 0; a < n; ++a) {
     for (Eigen::Index b = 0; b < n; ++b) M.block(a * n, b * n, n, n) -= F(a, b) * F;
   }
-  const Eigen::VectorXd x =
-      M.fullPivLu().solve(Eigen::Map<const Eigen::VectorXd>(C.data(), n * n));
+  const Eigen::VectorXd x = M.fullPivLu().solve(Eigen::Map<const Eigen::VectorXd>(C.data(), n * n));
   return Eigen::Map<const Eigen::MatrixXd>(x.data(), n, n);
 }
 

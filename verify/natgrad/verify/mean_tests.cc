@@ -15,16 +15,16 @@ namespace {
 
 void RequireRate(double alpha) {
   if (!(alpha > 0.0 && alpha < 1.0)) {
-    throw std::invalid_argument("false-failure rate must lie in (0, 1), got " + FormatNumber(alpha));
+    throw std::invalid_argument("false-failure rate must lie in (0, 1), got " +
+                                FormatNumber(alpha));
   }
 }
 
 void RequireSamples(const Eigen::MatrixXd& samples, const Eigen::VectorXd& reference) {
   if (samples.cols() != reference.size() || samples.rows() < 2 || !samples.allFinite()) {
-    throw std::invalid_argument("mean test: need >= 2 finite samples of dimension " +
-                                std::to_string(reference.size()) + ", got " +
-                                std::to_string(samples.rows()) + "x" +
-                                std::to_string(samples.cols()));
+    throw std::invalid_argument(
+        "mean test: need >= 2 finite samples of dimension " + std::to_string(reference.size()) +
+        ", got " + std::to_string(samples.rows()) + "x" + std::to_string(samples.cols()));
   }
 }
 
@@ -101,8 +101,8 @@ MeanTestResult ChiSquareMeanTest(const Eigen::MatrixXd& samples, const Eigen::Ve
   return r;
 }
 
-void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size,
-                     const std::string& context, const std::vector<std::string>& labels) {
+void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size, const std::string& context,
+                     const std::vector<std::string>& labels) {
   if (estimate.size() != size) {
     throw std::invalid_argument(context + ": the estimate has " + std::to_string(estimate.size()) +
                                 " entries, the target " + std::to_string(size));
@@ -117,8 +117,8 @@ void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size,
       } else {
         label = labels[static_cast<std::size_t>(k)];
       }
-      throw std::invalid_argument(context + ": entry " + label + " = " +
-                                  FormatNumber(estimate(k)) + " is not finite");
+      throw std::invalid_argument(context + ": entry " + label + " = " + FormatNumber(estimate(k)) +
+                                  " is not finite");
     }
   }
 }

@@ -19,11 +19,11 @@
 namespace natgrad::verify {
 
 struct MeanTestResult {
-  std::string test;             // "Hotelling T2" or "chi-square"
-  Eigen::Index n = 0;           // samples
-  Eigen::Index dimension = 0;   // d
-  double statistic = 0.0;       // T² or X²
-  double threshold = 0.0;       // the statistic's critical value at α
+  std::string test;            // "Hotelling T2" or "chi-square"
+  Eigen::Index n = 0;          // samples
+  Eigen::Index dimension = 0;  // d
+  double statistic = 0.0;      // T² or X²
+  double threshold = 0.0;      // the statistic's critical value at α
   double p_value = 1.0;
   double false_failure_rate = 0.0;  // α
   bool rejected = false;            // statistic > threshold, i.e. p < α
@@ -31,7 +31,7 @@ struct MeanTestResult {
   // Per component, the bias that alone would reach the threshold (≈ 50 % power):
   // √(threshold·Var_k/n).
   Eigen::VectorXd detectable_bias;
-  std::uint64_t seed = 0;       // filled in by the callers that draw the samples
+  std::uint64_t seed = 0;  // filled in by the callers that draw the samples
 
   // Everything above on a few lines, for failure messages.
   std::string Describe() const;
@@ -40,20 +40,21 @@ struct MeanTestResult {
 // Rows of `samples` are independent draws. @throws std::invalid_argument if n ≤ d, the sizes
 //   disagree, α ∉ (0, 1), or the sample covariance is singular (a component with zero
 //   variance: test it for equality instead).
-[[nodiscard]]
-MeanTestResult HotellingT2Test(const Eigen::MatrixXd& samples, const Eigen::VectorXd& reference,
-                               double false_failure_rate);
+[[nodiscard]] MeanTestResult HotellingT2Test(const Eigen::MatrixXd& samples,
+                                             const Eigen::VectorXd& reference,
+                                             double false_failure_rate);
 
 // @throws std::invalid_argument if the sizes disagree, α ∉ (0, 1) or Σ is not positive definite.
-[[nodiscard]]
-MeanTestResult ChiSquareMeanTest(const Eigen::MatrixXd& samples, const Eigen::VectorXd& reference,
-                                 const Eigen::MatrixXd& covariance, double false_failure_rate);
+[[nodiscard]] MeanTestResult ChiSquareMeanTest(const Eigen::MatrixXd& samples,
+                                               const Eigen::VectorXd& reference,
+                                               const Eigen::MatrixXd& covariance,
+                                               double false_failure_rate);
 
 // One estimate fit for a mean test: `size` finite entries.
 // @throws std::invalid_argument "<context>: the estimate has E entries, the target N" or
 //   "<context>: entry <label> = v is not finite" (labels empty: "[k]").
-void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size,
-                     const std::string& context, const std::vector<std::string>& labels);
+void RequireEstimate(const Eigen::VectorXd& estimate, Eigen::Index size, const std::string& context,
+                     const std::vector<std::string>& labels);
 
 }  // namespace natgrad::verify
 

@@ -37,8 +37,8 @@ Eigen::VectorXd IfRegular(const Solve& solve) {
   }
 }
 
-Problem::Sampler LqSampler(const LinearQuadraticSystem& system,
-                           const GaussianLinearPolicy& policy, int horizon) {
+Problem::Sampler LqSampler(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
+                           int horizon) {
   auto shared = std::make_shared<const GaussianLinearPolicy>(policy);
   const EpisodeSampler sampler(system, policy);
   const double gamma = system.gamma();
@@ -54,8 +54,7 @@ Problem::Sampler LqSampler(const LinearQuadraticSystem& system,
 }
 
 // The draws of MdpSampler::SampleEpisode, kept in both forms.
-Problem::Sampler MdpEpisodeSampler(const FiniteMdp& mdp, const GibbsPolicy& policy,
-                                   int horizon) {
+Problem::Sampler MdpEpisodeSampler(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {
   struct Model {
     FiniteMdp mdp;
     GibbsPolicy policy;
@@ -92,8 +91,8 @@ Problem::Sampler MdpEpisodeSampler(const FiniteMdp& mdp, const GibbsPolicy& poli
 
 }  // namespace
 
-Problem::Problem(std::string description, std::vector<std::string> labels,
-                 ProblemTargets targets, Sampler sampler)
+Problem::Problem(std::string description, std::vector<std::string> labels, ProblemTargets targets,
+                 Sampler sampler)
     : description_(std::move(description)),
       labels_(std::move(labels)),
       targets_(std::move(targets)),
@@ -103,7 +102,8 @@ Problem::Problem(std::string description, std::vector<std::string> labels,
   if (d < 1 || static_cast<Eigen::Index>(labels_.size()) != d ||
       !fits(targets_.natural_gradient.size()) || !fits(targets_.episodic_nac_limit.size()) ||
       !fits(targets_.truncation_bias.size()) ||
-      !(targets_.fisher.size() == 0 || (targets_.fisher.rows() == d && targets_.fisher.cols() == d))) {
+      !(targets_.fisher.size() == 0 ||
+        (targets_.fisher.rows() == d && targets_.fisher.cols() == d))) {
     throw std::invalid_argument(
         "Problem: the gradient (" + std::to_string(d) + " entries), the labels (" +
         std::to_string(labels_.size()) +
@@ -129,8 +129,7 @@ Problem Problem::DiscountedLq(const LinearQuadraticSystem& system,
                               const GaussianLinearPolicy& policy, int horizon) {
   const reference::DiscountedLqReference infinite(system, policy);
   const reference::FiniteHorizonLqReference finite(system, policy, horizon);
-  return Problem(Description("LQ system", horizon, true),
-                 ThetaLabels(policy),
+  return Problem(Description("LQ system", horizon, true), ThetaLabels(policy),
                  {.gradient = infinite.Gradient(),
                   .fisher = infinite.Fisher(),
                   .natural_gradient = IfRegular([&] { return infinite.NaturalGradient(); }),
@@ -154,15 +153,14 @@ Problem Problem::EpisodicMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, in
 Problem Problem::DiscountedMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {
   const reference::FiniteMdpReference infinite(mdp, policy);
   const reference::EpisodicMdpReference finite(mdp, policy, horizon);
-  return Problem(
-      Description("finite MDP", horizon, true),
-      IndexLabels("theta", policy.ParameterCount()),
-      {.gradient = infinite.Gradient(),
-       .fisher = infinite.Fisher(),
-       .natural_gradient = IfRegular([&] { return infinite.NaturalGradient(); }),
-       .episodic_nac_limit = IfRegular([&] { return finite.EpisodicNacLimit(); }),
-       .truncation_bias = finite.Gradient() - infinite.Gradient()},
-      MdpEpisodeSampler(mdp, policy, horizon));
+  return Problem(Description("finite MDP", horizon, true),
+                 IndexLabels("theta", policy.ParameterCount()),
+                 {.gradient = infinite.Gradient(),
+                  .fisher = infinite.Fisher(),
+                  .natural_gradient = IfRegular([&] { return infinite.NaturalGradient(); }),
+                  .episodic_nac_limit = IfRegular([&] { return finite.EpisodicNacLimit(); }),
+                  .truncation_bias = finite.Gradient() - infinite.Gradient()},
+                 MdpEpisodeSampler(mdp, policy, horizon));
 }
 
 EpisodeBatch Problem::Sample(std::uint64_t seed, std::uint64_t first_stream, int episodes) const {

@@ -53,9 +53,9 @@ struct EpisodeBatch {
 };
 
 struct ProblemTargets {
-  Eigen::VectorXd gradient;          // ∇J_N, or ∇J for the infinite-horizon families
-  Eigen::MatrixXd fisher;            // F_N, or F (eq. 18)
-  Eigen::VectorXd natural_gradient;  // fisher⁻¹·gradient (eq. 20)
+  Eigen::VectorXd gradient;            // ∇J_N, or ∇J for the infinite-horizon families
+  Eigen::MatrixXd fisher;              // F_N, or F (eq. 18)
+  Eigen::VectorXd natural_gradient;    // fisher⁻¹·gradient (eq. 20)
   Eigen::VectorXd episodic_nac_limit;  // Table 2's w as episodes → ∞, on these episodes
   // E[unbiased estimator of ∇J_N] − gradient: zero for the finite-horizon families,
   // ∇J_N − ∇J when episodes truncate an infinite horizon.

@@ -22,21 +22,20 @@ Eigen::MatrixXd RandomSpd(Eigen::Index n, RandomEngine& engine) {
 RandomLqProblem DrawRandomLqProblem(const RandomLqOptions& o, RandomEngine& engine) {
   if (o.state_dim < 1 || o.action_dim < 1 || !(o.gamma > 0.0 && o.gamma < 1.0) ||
       !(o.discounted_radius > 0.0 && o.discounted_radius < 1.0)) {
-    throw std::invalid_argument("RandomLqOptions: need n, m >= 1, gamma in (0, 1) and "
-                                "discounted_radius in (0, 1)");
+    throw std::invalid_argument(
+        "RandomLqOptions: need n, m >= 1, gamma in (0, 1) and "
+        "discounted_radius in (0, 1)");
   }
   const Eigen::Index n = o.state_dim, m = o.action_dim;
   const Eigen::MatrixXd B = RandomMatrix(n, m, engine);
   const Eigen::MatrixXd K = RandomMatrix(m, n, engine) / std::sqrt(static_cast<double>(n));
   // Draw the closed loop, scale it to the wanted radius, and set A = A_K − BK.
   Eigen::MatrixXd closed_loop = RandomMatrix(n, n, engine);
-  closed_loop *= o.discounted_radius /
-                 (std::sqrt(o.gamma) * SpectralRadius(closed_loop));
+  closed_loop *= o.discounted_radius / (std::sqrt(o.gamma) * SpectralRadius(closed_loop));
   const Eigen::VectorXd mu0 = StandardNormalVector(n, engine);
   const Eigen::VectorXd eta = StandardNormalVector(m, engine);
-  LinearQuadraticSystem system(closed_loop - B * K, B, RandomSpd(n, engine),
-                               RandomSpd(m, engine), RandomSpd(n, engine),
-                               0.1 * RandomSpd(n, engine), mu0, o.gamma);
+  LinearQuadraticSystem system(closed_loop - B * K, B, RandomSpd(n, engine), RandomSpd(m, engine),
+                               RandomSpd(n, engine), 0.1 * RandomSpd(n, engine), mu0, o.gamma);
   return {std::move(system), GaussianLinearPolicy(K, eta, o.sigma_min)};
 }
 

@@ -23,8 +23,10 @@ RandomMdp DrawRandomMdp(const RandomMdpOptions& o, RandomEngine& engine) {
     M.setFromTriplets(entries.begin(), entries.end());  // duplicates are summed
     P.push_back(M);
   }
-  Eigen::MatrixXd costs = Eigen::MatrixXd::NullaryExpr(o.states, o.actions, [&] { return uniform(engine); });
-  Eigen::VectorXd start = Eigen::VectorXd::NullaryExpr(o.states, [&] { return 0.1 + uniform(engine); });
+  Eigen::MatrixXd costs =
+      Eigen::MatrixXd::NullaryExpr(o.states, o.actions, [&] { return uniform(engine); });
+  Eigen::VectorXd start =
+      Eigen::VectorXd::NullaryExpr(o.states, [&] { return 0.1 + uniform(engine); });
   start /= start.sum();
   FiniteMdp mdp(std::move(P), costs, start, o.gamma);
   GibbsPolicy policy(o.states, o.actions,

@@ -28,8 +28,8 @@ RichardsonGradient RichardsonDifferentiate(const std::function<double(const Eige
       double factor = 4.0;
       for (int j = 1; j <= k; ++j, factor *= 4.0) {
         T[k].push_back(T[k][j - 1] + (T[k][j - 1] - T[k - 1][j - 1]) / (factor - 1.0));
-        const double error = std::max(std::abs(T[k][j] - T[k][j - 1]),
-                                      std::abs(T[k][j] - T[k - 1][j - 1]));
+        const double error =
+            std::max(std::abs(T[k][j] - T[k][j - 1]), std::abs(T[k][j] - T[k - 1][j - 1]));
         if (error < best_error) {
           best_error = error;
           best = T[k][j];

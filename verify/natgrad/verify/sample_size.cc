@@ -36,8 +36,9 @@ Eigen::Index PlanHotellingSampleSize(const Eigen::MatrixXd& pilot_covariance,
                                      const Eigen::VectorXd& bias, double alpha, double power) {
   const Eigen::LLT<Eigen::MatrixXd> llt(pilot_covariance);
   if (llt.info() != Eigen::Success || pilot_covariance.rows() != bias.size()) {
-    throw std::invalid_argument("sample-size planning needs a positive definite pilot covariance "
-                                "of the bias's size");
+    throw std::invalid_argument(
+        "sample-size planning needs a positive definite pilot covariance "
+        "of the bias's size");
   }
   const double per_sample = bias.dot(llt.solve(bias));  // δᵀΣ⁻¹δ
   if (!(per_sample > 0.0)) throw std::invalid_argument("sample-size planning needs a bias != 0");

@@ -13,9 +13,10 @@ std::uint64_t SeedFromEnvironment(std::uint64_t default_seed) {
   char* end = nullptr;
   errno = 0;
   const unsigned long long seed = std::strtoull(text, &end, 10);
-  if (*text == '\0' || *end != '\0' || errno == ERANGE || std::string(text).find('-') != std::string::npos) {
-    throw std::invalid_argument(std::string("NATGRAD_SEED: must be a whole number in [0, 2^64), got '") +
-                                text + "'");
+  if (*text == '\0' || *end != '\0' || errno == ERANGE ||
+      std::string(text).find('-') != std::string::npos) {
+    throw std::invalid_argument(
+        std::string("NATGRAD_SEED: must be a whole number in [0, 2^64), got '") + text + "'");
   }
   return seed;
 }

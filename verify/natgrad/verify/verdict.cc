@@ -70,7 +70,7 @@ double DetectableNoncentrality(Eigen::Index n, Eigen::Index d, double alpha, dou
 }
 
 struct Sample {
-  Eigen::MatrixXd estimates;   // one batch estimate a row
+  Eigen::MatrixXd estimates;  // one batch estimate a row
   Eigen::VectorXd mean;
   Eigen::MatrixXd centred;     // the estimates minus their mean
   Eigen::MatrixXd covariance;  // of one batch estimate
@@ -87,9 +87,9 @@ class Run {
     for (long long b = 0; b < batches; ++b) {
       const Eigen::VectorXd g =
           draw_(FirstStream(size_index, phase, b, streams_ * episodes), episodes);
-      RequireEstimate(g, target_.size(),
-                      "batch " + std::to_string(b) + " of " + std::to_string(episodes) + " episodes",
-                      labels_);
+      RequireEstimate(
+          g, target_.size(),
+          "batch " + std::to_string(b) + " of " + std::to_string(episodes) + " episodes", labels_);
       estimates.row(b) = g.transpose();
     }
     episodes_ += batches * episodes * streams_;
@@ -149,8 +149,8 @@ void VerdictOptions::Validate(Eigen::Index dimension) const {
     if (!(relative_tolerance > 0.0 && std::isfinite(relative_tolerance))) {
       fail("relative_tolerance: must be finite and > 0, got " + FormatNumber(relative_tolerance));
     }
-  } else if (absolute_tolerance.size() != dimension ||
-             !(absolute_tolerance.array() > 0.0).all() || !absolute_tolerance.allFinite()) {
+  } else if (absolute_tolerance.size() != dimension || !(absolute_tolerance.array() > 0.0).all() ||
+             !absolute_tolerance.allFinite()) {
     fail("absolute_tolerance: must have " + std::to_string(dimension) +
          " finite entries > 0 (one per component), got " + FormatMatrix(absolute_tolerance));
   }
@@ -173,27 +173,27 @@ namespace {
 // What the run is judged on, shared by every batch size.
 struct Plan {
   bool relative;
-  double tolerance;                // δ·‖target‖ (relative)
-  Eigen::VectorXd per_component;   // δ_k (absolute)
+  double tolerance;               // δ·‖target‖ (relative)
+  Eigen::VectorXd per_component;  // δ_k (absolute)
   double alpha, beta;
-  long long budget;                // episodes per batch size
-  long long pilot;                 // pilot batches
+  long long budget;  // episodes per batch size
+  long long pilot;   // pilot batches
   int streams;
 };
 
 // The planning factor max(c_plan, 1.3·λ*) for r tested entries (see kDetectionSlack).
 double NeededNoncentrality(const Plan& plan, Eigen::Index r) {
   const double rr = static_cast<double>(r);
-  const double plan_factor = std::pow(
-      std::sqrt(ChiSquareQuantile(rr, 1.0 - plan.beta)) +
-          std::sqrt(ChiSquareQuantile(plan.relative ? rr : 1.0,
-                                      plan.relative ? kPlanningCoverage
-                                                    : 1.0 - (1.0 - kPlanningCoverage) / rr)),
-      2);
+  const double plan_factor =
+      std::pow(std::sqrt(ChiSquareQuantile(rr, 1.0 - plan.beta)) +
+                   std::sqrt(ChiSquareQuantile(
+                       plan.relative ? rr : 1.0,
+                       plan.relative ? kPlanningCoverage : 1.0 - (1.0 - kPlanningCoverage) / rr)),
+               2);
   // The test's own λ_max, the largest of r noisy eigenvalues, runs above the pilot's bound
   // now and then: the detection requirement is planned with 30 % to spare.
-  return std::max(plan_factor, kDetectionSlack * DetectableNoncentrality(10 * (r + 2), r,
-                                                                         plan.alpha, 1.0 - plan.beta));
+  return std::max(plan_factor, kDetectionSlack * DetectableNoncentrality(
+                                                     10 * (r + 2), r, plan.alpha, 1.0 - plan.beta));
 }
 
 // The norm ‖L‖₂ of the map from the tested entries' bias to the whole bias: dependent entry j
@@ -228,8 +228,7 @@ SizeVerdict TestSize(Run& run, std::size_t size_index, int M, const Eigen::Vecto
   v.episodes_per_batch = M;
   v.false_failure_rate = plan.alpha;
   const Eigen::Index d = target.size();
-  const long long available =
-      plan.budget / (static_cast<long long>(plan.streams) * M) - plan.pilot;
+  const long long available = plan.budget / (static_cast<long long>(plan.streams) * M) - plan.pilot;
   if (available < d + 2) {
     v.planned_batches = -1;  // the budget does not even allow a test at this size
     return v;
@@ -245,8 +244,9 @@ SizeVerdict TestSize(Run& run, std::size_t size_index, int M, const Eigen::Vecto
         "for an estimate with dependent entries");
   }
   if (r == 0) {
-    throw std::invalid_argument("every entry is the same in all batches: compare the estimate "
-                                "with the target directly");
+    throw std::invalid_argument(
+        "every entry is the same in all batches: compare the estimate "
+        "with the target directly");
   }
   std::vector<std::string> tested_labels;
   for (const Eigen::Index k : tested) tested_labels.push_back(labels[static_cast<std::size_t>(k)]);
@@ -258,13 +258,12 @@ SizeVerdict TestSize(Run& run, std::size_t size_index, int M, const Eigen::Vecto
   const Eigen::MatrixXd pilot_centred = SelectColumns(p.centred, tested);
   double spread = 0.0;  // the variance bound over the squared tolerance, worst direction
   if (plan.relative) {
-    const Eigenpair leading =
-        LeadingEigenpair(p.covariance(tested, tested), tested_labels);
+    const Eigenpair leading = LeadingEigenpair(p.covariance(tested, tested), tested_labels);
     spread = UpperVariance(pilot_centred * leading.vector) / (tolerance * tolerance);
   } else {
     for (Eigen::Index k = 0; k < r; ++k) {
-      spread = std::max(spread, UpperVariance(pilot_centred.col(k)) /
-                                    (per_component(k) * per_component(k)));
+      spread = std::max(
+          spread, UpperVariance(pilot_centred.col(k)) / (per_component(k) * per_component(k)));
     }
   }
   v.planned_batches = std::max<long long>(
@@ -302,15 +301,14 @@ SizeVerdict TestSize(Run& run, std::size_t size_index, int M, const Eigen::Vecto
   // in component k alone: the detectable bias, relative to the tolerance, from those bounds.
   const double detectable =
       DetectableNoncentrality(static_cast<Eigen::Index>(v.batches), r, plan.alpha, 1.0 - plan.beta);
-  v.detectable_bias =
-      plan.relative ? std::sqrt(detectable * lambda_max / n) / tolerance
-                    : (detectable * S.diagonal().array() / n)
-                          .sqrt()
-                          .cwiseQuotient(per_component.array())
-                          .maxCoeff();
-  v.verdict = v.p_value < plan.alpha                               ? Verdict::kFail
+  v.detectable_bias = plan.relative ? std::sqrt(detectable * lambda_max / n) / tolerance
+                                    : (detectable * S.diagonal().array() / n)
+                                          .sqrt()
+                                          .cwiseQuotient(per_component.array())
+                                          .maxCoeff();
+  v.verdict = v.p_value < plan.alpha                            ? Verdict::kFail
               : v.bias_bound <= 1.0 && v.detectable_bias <= 1.0 ? Verdict::kPass
-                                                                 : Verdict::kInconclusive;
+                                                                : Verdict::kInconclusive;
   return v;
 }
 
@@ -328,8 +326,8 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
   }
   if (labels.empty()) labels = IndexLabels("", d);
   if (static_cast<Eigen::Index>(labels.size()) != d) {
-    throw std::invalid_argument("labels: need one per component (" + std::to_string(d) +
-                                "), got " + std::to_string(labels.size()));
+    throw std::invalid_argument("labels: need one per component (" + std::to_string(d) + "), got " +
+                                std::to_string(labels.size()));
   }
   const bool relative = o.absolute_tolerance.size() == 0;
   const Plan plan{
@@ -342,8 +340,9 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
       .pilot = std::max<long long>(o.pilot_batches, d + 2),
       .streams = streams};
   if (relative && !(plan.tolerance > 0.0)) {
-    throw std::invalid_argument("relative_tolerance needs a target != 0; give "
-                                "absolute_tolerance for a zero target");
+    throw std::invalid_argument(
+        "relative_tolerance needs a target != 0; give "
+        "absolute_tolerance for a zero target");
   }
 
   VerdictReport report;
@@ -360,11 +359,11 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
 
   // Fail if any size fails; pass if all pass; otherwise inconclusive.
   char text[400];
-  const auto failing = std::find_if(report.sizes.begin(), report.sizes.end(),
-                                    [](const SizeVerdict& v) { return v.verdict == Verdict::kFail; });
-  const auto open = std::find_if(report.sizes.begin(), report.sizes.end(), [](const SizeVerdict& v) {
-    return v.verdict != Verdict::kPass;
-  });
+  const auto failing =
+      std::find_if(report.sizes.begin(), report.sizes.end(),
+                   [](const SizeVerdict& v) { return v.verdict == Verdict::kFail; });
+  const auto open = std::find_if(report.sizes.begin(), report.sizes.end(),
+                                 [](const SizeVerdict& v) { return v.verdict != Verdict::kPass; });
   const double beta = plan.beta;
   if (failing != report.sizes.end() && !failing->broken_relation.empty()) {
     report.verdict = Verdict::kFail;
@@ -388,7 +387,8 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
                   100.0 * std::max_element(report.sizes.begin(), report.sizes.end(),
                                            [](const SizeVerdict& a, const SizeVerdict& b) {
                                              return a.bias_bound < b.bias_bound;
-                                           })->bias_bound);
+                                           })
+                              ->bias_bound);
   } else if (open->planned_batches < 0) {
     report.verdict = Verdict::kInconclusive;
     std::snprintf(text, sizeof text,
@@ -397,15 +397,15 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
                   o.max_episodes, open->episodes_per_batch, static_cast<long long>(d + 2));
   } else {
     report.verdict = Verdict::kInconclusive;
-    std::snprintf(text, sizeof text,
-                  "at %d episodes per batch the data allow a bias up to %.0f %% of the tolerance "
-                  "and detect (at power 1 − β) only biases of %.0f %% of it or more (not rejected, p = "
-                  "%.3g): %lld batches (%lld "
-                  "episodes) would be needed, the budget allowed %lld",
-                  open->episodes_per_batch, 100.0 * open->bias_bound,
-                  100.0 * open->detectable_bias, open->p_value,
-                  open->planned_batches, open->planned_batches * open->episodes_per_batch,
-                  open->batches);
+    std::snprintf(
+        text, sizeof text,
+        "at %d episodes per batch the data allow a bias up to %.0f %% of the tolerance "
+        "and detect (at power 1 − β) only biases of %.0f %% of it or more (not rejected, p = "
+        "%.3g): %lld batches (%lld "
+        "episodes) would be needed, the budget allowed %lld",
+        open->episodes_per_batch, 100.0 * open->bias_bound, 100.0 * open->detectable_bias,
+        open->p_value, open->planned_batches, open->planned_batches * open->episodes_per_batch,
+        open->batches);
   }
   report.reason = text;
   return report;
@@ -474,8 +474,8 @@ std::string VerdictReport::Describe() const {
     }
     out << "\n";
   }
-  out << "replay: VerdictOptions::seed = " << seed
-      << " (NATGRAD_SEED=" << seed << " where the seed comes from SeedFromEnvironment)";
+  out << "replay: VerdictOptions::seed = " << seed << " (NATGRAD_SEED=" << seed
+      << " where the seed comes from SeedFromEnvironment)";
   return out.str();
 }
 

@@ -36,8 +36,8 @@ struct VerdictOptions {
   // one entry per component, |bias_k| ≤ absolute_tolerance_k.
   double relative_tolerance = 0.05;
   Eigen::VectorXd absolute_tolerance;
-  double false_failure_rate = 1e-4;  // α: P(fail) for an unbiased estimator
-  double false_pass_rate = 0.05;     // β: P(pass) for a bias beyond δ
+  double false_failure_rate = 1e-4;        // α: P(fail) for an unbiased estimator
+  double false_pass_rate = 0.05;           // β: P(pass) for a bias beyond δ
   std::vector<int> batch_sizes = {2, 20};  // episodes per batch, each tested on its own
   int pilot_batches = 200;                 // per batch size (at least dimension + 2 are used)
   long long max_episodes = 4'000'000;      // the budget, over all sizes, pilots included
@@ -51,14 +51,14 @@ struct VerdictOptions {
 struct SizeVerdict {
   int episodes_per_batch = 0;
   Verdict verdict = Verdict::kInconclusive;
-  long long batches = 0;         // tested (after the pilot)
-  long long planned_batches = 0; // what δ needs at this size, from the pilot; −1: untested
-  double p_value = 1.0;          // of T² against "bias = 0"; 0 if a relation is broken
+  long long batches = 0;          // tested (after the pilot)
+  long long planned_batches = 0;  // what δ needs at this size, from the pilot; −1: untested
+  double p_value = 1.0;           // of T² against "bias = 0"; 0 if a relation is broken
   // An entry that is an exact affine function of others in every batch (found from the pilot;
   // the others are tested by T²) whose target breaks that relation: the size fails.
   std::string broken_relation;
-  double false_failure_rate = 0; // α of this size
-  Eigen::VectorXd mean;          // of the batch estimates
+  double false_failure_rate = 0;  // α of this size
+  Eigen::VectorXd mean;           // of the batch estimates
   // (mean_k − target_k) / standard error_k; NaN for an entry fixed by the others (tested as a
   // relation, see broken_relation).
   Eigen::VectorXd z_scores;
@@ -74,13 +74,13 @@ struct SizeVerdict {
 
 struct VerdictReport {
   Verdict verdict = Verdict::kInconclusive;
-  std::string reason;                 // one sentence: why this verdict
-  std::string statistic;              // what was tested against the target
-  std::vector<std::string> labels;    // the components' names, in order
+  std::string reason;               // one sentence: why this verdict
+  std::string statistic;            // what was tested against the target
+  std::vector<std::string> labels;  // the components' names, in order
   Eigen::VectorXd target;
-  double tolerance = 0.0;             // δ·‖target‖ (relative), or 0 with absolute tolerances
+  double tolerance = 0.0;  // δ·‖target‖ (relative), or 0 with absolute tolerances
   std::vector<SizeVerdict> sizes;
-  long long episodes = 0;             // drawn in all, pilots included
+  long long episodes = 0;  // drawn in all, pilots included
   std::uint64_t seed = 0;
 
   [[nodiscard]] bool passed() const { return verdict == Verdict::kPass; }

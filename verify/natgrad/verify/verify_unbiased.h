@@ -34,14 +34,13 @@ using MatrixEstimator = std::function<Eigen::MatrixXd(const EpisodeBatch&)>;
 // that the truncation's exact shift of an unbiased ∇J_N estimator stays within 1 % of the
 // tolerance (a larger shift would be a bias the test could see: false failures).
 // @throws std::invalid_argument as VerifyMean, or for a horizon too short, naming the shift.
-[[nodiscard]] VerdictReport VerifyUnbiased(const BatchEstimator& estimator,
-                                           const Problem& problem, const VerdictOptions& options);
+[[nodiscard]] VerdictReport VerifyUnbiased(const BatchEstimator& estimator, const Problem& problem,
+                                           const VerdictOptions& options);
 
 // The verdict on E[estimate] = target, any exact vector of the problem's parameter count.
 // @throws std::invalid_argument as VerifyMean.
 [[nodiscard]] VerdictReport VerifyExpectation(const BatchEstimator& estimator,
-                                              const Problem& problem,
-                                              const Eigen::VectorXd& target,
+                                              const Problem& problem, const Eigen::VectorXd& target,
                                               const VerdictOptions& options);
 
 // VerifyLimit's verdict on lim E[estimate of n episodes] = limit, n over options.batch_sizes

@@ -18,9 +18,8 @@ inline LinearQuadraticSystem DoubleIntegratorSystem(double gamma = 0.9) {
   Eigen::Matrix2d A;
   A << 1, 0.1, 0, 1;
   const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
-  return LinearQuadraticSystem(A, Eigen::Vector2d(0, 0.1), I,
-                               Eigen::MatrixXd::Constant(1, 1, 0.1), 0.001 * I, 0.01 * I,
-                               Eigen::Vector2d(1, 0), gamma);
+  return LinearQuadraticSystem(A, Eigen::Vector2d(0, 0.1), I, Eigen::MatrixXd::Constant(1, 1, 0.1),
+                               0.001 * I, 0.01 * I, Eigen::Vector2d(1, 0), gamma);
 }
 
 inline GaussianLinearPolicy DoubleIntegratorPolicy() {
@@ -34,9 +33,9 @@ inline verify::Problem DoubleIntegrator() {
 
 // REINFORCE by hand with the leave-one-out mean return as baseline, the three bugs as switches.
 struct HandReinforce {
-  bool discount = true;          // bug 1 when false: the return Σ_t c_t
-  bool same_sample_mean = false; // bug 2: the batch's mean return, own episode included
-  bool score_to_last = true;     // bug 3 when false: the score summed only to t = N − 1
+  bool discount = true;           // bug 1 when false: the return Σ_t c_t
+  bool same_sample_mean = false;  // bug 2: the batch's mean return, own episode included
+  bool score_to_last = true;      // bug 3 when false: the score summed only to t = N − 1
   Eigen::VectorXd operator()(const verify::EpisodeBatch& batch) const {
     const std::vector<Episode>& episodes = batch.episodes;
     const GaussianLinearPolicy& policy = *batch.policy;
@@ -49,7 +48,8 @@ struct HandReinforce {
       psi[e] = Eigen::VectorXd::Zero(policy.ParameterCount());
       double R = 0.0, weight = 1.0;
       for (std::size_t t = 0; t < T; ++t, weight *= discount ? batch.gamma : 1.0) {
-        if (score_to_last || t + 1 < T) psi[e] += policy.Score(episode.states[t], episode.actions[t]);
+        if (score_to_last || t + 1 < T)
+          psi[e] += policy.Score(episode.states[t], episode.actions[t]);
         R += weight * episode.costs[t];
       }
       returns(static_cast<Eigen::Index>(e)) = R;

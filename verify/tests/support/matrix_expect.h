@@ -26,7 +26,8 @@ inline ::testing::AssertionResult MatricesNear(const Eigen::MatrixXd& actual,
   if (error <= relative_tolerance) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure()
          << "relative error " << error << " > " << relative_tolerance << "\nactual:\n"
-         << actual << "\nexpected:\n" << expected;
+         << actual << "\nexpected:\n"
+         << expected;
 }
 
 #define EXPECT_MATRICES_NEAR(actual, expected, tolerance) \
