@@ -34,6 +34,7 @@ if(Ceres_FOUND AND mujoco_FOUND)
   add_subdirectory(src/natgrad/arm)  # the arm component
 endif()
 if(NATGRAD_BUILD_APPLICATIONS)
+  add_subdirectory(src/natgrad/experiments)
   add_subdirectory(src/natgrad/report)
   add_subdirectory(src/cli)
 endif()

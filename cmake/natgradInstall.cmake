@@ -1,7 +1,8 @@
 # Installs natgrad's libraries, headers and an exported CMake package (natgradConfig.cmake)
 # with optional components: the library's layers and the harness (natgradTargets), dmp and
 # verify_reaching (natgradDmpTargets: need Ceres), arm (natgradArmTargets: needs MuJoCo). The
-# report is an application of the library and is not installed; the natgrad program is.
+# experiments and the report are applications of the library and are not installed; the
+# natgrad program is.
 include(CMakePackageConfigHelpers)
 set(NATGRAD_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/natgrad")
 
@@ -17,7 +18,7 @@ natgrad_install_targets(natgradTargets natgrad_math natgrad_model natgrad_rollou
   natgrad_reference natgrad_estimators natgrad_learners natgrad_io natgrad_core natgrad_verify
   natgrad_warnings)
 set(NATGRAD_HEADER_EXCLUDES REGEX "io/json_reader\\.h$" EXCLUDE  # the readers' simdjson helpers
-                            REGEX "/report($|/)" EXCLUDE)
+                            REGEX "/(report|experiments)($|/)" EXCLUDE)
 if(TARGET natgrad_dmp)
   natgrad_install_targets(natgradDmpTargets natgrad_dmp natgrad_verify_reaching)
 else()

@@ -18,7 +18,8 @@ layers=(
   "dmp|src/natgrad/dmp|math model rollout estimators reference"
   "arm|src/natgrad/arm|math model rollout estimators reference dmp"
   "verify|verify/natgrad/verify|math model rollout estimators reference dmp"
-  "report|src/natgrad/report|math model rollout estimators reference learners io dmp arm"
+  "experiments|src/natgrad/experiments|math model rollout estimators reference learners io dmp arm"
+  "report|src/natgrad/report|math model rollout estimators reference learners io dmp arm experiments"
 )
 
 violations=0

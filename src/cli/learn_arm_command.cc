@@ -8,7 +8,7 @@
 
 #include "arguments.h"
 #include "atomic_file.h"
-#include "natgrad/arm/arm_reaching.h"
+#include "natgrad/experiments/arm_reaching.h"
 #include "natgrad/io/json_writer.h"
 #include "natgrad/math/angles.h"
 

@@ -6,8 +6,9 @@
 
 #include "arguments.h"
 #include "atomic_file.h"
+#include "natgrad/experiments/cart_pole_experiment.h"
 #include "natgrad/io/json_writer.h"
-#include "natgrad/learners/cart_pole_experiment.h"
+#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad::cli {
 
@@ -155,7 +156,12 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
   CartPoleExperimentOptions options;
   const auto method = arguments.Text("--method");
   if (!method) throw std::invalid_argument("--method: required (see --help)");
-  options.method = ParseCartPoleMethod(*method);
+  const std::optional<CartPoleMethod> found = FindCartPoleMethod(*method);
+  if (!found) {
+    throw std::invalid_argument("--method: must be one of " + CartPoleMethodNames() + "; got '" +
+                                *method + "'");
+  }
+  options.method = *found;
   if (const auto seed = arguments.Seed()) options.seed = *seed;
   if (const auto policies = arguments.Integer("--policies")) {
     if (*policies < 1 || *policies > 100000) {
@@ -178,7 +184,13 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
     }
     options.minutes = *minutes;
   }
-  if (const auto noise = arguments.Number("--noise-scale")) options.noise_scale = *noise;
+  if (const auto noise = arguments.Number("--noise-scale")) {
+    if (!(*noise >= 0.0 && *noise <= CartPoleExperimentOptions::kMaxNoiseScale)) {
+      throw std::invalid_argument("--noise-scale: must lie in [0, 1e+06], got " +
+                                  FormatNumber(*noise));
+    }
+    options.noise_scale = *noise;
+  }
   if (arguments.Has("--paired")) {
     if (options.method != CartPoleMethod::kNac) {
       throw std::invalid_argument(

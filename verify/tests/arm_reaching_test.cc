@@ -1,5 +1,5 @@
 // Experiment 4.2 on the MuJoCo arm: IK goals, learning, and execution of the learned movement.
-#include "natgrad/arm/arm_reaching.h"
+#include "natgrad/experiments/arm_reaching.h"
 
 #include <stdexcept>
 

@@ -5,12 +5,13 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "natgrad/learners/cart_pole_experiment.h"
+#include "natgrad/experiments/cart_pole_experiment.h"
 #include "natgrad/learners/true_gradient_learner.h"
 #include "natgrad/math/stein_equation.h"
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/riccati_equation.h"
+#include "support/refusal.h"
 
 namespace natgrad {
 namespace {
@@ -98,11 +99,29 @@ TEST(CartPoleExperiment, SummaryCountsPoliciesThatNeverArriveAsInfinitelySlow) {
   EXPECT_THROW(Summarise({}, 100.0), std::invalid_argument);
 }
 
-TEST(CartPoleExperiment, MethodNamesRoundTripAndBadNamesAreRefused) {
+TEST(CartPoleExperiment, MethodNamesRoundTripAndBadNamesAreNone) {
   for (const char* name : {"nac", "vanilla", "natural", "enac", "reinforce", "gpomdp"}) {
-    EXPECT_EQ(CartPoleMethodName(ParseCartPoleMethod(name)), name);
+    EXPECT_EQ(CartPoleMethodName(FindCartPoleMethod(name).value()), name);
   }
-  EXPECT_THROW(ParseCartPoleMethod("sarsa"), std::invalid_argument);
+  EXPECT_FALSE(FindCartPoleMethod("sarsa").has_value());
+  EXPECT_EQ(CartPoleMethodNames(), "nac, vanilla, natural, enac, reinforce, gpomdp");
+}
+
+TEST(CartPoleExperiment, OptionsNameTheFieldTheyBreakAndKeepNestedOptionsTheirOwn) {
+  const auto refusal = [](auto edit) {
+    CartPoleExperimentOptions o;
+    edit(o);
+    return testing::RefusalOf([&] { o.Validate(); });
+  };
+  EXPECT_EQ(refusal([](auto&) {}), "");
+  EXPECT_EQ(refusal([](auto& o) { o.noise_scale = -1.0; }),
+            "noise_scale: must lie in [0, 1e+06], got -1");
+  EXPECT_EQ(refusal([](auto& o) { o.minutes = 0.0; }), "minutes: must be finite and > 0, got 0");
+  EXPECT_EQ(refusal([](auto& o) { o.nac.max_transitions = 10; }),
+            "nac.max_transitions: set by the experiment from minutes; leave its default");
+  EXPECT_EQ(refusal([](auto& o) { o.episodic.step.size = 2.0; }),
+            "episodic.step: set by the experiment from nac.step (eNAC) or likelihood_ratio_step "
+            "(REINFORCE, GPOMDP); leave its default");
 }
 
 }  // namespace

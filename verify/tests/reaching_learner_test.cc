@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include "natgrad/experiments/reaching_experiment.h"
 #include "support/refusal.h"
 
 namespace natgrad {

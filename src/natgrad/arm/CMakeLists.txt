@@ -3,7 +3,7 @@
 file(READ humanoid_arm.xml NATGRAD_ARM_MJCF)
 configure_file(humanoid_arm_model.cc.in "${CMAKE_CURRENT_BINARY_DIR}/humanoid_arm_model.cc" @ONLY)
 natgrad_library(arm ROOT "${PROJECT_SOURCE_DIR}/src"
-  SOURCES humanoid_arm.cc inverse_kinematics.cc arm_reaching.cc
+  SOURCES humanoid_arm.cc inverse_kinematics.cc
           "${CMAKE_CURRENT_BINARY_DIR}/humanoid_arm_model.cc"
   PUBLIC natgrad::dmp
   PRIVATE mujoco::mujoco Ceres::ceres)

@@ -9,8 +9,6 @@
 #include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/math/matrix_checks.h"
-#include "natgrad/math/quantiles.h"
-#include "natgrad/reference/open_loop_lq_reference.h"
 
 namespace natgrad {
 namespace {
@@ -82,50 +80,6 @@ ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod 
     if (!std::isfinite(cost)) break;
   }
   return result;
-}
-
-int TrialsToReach(const ReachingRun& run, double level) {
-  for (const ReachingTracePoint& p : run.trace) {
-    if (p.cost <= level) return p.trials;
-  }
-  return -1;
-}
-
-namespace {
-
-std::optional<int> MedianTrials(const std::vector<ReachingRun>& runs, double level) {
-  std::vector<double> trials;  // a run that never gets there: +∞
-  for (const ReachingRun& run : runs) {
-    const int t = TrialsToReach(run, level);
-    trials.push_back(t < 0 ? std::numeric_limits<double>::infinity() : t);
-  }
-  const double median = Quantile(trials, 0.5, QuantileRule::kLower);
-  if (!std::isfinite(median)) return std::nullopt;
-  return static_cast<int>(median);
-}
-
-}  // namespace
-
-ReachingExperiment RunReachingExperiment(const std::vector<ReachingTask>& dofs,
-                                         ReachingMethod method,
-                                         const ReachingLearningOptions& options, std::uint64_t seed,
-                                         int runs) {
-  RequireOptions(dofs, method, options);
-  if (runs < 1) {
-    throw std::invalid_argument("a reaching experiment needs >= 1 run, got " +
-                                std::to_string(runs));
-  }
-  ReachingExperiment e{std::vector<ReachingRun>(runs), 0.0, 0.0, std::nullopt, std::nullopt};
-  for (const ReachingTask& task : dofs) {
-    e.initial_cost += task.Cost(Eigen::VectorXd::Zero(task.primitive().weight_count()));
-    e.optimal_cost += task.Cost(reference::OpenLoopLqReference(task.LqProblem()).Minimiser());
-  }
-#pragma omp parallel for schedule(dynamic)
-  for (int r = 0; r < runs; ++r) e.runs[r] = LearnReaching(dofs, method, options, seed, r);
-  const double gap = e.initial_cost - e.optimal_cost;
-  e.median_trials_to_low_cost = MedianTrials(e.runs, e.optimal_cost + 0.1 * gap);
-  e.median_trials_to_converged = MedianTrials(e.runs, e.optimal_cost + 0.01 * gap);
-  return e;
 }
 
 }  // namespace natgrad

@@ -31,6 +31,8 @@ struct StepRule {
   double size = 0.5;               // α or ε
   double max_eta_step = 1.0;       // bound on each |Δη_i|
   double max_fisher_length = 0.0;  // bound on √(ΔθᵀFΔθ); 0 for none
+
+  bool operator==(const StepRule&) const = default;
 };
 
 // Δθ for direction d. @throws std::invalid_argument if sizes differ, the size is not > 0, or a

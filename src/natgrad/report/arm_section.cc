@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "natgrad/arm/arm_reaching.h"
+#include "natgrad/experiments/arm_reaching.h"
 
 namespace natgrad::report {
 namespace {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "natgrad/learners/cart_pole_experiment.h"
+#include "natgrad/experiments/cart_pole_experiment.h"
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/reference/riccati_equation.h"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "natgrad/learners/cart_pole_experiment.h"
+#include "natgrad/experiments/cart_pole_experiment.h"
 #include "natgrad/learners/nac_diagnostics.h"
 #include "natgrad/math/angles.h"
 #include "natgrad/model/cart_pole.h"

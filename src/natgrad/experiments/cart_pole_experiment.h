@@ -4,8 +4,8 @@
 // then improved by one method, and the summary says how fast they get within 1 % of
 // J* = J(K*, σ_min). Runs are independent and parallel (OpenMP); policy i draws from
 // RandomStream(seed, i) alone, so the result does not depend on the number of threads.
-#ifndef NATGRAD_LEARNERS_CART_POLE_EXPERIMENT_H_
-#define NATGRAD_LEARNERS_CART_POLE_EXPERIMENT_H_
+#ifndef NATGRAD_EXPERIMENTS_CART_POLE_EXPERIMENT_H_
+#define NATGRAD_EXPERIMENTS_CART_POLE_EXPERIMENT_H_
 
 #include <cstdint>
 #include <optional>
@@ -20,9 +20,10 @@ namespace natgrad {
 
 enum class CartPoleMethod { kNac, kVanilla, kNatural, kEnac, kReinforce, kGpomdp };
 
-// "nac", "vanilla", … @throws std::invalid_argument naming the accepted names.
-CartPoleMethod ParseCartPoleMethod(const std::string& name);
+// The method named "nac", "vanilla", …, if one is; the names, comma-separated.
+std::optional<CartPoleMethod> FindCartPoleMethod(const std::string& name);
 std::string CartPoleMethodName(CartPoleMethod method);
+std::string CartPoleMethodNames();
 
 struct CartPoleExperimentOptions {
   CartPoleMethod method = CartPoleMethod::kNac;
@@ -46,6 +47,18 @@ struct CartPoleExperimentOptions {
   StepRule likelihood_ratio_step{StepRule::Kind::kFixed, 1.0, 1.0, 2.0};
   bool paired_baselines = false;     // kNac: also run the true gradients at NAC's update times
   double paired_vanilla_step = 1.0;  // the vanilla grid's best α at γ = 0.99 (docs/learners.md)
+
+  // Far above any useful noise, and far below the scale at which the costs overflow (at
+  // 1e308 every policy's J is infinite).
+  static constexpr double kMaxNoiseScale = 1e6;
+
+  // @throws std::invalid_argument naming the field and the rule it breaks: γ ∉ (0, 1),
+  //   noise_scale ∉ [0, kMaxNoiseScale], policies < 1, minutes not > 0, update_interval < 1,
+  //   or a nested option the experiment sets itself (nac.max_transitions and
+  //   nac.seconds_per_transition, episodic.updates, episodic.seconds_per_step and
+  //   episodic.step: from `minutes`, the cart-pole's 60 Hz and nac.step or
+  //   likelihood_ratio_step) changed from its default.
+  void Validate() const;
 };
 
 // How fast a set of traces gets within 1 % of J*: the share by 10 simulated minutes, and the
@@ -81,9 +94,9 @@ std::vector<GaussianLinearPolicy> DrawPaperInitialPolicies(const LinearQuadratic
 // The first simulated minute at which J ≤ target, if any.
 std::optional<double> MinutesToReach(const Trace& trace, double target);
 
-// @throws std::invalid_argument for options out of range.
+// @throws std::invalid_argument as CartPoleExperimentOptions::Validate.
 CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& options);
 
 }  // namespace natgrad
 
-#endif  // NATGRAD_LEARNERS_CART_POLE_EXPERIMENT_H_
+#endif  // NATGRAD_EXPERIMENTS_CART_POLE_EXPERIMENT_H_

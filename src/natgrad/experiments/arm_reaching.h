@@ -4,8 +4,8 @@
 // or episodic REINFORCE learns all DOFs from w = 0 over R runs; run 0's learned movement is
 // executed on the MuJoCo arm. A DOF whose goal equals its start (|g − y_0| < 1e-9 rad) has nothing
 // to learn and holds.
-#ifndef NATGRAD_ARM_ARM_REACHING_H_
-#define NATGRAD_ARM_ARM_REACHING_H_
+#ifndef NATGRAD_EXPERIMENTS_ARM_REACHING_H_
+#define NATGRAD_EXPERIMENTS_ARM_REACHING_H_
 
 #include <cstdint>
 #include <vector>
@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 
 #include "natgrad/arm/humanoid_arm.h"
-#include "natgrad/dmp/reaching_learner.h"
+#include "natgrad/experiments/reaching_experiment.h"
 
 namespace natgrad {
 
@@ -46,4 +46,4 @@ ArmReachingResult LearnArmReach(const HumanoidArm& arm, const Eigen::Vector3d& t
 
 }  // namespace natgrad
 
-#endif  // NATGRAD_ARM_ARM_REACHING_H_
+#endif  // NATGRAD_EXPERIMENTS_ARM_REACHING_H_

@@ -1,4 +1,4 @@
-#include "natgrad/arm/arm_reaching.h"
+#include "natgrad/experiments/arm_reaching.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "natgrad/learners/cart_pole_experiment.h"
+#include "natgrad/experiments/cart_pole_experiment.h"
 
 #include <algorithm>
 #include <cmath>
@@ -86,14 +86,20 @@ std::vector<double> MinutesToOptimum(const std::vector<Trace>& traces, double J_
 
 }  // namespace
 
-CartPoleMethod ParseCartPoleMethod(const std::string& name) {
+std::optional<CartPoleMethod> FindCartPoleMethod(const std::string& name) {
   for (const MethodName& m : kMethodNames) {
     if (name == m.name) return m.method;
   }
-  throw std::invalid_argument(
-      "--method: must be one of nac, vanilla, natural, enac, reinforce, "
-      "gpomdp; got '" +
-      name + "'");
+  return std::nullopt;
+}
+
+std::string CartPoleMethodNames() {
+  std::string names;
+  for (const MethodName& m : kMethodNames) {
+    if (!names.empty()) names += ", ";
+    names += m.name;
+  }
+  return names;
 }
 
 std::string CartPoleMethodName(CartPoleMethod method) {
@@ -155,17 +161,39 @@ std::optional<double> MinutesToReach(const Trace& trace, double target) {
   return std::nullopt;
 }
 
+void CartPoleExperimentOptions::Validate() const {
+  const auto refuse = [](const std::string& rule) { throw std::invalid_argument(rule); };
+  if (!(gamma > 0.0 && gamma < 1.0))
+    refuse("gamma: must lie in (0, 1), got " + FormatNumber(gamma));
+  if (!(noise_scale >= 0.0 && noise_scale <= kMaxNoiseScale)) {
+    refuse("noise_scale: must lie in [0, 1e+06], got " + FormatNumber(noise_scale));
+  }
+  if (policies < 1) refuse("policies: must be >= 1, got " + std::to_string(policies));
+  if (!(minutes > 0.0 && std::isfinite(minutes))) {
+    refuse("minutes: must be finite and > 0, got " + FormatNumber(minutes));
+  }
+  if (update_interval < 1) {
+    refuse("update_interval: must be >= 1, got " + std::to_string(update_interval));
+  }
+  const NacOptions nac_default;
+  const EpisodicOptions episodic_default;
+  const auto set_by_experiment = [&](bool changed, const std::string& field,
+                                     const std::string& source) {
+    if (changed) refuse(field + ": set by the experiment from " + source + "; leave its default");
+  };
+  set_by_experiment(nac.max_transitions != nac_default.max_transitions, "nac.max_transitions",
+                    "minutes");
+  set_by_experiment(nac.seconds_per_transition != nac_default.seconds_per_transition,
+                    "nac.seconds_per_transition", "the cart-pole's 60 Hz");
+  set_by_experiment(episodic.updates != episodic_default.updates, "episodic.updates", "minutes");
+  set_by_experiment(episodic.seconds_per_step != episodic_default.seconds_per_step,
+                    "episodic.seconds_per_step", "the cart-pole's 60 Hz");
+  set_by_experiment(!(episodic.step == episodic_default.step), "episodic.step",
+                    "nac.step (eNAC) or likelihood_ratio_step (REINFORCE, GPOMDP)");
+}
+
 CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
-  if (!(o.minutes > 0.0) || o.update_interval < 1) {
-    throw std::invalid_argument("--minutes must be > 0 and the update interval >= 1");
-  }
-  // Far above any useful noise, and far below the scale at which the costs overflow (at
-  // 1e308 every policy's J is infinite).
-  constexpr double kMaxNoiseScale = 1e6;
-  if (!(o.noise_scale >= 0.0 && o.noise_scale <= kMaxNoiseScale)) {
-    throw std::invalid_argument("--noise-scale: must lie in [0, 1e+06], got " +
-                                FormatNumber(o.noise_scale));
-  }
+  o.Validate();
   const LinearQuadraticSystem system = CartPoleWithNoiseScale(o.gamma, o.noise_scale);
   const reference::RiccatiSolution optimum = reference::SolveDiscountedRiccati(system);
   CartPoleExperiment result;
