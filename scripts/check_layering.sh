@@ -19,7 +19,7 @@ layers=(
   "arm|src/natgrad/arm|math model rollout estimators reference dmp"
   "verify|verify/natgrad/verify|math model rollout estimators reference dmp"
   "experiments|src/natgrad/experiments|math model rollout estimators reference learners io dmp arm"
-  "report|src/natgrad/report|math model rollout estimators reference learners io dmp arm experiments"
+  "report|src/natgrad/report|math model rollout estimators reference learners io dmp arm experiments verify"
 )
 
 violations=0

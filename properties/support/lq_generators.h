@@ -5,10 +5,10 @@
 #ifndef NATGRAD_PROPERTIES_SUPPORT_LQ_GENERATORS_H_
 #define NATGRAD_PROPERTIES_SUPPORT_LQ_GENERATORS_H_
 
-#include <rapidcheck.h>
-
 #include <cstdint>
 #include <ostream>
+
+#include <rapidcheck.h>
 
 #include "natgrad/verify/random_lq_problem.h"
 

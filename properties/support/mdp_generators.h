@@ -4,9 +4,9 @@
 #ifndef NATGRAD_PROPERTIES_SUPPORT_MDP_GENERATORS_H_
 #define NATGRAD_PROPERTIES_SUPPORT_MDP_GENERATORS_H_
 
-#include <rapidcheck.h>
-
 #include <cstdint>
+
+#include <rapidcheck.h>
 
 #include "natgrad/verify/random_mdp.h"
 

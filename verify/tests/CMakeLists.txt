@@ -54,8 +54,10 @@ add_test(NAME minimal_install
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/minimal_install_test.sh" "${PROJECT_SOURCE_DIR}")
 add_test(NAME interrupted_runs
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh" "$<TARGET_FILE:natgrad>")
-set_tests_properties(cli_exit_codes installed_examples interrupted_runs layering minimal_install
-                     format PROPERTIES LABELS fast)
+set_tests_properties(cli_exit_codes installed_examples interrupted_runs layering format
+                     PROPERTIES LABELS fast)
+# A build of its own (minutes on 2 cores): label `install`, run by CI after the test command.
+set_tests_properties(minimal_install PROPERTIES LABELS install)
 add_test(NAME report_in_browser
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh" "$<TARGET_FILE:natgrad>")
 set_tests_properties(report_in_browser PROPERTIES LABELS "fast;browser")

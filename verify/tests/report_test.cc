@@ -3,7 +3,6 @@
 // still writes CSV and JSON, and the JUnit reader counts a CTest file.
 #include "natgrad/report/report.h"
 
-#include <simdjson.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -15,6 +14,7 @@
 
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <simdjson.h>
 
 #include "natgrad/report/paper_section.h"
 #include "natgrad/report/report_directory.h"

@@ -9,8 +9,6 @@
 #ifndef NATGRAD_IO_JSON_READER_H_
 #define NATGRAD_IO_JSON_READER_H_
 
-#include <simdjson.h>
-
 #include <cstddef>
 #include <initializer_list>
 #include <istream>
@@ -21,6 +19,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <simdjson.h>
 
 namespace natgrad {
 

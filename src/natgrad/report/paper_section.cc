@@ -1,16 +1,16 @@
 #include "natgrad/report/paper_section.h"
 
 #include <cstdio>
-#include <pugixml.hpp>
 #include <stdexcept>
 #include <string_view>
 #include <tuple>
 
+#include <pugixml.hpp>
+
+#include "natgrad/verify/sample_size.h"
+
 namespace natgrad::report {
 namespace {
-
-// The suite's false-failure budget (verify/natgrad/verify/sample_size.h, docs/verification.md).
-constexpr double kSuiteBudget = 1e-3;
 
 std::string Number(const std::map<std::string, double>& h, const std::string& key,
                    const char* format, const std::string& absent) {
@@ -110,7 +110,7 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
     s.headline[std::string(key) + "_passed"] = r.passed;
   }
   char budget[32];
-  std::snprintf(budget, sizeof budget, "%g", kSuiteBudget);
+  std::snprintf(budget, sizeof budget, "%g", verify::kSuiteFalseFailureRate);
   v.rows.push_back({"false-failure budget of the statistical tests (docs/verification.md)", budget,
                     "-", "-", "-"});
   s.tables.push_back(std::move(v));
