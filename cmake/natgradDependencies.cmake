@@ -1,4 +1,4 @@
-# The design card's dependencies, all from Debian (scripts/packages.txt installs them).
+# natgrad's dependencies, all from Debian (scripts/packages.txt installs them).
 # Eigen, Boost, LAPACK, OpenMP, SuiteSparse, simdjson, nlohmann-json and pugixml (CHOLMOD, the sparse critic solve) are used by
 # the libraries, Ceres by the movement primitives (fits to templates, inverse kinematics),
 # MuJoCo by the humanoid arm;
