@@ -17,19 +17,6 @@ namespace {
 // far from overflowing the forcing term.
 constexpr double kDivergence = 1e6;
 
-void RequireOptions(const std::vector<ReachingTask>& dofs, ReachingMethod method,
-                    const ReachingLearningOptions& o) {
-  if (dofs.empty()) throw std::invalid_argument("reaching needs at least one DOF");
-  const int min_batch = method == ReachingMethod::kReinforce ? 2 : 1;
-  if (o.trials < 1 || o.episodes_per_update < min_batch) {
-    throw std::invalid_argument("reaching needs >= 1 trial and >= " + std::to_string(min_batch) +
-                                " episodes per update, got " + std::to_string(o.trials) + " and " +
-                                std::to_string(o.episodes_per_update));
-  }
-  RequirePositive("reaching step size", o.step);
-  RequireInClosedInterval("forgetting factor beta", o.beta, 0.0, 1.0);
-}
-
 double TotalCost(const std::vector<ReachingTask>& dofs, const std::vector<Eigen::VectorXd>& w) {
   double total = 0.0;
   for (std::size_t k = 0; k < dofs.size(); ++k) {
@@ -41,9 +28,22 @@ double TotalCost(const std::vector<ReachingTask>& dofs, const std::vector<Eigen:
 
 }  // namespace
 
+void RequireReachingOptions(const std::vector<ReachingTask>& dofs, ReachingMethod method,
+                            const ReachingLearningOptions& o) {
+  if (dofs.empty()) throw std::invalid_argument("reaching needs at least one DOF");
+  const int min_batch = method == ReachingMethod::kReinforce ? 2 : 1;
+  if (o.trials < 1 || o.episodes_per_update < min_batch) {
+    throw std::invalid_argument("reaching needs >= 1 trial and >= " + std::to_string(min_batch) +
+                                " episodes per update, got " + std::to_string(o.trials) + " and " +
+                                std::to_string(o.episodes_per_update));
+  }
+  RequirePositive("reaching step size", o.step);
+  RequireInClosedInterval("forgetting factor beta", o.beta, 0.0, 1.0);
+}
+
 ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod method,
                           const ReachingLearningOptions& o, std::uint64_t seed, int run) {
-  RequireOptions(dofs, method, o);
+  RequireReachingOptions(dofs, method, o);
   const std::size_t K = dofs.size();
   std::vector<RandomEngine> engines;
   std::vector<EpisodicNacCritic> critics;

@@ -46,6 +46,10 @@ struct ReachingRun {
 
 // @throws std::invalid_argument if `dofs` is empty, trials < 1, episodes_per_update < 1
 //   (< 2 for kReinforce's baseline), the step is not finite and > 0, or β ∉ [0, 1].
+void RequireReachingOptions(const std::vector<ReachingTask>& dofs, ReachingMethod method,
+                            const ReachingLearningOptions& options);
+
+// @throws std::invalid_argument as RequireReachingOptions.
 ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod method,
                           const ReachingLearningOptions& options, std::uint64_t seed, int run);
 

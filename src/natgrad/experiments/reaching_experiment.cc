@@ -36,20 +36,18 @@ ReachingExperiment RunReachingExperiment(const std::vector<ReachingTask>& dofs,
                                          ReachingMethod method,
                                          const ReachingLearningOptions& options, std::uint64_t seed,
                                          int runs) {
+  RequireReachingOptions(dofs, method, options);  // before the parallel loop: no throw inside
   if (runs < 1) {
     throw std::invalid_argument("a reaching experiment needs >= 1 run, got " +
                                 std::to_string(runs));
   }
   ReachingExperiment e{std::vector<ReachingRun>(runs), 0.0, 0.0, std::nullopt, std::nullopt};
-  // Run 0 first: it refuses bad options before the parallel loop (an exception must not leave
-  // an OpenMP region).
-  e.runs[0] = LearnReaching(dofs, method, options, seed, 0);
   for (const ReachingTask& task : dofs) {
     e.initial_cost += task.Cost(Eigen::VectorXd::Zero(task.primitive().weight_count()));
     e.optimal_cost += task.Cost(reference::OpenLoopLqReference(task.LqProblem()).Minimiser());
   }
 #pragma omp parallel for schedule(dynamic)
-  for (int r = 1; r < runs; ++r) e.runs[r] = LearnReaching(dofs, method, options, seed, r);
+  for (int r = 0; r < runs; ++r) e.runs[r] = LearnReaching(dofs, method, options, seed, r);
   const double gap = e.initial_cost - e.optimal_cost;
   e.median_trials_to_low_cost = MedianTrials(e.runs, e.optimal_cost + 0.1 * gap);
   e.median_trials_to_converged = MedianTrials(e.runs, e.optimal_cost + 0.01 * gap);
