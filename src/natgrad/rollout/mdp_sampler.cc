@@ -48,7 +48,16 @@ MdpTransition MdpSampler::Step(Eigen::Index s, RandomEngine& engine) const {
   return {s, a, mdp_.costs()(s, a), next};
 }
 
-EpisodeScores MdpSampler::SampleEpisode(int horizon, double gamma, RandomEngine& engine) const {
+namespace {
+
+Eigen::VectorXd Index(Eigen::Index i) {
+  return Eigen::VectorXd::Constant(1, static_cast<double>(i));
+}
+
+}  // namespace
+
+EpisodeScores MdpSampler::SampleEpisode(int horizon, double gamma, RandomEngine& engine,
+                                        Episode* path) const {
   if (horizon < 0) {
     throw std::invalid_argument("an MDP episode needs horizon N >= 0, got " +
                                 std::to_string(horizon));
@@ -62,8 +71,14 @@ EpisodeScores MdpSampler::SampleEpisode(int horizon, double gamma, RandomEngine&
     const MdpTransition tr = Step(s, engine);
     e.scores.col(t) = policy_.Score(tr.state, tr.action);
     e.discounted_costs(t) = discount * tr.cost;
+    if (path) {
+      path->states.push_back(Index(tr.state));
+      path->actions.push_back(Index(tr.action));
+      path->costs.push_back(tr.cost);
+    }
     s = tr.next_state;
   }
+  if (path) path->states.push_back(Index(s));
   return e;
 }
 

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "natgrad/model/finite_mdp.h"
+#include "natgrad/rollout/episode.h"
 #include "natgrad/rollout/random_stream.h"
 #include "natgrad/rollout/scored_episode.h"
 
@@ -27,9 +28,11 @@ class MdpSampler {
 
   Eigen::Index StartState(RandomEngine& engine) const;
   MdpTransition Step(Eigen::Index state, RandomEngine& engine) const;
-  // Costs c_0 … c_N from s_0 ~ p(s_0), scored for the estimators with discount γ.
-  // @throws std::invalid_argument if N < 0.
-  EpisodeScores SampleEpisode(int horizon, double gamma, RandomEngine& engine) const;
+  // Costs c_0 … c_N from s_0 ~ p(s_0), scored for the estimators with discount γ. With `path`,
+  // the same draws are also kept as states s_0 … s_{N+1}, actions and undiscounted costs, each
+  // state and action index as a 1-vector. @throws std::invalid_argument if N < 0.
+  EpisodeScores SampleEpisode(int horizon, double gamma, RandomEngine& engine,
+                              Episode* path = nullptr) const;
 
  private:
   const FiniteMdp& mdp_;

@@ -53,7 +53,7 @@ Problem::Sampler LqSampler(const LinearQuadraticSystem& system, const GaussianLi
   };
 }
 
-// The draws of MdpSampler::SampleEpisode, kept in both forms.
+// MdpSampler's episodes, scored and as paths.
 Problem::Sampler MdpEpisodeSampler(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {
   struct Model {
     FiniteMdp mdp;
@@ -66,24 +66,8 @@ Problem::Sampler MdpEpisodeSampler(const FiniteMdp& mdp, const GibbsPolicy& poli
     EpisodeBatch batch{.scored = {}, .episodes = {}, .gamma = gamma, .policy = nullptr};
     for (int e = 0; e < count; ++e) {
       RandomEngine engine = RandomStream(seed, first + static_cast<std::uint64_t>(e));
-      Episode raw;
-      EpisodeScores scored{.scores = Eigen::MatrixXd(model->policy.ParameterCount(), horizon + 1),
-                           .discounted_costs = Eigen::VectorXd(horizon + 1),
-                           .start_features = {}};
-      Eigen::Index s = sampler.StartState(engine);
-      double discount = 1.0;
-      for (int t = 0; t <= horizon; ++t, discount *= gamma) {
-        const MdpTransition step = sampler.Step(s, engine);
-        raw.states.push_back(Eigen::VectorXd::Constant(1, static_cast<double>(step.state)));
-        raw.actions.push_back(Eigen::VectorXd::Constant(1, static_cast<double>(step.action)));
-        raw.costs.push_back(step.cost);
-        scored.scores.col(t) = model->policy.Score(step.state, step.action);
-        scored.discounted_costs(t) = discount * step.cost;
-        s = step.next_state;
-      }
-      raw.states.push_back(Eigen::VectorXd::Constant(1, static_cast<double>(s)));
-      batch.episodes.push_back(std::move(raw));
-      batch.scored.push_back(std::move(scored));
+      batch.episodes.emplace_back();
+      batch.scored.push_back(sampler.SampleEpisode(horizon, gamma, engine, &batch.episodes.back()));
     }
     return batch;
   };
