@@ -219,7 +219,7 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
           "enac, got --method " +
           *method);
     }
-    options.episodic.enac_baseline = Baseline::kStartState;
+    options.episodic.enac_baseline = EnacBaseline::kStartState;
   }
   const CartPoleExperiment experiment = RunCartPoleExperiment(options);
   if (const auto path = arguments.Text("--out")) {

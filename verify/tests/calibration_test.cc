@@ -129,7 +129,7 @@ TEST(Calibration, AnEstimatorBiasedByExactlyDeltaPassesAtMostBeta) {
 // The consistency verdict at the same rates: eNAC at n = 20 against its exact limit, and the
 // same eNAC scaled by 1 + δ (its limit then off by exactly δ).
 Eigen::VectorXd Enac(const EpisodeBatch& batch) {
-  return EstimateEpisodicNac(batch.scored, batch.gamma, Baseline::kOptimal).w;
+  return EstimateEpisodicNac(batch.scored, batch.gamma, EnacBaseline::kConstant).w;
 }
 
 TEST(Calibration, AConsistentEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {

@@ -31,7 +31,7 @@ VerdictOptions Options(std::vector<int> sizes) {
 }
 
 Eigen::VectorXd Enac(const EpisodeBatch& batch) {
-  return EstimateEpisodicNac(batch.scored, batch.gamma, Baseline::kOptimal).w;
+  return EstimateEpisodicNac(batch.scored, batch.gamma, EnacBaseline::kConstant).w;
 }
 
 TEST(Consistency, EnacConvergesToItsLimitAndNotToTheNaturalGradient) {

@@ -33,7 +33,7 @@ verify::RandomLqProblem Problem(double gamma) {
 // Relative error of eNAC's w after each count of episodes, for one seed.
 std::vector<double> Errors(const verify::RandomLqProblem& p, const Eigen::VectorXd& target,
                            const std::vector<int>& counts, std::uint64_t seed,
-                           Baseline baseline = Baseline::kOptimal) {
+                           EnacBaseline baseline = EnacBaseline::kConstant) {
   const EpisodeSampler sampler(p.system, p.policy);
   EpisodicNacCritic critic(p.policy.ParameterCount(), baseline);
   std::vector<double> errors;
@@ -94,7 +94,7 @@ TEST(EpisodicNac, StartStateBaselineHasTheSameLimit) {
       reference::FiniteHorizonLqReference(p.system, p.policy, kHorizon).NaturalGradient();
   std::vector<double> late;
   for (std::uint64_t seed = 0; seed < 8; ++seed) {
-    late.push_back(Errors(p, target, {16000}, 900 + seed, Baseline::kStartState)[0]);
+    late.push_back(Errors(p, target, {16000}, 900 + seed, EnacBaseline::kStartState)[0]);
   }
   EXPECT_LT(MedianOf(late), 0.05);
 }
@@ -116,8 +116,8 @@ TEST(EpisodicNac, StartStateBaselineRemovesTheStartStatesSpreadOnTheCartPole) {
       RandomEngine engine = RandomStream(74, static_cast<std::uint64_t>(batch) * 50 + e);
       episodes.push_back(sampler.Sample(kCartPoleHorizon, engine));
     }
-    for (auto [baseline, angles] : {std::pair{Baseline::kOptimal, &constant},
-                                    std::pair{Baseline::kStartState, &start_state}}) {
+    for (auto [baseline, angles] : {std::pair{EnacBaseline::kConstant, &constant},
+                                    std::pair{EnacBaseline::kStartState, &start_state}}) {
       angles->push_back(MetricAngle(EstimateEpisodicNac(episodes, policy, 0.99, baseline).w,
                                     ref.EpisodicNacLimit(), ref.Fisher()));
     }
@@ -128,26 +128,26 @@ TEST(EpisodicNac, StartStateBaselineRemovesTheStartStatesSpreadOnTheCartPole) {
   EXPECT_GT(MedianOf(constant), 45.0 * std::numbers::pi / 180.0);
 }
 
-TEST(EpisodicNac, StartStateBaselineNeedsStartFeaturesAndIsENacsOnly) {
+TEST(EpisodicNac, StartStateBaselineNeedsStartFeatures) {
   const verify::RandomLqProblem p = Problem(1.0);
   const EpisodeSampler sampler(p.system, p.policy);
   RandomEngine engine = RandomStream(73, 0);
   EpisodeScores scored = ScoreEpisode(sampler.Sample(kHorizon, engine), p.policy, 1.0);
   EXPECT_EQ(scored.start_features.size(), 7);  // 6 quadratic monomials of x_0 ∈ R³ and 1
-  EpisodicNacCritic critic(p.policy.ParameterCount(), Baseline::kStartState);
+  EpisodicNacCritic critic(p.policy.ParameterCount(), EnacBaseline::kStartState);
   critic.Add(scored, 1.0);
   EXPECT_EQ(critic.Solve().v.size(), 7);
   scored.start_features.resize(4);
   EXPECT_THROW(critic.Add(scored, 1.0), std::invalid_argument);
   scored.start_features.resize(0);
-  EXPECT_THROW(EpisodicNacCritic(p.policy.ParameterCount(), Baseline::kStartState).Add(scored, 1.0),
-               std::invalid_argument);
-  EXPECT_THROW(EstimateReinforce({scored, scored}, Baseline::kStartState), std::invalid_argument);
+  EXPECT_THROW(
+      EpisodicNacCritic(p.policy.ParameterCount(), EnacBaseline::kStartState).Add(scored, 1.0),
+      std::invalid_argument);
 }
 
 TEST(EpisodicNac, ForgettingKeepsTheSolutionAndValidates) {
   const verify::RandomLqProblem p = Problem(1.0);
-  EpisodicNacCritic critic(p.policy.ParameterCount(), Baseline::kOptimal);
+  EpisodicNacCritic critic(p.policy.ParameterCount(), EnacBaseline::kConstant);
   EXPECT_THROW(critic.Solve(), std::invalid_argument);
   const EpisodeSampler sampler(p.system, p.policy);
   for (int e = 0; e < 50; ++e) {
@@ -168,8 +168,8 @@ TEST(EpisodicNac, SingularSystemIsRegularisedAndReported) {
   const verify::RandomLqProblem p = Problem(1.0);
   const EpisodeSampler sampler(p.system, p.policy);
   RandomEngine engine = RandomStream(72, 0);
-  const EpisodicNacSolution s =
-      EstimateEpisodicNac({sampler.Sample(kHorizon, engine)}, p.policy, 1.0, Baseline::kOptimal);
+  const EpisodicNacSolution s = EstimateEpisodicNac({sampler.Sample(kHorizon, engine)}, p.policy,
+                                                    1.0, EnacBaseline::kConstant);
   EXPECT_GT(s.diagnostics.regularisation, 0.0);
   EXPECT_GT(s.diagnostics.condition_number, kMaxCondition);
   EXPECT_TRUE(s.w.allFinite());

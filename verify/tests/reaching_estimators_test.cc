@@ -87,7 +87,7 @@ TEST_P(ReachingEstimators, EpisodicNacIsUnbiasedForTheNaturalGradient) {
   const reference::OpenLoopLqReference ref(task.LqProblem());
   const Eigen::VectorXd w = HalfwayWeights(ref);
   const auto estimate = [&](int b) {
-    return EstimateEpisodicNac(Batch(task, w, b), 1.0, Baseline::kOptimal).w;
+    return EstimateEpisodicNac(Batch(task, w, b), 1.0, EnacBaseline::kConstant).w;
   };
   const verify::MeanTestResult ok =
       verify::CheckMeanOfBatches(estimate, ref.NaturalGradient(w), kBatches, kFalseFailureRate);

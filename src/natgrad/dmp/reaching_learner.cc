@@ -50,7 +50,7 @@ ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod 
   ReachingRun result;
   for (std::size_t k = 0; k < K; ++k) {
     engines.push_back(RandomStream(seed, static_cast<std::uint64_t>(run) * K + k));
-    critics.emplace_back(dofs[k].primitive().weight_count(), Baseline::kOptimal);
+    critics.emplace_back(dofs[k].primitive().weight_count(), EnacBaseline::kConstant);
     result.weights.push_back(Eigen::VectorXd::Zero(dofs[k].primitive().weight_count()));
   }
   result.trace.push_back({0, TotalCost(dofs, result.weights)});

@@ -9,14 +9,14 @@
 
 namespace natgrad {
 
-EpisodicNacCritic::EpisodicNacCritic(Eigen::Index parameter_count, Baseline baseline)
+EpisodicNacCritic::EpisodicNacCritic(Eigen::Index parameter_count, EnacBaseline baseline)
     : parameter_count_(parameter_count), baseline_(baseline) {
   if (parameter_count < 1) {
     throw std::invalid_argument("eNAC needs at least one policy parameter, got " +
                                 std::to_string(parameter_count));
   }
-  if (baseline != Baseline::kStartState) {
-    const Eigen::Index d = parameter_count + (baseline == Baseline::kOptimal ? 1 : 0);
+  if (baseline != EnacBaseline::kStartState) {
+    const Eigen::Index d = parameter_count + (baseline == EnacBaseline::kConstant ? 1 : 0);
     A_ = Eigen::MatrixXd::Zero(d, d);
     b_ = Eigen::VectorXd::Zero(d);
   }
@@ -37,8 +37,8 @@ void EpisodicNacCritic::Add(const EpisodeScores& scored, double gamma) {
                                 std::to_string(scored.discounted_costs.size()) + " costs");
   }
   Eigen::VectorXd baseline_features;
-  if (baseline_ == Baseline::kOptimal) baseline_features = Eigen::VectorXd::Ones(1);
-  if (baseline_ == Baseline::kStartState) {
+  if (baseline_ == EnacBaseline::kConstant) baseline_features = Eigen::VectorXd::Ones(1);
+  if (baseline_ == EnacBaseline::kStartState) {
     baseline_features = scored.start_features;
     if (A_.size() == 0 && baseline_features.size() > 0) {
       A_ = Eigen::MatrixXd::Zero(p + baseline_features.size(), p + baseline_features.size());
@@ -77,12 +77,12 @@ EpisodicNacSolution EpisodicNacCritic::Solve() const {
 
 EpisodicNacSolution EstimateEpisodicNac(const std::vector<Episode>& episodes,
                                         const GaussianLinearPolicy& policy, double gamma,
-                                        Baseline baseline) {
+                                        EnacBaseline baseline) {
   return EstimateEpisodicNac(ScoreEpisodes(episodes, policy, gamma), gamma, baseline);
 }
 
 EpisodicNacSolution EstimateEpisodicNac(const std::vector<EpisodeScores>& scored, double gamma,
-                                        Baseline baseline) {
+                                        EnacBaseline baseline) {
   RequireCommonShape(scored);
   EpisodicNacCritic critic(scored.front().scores.rows(), baseline);
   for (const EpisodeScores& s : scored) critic.Add(s, gamma);

@@ -4,9 +4,9 @@
 //   A ← A + φ̂_e φ̂_eᵀ,  b ← b + φ̂_e r_e,   [w; v] = A⁻¹b,   after an actor step A ← βA, b ← βb.
 //
 // (The paper orders φ̂ as [1, ∇log πᵀ]ᵀ; the order does not change the solution.) v estimates
-// V^π(x_0), the optimal constant baseline. Without the constant (Baseline::kNone) it regresses
-// on the score sums alone. With Baseline::kStartState the 1 becomes the start state's features
-// φ(x_0) (EpisodeScores::start_features), so that φ(x_0)ᵀv fits V^π(x_0) when start states
+// V^π(x_0), the optimal constant baseline. Without the constant (EnacBaseline::kNone) it
+// regresses on the score sums alone. With EnacBaseline::kStartState the 1 becomes the start state's
+// features φ(x_0) (EpisodeScores::start_features), so that φ(x_0)ᵀv fits V^π(x_0) when start states
 // are random: E[ψ | x_0] = 0 decouples w from v in the normal equations, so the limit of w is
 // the same, and the returns' spread due to x_0 no longer enters w's error (docs/estimators.md:
 // on the noise-free cart-pole 10° instead of 76° at 20 episodes). What w estimates: with
@@ -19,7 +19,6 @@
 
 #include <Eigen/Core>
 
-#include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/estimators/score_sums.h"
 #include "natgrad/math/regularised_solve.h"
 #include "natgrad/model/gaussian_linear_policy.h"
@@ -27,9 +26,16 @@
 
 namespace natgrad {
 
+// The regressors beside the score sums in φ̂_e.
+enum class EnacBaseline {
+  kNone,        // none: w alone fits the returns
+  kConstant,    // Table 2's 1: v = V^π(x_0) for a fixed start state
+  kStartState,  // φ(x_0), the start state's features: φ(x_0)ᵀv ≈ V^π(x_0) for random x_0
+};
+
 struct EpisodicNacSolution {
   Eigen::VectorXd w;  // the natural-gradient estimate (of the cost: step θ ← θ − αw)
-  // The baseline's weights: [V^π(x_0)] for kOptimal, v with V^π(x_0) ≈ φ(x_0)ᵀv for
+  // The baseline's weights: [V^π(x_0)] for kConstant, v with V^π(x_0) ≈ φ(x_0)ᵀv for
   // kStartState, empty for kNone.
   Eigen::VectorXd v;
   SolveDiagnostics diagnostics;
@@ -38,7 +44,7 @@ struct EpisodicNacSolution {
 class EpisodicNacCritic {
  public:
   // @throws std::invalid_argument if parameter_count < 1.
-  EpisodicNacCritic(Eigen::Index parameter_count, Baseline baseline);
+  EpisodicNacCritic(Eigen::Index parameter_count, EnacBaseline baseline);
 
   // Steps 4.1–4.2 for one episode of `policy`. @throws std::invalid_argument if the policy
   //   does not fit the episode or has another parameter count.
@@ -57,7 +63,7 @@ class EpisodicNacCritic {
 
  private:
   Eigen::Index parameter_count_;
-  Baseline baseline_;
+  EnacBaseline baseline_;
   Eigen::MatrixXd A_;  // for kStartState sized by the first episode's start features
   Eigen::VectorXd b_;
   double episodes_ = 0.0;
@@ -66,10 +72,10 @@ class EpisodicNacCritic {
 // Table 2 over a batch of episodes of one policy.
 EpisodicNacSolution EstimateEpisodicNac(const std::vector<Episode>& episodes,
                                         const GaussianLinearPolicy& policy, double gamma,
-                                        Baseline baseline);
+                                        EnacBaseline baseline);
 // @throws std::invalid_argument as RequireCommonShape.
 EpisodicNacSolution EstimateEpisodicNac(const std::vector<EpisodeScores>& scored, double gamma,
-                                        Baseline baseline);
+                                        EnacBaseline baseline);
 
 }  // namespace natgrad
 

@@ -16,9 +16,6 @@ namespace {
 Eigen::VectorXd BaselinedAverage(const Eigen::MatrixXd& psi, const Eigen::VectorXd& r,
                                  Baseline baseline) {
   const Eigen::Index M = psi.cols();
-  if (baseline == Baseline::kStartState) {
-    throw std::invalid_argument("REINFORCE and GPOMDP take no start-state baseline (eNAC does)");
-  }
   if (baseline == Baseline::kNone) return psi * r / static_cast<double>(M);
   if (M < 2) {
     throw std::invalid_argument("the leave-one-out optimal baseline needs >= 2 episodes, got " +

@@ -25,8 +25,9 @@
 
 namespace natgrad {
 
-// kStartState is eNAC's only (episodic_nac.h): the likelihood-ratio estimators refuse it.
-enum class Baseline { kNone, kOptimal, kStartState };
+// b = 0, or the leave-one-out variance-minimising baseline above. (eNAC's baselines are
+// regressors of its critic instead: EnacBaseline in episodic_nac.h.)
+enum class Baseline { kNone, kOptimal };
 
 // ∇_θ J_N by episodic REINFORCE. @throws std::invalid_argument as ScoreEpisodes, or for
 //   kOptimal with fewer than 2 episodes.

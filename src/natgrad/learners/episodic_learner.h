@@ -8,7 +8,7 @@
 #ifndef NATGRAD_LEARNERS_EPISODIC_LEARNER_H_
 #define NATGRAD_LEARNERS_EPISODIC_LEARNER_H_
 
-#include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/learners/step_rule.h"
 #include "natgrad/learners/trace.h"
 #include "natgrad/rollout/random_stream.h"
@@ -24,7 +24,7 @@ struct EpisodicOptions {
   double beta = 0.0;  // eNAC's forgetting factor
   // eNAC's baseline: the constant of Table 2, or kStartState, φ(x_0)ᵀv for random start
   // states, which needs more episodes per update (or forgetting) than unknowns (docs/learners.md).
-  Baseline enac_baseline = Baseline::kOptimal;
+  EnacBaseline enac_baseline = EnacBaseline::kConstant;
   StepRule step;
   double seconds_per_step = 1.0 / 60.0;
 };

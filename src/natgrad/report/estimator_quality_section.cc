@@ -52,7 +52,7 @@ DataTable Angles(const Problem& p, int repetitions, std::uint64_t seed) {
       angles[1].push_back(
           Degrees(Angle(EstimateGpomdp(batch, Baseline::kOptimal).gradient, p.gradient)));
       angles[2].push_back(Degrees(MetricAngle(
-          EstimateEpisodicNac(batch, p.gamma, Baseline::kOptimal).w, p.natural, p.fisher)));
+          EstimateEpisodicNac(batch, p.gamma, EnacBaseline::kConstant).w, p.natural, p.fisher)));
     }
     table.rows[i][0] = p.sizes[i];
     for (int k = 0; k < 3; ++k) table.rows[i][k + 1] = Quartiles(angles[k])[1];

@@ -53,7 +53,7 @@ ReportSection FootnoteTwoSection(const ReportOptions& options) {
       angles[1].push_back(
           Degrees(Angle(EstimateGpomdp(batch, Baseline::kOptimal).gradient, episodic.Gradient())));
       angles[2].push_back(
-          Degrees(MetricAngle(EstimateEpisodicNac(batch, mdp.gamma(), Baseline::kOptimal).w,
+          Degrees(MetricAngle(EstimateEpisodicNac(batch, mdp.gamma(), EnacBaseline::kConstant).w,
                               enac_target, episodic.EpisodicNacFisher())));
       // NAC's critic on one continuing stream of the same number of transitions.
       LstdqCritic critic(3, 3, {.gamma = mdp.gamma(), .lambda = 0.5});
