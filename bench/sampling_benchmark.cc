@@ -13,7 +13,7 @@ namespace natgrad {
 namespace {
 
 void BM_CartPoleTransitions(benchmark::State& state) {
-  TransitionStream stream(CartPole(), CartPoleAcceptableRegion{}, RandomStream(1, 0));
+  TransitionStream stream(CartPole(), CartPoleAcceptableRegion{}, RandomSeed{1, 0});
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   for (auto _ : state) benchmark::DoNotOptimize(stream.Next(policy).cost);
   state.SetItemsProcessed(state.iterations());

@@ -31,8 +31,8 @@ RC_GTEST_PROP(Consistency, LstdqIsExactForDeterministicTransitions, ()) {
   LstdqCritic critic(QuadraticFeatureCount(s.state_dim()), p.policy.ParameterCount(),
                      {.gamma = s.gamma(), .lambda = lambda});
   // Restart from p(x_0) every 20 steps so that the states stay excited.
-  for (int episode = 0; episode < 100; ++episode) {
-    TransitionStream fresh(deterministic, nullptr, RandomStream(c.seed, 2 + episode));
+  for (std::uint64_t episode = 0; episode < 100; ++episode) {
+    TransitionStream fresh(deterministic, nullptr, RandomSeed{c.seed, 2 + episode});
     for (int t = 0; t < 20; ++t) {
       const Transition tr = fresh.Next(p.policy);
       critic.Update(QuadraticFeatures(tr.x), p.policy.Score(tr.x, tr.u), tr.cost,

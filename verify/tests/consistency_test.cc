@@ -62,9 +62,9 @@ TEST(Consistency, TheRichardsonPairRemovesEnacsSmallSampleBias) {
 // NAC's critic (Table 1) on n transitions of the three-state chain from its start
 // distribution, LSTD-Q(0.9) with tabular value features and a given γ: the weights w.
 Eigen::VectorXd LstdqWeights(double gamma, const FiniteMdp& mdp, const GibbsPolicy& policy,
-                             std::uint64_t seed, std::uint64_t stream, int transitions) {
+                             RandomSeed seed, int transitions) {
   LstdqCritic critic(3, 3, {.gamma = gamma, .lambda = 0.9});
-  RandomEngine engine = RandomStream(seed, stream);
+  RandomEngine engine = seed.Engine();
   testing::FeedTabularCritic(critic, MdpSampler(mdp, policy), policy, transitions, engine);
   return critic.w();
 }
@@ -76,9 +76,7 @@ TEST(Consistency, NacsCriticConvergesToTheCompatibleWeights) {
   const VerdictOptions o = Options({200, 800});
   const auto verdict = [&](double critic_gamma) {
     return VerifyLimit(
-        [&](std::uint64_t first, int n) {
-          return LstdqWeights(critic_gamma, mdp, policy, o.seed, first, n);
-        },
+        [&](RandomSeed first, int n) { return LstdqWeights(critic_gamma, mdp, policy, first, n); },
         w, {"w[0]", "w[1]", "w[2]"}, o);
   };
   const VerdictReport right = verdict(mdp.gamma());

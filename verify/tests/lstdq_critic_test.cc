@@ -38,7 +38,7 @@ TEST(LstdqCritic, IsExactForDeterministicTransitions) {
       const GaussianLinearPolicy policy = CartPoleCentrePolicy();
       const reference::DiscountedLqReference ref(system, policy);
       LstdqCritic critic(QuadraticFeatureCount(4), 5, {.gamma = gamma, .lambda = lambda});
-      TransitionStream stream(system, CartPoleAcceptableRegion{}, RandomStream(51, 0));
+      TransitionStream stream(system, CartPoleAcceptableRegion{}, RandomSeed{51, 0});
       Feed(critic, stream, policy, 2000);
       ASSERT_TRUE(critic.solved());
       EXPECT_MATRICES_NEAR(critic.w(), ref.CompatibleWeights(), kExactTolerance)
@@ -55,8 +55,8 @@ TEST(LstdqCritic, RankOneUpdatesAgreeWithFreshSolves) {
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   LstdqCritic fast(QuadraticFeatureCount(4), 5, {.gamma = 0.95, .lambda = 0.5});
   LstdqCritic naive(QuadraticFeatureCount(4), 5, {.gamma = 0.95, .lambda = 0.5, .rank_one = false});
-  TransitionStream a(system, CartPoleAcceptableRegion{}, RandomStream(52, 0));
-  TransitionStream b(system, CartPoleAcceptableRegion{}, RandomStream(52, 0));
+  TransitionStream a(system, CartPoleAcceptableRegion{}, RandomSeed{52, 0});
+  TransitionStream b(system, CartPoleAcceptableRegion{}, RandomSeed{52, 0});
   Feed(fast, a, policy, 5000);
   Feed(naive, b, policy, 5000);
   EXPECT_MATRICES_NEAR(fast.w(), naive.w(), kRankOneTolerance);
@@ -73,9 +73,9 @@ TEST(LstdqCritic, ErrorShrinksLikeOneOverRootN) {
   const Eigen::VectorXd target =
       reference::DiscountedLqReference(system, policy).CompatibleWeights();
   std::vector<double> ratios;
-  for (int seed = 0; seed < 8; ++seed) {
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
     LstdqCritic critic(QuadraticFeatureCount(4), 5, {.gamma = 0.95});
-    TransitionStream stream(system, nullptr, RandomStream(53, seed));
+    TransitionStream stream(system, nullptr, RandomSeed{53, seed});
     std::vector<double> errors;
     long long fed = 0;
     for (long long n : {8000, 32000, 128000}) {
@@ -97,7 +97,7 @@ TEST(LstdqCritic, ForgettingScalesStatisticsWithoutMovingTheSolution) {
   const LinearQuadraticSystem system = CartPoleWithNoiseScale(0.95, 0.0);
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   LstdqCritic critic(QuadraticFeatureCount(4), 5, {.gamma = 0.95});
-  TransitionStream stream(system, nullptr, RandomStream(54, 0));
+  TransitionStream stream(system, nullptr, RandomSeed{54, 0});
   Feed(critic, stream, policy, 500);
   const Eigen::VectorXd before = critic.w();
   critic.Forget(0.5);  // A and b both halve: A⁻¹b is unchanged

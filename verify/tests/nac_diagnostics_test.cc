@@ -16,9 +16,8 @@ TEST(FrozenCriticAngles, VanishOnceTheCriticIsExact) {
   // Deterministic transitions: LSTD-Q is exact once A is invertible (lstdq_critic_test); before
   // the first 16 transitions A is singular and the angle is reported as π.
   const LinearQuadraticSystem system = CartPoleWithNoiseScale(0.99, 0.0);
-  const std::vector<double> angles =
-      FrozenCriticAngles(system, CartPoleCentrePolicy(), CartPoleAcceptableRegion{}, 0.0, {1, 2000},
-                         RandomStream(3, 0));
+  const std::vector<double> angles = FrozenCriticAngles(
+      system, CartPoleCentrePolicy(), CartPoleAcceptableRegion{}, 0.0, {1, 2000}, RandomSeed{3, 0});
   EXPECT_EQ(angles[0], std::numbers::pi);
   EXPECT_LT(angles[1], 1e-6);
 }
@@ -28,16 +27,16 @@ TEST(FrozenCriticAngles, SeeThePapersTransitionNoise) {
   // critic is tens of degrees off (docs/learners.md measures the 100 initial policies).
   const std::vector<double> angles =
       FrozenCriticAngles(CartPole(0.99), CartPoleCentrePolicy(), CartPoleAcceptableRegion{}, 0.0,
-                         {1000}, RandomStream(3, 0));
+                         {1000}, RandomSeed{3, 0});
   EXPECT_GT(angles[0], 10.0 * std::numbers::pi / 180.0);
 }
 
 TEST(FrozenCriticAngles, RefusesCheckpointsThatAreNotIncreasing) {
   EXPECT_THROW(FrozenCriticAngles(CartPole(0.99), CartPoleCentrePolicy(),
-                                  CartPoleAcceptableRegion{}, 0.0, {5, 5}, RandomStream(3, 0)),
+                                  CartPoleAcceptableRegion{}, 0.0, {5, 5}, RandomSeed{3, 0}),
                std::invalid_argument);
   EXPECT_THROW(FrozenCriticAngles(CartPole(0.99), CartPoleCentrePolicy(),
-                                  CartPoleAcceptableRegion{}, 0.0, {0}, RandomStream(3, 0)),
+                                  CartPoleAcceptableRegion{}, 0.0, {0}, RandomSeed{3, 0}),
                std::invalid_argument);
 }
 

@@ -60,7 +60,7 @@ RandomMdp TenStateMdp(double gamma = 0.9) {
 
 TEST(Problem, LqBatchesAreTheEpisodeSamplersEpisodesScored) {
   const Problem problem = testing::DoubleIntegrator();
-  const EpisodeBatch batch = problem.Sample(3, 40, 2);
+  const EpisodeBatch batch = problem.Sample({3, 40}, 2);
   const EpisodeSampler sampler(DoubleIntegratorSystem(), DoubleIntegratorPolicy());
   for (int e = 0; e < 2; ++e) {
     RandomEngine engine = RandomStream(3, 40 + static_cast<std::uint64_t>(e));
@@ -79,7 +79,7 @@ TEST(Problem, LqBatchesAreTheEpisodeSamplersEpisodesScored) {
 TEST(Problem, MdpBatchesAreTheMdpSamplersEpisodesWithTheirStatesAndActions) {
   const RandomMdp r = TenStateMdp();
   const Problem problem = Problem::EpisodicMdp(r.mdp, r.policy, 7);
-  const EpisodeBatch batch = problem.Sample(5, 100, 3);
+  const EpisodeBatch batch = problem.Sample({5, 100}, 3);
   const MdpSampler sampler(r.mdp, r.policy);
   for (std::size_t e = 0; e < 3; ++e) {
     RandomEngine engine = RandomStream(5, 100 + e);
@@ -136,7 +136,7 @@ TEST(Problem, ABadProblemIsRefusedWithItsRule) {
                    .natural_gradient = {},
                    .episodic_nac_limit = {},
                    .truncation_bias = {}},
-                  [](std::uint64_t, std::uint64_t, int) { return EpisodeBatch{}; });
+                  [](RandomSeed, int) { return EpisodeBatch{}; });
   });
   EXPECT_NE(error.find("one entry per parameter"), std::string::npos) << error;
 }

@@ -70,21 +70,23 @@ TEST(ReachingLearner, OneSeedGivesTheSameRunsWhateverTheThreadCount) {
 TEST(ReachingLearner, DivergingStepsEndTheRunWithInfiniteCost) {
   // α far beyond REINFORCE's stability bound 2/λ_max(H) ≈ 72.
   const ReachingRun run = LearnReaching(SevenDofReach(), ReachingMethod::kReinforce,
-                                        {.trials = 3000, .step = 1e4}, kSeed, 0);
+                                        {.trials = 3000, .step = 1e4}, RandomSeed{kSeed, 0});
   EXPECT_TRUE(std::isinf(run.trace.back().cost));
   EXPECT_LT(run.trace.back().trials, 3000);
 }
 
 TEST(ReachingLearner, RejectsBadOptionsWithTheRuleTheyBroke) {
   const std::vector<ReachingTask> dofs = SevenDofReach();
-  EXPECT_THROW(LearnReaching({}, ReachingMethod::kEnac, {}, kSeed, 0), std::invalid_argument);
+  EXPECT_THROW(LearnReaching({}, ReachingMethod::kEnac, {}, RandomSeed{kSeed, 0}),
+               std::invalid_argument);
   EXPECT_EQ(testing::RefusalOf([&] {
-              LearnReaching(dofs, ReachingMethod::kReinforce, {.episodes_per_update = 1}, kSeed, 0);
+              LearnReaching(dofs, ReachingMethod::kReinforce, {.episodes_per_update = 1},
+                            RandomSeed{kSeed, 0});
             }),
             "reaching needs >= 1 trial and >= 2 episodes per update, got 400 and 1");
-  EXPECT_THROW(LearnReaching(dofs, ReachingMethod::kEnac, {.step = -1.0}, kSeed, 0),
+  EXPECT_THROW(LearnReaching(dofs, ReachingMethod::kEnac, {.step = -1.0}, RandomSeed{kSeed, 0}),
                std::invalid_argument);
-  EXPECT_THROW(LearnReaching(dofs, ReachingMethod::kEnac, {.beta = 1.5}, kSeed, 0),
+  EXPECT_THROW(LearnReaching(dofs, ReachingMethod::kEnac, {.beta = 1.5}, RandomSeed{kSeed, 0}),
                std::invalid_argument);
   EXPECT_THROW(RunReachingExperiment(dofs, ReachingMethod::kEnac, {}, kSeed, 0),
                std::invalid_argument);

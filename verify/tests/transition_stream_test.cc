@@ -9,7 +9,7 @@ namespace {
 
 TEST(TransitionStream, FollowsTheDynamicsAndChainsStates) {
   const LinearQuadraticSystem system = CartPole();
-  TransitionStream stream(system, nullptr, RandomStream(81, 0));
+  TransitionStream stream(system, nullptr, RandomSeed{81, 0});
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   Transition previous = stream.Next(policy);
   for (int t = 0; t < 100; ++t) {
@@ -27,7 +27,7 @@ TEST(TransitionStream, ResetsWhenTheStateLeavesTheRegion) {
   // A region no state can stay in: every transition resets, and the next one starts at a
   // fresh draw from p(x_0), not at x_{t+1}.
   TransitionStream stream(
-      CartPole(), [](const Eigen::VectorXd&) { return false; }, RandomStream(82, 0));
+      CartPole(), [](const Eigen::VectorXd&) { return false; }, RandomSeed{82, 0});
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   Transition previous = stream.Next(policy);
   EXPECT_TRUE(previous.reset);
@@ -37,8 +37,8 @@ TEST(TransitionStream, ResetsWhenTheStateLeavesTheRegion) {
 }
 
 TEST(TransitionStream, SameStreamGivesTheSameTransitions) {
-  TransitionStream a(CartPole(), CartPoleAcceptableRegion{}, RandomStream(83, 1));
-  TransitionStream b(CartPole(), CartPoleAcceptableRegion{}, RandomStream(83, 1));
+  TransitionStream a(CartPole(), CartPoleAcceptableRegion{}, RandomSeed{83, 1});
+  TransitionStream b(CartPole(), CartPoleAcceptableRegion{}, RandomSeed{83, 1});
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
   for (int t = 0; t < 500; ++t) ASSERT_EQ(a.Next(policy).x_next, b.Next(policy).x_next);
 }

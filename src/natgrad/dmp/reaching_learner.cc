@@ -42,14 +42,14 @@ void RequireReachingOptions(const std::vector<ReachingTask>& dofs, ReachingMetho
 }
 
 ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod method,
-                          const ReachingLearningOptions& o, std::uint64_t seed, int run) {
+                          const ReachingLearningOptions& o, RandomSeed first) {
   RequireReachingOptions(dofs, method, o);
   const std::size_t K = dofs.size();
   std::vector<RandomEngine> engines;
   std::vector<EpisodicNacCritic> critics;
   ReachingRun result;
   for (std::size_t k = 0; k < K; ++k) {
-    engines.push_back(RandomStream(seed, static_cast<std::uint64_t>(run) * K + k));
+    engines.push_back(first.Offset(k).Engine());
     critics.emplace_back(dofs[k].primitive().weight_count(), EnacBaseline::kConstant);
     result.weights.push_back(Eigen::VectorXd::Zero(dofs[k].primitive().weight_count()));
   }

@@ -11,8 +11,9 @@
 //               serve DOFs of every amplitude, as κ does for eNAC.
 //
 // The trace records the noise-free cost Σ_k C_k(w_k) after every update; a run whose cost
-// exceeds 10⁶ times its initial cost has diverged and ends there with cost +∞. DOF k of run r draws
-// from RandomStream(seed, r·K + k): one seed gives the same runs whatever the thread count.
+// exceeds 10⁶ times its initial cost has diverged and ends there with cost +∞. DOF k draws from
+// first.Offset(k): a caller running R runs gives run r the streams from r·K, and one seed gives
+// the same runs whatever the thread count.
 #ifndef NATGRAD_DMP_REACHING_LEARNER_H_
 #define NATGRAD_DMP_REACHING_LEARNER_H_
 
@@ -22,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "natgrad/dmp/reaching_task.h"
+#include "natgrad/rollout/random_stream.h"
 
 namespace natgrad {
 
@@ -51,7 +53,7 @@ void RequireReachingOptions(const std::vector<ReachingTask>& dofs, ReachingMetho
 
 // @throws std::invalid_argument as RequireReachingOptions.
 ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod method,
-                          const ReachingLearningOptions& options, std::uint64_t seed, int run);
+                          const ReachingLearningOptions& options, RandomSeed first);
 
 }  // namespace natgrad
 

@@ -210,7 +210,8 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
       nac.max_transitions = transitions;
       nac.seconds_per_transition = kSecondsPerStep;
       result.traces = ForEachPolicy(o.policies, [&](int i) {
-        return RunNac(system, initial[i], CartPoleAcceptableRegion{}, nac, RandomStream(o.seed, i))
+        return RunNac(system, initial[i], CartPoleAcceptableRegion{}, nac,
+                      RandomSeed{o.seed, static_cast<std::uint64_t>(i)})
             .trace;
       });
       if (o.paired_baselines) {
@@ -272,7 +273,8 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
                                         ? EpisodicMethod::kReinforce
                                         : EpisodicMethod::kGpomdp;
       result.traces = ForEachPolicy(o.policies, [&](int i) {
-        return RunEpisodic(system, initial[i], method, episodic, RandomStream(o.seed, i)());
+        return RunEpisodic(system, initial[i], method, episodic,
+                           RandomSeed{o.seed, static_cast<std::uint64_t>(i)});
       });
       break;
     }

@@ -47,7 +47,9 @@ ReachingExperiment RunReachingExperiment(const std::vector<ReachingTask>& dofs,
     e.optimal_cost += task.Cost(reference::OpenLoopLqReference(task.LqProblem()).Minimiser());
   }
 #pragma omp parallel for schedule(dynamic)
-  for (int r = 0; r < runs; ++r) e.runs[r] = LearnReaching(dofs, method, options, seed, r);
+  for (int r = 0; r < runs; ++r)
+    e.runs[r] = LearnReaching(dofs, method, options,
+                              RandomSeed{seed, static_cast<std::uint64_t>(r) * dofs.size()});
   const double gap = e.initial_cost - e.optimal_cost;
   e.median_trials_to_low_cost = MedianTrials(e.runs, e.optimal_cost + 0.1 * gap);
   e.median_trials_to_converged = MedianTrials(e.runs, e.optimal_cost + 0.01 * gap);

@@ -11,7 +11,7 @@
 namespace natgrad {
 
 Trace RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
-                  EpisodicMethod method, const EpisodicOptions& options, std::uint64_t seed) {
+                  EpisodicMethod method, const EpisodicOptions& options, RandomSeed seed) {
   if (options.horizon < 0 || options.episodes_per_update < 2 || options.updates < 0) {
     throw std::invalid_argument(
         "episodic learner needs horizon >= 0, >= 2 episodes per update "
@@ -21,12 +21,13 @@ Trace RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolic
   EpisodicNacCritic critic(policy.ParameterCount(), options.enac_baseline);
   const long long steps_per_episode = options.horizon + 1;
   Trace trace{{0, 0, 0.0, policy.Theta(), ClosedFormCostOrInfinity(system, policy)}};
+  const RandomSeed episode_streams = seed.Substream(0);
   std::uint64_t episode_index = 0;
   for (int update = 1; update <= options.updates; ++update) {
     const EpisodeSampler sampler(system, policy);
     std::vector<Episode> episodes;
     for (int e = 0; e < options.episodes_per_update; ++e) {
-      RandomEngine engine = RandomStream(seed, episode_index++);
+      RandomEngine engine = episode_streams.Offset(episode_index++).Engine();
       episodes.push_back(sampler.Sample(options.horizon, engine));
     }
     Eigen::VectorXd direction;

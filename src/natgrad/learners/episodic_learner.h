@@ -29,9 +29,10 @@ struct EpisodicOptions {
   double seconds_per_step = 1.0 / 60.0;
 };
 
+// Episode e (counted over all updates) draws from seed.Substream(e).
 // @throws std::invalid_argument for options out of range or a policy that does not fit.
 Trace RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
-                  EpisodicMethod method, const EpisodicOptions& options, std::uint64_t seed);
+                  EpisodicMethod method, const EpisodicOptions& options, RandomSeed seed);
 
 }  // namespace natgrad
 

@@ -16,8 +16,7 @@ namespace natgrad {
 std::vector<double> FrozenCriticAngles(const LinearQuadraticSystem& system,
                                        const GaussianLinearPolicy& policy,
                                        TransitionStream::Region inside, double lambda,
-                                       const std::vector<long long>& checkpoints,
-                                       RandomEngine engine) {
+                                       const std::vector<long long>& checkpoints, RandomSeed seed) {
   for (std::size_t i = 0; i < checkpoints.size(); ++i) {
     if (checkpoints[i] < 1 || (i > 0 && checkpoints[i] <= checkpoints[i - 1])) {
       throw std::invalid_argument("critic checkpoints must be positive and increasing, got " +
@@ -29,7 +28,7 @@ std::vector<double> FrozenCriticAngles(const LinearQuadraticSystem& system,
   const Eigen::VectorXd exact = ref.CompatibleWeights();
   LstdqCritic critic(QuadraticFeatureCount(system.state_dim()), policy.ParameterCount(),
                      {.gamma = system.gamma(), .lambda = lambda});
-  TransitionStream stream(system, std::move(inside), std::move(engine));
+  TransitionStream stream(system, std::move(inside), seed);
   std::vector<double> angles;
   for (const long long checkpoint : checkpoints) {
     while (stream.steps() < checkpoint) UpdateCritic(critic, policy, stream.Next(policy));

@@ -24,8 +24,7 @@ namespace natgrad {
 std::vector<double> FrozenCriticAngles(const LinearQuadraticSystem& system,
                                        const GaussianLinearPolicy& policy,
                                        TransitionStream::Region inside, double lambda,
-                                       const std::vector<long long>& checkpoints,
-                                       RandomEngine engine);
+                                       const std::vector<long long>& checkpoints, RandomSeed seed);
 
 // For each update k of a learner's trace whose J(θ_k) exists, its gain step ΔK = K_{k+1} − K_k
 // against the exact natural descent −F⁻¹∇J(θ_k), both in the gain block F_KK of F(θ_k) (η is

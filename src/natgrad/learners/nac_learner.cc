@@ -17,7 +17,7 @@ void UpdateCritic(LstdqCritic& critic, const GaussianLinearPolicy& policy, const
 }
 
 NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
-              TransitionStream::Region inside, const NacOptions& options, RandomEngine engine) {
+              TransitionStream::Region inside, const NacOptions& options, RandomSeed seed) {
   if (options.min_transitions < 1 || options.max_transitions < 0) {
     throw std::invalid_argument("NAC needs min_transitions >= 1 and max_transitions >= 0");
   }
@@ -25,7 +25,7 @@ NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& i
   LstdqCritic critic(QuadraticFeatureCount(n), initial.ParameterCount(),
                      {.gamma = system.gamma(), .lambda = options.lambda});
   AngleWindow window(options.window, options.epsilon);
-  TransitionStream stream(system, std::move(inside), std::move(engine));
+  TransitionStream stream(system, std::move(inside), seed);
   GaussianLinearPolicy policy = initial;
   std::vector<Eigen::VectorXd> states;  // visited since the last update, for F̂
 

@@ -46,7 +46,7 @@ void UpdateCritic(LstdqCritic& critic, const GaussianLinearPolicy& policy, const
 // @throws std::invalid_argument for options out of range (ε ≤ 0, h < 0, β ∉ [0, 1], …) or a
 //   policy that does not fit the system.
 NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
-              TransitionStream::Region inside, const NacOptions& options, RandomEngine engine);
+              TransitionStream::Region inside, const NacOptions& options, RandomSeed seed);
 
 }  // namespace natgrad
 

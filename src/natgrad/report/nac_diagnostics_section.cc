@@ -69,7 +69,7 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     for (int i = 0; i < policies; ++i) {
       angles[i] =
           FrozenCriticAngles(system, initial[i], CartPoleAcceptableRegion{}, 0.0, checkpoints,
-                             RandomStream(options.seed, static_cast<std::uint64_t>(i)));
+                             RandomSeed{options.seed, static_cast<std::uint64_t>(i)});
     }
     for (std::size_t k = 0; k < checkpoints.size(); ++k) {
       std::vector<double> at_k;

@@ -6,10 +6,10 @@
 namespace natgrad {
 
 TransitionStream::TransitionStream(const LinearQuadraticSystem& system, Region inside,
-                                   RandomEngine engine)
+                                   RandomSeed seed)
     : system_(system),
       inside_(std::move(inside)),
-      engine_(std::move(engine)),
+      engine_(seed.Engine()),
       start_(system.mu0(), system.Sigma0()),
       transition_noise_(Eigen::VectorXd::Zero(system.state_dim()), system.SigmaT()),
       x_(start_.Draw(engine_)) {}

@@ -28,8 +28,8 @@ class TransitionStream {
   using Region = std::function<bool(const Eigen::VectorXd&)>;
 
   // `inside` decides the acceptable region; a null function means no resets.
-  // The first state is drawn from p(x_0) with `engine`, which the stream then owns.
-  TransitionStream(const LinearQuadraticSystem& system, Region inside, RandomEngine engine);
+  // Every draw, the first state x_0 ~ p(x_0) among them, comes from `seed`'s stream.
+  TransitionStream(const LinearQuadraticSystem& system, Region inside, RandomSeed seed);
 
   // @throws std::invalid_argument if the policy's dimensions differ from the system's.
   Transition Next(const GaussianLinearPolicy& policy);

@@ -42,10 +42,10 @@ Problem::Sampler LqSampler(const LinearQuadraticSystem& system, const GaussianLi
   auto shared = std::make_shared<const GaussianLinearPolicy>(policy);
   const EpisodeSampler sampler(system, policy);
   const double gamma = system.gamma();
-  return [shared, sampler, gamma, horizon](std::uint64_t seed, std::uint64_t first, int count) {
+  return [shared, sampler, gamma, horizon](RandomSeed first, int count) {
     EpisodeBatch batch{.scored = {}, .episodes = {}, .gamma = gamma, .policy = shared};
     for (int e = 0; e < count; ++e) {
-      RandomEngine engine = RandomStream(seed, first + static_cast<std::uint64_t>(e));
+      RandomEngine engine = first.Offset(static_cast<std::uint64_t>(e)).Engine();
       batch.episodes.push_back(sampler.Sample(horizon, engine));
       batch.scored.push_back(ScoreEpisode(batch.episodes.back(), *shared, gamma));
     }
@@ -60,12 +60,12 @@ Problem::Sampler MdpEpisodeSampler(const FiniteMdp& mdp, const GibbsPolicy& poli
     GibbsPolicy policy;
   };
   auto model = std::make_shared<const Model>(Model{mdp, policy});
-  return [model, horizon](std::uint64_t seed, std::uint64_t first, int count) {
+  return [model, horizon](RandomSeed first, int count) {
     const MdpSampler sampler(model->mdp, model->policy);
     const double gamma = model->mdp.gamma();
     EpisodeBatch batch{.scored = {}, .episodes = {}, .gamma = gamma, .policy = nullptr};
     for (int e = 0; e < count; ++e) {
-      RandomEngine engine = RandomStream(seed, first + static_cast<std::uint64_t>(e));
+      RandomEngine engine = first.Offset(static_cast<std::uint64_t>(e)).Engine();
       batch.episodes.emplace_back();
       batch.scored.push_back(sampler.SampleEpisode(horizon, gamma, engine, &batch.episodes.back()));
     }
@@ -147,11 +147,11 @@ Problem Problem::DiscountedMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, 
                  MdpEpisodeSampler(mdp, policy, horizon));
 }
 
-EpisodeBatch Problem::Sample(std::uint64_t seed, std::uint64_t first_stream, int episodes) const {
+EpisodeBatch Problem::Sample(RandomSeed first, int episodes) const {
   if (episodes < 1) {
     throw std::invalid_argument("a batch needs >= 1 episode, got " + std::to_string(episodes));
   }
-  return sampler_(seed, first_stream, episodes);
+  return sampler_(first, episodes);
 }
 
 std::vector<std::string> ThetaLabels(const GaussianLinearPolicy& policy) {

@@ -1,6 +1,6 @@
-// The harness's one seam: a Problem couples a sampler (seed and stream index → a batch of
-// episodes) with the exact targets an estimator on those episodes can be judged against. It is
-// built from each problem family the library has a closed form for:
+// The harness's one seam: a Problem couples a sampler (a RandomSeed → a batch of episodes) with the
+// exact targets an estimator on those episodes can be judged against. It is built from each problem
+// family the library has a closed form for:
 //
 //   FiniteHorizonLq   LQ system, Gaussian linear policy, episodes of costs c_0 … c_N;
 //                     targets ∇J_N, F_N = Σ_t E[F(θ, x_t)], F_N⁻¹∇J_N (FiniteHorizonLqReference)
@@ -15,7 +15,7 @@
 // and, for each, the limit of Table 2's eNAC w on the problem's own episodes,
 // (Σ_t γ^{2t}F_t)⁻¹ Σ_t γ^{2t}∂_t J, which is F_N⁻¹∇J_N only when γ = 1.
 //
-// Episode e of a batch drawn at stream s uses RandomStream(seed, s + e): a batch is a pure
+// Episode e of a batch drawn at RandomSeed {seed, s} uses stream s + e: a batch is a pure
 // function of (seed, s, count), so a verdict is replayed by its seed.
 #ifndef NATGRAD_VERIFY_PROBLEM_H_
 #define NATGRAD_VERIFY_PROBLEM_H_
@@ -64,8 +64,7 @@ struct ProblemTargets {
 
 class Problem {
  public:
-  using Sampler =
-      std::function<EpisodeBatch(std::uint64_t seed, std::uint64_t first_stream, int episodes)>;
+  using Sampler = std::function<EpisodeBatch(RandomSeed first, int episodes)>;
 
   // @throws std::invalid_argument if the labels or targets do not have one entry per
   //   parameter, or the sampler is empty.
@@ -84,10 +83,9 @@ class Problem {
   [[nodiscard]] static Problem DiscountedMdp(const FiniteMdp& mdp, const GibbsPolicy& policy,
                                              int horizon);
 
-  // Episodes first_stream … first_stream + episodes − 1 of `seed`.
+  // Episode e draws from first.Offset(e).
   // @throws std::invalid_argument if episodes < 1.
-  [[nodiscard]] EpisodeBatch Sample(std::uint64_t seed, std::uint64_t first_stream,
-                                    int episodes) const;
+  [[nodiscard]] EpisodeBatch Sample(RandomSeed first, int episodes) const;
 
   const std::string& description() const { return description_; }
   // θ's entries by name ("K[0][1]", "eta[0]", "theta[2]", "w[3]"), in θ's order.

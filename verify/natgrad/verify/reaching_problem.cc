@@ -10,22 +10,22 @@ Problem ReachingProblem(const ReachingTask& task, const Eigen::VectorXd& w) {
   const reference::OpenLoopLqReference ref(task.LqProblem());
   const Eigen::VectorXd natural = ref.NaturalGradient(w);  // checks w's size
   auto shared = std::make_shared<const ReachingTask>(task);
-  return Problem(
-      "movement-primitive reaching task, " + std::to_string(w.size()) + " weights",
-      IndexLabels("w", w.size()),
-      {.gradient = ref.Gradient(w),
-       .fisher = ref.Fisher(),
-       .natural_gradient = natural,
-       .episodic_nac_limit = natural,
-       .truncation_bias = {}},
-      [shared, w](std::uint64_t seed, std::uint64_t first, int count) {
-        EpisodeBatch batch{.scored = {}, .episodes = {}, .gamma = 1.0, .policy = nullptr};
-        for (int e = 0; e < count; ++e) {
-          RandomEngine engine = RandomStream(seed, first + static_cast<std::uint64_t>(e));
-          batch.scored.push_back(shared->Sample(w, engine).scored);
-        }
-        return batch;
-      });
+  return Problem("movement-primitive reaching task, " + std::to_string(w.size()) + " weights",
+                 IndexLabels("w", w.size()),
+                 {.gradient = ref.Gradient(w),
+                  .fisher = ref.Fisher(),
+                  .natural_gradient = natural,
+                  .episodic_nac_limit = natural,
+                  .truncation_bias = {}},
+                 [shared, w](RandomSeed first, int count) {
+                   EpisodeBatch batch{
+                       .scored = {}, .episodes = {}, .gamma = 1.0, .policy = nullptr};
+                   for (int e = 0; e < count; ++e) {
+                     RandomEngine engine = first.Offset(static_cast<std::uint64_t>(e)).Engine();
+                     batch.scored.push_back(shared->Sample(w, engine).scored);
+                   }
+                   return batch;
+                 });
 }
 
 }  // namespace natgrad::verify

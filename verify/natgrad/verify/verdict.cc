@@ -79,14 +79,14 @@ struct Sample {
 class Run {
  public:
   Run(const BatchDraw& draw, const Eigen::VectorXd& target, const std::vector<std::string>& labels,
-      int streams)
-      : draw_(draw), target_(target), labels_(labels), streams_(streams) {}
+      std::uint64_t seed, int streams)
+      : draw_(draw), target_(target), labels_(labels), seed_(seed), streams_(streams) {}
 
   Sample Draw(std::size_t size_index, int phase, long long batches, int episodes) {
     Eigen::MatrixXd estimates(batches, target_.size());
     for (long long b = 0; b < batches; ++b) {
       const Eigen::VectorXd g =
-          draw_(FirstStream(size_index, phase, b, streams_ * episodes), episodes);
+          draw_({seed_, FirstStream(size_index, phase, b, streams_ * episodes)}, episodes);
       RequireEstimate(
           g, target_.size(),
           "batch " + std::to_string(b) + " of " + std::to_string(episodes) + " episodes", labels_);
@@ -107,6 +107,7 @@ class Run {
   const BatchDraw& draw_;
   const Eigen::VectorXd& target_;
   const std::vector<std::string>& labels_;
+  const std::uint64_t seed_;
   const int streams_;
   long long episodes_ = 0;
 };
@@ -351,7 +352,7 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
   report.tolerance = plan.tolerance;
   report.seed = o.seed;
   report.statistic = std::move(statistic);
-  Run run(draw, target, report.labels, streams);
+  Run run(draw, target, report.labels, o.seed, streams);
   for (std::size_t s = 0; s < o.batch_sizes.size(); ++s) {
     report.sizes.push_back(TestSize(run, s, o.batch_sizes[s], target, report.labels, plan));
   }
@@ -421,9 +422,9 @@ VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
 VerdictReport VerifyLimit(const BatchDraw& draw, const Eigen::VectorXd& limit,
                           std::vector<std::string> labels, const VerdictOptions& options) {
   return Verify(
-      [&draw](std::uint64_t first, int n) -> Eigen::VectorXd {
+      [&draw](RandomSeed first, int n) -> Eigen::VectorXd {
         const Eigen::VectorXd twice = draw(first, 2 * n);
-        const Eigen::VectorXd once = draw(first + 2 * static_cast<std::uint64_t>(n), n);
+        const Eigen::VectorXd once = draw(first.Offset(2 * static_cast<std::uint64_t>(n)), n);
         if (twice.size() != once.size()) {
           throw std::invalid_argument("the estimates from " + std::to_string(2 * n) + " and " +
                                       std::to_string(n) + " episodes have " +

@@ -26,6 +26,8 @@
 
 #include <Eigen/Core>
 
+#include "natgrad/rollout/random_stream.h"
+
 namespace natgrad::verify {
 
 enum class Verdict { kPass, kFail, kInconclusive };
@@ -90,8 +92,8 @@ struct VerdictReport {
 };
 
 // One batch estimate: the estimator applied to `episodes` episodes drawn from the random
-// streams first_stream, first_stream + 1, … of the run's seed.
-using BatchDraw = std::function<Eigen::VectorXd(std::uint64_t first_stream, int episodes)>;
+// streams first, first.Offset(1), … (first.seed is the options' seed).
+using BatchDraw = std::function<Eigen::VectorXd(RandomSeed first, int episodes)>;
 
 // The verdict on E[draw] = target. `labels` name the components (empty: "[0]", "[1]", …).
 // @throws std::invalid_argument for invalid options, labels of the wrong count, or an estimate

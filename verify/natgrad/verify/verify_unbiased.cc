@@ -14,8 +14,8 @@ constexpr double kTruncationShare = 0.01;
 
 BatchDraw Draw(const BatchEstimator& estimator, const Problem& problem,
                const VerdictOptions& options) {
-  return [&estimator, &problem, seed = options.seed](std::uint64_t first, int episodes) {
-    return estimator(problem.Sample(seed, first, episodes));
+  return [&estimator, &problem](RandomSeed first, int episodes) {
+    return estimator(problem.Sample(first, episodes));
   };
 }
 
@@ -71,12 +71,12 @@ VerdictReport VerifyFisher(const MatrixEstimator& estimator, const Problem& prob
   const Eigen::MatrixXd& F = problem.targets().fisher;
   if (F.size() == 0) throw std::invalid_argument(problem.description() + ": no Fisher matrix");
   return VerifyMean(
-      [&estimator, &problem, &F, seed = options.seed](std::uint64_t first, int episodes) {
-        const Eigen::MatrixXd estimate = estimator(problem.Sample(seed, first, episodes));
+      [&estimator, &problem, &F](RandomSeed first, int episodes) {
+        const Eigen::MatrixXd estimate = estimator(problem.Sample(first, episodes));
         if (estimate.rows() != F.rows() || estimate.cols() != F.cols()) {
           throw std::invalid_argument(
               "the Fisher estimate of " + std::to_string(episodes) + " episodes at stream " +
-              std::to_string(first) + " is " + std::to_string(estimate.rows()) + "x" +
+              std::to_string(first.stream) + " is " + std::to_string(estimate.rows()) + "x" +
               std::to_string(estimate.cols()) + ", the parameters " + std::to_string(F.rows()));
         }
         return UpperTriangle(estimate);
