@@ -33,10 +33,15 @@ std::string Csv(const CartPoleExperiment& e, const std::string& method) {
   std::ostringstream out;
   out.precision(17);
   out << "method,policy,update,samples,minutes,J,K1,K2,K3,K4,eta\n";
-  for (std::size_t i = 0; i < e.traces.size(); ++i) {
-    for (const TracePoint& p : e.traces[i]) {
+  for (std::size_t i = 0; i < e.runs.size(); ++i) {
+    for (const TracePoint& p : e.runs[i].trace) {
       out << method << ',' << i << ',' << p.update << ',' << p.samples << ',' << p.seconds / 60.0
-          << ',' << p.J;
+          << ',';
+      if (p.J) {
+        out << *p.J;
+      } else {
+        out << "inf";
+      }
       for (Eigen::Index k = 0; k < p.theta.size(); ++k) out << ',' << p.theta(k);
       out << '\n';
     }
@@ -62,11 +67,19 @@ void WriteSummary(JsonWriter& json, const ConvergenceSummary& s) {
   json.EndArray();
 }
 
-void WriteTraces(JsonWriter& json, const std::vector<Trace>& traces) {
+void WriteTraces(JsonWriter& json, const std::vector<LearnerSummary>& runs) {
   json.BeginArray();
-  for (std::size_t i = 0; i < traces.size(); ++i) {
-    json.BeginObject().Key("policy").Value(static_cast<long long>(i)).Key("points").BeginArray();
-    for (const TracePoint& p : traces[i]) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    json.BeginObject()
+        .Key("policy")
+        .Value(static_cast<long long>(i))
+        .Key("termination")
+        .Value(runs[i].completed() ? "completed" : "unstable")
+        .Key("message")
+        .Value(runs[i].message)
+        .Key("points")
+        .BeginArray();
+    for (const TracePoint& p : runs[i].trace) {
       json.BeginObject()
           .Key("update")
           .Value(p.update)
@@ -74,11 +87,9 @@ void WriteTraces(JsonWriter& json, const std::vector<Trace>& traces) {
           .Value(p.samples)
           .Key("minutes")
           .Value(p.seconds / 60.0)
-          .Key("J")
-          .Value(p.J)
-          .Key("theta")
-          .Value(p.theta)
-          .EndObject();
+          .Key("J");
+      OptionalValue(json, p.J);
+      json.Key("theta").Value(p.theta).EndObject();
     }
     json.EndArray().EndObject();
   }
@@ -110,7 +121,7 @@ void Json(const CartPoleExperiment& e, const CartPoleExperimentOptions& o, std::
                           ? std::optional<double>(e.summary.vanilla_step)
                           : std::nullopt);
   json.EndObject().Key("traces");
-  WriteTraces(json, e.traces);
+  WriteTraces(json, e.runs);
   json.Key("paired");
   if (e.paired_vanilla.empty()) {
     json.Null();

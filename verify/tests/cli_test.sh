@@ -103,7 +103,7 @@ expect 2 '--noise-scale: must lie in \[0, 1e\+06\], got 1e\+308' learn cartpole 
 expect 2 'target \(1e\+308, 0, 0\) m is inf m from the hand.s rest position; the arm reaches less than 1.6 m' learn arm --method enac --target 1e308,0,0
 expect 2 '^natgrad: target' learn arm --method enac --target 3,0,0  # refused before Ceres logs anything
 expect 0 'reinforce' learn arm --method reinforce --step 1e-320 --runs 1 --trials 15
-expect 2 'run 0 diverged after 15 trials .*the step size 1e\+308 is too large' learn arm --method enac --step 1e308 --runs 1 --trials 30
+expect 2 'run 0: 15 trials; final cost inf: diverged, past 1e\+06 times the initial cost; reduce the step 1e\+308' learn arm --method enac --step 1e308 --runs 1 --trials 30
 python3 -c "
 import json; s = json.load(open('$source_dir/docs/examples/cartpole.json'))
 s['Q'] = [[1e6 * x for x in row] for row in s['Q']]; s['R'] = [[1e6 * s['R'][0][0]]]

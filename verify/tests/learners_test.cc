@@ -46,14 +46,16 @@ TEST(TrueGradientLearner, NaturalGradientReachesTheRiccatiOptimum) {
     for (long long k = 1; k <= 2000; ++k) s.push_back(30 * k);
     return s;
   }();
-  const Trace trace = RunTrueGradient(system, CartPoleCentrePolicy(), TrueGradient::kNatural,
-                                      NacOptions().step, schedule, kCartPoleTimeStep);
+  const LearnerSummary run = RunTrueGradient(system, CartPoleCentrePolicy(), TrueGradient::kNatural,
+                                             NacOptions().step, schedule, kCartPoleTimeStep);
+  EXPECT_TRUE(run.completed()) << run.message;
+  const Trace& trace = run.trace;
   // It converges (no limit cycle): over the last 1 000 updates J stays within 1e-6 of J*,
   // and K within 0.1 % of K*.
   const double J_opt =
       reference::DiscountedCost(system, optimum.K, Eigen::VectorXd::Constant(1, kPaperSigmaMin));
   for (std::size_t k = trace.size() - 1000; k < trace.size(); ++k) {
-    ASSERT_LT(trace[k].J, (1.0 + 1e-6) * J_opt) << "update " << k;
+    ASSERT_LT(trace[k].J.value(), (1.0 + 1e-6) * J_opt) << "update " << k;
   }
   const Eigen::VectorXd K = trace.back().theta.head(4);
   EXPECT_LT((K.transpose() - optimum.K).norm(), 1e-3 * optimum.K.norm());
@@ -78,18 +80,19 @@ TEST(CartPoleExperiment, SameSeedGivesTheSameTracesWhateverTheThreadCount) {
   omp_set_num_threads(1);
   const CartPoleExperiment serial = RunCartPoleExperiment(options);
   for (int i = 0; i < 4; ++i) {
-    ASSERT_EQ(parallel.traces[i].size(), serial.traces[i].size());
-    EXPECT_EQ(parallel.traces[i].back().theta, serial.traces[i].back().theta);
-    EXPECT_EQ(parallel.traces[i].back().J, serial.traces[i].back().J);
+    ASSERT_EQ(parallel.runs[i].trace.size(), serial.runs[i].trace.size());
+    EXPECT_EQ(parallel.runs[i].trace.back().theta, serial.runs[i].trace.back().theta);
+    EXPECT_EQ(parallel.runs[i].trace.back().J, serial.runs[i].trace.back().J);
+    EXPECT_EQ(parallel.runs[i].message, serial.runs[i].message);
   }
 }
 
 TEST(CartPoleExperiment, SummaryCountsPoliciesThatNeverArriveAsInfinitelySlow) {
   // Four traces reaching J ≤ 1.01·J* (J* = 100) at minutes 1, 2 and 3, and one never.
   const auto trace = [](double minute) {
-    Trace t{{0, 0, 0.0, Eigen::VectorXd::Zero(5), 200.0}};
-    if (minute > 0) t.push_back({1, 1, 60.0 * minute, Eigen::VectorXd::Zero(5), 100.5});
-    return t;
+    LearnerSummary run{.trace = {{0, 0, 0.0, Eigen::VectorXd::Zero(5), 200.0}}};
+    if (minute > 0) run.trace.push_back({1, 1, 60.0 * minute, Eigen::VectorXd::Zero(5), 100.5});
+    return run;
   };
   const ConvergenceSummary s = Summarise({trace(1), trace(2), trace(3), trace(-1)}, 100.0);
   EXPECT_DOUBLE_EQ(s.fraction_within_1pct_10min, 0.75);

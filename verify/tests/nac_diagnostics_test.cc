@@ -14,21 +14,23 @@ namespace {
 
 TEST(FrozenCriticAngles, VanishOnceTheCriticIsExact) {
   // Deterministic transitions: LSTD-Q is exact once A is invertible (lstdq_critic_test); before
-  // the first 16 transitions A is singular and the angle is reported as π.
+  // the first 16 transitions A is singular and there is no angle.
   const LinearQuadraticSystem system = CartPoleWithNoiseScale(0.99, 0.0);
-  const std::vector<double> angles = FrozenCriticAngles(
+  const std::vector<std::optional<double>> angles = FrozenCriticAngles(
       system, CartPoleCentrePolicy(), CartPoleAcceptableRegion{}, 0.0, {1, 2000}, RandomSeed{3, 0});
-  EXPECT_EQ(angles[0], std::numbers::pi);
-  EXPECT_LT(angles[1], 1e-6);
+  EXPECT_FALSE(angles[0].has_value());
+  ASSERT_TRUE(angles[1].has_value());
+  EXPECT_LT(*angles[1], 1e-6);
 }
 
 TEST(FrozenCriticAngles, SeeThePapersTransitionNoise) {
   // Provenance: seed 3, centre policy, γ = 0.99, Σ_T = 0.001 I: after 1 000 transitions the
   // critic is tens of degrees off (docs/learners.md measures the 100 initial policies).
-  const std::vector<double> angles =
+  const std::vector<std::optional<double>> angles =
       FrozenCriticAngles(CartPole(0.99), CartPoleCentrePolicy(), CartPoleAcceptableRegion{}, 0.0,
                          {1000}, RandomSeed{3, 0});
-  EXPECT_GT(angles[0], 10.0 * std::numbers::pi / 180.0);
+  ASSERT_TRUE(angles[0].has_value());
+  EXPECT_GT(*angles[0], 10.0 * std::numbers::pi / 180.0);
 }
 
 TEST(FrozenCriticAngles, RefusesCheckpointsThatAreNotIncreasing) {
@@ -43,7 +45,8 @@ TEST(FrozenCriticAngles, RefusesCheckpointsThatAreNotIncreasing) {
 TEST(CompareWithNaturalSteps, TheTrueNaturalGradientHasAngleZeroAndItsOppositeNearPi) {
   const LinearQuadraticSystem system = CartPole(0.99);
   const Trace natural = RunTrueGradient(system, CartPoleCentrePolicy(), TrueGradient::kNatural,
-                                        NacOptions().step, {30, 60, 90}, kCartPoleTimeStep);
+                                        NacOptions().step, {30, 60, 90}, kCartPoleTimeStep)
+                            .trace;
   const std::vector<NaturalStepComparison> steps =
       CompareWithNaturalSteps(system, natural, kPaperSigmaMin);
   ASSERT_EQ(steps.size(), 3u);

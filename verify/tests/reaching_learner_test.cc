@@ -67,12 +67,15 @@ TEST(ReachingLearner, OneSeedGivesTheSameRunsWhateverTheThreadCount) {
   }
 }
 
-TEST(ReachingLearner, DivergingStepsEndTheRunWithInfiniteCost) {
+TEST(ReachingLearner, DivergingStepsEndTheRunAndSaySo) {
   // α far beyond REINFORCE's stability bound 2/λ_max(H) ≈ 72.
   const ReachingRun run = LearnReaching(SevenDofReach(), ReachingMethod::kReinforce,
                                         {.trials = 3000, .step = 1e4}, RandomSeed{kSeed, 0});
-  EXPECT_TRUE(std::isinf(run.trace.back().cost));
+  EXPECT_EQ(run.termination, ReachingTermination::kDiverged);
+  EXPECT_GT(run.trace.back().cost, 1e6 * run.trace.front().cost);
   EXPECT_LT(run.trace.back().trials, 3000);
+  EXPECT_NE(run.message.find("diverged"), std::string::npos) << run.message;
+  EXPECT_NE(run.message.find("reduce the step 10000"), std::string::npos) << run.message;
 }
 
 TEST(ReachingLearner, RejectsBadOptionsWithTheRuleTheyBroke) {

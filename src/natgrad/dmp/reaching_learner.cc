@@ -17,13 +17,14 @@ namespace {
 // far from overflowing the forcing term.
 constexpr double kDivergence = 1e6;
 
+// Σ_k C_k(w_k); +∞ once a step overflowed a weight (the primitive cannot be rolled out).
 double TotalCost(const std::vector<ReachingTask>& dofs, const std::vector<Eigen::VectorXd>& w) {
   double total = 0.0;
   for (std::size_t k = 0; k < dofs.size(); ++k) {
     if (!w[k].allFinite()) return std::numeric_limits<double>::infinity();
     total += dofs[k].Cost(w[k]);
   }
-  return std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
+  return total;
 }
 
 }  // namespace
@@ -72,12 +73,19 @@ ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod 
                              EstimateReinforce(batch, Baseline::kOptimal).gradient;
       }
     }
-    double cost = TotalCost(dofs, result.weights);
-    if (cost > kDivergence * result.trace.front().cost) {
-      cost = std::numeric_limits<double>::infinity();
-    }
+    const double cost = TotalCost(dofs, result.weights);
     result.trace.push_back({trials, cost});
-    if (!std::isfinite(cost)) break;
+    // !(≤) also stops a cost that is NaN.
+    if (!(cost <= kDivergence * result.trace.front().cost)) {
+      result.termination = ReachingTermination::kDiverged;
+      break;
+    }
+  }
+  const ReachingTracePoint& last = result.trace.back();
+  result.message = std::to_string(last.trials) + " trials; final cost " + FormatNumber(last.cost);
+  if (!result.completed()) {
+    result.message += ": diverged, past " + FormatNumber(kDivergence) +
+                      " times the initial cost; reduce the step " + FormatNumber(o.step);
   }
   return result;
 }

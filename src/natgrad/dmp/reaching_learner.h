@@ -11,13 +11,15 @@
 //               serve DOFs of every amplitude, as κ does for eNAC.
 //
 // The trace records the noise-free cost Σ_k C_k(w_k) after every update; a run whose cost
-// exceeds 10⁶ times its initial cost has diverged and ends there with cost +∞. DOF k draws from
+// exceeds 10⁶ times its initial cost has diverged and ends there (ReachingTermination::
+// kDiverged, its last point that cost). DOF k draws from
 // first.Offset(k): a caller running R runs gives run r the streams from r·K, and one seed gives
 // the same runs whatever the thread count.
 #ifndef NATGRAD_DMP_REACHING_LEARNER_H_
 #define NATGRAD_DMP_REACHING_LEARNER_H_
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -41,9 +43,18 @@ struct ReachingTracePoint {
   double cost;  // Σ_k C_k(w_k), noise-free
 };
 
+enum class ReachingTermination {
+  kCompleted,  // all trials the options allow were run
+  kDiverged,   // the cost passed 10⁶ times the initial one: the run stopped there
+};
+
 struct ReachingRun {
   std::vector<ReachingTracePoint> trace;
   std::vector<Eigen::VectorXd> weights;  // per DOF, after the last update
+  ReachingTermination termination = ReachingTermination::kCompleted;
+  std::string message;  // trials run, final cost, and for kDiverged the step to reduce
+
+  [[nodiscard]] bool completed() const { return termination == ReachingTermination::kCompleted; }
 };
 
 // @throws std::invalid_argument if `dofs` is empty, trials < 1, episodes_per_update < 1

@@ -92,13 +92,9 @@ ArmReachingResult LearnArmReach(const HumanoidArm& arm, const Eigen::Vector3d& t
     zero.push_back(Eigen::VectorXd::Zero(t.primitive().weight_count()));
   r.initial = Movement(r, tasks, zero);
   const ReachingRun& executed = r.experiment.runs.front();
-  if (!std::isfinite(executed.trace.back().cost)) {
-    throw std::invalid_argument(
-        "run 0 diverged after " + std::to_string(executed.trace.back().trials) +
-        " trials (its cost passed 10⁶ times the initial one): the step size " +
-        FormatNumber(o.learning.step) +
-        " is too large, and there is no movement to execute "
-        "on the arm");
+  if (!executed.completed()) {
+    throw std::invalid_argument("run 0: " + executed.message +
+                                "; there is no movement to execute on the arm");
   }
   r.learned = Movement(r, tasks, executed.weights);
   r.initial_tracking = arm.Track(r.initial);

@@ -35,6 +35,11 @@ constexpr MethodName kMethodNames[] = {{CartPoleMethod::kNac, "nac"},
 
 double Median(const std::vector<double>& values) { return Quantile(values, 0.5); }
 
+// A policy's J for an order statistic: one whose J does not exist ranks above every other.
+double CostOrInfinity(const TracePoint& p) {
+  return p.J.value_or(std::numeric_limits<double>::infinity());
+}
+
 std::optional<double> IfFinite(double v) {
   return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
 }
@@ -57,13 +62,13 @@ std::vector<long long> Schedule(long long interval, double minutes) {
 // Runs `run(i)` for every policy in parallel; each run depends on i alone. An exception
 // cannot leave an OpenMP loop: the one of the lowest index is kept and rethrown after it.
 template <typename Run>
-std::vector<Trace> ForEachPolicy(int count, Run run) {
-  std::vector<Trace> traces(count);
+std::vector<LearnerSummary> ForEachPolicy(int count, Run run) {
+  std::vector<LearnerSummary> runs(count);
   std::vector<std::exception_ptr> errors(count);
 #pragma omp parallel for schedule(dynamic)
   for (int i = 0; i < count; ++i) {
     try {
-      traces[i] = run(i);
+      runs[i] = run(i);
     } catch (...) {
       errors[i] = std::current_exception();
     }
@@ -71,15 +76,15 @@ std::vector<Trace> ForEachPolicy(int count, Run run) {
   for (const std::exception_ptr& e : errors) {
     if (e) std::rethrow_exception(e);
   }
-  return traces;
+  return runs;
 }
 
-// Minutes to 1 % (∞ if never) of each trace.
-std::vector<double> MinutesToOptimum(const std::vector<Trace>& traces, double J_opt) {
+// Minutes to 1 % (∞ if never) of each run.
+std::vector<double> MinutesToOptimum(const std::vector<LearnerSummary>& runs, double J_opt) {
   std::vector<double> minutes;
-  for (const Trace& t : traces) {
-    minutes.push_back(
-        MinutesToReach(t, kWithin * J_opt).value_or(std::numeric_limits<double>::infinity()));
+  for (const LearnerSummary& run : runs) {
+    minutes.push_back(MinutesToReach(run.trace, kWithin * J_opt)
+                          .value_or(std::numeric_limits<double>::infinity()));
   }
   return minutes;
 }
@@ -136,14 +141,14 @@ std::vector<GaussianLinearPolicy> DrawPaperInitialPolicies(const LinearQuadratic
     const double s = sigma - kPaperSigmaMin;  // = 1/(1 + exp(η))
     const GaussianLinearPolicy policy(K, Eigen::VectorXd::Constant(1, std::log(1.0 / s - 1.0)),
                                       kPaperSigmaMin);
-    if (std::isfinite(ClosedFormCostOrInfinity(system, policy))) policies.push_back(policy);
+    if (DiscountedCostExists(system, policy)) policies.push_back(policy);
   }
   return policies;
 }
 
-ConvergenceSummary Summarise(const std::vector<Trace>& traces, double J_opt) {
-  if (traces.empty()) throw std::invalid_argument("Summarise needs at least one trace");
-  const std::vector<double> minutes = MinutesToOptimum(traces, J_opt);
+ConvergenceSummary Summarise(const std::vector<LearnerSummary>& runs, double J_opt) {
+  if (runs.empty()) throw std::invalid_argument("Summarise needs at least one run");
+  const std::vector<double> minutes = MinutesToOptimum(runs, J_opt);
   ConvergenceSummary s;
   const auto within =
       std::count_if(minutes.begin(), minutes.end(), [](double m) { return m <= kReportMinutes; });
@@ -156,7 +161,7 @@ ConvergenceSummary Summarise(const std::vector<Trace>& traces, double J_opt) {
 
 std::optional<double> MinutesToReach(const Trace& trace, double target) {
   for (const TracePoint& p : trace) {
-    if (p.J <= target) return p.seconds / 60.0;
+    if (p.J && *p.J <= target) return p.seconds / 60.0;
   }
   return std::nullopt;
 }
@@ -209,17 +214,16 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
       NacOptions nac = o.nac;
       nac.max_transitions = transitions;
       nac.seconds_per_transition = kSecondsPerStep;
-      result.traces = ForEachPolicy(o.policies, [&](int i) {
+      result.runs = ForEachPolicy(o.policies, [&](int i) {
         return RunNac(system, initial[i], CartPoleAcceptableRegion{}, nac,
-                      RandomSeed{o.seed, static_cast<std::uint64_t>(i)})
-            .trace;
+                      RandomSeed{o.seed, static_cast<std::uint64_t>(i)});
       });
       if (o.paired_baselines) {
         const StepRule vanilla{StepRule::Kind::kFixed, o.paired_vanilla_step, 1.0, 0.0};
         const auto paired = [&](TrueGradient kind, const StepRule& step) {
           return ForEachPolicy(o.policies, [&](int i) {
-            return RunTrueGradient(system, initial[i], kind, step, UpdateSamples(result.traces[i]),
-                                   kSecondsPerStep);
+            return RunTrueGradient(system, initial[i], kind, step,
+                                   UpdateSamples(result.runs[i].trace), kSecondsPerStep);
           });
         };
         result.paired_vanilla = paired(TrueGradient::kVanilla, vanilla);
@@ -230,7 +234,7 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
       break;
     }
     case CartPoleMethod::kNatural:
-      result.traces = ForEachPolicy(o.policies, [&](int i) {
+      result.runs = ForEachPolicy(o.policies, [&](int i) {
         return RunTrueGradient(system, initial[i], TrueGradient::kNatural, o.natural_step,
                                update_samples, kSecondsPerStep);
       });
@@ -240,20 +244,20 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
       double best_final = best_minutes;
       for (double alpha : o.vanilla_grid) {
         const StepRule step{StepRule::Kind::kFixed, alpha, 1.0};
-        std::vector<Trace> traces = ForEachPolicy(o.policies, [&](int i) {
+        std::vector<LearnerSummary> runs = ForEachPolicy(o.policies, [&](int i) {
           return RunTrueGradient(system, initial[i], TrueGradient::kVanilla, step, update_samples,
                                  kSecondsPerStep);
         });
         std::vector<double> finals;
-        for (const Trace& t : traces) finals.push_back(t.back().J);
-        const double minutes = Median(MinutesToOptimum(traces, result.summary.J_opt));
+        for (const LearnerSummary& run : runs) finals.push_back(CostOrInfinity(run.trace.back()));
+        const double minutes = Median(MinutesToOptimum(runs, result.summary.J_opt));
         const double final_J = Median(finals);
         // The first α is kept until a better one comes (a comparison with ∞ or NaN is false).
-        if (result.traces.empty() || minutes < best_minutes ||
+        if (result.runs.empty() || minutes < best_minutes ||
             (minutes == best_minutes && final_J < best_final)) {
           best_minutes = minutes;
           best_final = final_J;
-          result.traces = std::move(traces);
+          result.runs = std::move(runs);
           result.summary.vanilla_step = alpha;
         }
       }
@@ -272,7 +276,7 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
                                     : o.method == CartPoleMethod::kReinforce
                                         ? EpisodicMethod::kReinforce
                                         : EpisodicMethod::kGpomdp;
-      result.traces = ForEachPolicy(o.policies, [&](int i) {
+      result.runs = ForEachPolicy(o.policies, [&](int i) {
         return RunEpisodic(system, initial[i], method, episodic,
                            RandomSeed{o.seed, static_cast<std::uint64_t>(i)});
       });
@@ -280,7 +284,7 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
     }
   }
 
-  static_cast<ConvergenceSummary&>(result.summary) = Summarise(result.traces, result.summary.J_opt);
+  static_cast<ConvergenceSummary&>(result.summary) = Summarise(result.runs, result.summary.J_opt);
   return result;
 }
 

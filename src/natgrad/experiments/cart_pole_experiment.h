@@ -61,7 +61,7 @@ struct CartPoleExperimentOptions {
   void Validate() const;
 };
 
-// How fast a set of traces gets within 1 % of J*: the share by 10 simulated minutes, and the
+// How fast a set of runs gets within 1 % of J*: the share by 10 simulated minutes, and the
 // quartiles over all policies of the first minute with J ≤ 1.01·J* (a policy that never gets
 // there counts as infinitely slow; a quartile that is infinite is absent).
 struct ConvergenceSummary {
@@ -69,7 +69,7 @@ struct ConvergenceSummary {
   std::optional<double> q25_minutes_to_1pct, median_minutes_to_1pct, q75_minutes_to_1pct;
 };
 
-ConvergenceSummary Summarise(const std::vector<Trace>& traces, double J_opt);
+ConvergenceSummary Summarise(const std::vector<LearnerSummary>& runs, double J_opt);
 
 struct CartPoleSummary : ConvergenceSummary {
   double J_opt = 0.0;         // J(K*, σ_min)
@@ -78,12 +78,12 @@ struct CartPoleSummary : ConvergenceSummary {
 
 struct CartPoleExperiment {
   std::vector<GaussianLinearPolicy> initial;
-  std::vector<Trace> traces;
+  std::vector<LearnerSummary> runs;  // run i from initial[i]
   CartPoleSummary summary;
   // kNac with paired_baselines: the true vanilla (α = paired_vanilla_step) and natural
   // gradients, each updating its own copy of policy i at the sample counts where NAC updated
   // policy i (the paper's comparison, section 4.1).
-  std::vector<Trace> paired_vanilla, paired_natural;
+  std::vector<LearnerSummary> paired_vanilla, paired_natural;
   ConvergenceSummary paired_vanilla_summary, paired_natural_summary;
 };
 

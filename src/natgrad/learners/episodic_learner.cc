@@ -1,6 +1,7 @@
 #include "natgrad/learners/episodic_learner.h"
 
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "natgrad/estimators/all_action.h"
@@ -10,8 +11,8 @@
 
 namespace natgrad {
 
-Trace RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
-                  EpisodicMethod method, const EpisodicOptions& options, RandomSeed seed) {
+LearnerSummary RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
+                           EpisodicMethod method, const EpisodicOptions& options, RandomSeed seed) {
   if (options.horizon < 0 || options.episodes_per_update < 2 || options.updates < 0) {
     throw std::invalid_argument(
         "episodic learner needs horizon >= 0, >= 2 episodes per update "
@@ -20,7 +21,7 @@ Trace RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolic
   GaussianLinearPolicy policy = initial;
   EpisodicNacCritic critic(policy.ParameterCount(), options.enac_baseline);
   const long long steps_per_episode = options.horizon + 1;
-  Trace trace{{0, 0, 0.0, policy.Theta(), ClosedFormCostOrInfinity(system, policy)}};
+  Trace trace{{0, 0, 0.0, policy.Theta(), ClosedFormCost(system, policy)}};
   const RandomSeed episode_streams = seed.Substream(0);
   std::uint64_t episode_index = 0;
   for (int update = 1; update <= options.updates; ++update) {
@@ -46,9 +47,12 @@ Trace RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolic
         system.action_dim(), policy.sigma_min());
     const long long samples = static_cast<long long>(episode_index) * steps_per_episode;
     trace.push_back({update, samples, static_cast<double>(samples) * options.seconds_per_step,
-                     policy.Theta(), ClosedFormCostOrInfinity(system, policy)});
+                     policy.Theta(), ClosedFormCost(system, policy)});
   }
-  return trace;
+  const char* name = method == EpisodicMethod::kEnac        ? "eNAC"
+                     : method == EpisodicMethod::kReinforce ? "REINFORCE"
+                                                            : "GPOMDP";
+  return SummariseRun(name, system, policy, std::move(trace));
 }
 
 }  // namespace natgrad

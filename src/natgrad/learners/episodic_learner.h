@@ -31,8 +31,8 @@ struct EpisodicOptions {
 
 // Episode e (counted over all updates) draws from seed.Substream(e).
 // @throws std::invalid_argument for options out of range or a policy that does not fit.
-Trace RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
-                  EpisodicMethod method, const EpisodicOptions& options, RandomSeed seed);
+LearnerSummary RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
+                           EpisodicMethod method, const EpisodicOptions& options, RandomSeed seed);
 
 }  // namespace natgrad
 

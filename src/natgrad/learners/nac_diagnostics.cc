@@ -1,7 +1,6 @@
 #include "natgrad/learners/nac_diagnostics.h"
 
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -13,10 +12,12 @@
 
 namespace natgrad {
 
-std::vector<double> FrozenCriticAngles(const LinearQuadraticSystem& system,
-                                       const GaussianLinearPolicy& policy,
-                                       TransitionStream::Region inside, double lambda,
-                                       const std::vector<long long>& checkpoints, RandomSeed seed) {
+std::vector<std::optional<double>> FrozenCriticAngles(const LinearQuadraticSystem& system,
+                                                      const GaussianLinearPolicy& policy,
+                                                      TransitionStream::Region inside,
+                                                      double lambda,
+                                                      const std::vector<long long>& checkpoints,
+                                                      RandomSeed seed) {
   for (std::size_t i = 0; i < checkpoints.size(); ++i) {
     if (checkpoints[i] < 1 || (i > 0 && checkpoints[i] <= checkpoints[i - 1])) {
       throw std::invalid_argument("critic checkpoints must be positive and increasing, got " +
@@ -29,11 +30,12 @@ std::vector<double> FrozenCriticAngles(const LinearQuadraticSystem& system,
   LstdqCritic critic(QuadraticFeatureCount(system.state_dim()), policy.ParameterCount(),
                      {.gamma = system.gamma(), .lambda = lambda});
   TransitionStream stream(system, std::move(inside), seed);
-  std::vector<double> angles;
+  std::vector<std::optional<double>> angles;
   for (const long long checkpoint : checkpoints) {
     while (stream.steps() < checkpoint) UpdateCritic(critic, policy, stream.Next(policy));
-    angles.push_back(critic.solved() ? MetricAngle(critic.w(), exact, ref.Fisher())
-                                     : std::numbers::pi);
+    angles.push_back(critic.solved()
+                         ? std::optional<double>(MetricAngle(critic.w(), exact, ref.Fisher()))
+                         : std::nullopt);
   }
   return angles;
 }
@@ -44,7 +46,7 @@ std::vector<NaturalStepComparison> CompareWithNaturalSteps(const LinearQuadratic
   std::vector<NaturalStepComparison> steps;
   for (std::size_t k = 0; k + 1 < trace.size(); ++k) {
     const Eigen::VectorXd step = (trace[k + 1].theta - trace[k].theta).head(gains);
-    if (!std::isfinite(trace[k].J) || step.norm() == 0.0) continue;
+    if (!trace[k].J || step.norm() == 0.0) continue;
     const reference::DiscountedLqReference ref(
         system, GaussianLinearPolicy::FromTheta(trace[k].theta, system.state_dim(),
                                                 system.action_dim(), sigma_min));

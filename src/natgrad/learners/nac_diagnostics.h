@@ -6,6 +6,7 @@
 #ifndef NATGRAD_LEARNERS_NAC_DIAGNOSTICS_H_
 #define NATGRAD_LEARNERS_NAC_DIAGNOSTICS_H_
 
+#include <optional>
 #include <vector>
 
 #include "natgrad/learners/trace.h"
@@ -18,13 +19,15 @@ namespace natgrad {
 
 // The actor frozen at `policy`: the critic of Table 1 (quadratic basis, trace cleared at
 // resets, no forgetting) takes the stream's transitions; after checkpoints[i] transitions the
-// angle (radians) between its w and (1 − γ)F⁻¹∇J, or π while its A is still singular.
+// angle (radians) between its w and (1 − γ)F⁻¹∇J; empty while its A is still singular.
 // @throws std::invalid_argument if J(θ) does not exist, the checkpoints are not positive and
 //   increasing, or λ ∉ [0, 1].
-std::vector<double> FrozenCriticAngles(const LinearQuadraticSystem& system,
-                                       const GaussianLinearPolicy& policy,
-                                       TransitionStream::Region inside, double lambda,
-                                       const std::vector<long long>& checkpoints, RandomSeed seed);
+std::vector<std::optional<double>> FrozenCriticAngles(const LinearQuadraticSystem& system,
+                                                      const GaussianLinearPolicy& policy,
+                                                      TransitionStream::Region inside,
+                                                      double lambda,
+                                                      const std::vector<long long>& checkpoints,
+                                                      RandomSeed seed);
 
 // For each update k of a learner's trace whose J(θ_k) exists, its gain step ΔK = K_{k+1} − K_k
 // against the exact natural descent −F⁻¹∇J(θ_k), both in the gain block F_KK of F(θ_k) (η is

@@ -1,6 +1,8 @@
 #include "natgrad/learners/nac_learner.h"
 
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "natgrad/estimators/all_action.h"
@@ -16,8 +18,8 @@ void UpdateCritic(LstdqCritic& critic, const GaussianLinearPolicy& policy, const
   if (t.reset) critic.ResetTrace();
 }
 
-NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
-              TransitionStream::Region inside, const NacOptions& options, RandomSeed seed) {
+LearnerSummary RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
+                      TransitionStream::Region inside, const NacOptions& options, RandomSeed seed) {
   if (options.min_transitions < 1 || options.max_transitions < 0) {
     throw std::invalid_argument("NAC needs min_transitions >= 1 and max_transitions >= 0");
   }
@@ -29,11 +31,11 @@ NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& i
   GaussianLinearPolicy policy = initial;
   std::vector<Eigen::VectorXd> states;  // visited since the last update, for F̂
 
-  NacRun run;
+  Trace trace;
   const auto record = [&](long long update) {
-    run.trace.push_back({update, stream.steps(),
-                         static_cast<double>(stream.steps()) * options.seconds_per_transition,
-                         policy.Theta(), ClosedFormCostOrInfinity(system, policy)});
+    trace.push_back({update, stream.steps(),
+                     static_cast<double>(stream.steps()) * options.seconds_per_transition,
+                     policy.Theta(), ClosedFormCost(system, policy)});
   };
   record(0);
   long long update = 0;
@@ -55,8 +57,10 @@ NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& i
     states.clear();
     record(++update);
   }
-  run.resets = stream.resets();
-  return run;
+  LearnerSummary summary = SummariseRun("NAC", system, policy, std::move(trace),
+                                        std::to_string(stream.resets()) + " resets");
+  summary.resets = stream.resets();
+  return summary;
 }
 
 }  // namespace natgrad

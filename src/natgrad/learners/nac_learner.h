@@ -33,11 +33,6 @@ struct NacOptions {
   double seconds_per_transition = 1.0 / 60.0;
 };
 
-struct NacRun {
-  Trace trace;
-  long long resets = 0;  // how often the stream left the acceptable region
-};
-
 // Table 1's critic evaluation (steps 4.1–4.3) for one transition of an LQ stream: the
 // quadratic basis φ(x) of x_t and x_{t+1}, the score of u_t, and the trace cleared when the
 // stream reset after this transition.
@@ -45,8 +40,8 @@ void UpdateCritic(LstdqCritic& critic, const GaussianLinearPolicy& policy, const
 
 // @throws std::invalid_argument for options out of range (ε ≤ 0, h < 0, β ∉ [0, 1], …) or a
 //   policy that does not fit the system.
-NacRun RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
-              TransitionStream::Region inside, const NacOptions& options, RandomSeed seed);
+LearnerSummary RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
+                      TransitionStream::Region inside, const NacOptions& options, RandomSeed seed);
 
 }  // namespace natgrad
 

@@ -15,14 +15,18 @@ namespace {
 constexpr double kGamma = 0.99;
 
 // Per update index, the quartiles of the relative excess cost J/J* − 1 over the policies (a
-// finished trace keeps its last J).
-void AddQuartiles(DataTable& table, const std::vector<Trace>& traces, double J_opt, int column) {
+// finished trace keeps its last J; an unstable policy's excess is +∞).
+void AddQuartiles(DataTable& table, const std::vector<LearnerSummary>& runs, double J_opt,
+                  int column) {
   std::size_t updates = 0;
-  for (const Trace& t : traces) updates = std::max(updates, t.size());
+  for (const LearnerSummary& run : runs) updates = std::max(updates, run.trace.size());
   if (table.rows.size() < updates) table.rows.resize(updates, std::vector<double>(10, NAN));
   for (std::size_t u = 0; u < updates; ++u) {
     std::vector<double> ratio;
-    for (const Trace& t : traces) ratio.push_back(t[std::min(u, t.size() - 1)].J / J_opt - 1.0);
+    for (const LearnerSummary& run : runs) {
+      const TracePoint& p = run.trace[std::min(u, run.trace.size() - 1)];
+      ratio.push_back(p.J ? *p.J / J_opt - 1.0 : std::numeric_limits<double>::infinity());
+    }
     const std::array<double, 3> q = Quartiles(std::move(ratio));
     table.rows[u][0] = static_cast<double>(u);
     for (int k = 0; k < 3; ++k) table.rows[u][column + k] = q[k];
@@ -83,12 +87,12 @@ ReportSection CartPoleSection(const ReportOptions& options) {
        "natural_q25", "natural_median", "natural_q75"},
       {},
       0};
-  AddQuartiles(quartiles, e.traces, e.summary.J_opt, 1);
+  AddQuartiles(quartiles, e.runs, e.summary.J_opt, 1);
   AddQuartiles(quartiles, e.paired_vanilla, e.summary.J_opt, 4);
   AddQuartiles(quartiles, e.paired_natural, e.summary.J_opt, 7);
   s.data.push_back(std::move(quartiles));
-  s.data.push_back(ParameterTrace("fig2b_nac", e.traces.front(), kPaperSigmaMin));
-  s.data.push_back(ParameterTrace("fig2b_vanilla", e.paired_vanilla.front(), kPaperSigmaMin));
+  s.data.push_back(ParameterTrace("fig2b_nac", e.runs.front().trace, kPaperSigmaMin));
+  s.data.push_back(ParameterTrace("fig2b_vanilla", e.paired_vanilla.front().trace, kPaperSigmaMin));
 
   std::string k_lines;
   for (int i = 0; i < 4; ++i) {

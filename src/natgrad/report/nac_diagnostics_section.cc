@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,7 +65,7 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     const LinearQuadraticSystem system = CartPoleWithNoiseScale(kGamma, noise.scale);
     const std::vector<GaussianLinearPolicy> initial =
         DrawPaperInitialPolicies(system, policies, options.seed);
-    std::vector<std::vector<double>> angles(policies);
+    std::vector<std::vector<std::optional<double>>> angles(policies);
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < policies; ++i) {
       angles[i] =
@@ -72,8 +73,8 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
                              RandomSeed{options.seed, static_cast<std::uint64_t>(i)});
     }
     for (std::size_t k = 0; k < checkpoints.size(); ++k) {
-      std::vector<double> at_k;
-      for (const std::vector<double>& a : angles) at_k.push_back(a[k]);
+      std::vector<double> at_k;  // a critic whose A is still singular counts as the worst, π
+      for (const auto& a : angles) at_k.push_back(a[k].value_or(std::numbers::pi));
       critic.rows[k][0] = static_cast<double>(checkpoints[k]);
       critic.rows[k][c + 1] = Degrees(Quartiles(at_k)[1]);
     }
@@ -81,7 +82,7 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     const double within =
         static_cast<double>(std::count_if(
             angles.begin(), angles.end(),
-            [](const std::vector<double>& a) { return a.back() <= std::numbers::pi / 4; })) /
+            [](const auto& a) { return a.back() && *a.back() <= std::numbers::pi / 4; })) /
         policies;
     budget.rows.push_back({noise.name, DegreesText(median), Percent(within)});
     s.headline[std::string("critic_") + noise.label + "_median_deg"] = Degrees(median);
@@ -126,13 +127,13 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     const LinearQuadraticSystem system = CartPoleWithNoiseScale(kGamma, noise.scale);
     std::vector<double> angles, lengths;
     int unstable = 0;
-    for (const Trace& trace : e.traces) {
+    for (const LearnerSummary& run : e.runs) {
       for (const NaturalStepComparison& step :
-           CompareWithNaturalSteps(system, trace, kPaperSigmaMin)) {
+           CompareWithNaturalSteps(system, run.trace, kPaperSigmaMin)) {
         angles.push_back(step.angle);
         lengths.push_back(step.fisher_length);
       }
-      unstable += std::isfinite(trace.back().J) ? 0 : 1;
+      unstable += run.completed() ? 0 : 1;
     }
     const std::array<double, 3> q = Quartiles(angles);
     const double length = Quartiles(lengths)[1];
