@@ -12,6 +12,7 @@ const Eigen::Vector3d kTarget(0.4, -0.1, -0.2);
 
 TEST(ArmReaching, EnacLearnsAMovementTheArmTracksInsideItsRanges) {
   const HumanoidArm arm;
+  ArmData data(arm);
   ArmReachingOptions options;
   options.runs = 5;
   const ArmReachingResult r = LearnArmReach(arm, kTarget, options);
@@ -25,17 +26,21 @@ TEST(ArmReaching, EnacLearnsAMovementTheArmTracksInsideItsRanges) {
   // The paper's per-sample velocity sum makes the optimum stop short (docs/dmp.md): the hand
   // ends measurably short of the target while the zero-weight movement reaches it.
   const Eigen::Index last = r.learned.position.rows() - 1;
-  EXPECT_GT((arm.HandPosition(r.learned.position.row(last).transpose()) - kTarget).norm(), 0.05);
-  EXPECT_LT((arm.HandPosition(r.initial.position.row(last).transpose()) - kTarget).norm(), 1e-3);
+  EXPECT_GT((arm.HandPosition(data, r.learned.position.row(last).transpose()) - kTarget).norm(),
+            0.05);
+  EXPECT_LT((arm.HandPosition(data, r.initial.position.row(last).transpose()) - kTarget).norm(),
+            1e-3);
 }
 
 TEST(ArmReaching, WithTheTimeIntegralCostTheLearnedReachArrives) {
   const HumanoidArm arm;
+  ArmData data(arm);
   const ArmReachingResult r = LearnArmReach(
       arm, kTarget,
       {.learning = {.trials = 2000, .step = 700.0}, .velocity_per_sample = false, .runs = 1});
   const Eigen::Index last = r.learned.position.rows() - 1;
-  EXPECT_LT((arm.HandPosition(r.learned.position.row(last).transpose()) - kTarget).norm(), 0.01);
+  EXPECT_LT((arm.HandPosition(data, r.learned.position.row(last).transpose()) - kTarget).norm(),
+            0.01);
   EXPECT_LT(r.learned_tracking.max_abs_error, 5e-3);  // measured 2.55 mrad
 }
 

@@ -22,14 +22,15 @@ Eigen::VectorXd RestPosture() {
 
 TEST(InverseKinematics, HitsTargetsThatForwardKinematicsMade) {
   const HumanoidArm arm;
+  ArmData data(arm);
   for (const Eigen::VectorXd& degrees :
        {Eigen::VectorXd((Eigen::VectorXd(kArmJoints) << 60, 30, 20, 90, 30, 20, 10).finished()),
         Eigen::VectorXd(
             (Eigen::VectorXd(kArmJoints) << 120, 80, -40, 40, -60, 50, -10).finished())}) {
-    const Eigen::Vector3d target = arm.HandPosition(degrees * kDeg);
-    const InverseKinematicsResult ik = SolveInverseKinematics(arm, target, RestPosture());
+    const Eigen::Vector3d target = arm.HandPosition(data, degrees * kDeg);
+    const InverseKinematicsResult ik = SolveInverseKinematics(arm, data, target, RestPosture());
     EXPECT_TRUE(ik.reached) << ik.message;
-    EXPECT_LT((arm.HandPosition(ik.q) - target).norm(), 1e-6);
+    EXPECT_LT((arm.HandPosition(data, ik.q) - target).norm(), 1e-6);
     for (int j = 0; j < kArmJoints; ++j) {
       EXPECT_GE(ik.q(j), arm.lower()(j));
       EXPECT_LE(ik.q(j), arm.upper()(j));
@@ -40,23 +41,25 @@ TEST(InverseKinematics, HitsTargetsThatForwardKinematicsMade) {
 TEST(InverseKinematics, ReportsAnUnreachableTarget) {
   // The hand site is at most 0.335 + 0.263 + 0.097 = 0.695 m from the shoulder.
   const HumanoidArm arm;
+  ArmData data(arm);
   const InverseKinematicsResult ik =
-      SolveInverseKinematics(arm, Eigen::Vector3d(1.5, 0.0, 0.0), RestPosture());
+      SolveInverseKinematics(arm, data, Eigen::Vector3d(1.5, 0.0, 0.0), RestPosture());
   EXPECT_FALSE(ik.reached);
   EXPECT_NEAR(ik.position_error, 1.5 - 0.695, 1e-3);
 }
 
 TEST(InverseKinematics, RejectsARestPostureOutsideTheRanges) {
   const HumanoidArm arm;
+  ArmData data(arm);
   Eigen::VectorXd rest = RestPosture();
   rest(3) = -0.1;
   {
     const std::string refusal = testing::RefusalOf(
-        [&] { SolveInverseKinematics(arm, Eigen::Vector3d(0.3, 0.0, -0.3), rest); });
+        [&] { SolveInverseKinematics(arm, data, Eigen::Vector3d(0.3, 0.0, -0.3), rest); });
     EXPECT_NE(refusal.find("joint EB of the rest posture = -0.1 rad"), std::string::npos)
         << refusal;
   }
-  EXPECT_THROW(SolveInverseKinematics(arm, Eigen::Vector3d(NAN, 0.0, 0.0), RestPosture()),
+  EXPECT_THROW(SolveInverseKinematics(arm, data, Eigen::Vector3d(NAN, 0.0, 0.0), RestPosture()),
                std::invalid_argument);
 }
 

@@ -19,11 +19,6 @@ namespace {
 
 constexpr double kTrackingOmega = 2.0 * std::numbers::pi * 10.0;  // ω of the error dynamics
 
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using Data = std::unique_ptr<mjData, DataDeleter>;
-
 mjModel* LoadBuiltInModel() {
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -48,6 +43,30 @@ std::string Angle(double rad) {
 }  // namespace
 
 void HumanoidArm::ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
+void ArmData::DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
+
+ArmData::ArmData(const HumanoidArm& arm)
+    : model_(arm.model_.get()), data_(mj_makeData(arm.model_.get())) {
+  if (!data_) throw std::runtime_error("MuJoCo could not allocate the arm's data");
+}
+ArmData::~ArmData() = default;
+ArmData::ArmData(ArmData&&) noexcept = default;
+ArmData& ArmData::operator=(ArmData&&) noexcept = default;
+
+mjData* HumanoidArm::Scratch(ArmData& data) const {
+  if (data.model_ != model_.get()) {
+    throw std::invalid_argument("the ArmData was made from another HumanoidArm");
+  }
+  return data.data_.get();
+}
+
+mjData* HumanoidArm::Posed(ArmData& data, const Eigen::VectorXd& q) const {
+  mjData* d = Scratch(data);
+  RequireShape("joint angles", q, kArmJoints, 1);
+  RequireFinite("joint angles", q);
+  for (int j = 0; j < kArmJoints; ++j) d->qpos[j] = q(j);
+  return d;
+}
 
 const std::array<std::string, kArmJoints>& HumanoidArm::JointNames() {
   static const std::array<std::string, kArmJoints> names{"SFE", "SAA", "HR", "EB",
@@ -98,40 +117,33 @@ void HumanoidArm::RequireInRange(const Eigen::VectorXd& q, const std::string& wh
   }
 }
 
-Eigen::Vector3d HumanoidArm::HandPosition(const Eigen::VectorXd& q) const {
-  RequireShape("joint angles", q, kArmJoints, 1);
-  RequireFinite("joint angles", q);
-  const Data d(mj_makeData(model_.get()));
-  for (int j = 0; j < kArmJoints; ++j) d->qpos[j] = q(j);
-  mj_kinematics(model_.get(), d.get());
+// Forward kinematics reads qpos alone (the model has no mocap bodies).
+Eigen::Vector3d HumanoidArm::HandPosition(ArmData& data, const Eigen::VectorXd& q) const {
+  mjData* d = Posed(data, q);
+  mj_kinematics(model_.get(), d);
   const int site = mj_name2id(model_.get(), mjOBJ_SITE, "hand");
   return Eigen::Vector3d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
                          d->site_xpos[3 * site + 2]);
 }
 
-Eigen::Matrix<double, 3, kArmJoints> HumanoidArm::HandJacobian(const Eigen::VectorXd& q) const {
-  RequireShape("joint angles", q, kArmJoints, 1);
-  RequireFinite("joint angles", q);
-  const Data d(mj_makeData(model_.get()));
-  for (int j = 0; j < kArmJoints; ++j) d->qpos[j] = q(j);
-  mj_kinematics(model_.get(), d.get());
-  mj_comPos(model_.get(), d.get());
+Eigen::Matrix<double, 3, kArmJoints> HumanoidArm::HandJacobian(ArmData& data,
+                                                               const Eigen::VectorXd& q) const {
+  mjData* d = Posed(data, q);
+  mj_kinematics(model_.get(), d);
+  mj_comPos(model_.get(), d);
   Eigen::Matrix<double, 3, kArmJoints, Eigen::RowMajor> J;
-  mj_jacSite(model_.get(), d.get(), J.data(), nullptr,
-             mj_name2id(model_.get(), mjOBJ_SITE, "hand"));
+  mj_jacSite(model_.get(), d, J.data(), nullptr, mj_name2id(model_.get(), mjOBJ_SITE, "hand"));
   return J;
 }
 
-Eigen::VectorXd HumanoidArm::GravityTorque(const Eigen::VectorXd& q) const {
-  RequireShape("joint angles", q, kArmJoints, 1);
-  RequireFinite("joint angles", q);
-  const Data d(mj_makeData(model_.get()));
-  for (int j = 0; j < kArmJoints; ++j) d->qpos[j] = q(j);
-  mj_forward(model_.get(), d.get());  // q̇ = 0: the bias force is gravity alone
+Eigen::VectorXd HumanoidArm::GravityTorque(ArmData& data, const Eigen::VectorXd& q) const {
+  mjData* d = Posed(data, q);
+  mju_zero(d->qvel, model_->nv);
+  mj_forward(model_.get(), d);  // q̇ = 0: the bias force is gravity alone
   return Eigen::Map<const Eigen::VectorXd>(d->qfrc_bias, kArmJoints);
 }
 
-TrackingReport HumanoidArm::Track(const ArmTrajectory& desired) const {
+TrackingReport HumanoidArm::Track(ArmData& data, const ArmTrajectory& desired) const {
   const Eigen::Index samples = desired.position.rows();
   if (samples < 2 || desired.position.cols() != kArmJoints || desired.velocity.rows() != samples ||
       desired.velocity.cols() != kArmJoints || desired.acceleration.rows() != samples ||
@@ -155,7 +167,8 @@ TrackingReport HumanoidArm::Track(const ArmTrajectory& desired) const {
                                 FormatNumber(h) + " s");
   }
   const mjModel* m = model_.get();
-  const Data d(mj_makeData(m));
+  mjData* d = Scratch(data);
+  mj_resetData(m, d);  // a fresh simulation: time 0, no controls, no warm start
   for (int j = 0; j < kArmJoints; ++j) {
     d->qpos[j] = desired.position(0, j);
     d->qvel[j] = desired.velocity(0, j);
@@ -169,7 +182,7 @@ TrackingReport HumanoidArm::Track(const ArmTrajectory& desired) const {
                         0};
   double squared_error = 0.0;
   const auto record = [&](Eigen::Index k) {
-    mj_kinematics(m, d.get());
+    mj_kinematics(m, d);
     for (int j = 0; j < kArmJoints; ++j) {
       report.executed(k, j) = d->qpos[j];
       const double e = d->qpos[j] - desired.position(k, j);
@@ -189,7 +202,7 @@ TrackingReport HumanoidArm::Track(const ArmTrajectory& desired) const {
                    h01 = -2 * r * r * r + 3 * r * r, h11 = r * r * r - r * r;
       const double d00 = (6 * r * r - 6 * r) / T, d10 = 3 * r * r - 4 * r + 1,
                    d01 = (-6 * r * r + 6 * r) / T, d11 = 3 * r * r - 2 * r;
-      mj_step1(m, d.get());
+      mj_step1(m, d);
       for (int j = 0; j < kArmJoints; ++j) {
         const double q0 = desired.position(k, j), q1 = desired.position(k + 1, j);
         const double v0 = desired.velocity(k, j), v1 = desired.velocity(k + 1, j);
@@ -198,7 +211,7 @@ TrackingReport HumanoidArm::Track(const ArmTrajectory& desired) const {
         const double ad = (1 - r) * desired.acceleration(k, j) + r * desired.acceleration(k + 1, j);
         a(j) = ad + Kp * (qd - d->qpos[j]) + Kd * (vd - d->qvel[j]);
       }
-      mj_mulM(m, d.get(), u.data(), a.data());
+      mj_mulM(m, d, u.data(), a.data());
       bool saturated = false;
       for (int j = 0; j < kArmJoints; ++j) {
         const double torque = u(j) + d->qfrc_bias[j] - d->qfrc_passive[j];
@@ -208,7 +221,7 @@ TrackingReport HumanoidArm::Track(const ArmTrajectory& desired) const {
         d->ctrl[j] = clamped;
       }
       report.saturated_steps += saturated ? 1 : 0;
-      mj_step2(m, d.get());
+      mj_step2(m, d);
     }
     record(k + 1);
   }

@@ -9,8 +9,13 @@
 //   u = M(q)(q̈_d + K_p(q_d − q) + K_d(q̇_d − q̇)) + c(q, q̇) − f_passive(q̇),  clamped to the limits,
 //
 // with M, c (Coriolis, centrifugal, gravity) and the passive joint damping from MuJoCo, and
-// K_p = ω², K_d = 2ω (critically damped error dynamics, ω = 2π·10 Hz). Immutable; every call
-// works on its own mjData, so calls from several threads are safe.
+// K_p = ω², K_d = 2ω (critically damped error dynamics, ω = 2π·10 Hz).
+//
+// Model and data apart, as in Pinocchio: HumanoidArm is the immutable model (MuJoCo's
+// mjModel), shared by every thread; ArmData is the scratch space of one thread (mjData), made
+// once by its caller and passed to every computation, so that no call allocates (before this
+// split each call made its own mjData: 130 µs of a 1 µs kinematics call, docs/benchmarks.md).
+// What a call leaves in the data means nothing to the next: each sets the state it reads.
 #ifndef NATGRAD_ARM_HUMANOID_ARM_H_
 #define NATGRAD_ARM_HUMANOID_ARM_H_
 
@@ -21,6 +26,7 @@
 #include <Eigen/Core>
 
 struct mjModel_;
+struct mjData_;
 
 namespace natgrad {
 
@@ -41,6 +47,25 @@ struct TrackingReport {
   int saturated_steps;             // simulation steps where some motor was at its limit
 };
 
+class HumanoidArm;
+
+// One thread's scratch space for the computations of the arm it was made from.
+class ArmData {
+ public:
+  explicit ArmData(const HumanoidArm& arm);
+  ~ArmData();
+  ArmData(ArmData&&) noexcept;
+  ArmData& operator=(ArmData&&) noexcept;
+
+ private:
+  friend class HumanoidArm;
+  struct DataDeleter {
+    void operator()(mjData_* d) const;
+  };
+  const mjModel_* model_;  // the arm's model, to refuse data of another arm
+  std::unique_ptr<mjData_, DataDeleter> data_;
+};
+
 class HumanoidArm {
  public:
   // Loads the built-in model. @throws std::runtime_error with MuJoCo's message if it fails.
@@ -57,25 +82,32 @@ class HumanoidArm {
   double timestep() const;
   double total_mass() const;
 
+  // Every computation takes the caller's ArmData, made from this arm.
+  // @throws std::invalid_argument if `data` was made from another HumanoidArm.
+
   // The hand site's position (m) at joint angles q, and its 3 × 7 positional Jacobian.
   // @throws std::invalid_argument if q has not 7 finite entries.
-  Eigen::Vector3d HandPosition(const Eigen::VectorXd& q) const;
-  Eigen::Matrix<double, 3, kArmJoints> HandJacobian(const Eigen::VectorXd& q) const;
+  Eigen::Vector3d HandPosition(ArmData& data, const Eigen::VectorXd& q) const;
+  Eigen::Matrix<double, 3, kArmJoints> HandJacobian(ArmData& data, const Eigen::VectorXd& q) const;
   // The torques that hold the arm still at q against gravity.
-  Eigen::VectorXd GravityTorque(const Eigen::VectorXd& q) const;
+  Eigen::VectorXd GravityTorque(ArmData& data, const Eigen::VectorXd& q) const;
 
   // @throws std::invalid_argument naming the joint, sample and value if the trajectory leaves
   //   a joint range, is not finite, has not 7 columns and ≥ 2 equal-length rows, or its dt is
   //   not a positive multiple of the model's step.
-  TrackingReport Track(const ArmTrajectory& desired) const;
+  TrackingReport Track(ArmData& data, const ArmTrajectory& desired) const;
 
   // Throws unless every q is inside the ranges (the check Track applies to each sample).
   void RequireInRange(const Eigen::VectorXd& q, const std::string& where) const;
 
  private:
+  friend class ArmData;
   struct ModelDeleter {
     void operator()(mjModel_* m) const;
   };
+  // data's mjData, and the same with q in qpos. @throws std::invalid_argument as above.
+  mjData_* Scratch(ArmData& data) const;
+  mjData_* Posed(ArmData& data, const Eigen::VectorXd& q) const;
   std::unique_ptr<mjModel_, ModelDeleter> model_;
   Eigen::VectorXd lower_, upper_, torque_limits_;
 };

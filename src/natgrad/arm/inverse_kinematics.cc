@@ -15,23 +15,24 @@ constexpr double kPostureWeight = 1e-2;
 // p(q) − p*, with MuJoCo's exact Jacobian.
 class HandResidual : public ceres::SizedCostFunction<3, kArmJoints> {
  public:
-  HandResidual(const HumanoidArm& arm, const Eigen::Vector3d& target)
-      : arm_(arm), target_(target) {}
+  HandResidual(const HumanoidArm& arm, ArmData& data, const Eigen::Vector3d& target)
+      : arm_(arm), data_(data), target_(target) {}
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const Eigen::Map<const Eigen::VectorXd> q(parameters[0], kArmJoints);
     Eigen::Map<Eigen::Vector3d> r(residuals);
-    r = arm_.HandPosition(q) - target_;
+    r = arm_.HandPosition(data_, q) - target_;
     if (jacobians && jacobians[0]) {
       Eigen::Map<Eigen::Matrix<double, 3, kArmJoints, Eigen::RowMajor>> J(jacobians[0]);
-      J = arm_.HandJacobian(q);
+      J = arm_.HandJacobian(data_, q);
     }
     return true;
   }
 
  private:
   const HumanoidArm& arm_;
+  ArmData& data_;  // Evaluate is const for Ceres; the scratch space is the caller's
   Eigen::Vector3d target_;
 };
 
@@ -46,11 +47,11 @@ struct PostureResidual {
   double sqrt_weight;
 };
 
-ceres::Solver::Summary Solve(const HumanoidArm& arm, const Eigen::Vector3d& target,
+ceres::Solver::Summary Solve(const HumanoidArm& arm, ArmData& data, const Eigen::Vector3d& target,
                              const Eigen::VectorXd& rest, double margin, double posture_weight,
                              Eigen::VectorXd& q) {
   ceres::Problem problem;
-  problem.AddResidualBlock(new HandResidual(arm, target), nullptr, q.data());
+  problem.AddResidualBlock(new HandResidual(arm, data, target), nullptr, q.data());
   if (posture_weight > 0.0) {
     problem.AddResidualBlock(
         new ceres::AutoDiffCostFunction<PostureResidual, kArmJoints, kArmJoints>(
@@ -73,7 +74,7 @@ ceres::Solver::Summary Solve(const HumanoidArm& arm, const Eigen::Vector3d& targ
 
 }  // namespace
 
-InverseKinematicsResult SolveInverseKinematics(const HumanoidArm& arm,
+InverseKinematicsResult SolveInverseKinematics(const HumanoidArm& arm, ArmData& data,
                                                const Eigen::Vector3d& target,
                                                const Eigen::VectorXd& rest_posture, double margin,
                                                double tolerance) {
@@ -91,9 +92,9 @@ InverseKinematicsResult SolveInverseKinematics(const HumanoidArm& arm,
     }
   }
   Eigen::VectorXd q = rest_posture;
-  Solve(arm, target, rest_posture, margin, kPostureWeight, q);
-  const ceres::Solver::Summary summary = Solve(arm, target, rest_posture, margin, 0.0, q);
-  const double error = (arm.HandPosition(q) - target).norm();
+  Solve(arm, data, target, rest_posture, margin, kPostureWeight, q);
+  const ceres::Solver::Summary summary = Solve(arm, data, target, rest_posture, margin, 0.0, q);
+  const double error = (arm.HandPosition(data, q) - target).norm();
   return {q, error, error <= tolerance, summary.BriefReport()};
 }
 

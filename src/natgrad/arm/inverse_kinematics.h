@@ -6,7 +6,8 @@
 //   1. min ‖p(q) − p*‖² + λ‖q − q_r‖²  (λ = 1e-2 m²/rad², from q_r),
 //   2. min ‖p(q) − p*‖²                 (from stage 1's q: the nearest exact solution),
 //
-// with p(q) the hand position and its Jacobian from MuJoCo (HumanoidArm::HandJacobian).
+// with p(q) the hand position and its Jacobian from MuJoCo (HumanoidArm::HandJacobian), every
+// evaluation on the caller's ArmData (Ceres evaluates on the calling thread).
 #ifndef NATGRAD_ARM_INVERSE_KINEMATICS_H_
 #define NATGRAD_ARM_INVERSE_KINEMATICS_H_
 
@@ -27,7 +28,7 @@ struct InverseKinematicsResult {
 
 // @throws std::invalid_argument if the target is not finite, q_r is outside the narrowed
 //   ranges, the tolerance is not > 0, or the margin is negative or closes a range.
-InverseKinematicsResult SolveInverseKinematics(const HumanoidArm& arm,
+InverseKinematicsResult SolveInverseKinematics(const HumanoidArm& arm, ArmData& data,
                                                const Eigen::Vector3d& target,
                                                const Eigen::VectorXd& rest_posture,
                                                double margin = 0.0, double tolerance = 1e-6);

@@ -52,19 +52,20 @@ Eigen::VectorXd ArmRestPosture() {
 ArmReachingResult LearnArmReach(const HumanoidArm& arm, const Eigen::Vector3d& target,
                                 const ArmReachingOptions& o) {
   RequirePositive("exploration sigma per reach", o.sigma_per_reach);
+  ArmData data(arm);  // the scratch space of every arm computation below
   // The arm (upper arm, forearm and hand of a 1.80 m human, about 0.8 m) cannot move its hand
   // further than twice its length from the rest position: farther targets are refused before
   // the inverse kinematics is asked (it would work on infinite residuals).
   const std::string named = "target (" + FormatNumber(target(0)) + ", " + FormatNumber(target(1)) +
                             ", " + FormatNumber(target(2)) + ") m is ";
-  const double distance = (target - arm.HandPosition(ArmRestPosture())).norm();
+  const double distance = (target - arm.HandPosition(data, ArmRestPosture())).norm();
   if (!(distance <= kMaxTargetDistance)) {
     throw std::invalid_argument(named + FormatNumber(distance) +
                                 " m from the hand's rest position; the arm reaches less than " +
                                 FormatNumber(kMaxTargetDistance) + " m from it");
   }
   const InverseKinematicsResult ik =
-      SolveInverseKinematics(arm, target, ArmRestPosture(), kGoalMargin);
+      SolveInverseKinematics(arm, data, target, ArmRestPosture(), kGoalMargin);
   if (!ik.reached) {
     throw std::invalid_argument(named +
                                 "out of the arm's reach: the closest hand position "
@@ -97,8 +98,8 @@ ArmReachingResult LearnArmReach(const HumanoidArm& arm, const Eigen::Vector3d& t
                                 "; there is no movement to execute on the arm");
   }
   r.learned = Movement(r, tasks, executed.weights);
-  r.initial_tracking = arm.Track(r.initial);
-  r.learned_tracking = arm.Track(r.learned);
+  r.initial_tracking = arm.Track(data, r.initial);
+  r.learned_tracking = arm.Track(data, r.learned);
   return r;
 }
 
