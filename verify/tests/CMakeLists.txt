@@ -7,7 +7,7 @@ set(NATGRAD_UNIT_TESTS
   transition_stream all_action finite_difference sparse_solve mean_tests sample_size
   movement_primitive reaching_task reaching_learner dmp_fit humanoid_arm
   inverse_kinematics arm_reaching report nac_diagnostics fisher_solve mdp_file verdict problem fisher_verdict
-  consistency)
+  consistency angle_sweep)
 foreach(unit IN LISTS NATGRAD_UNIT_TESTS)
   add_executable(${unit}_test ${unit}_test.cc)
   target_link_libraries(${unit}_test

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <stdexcept>
 
 #include <boost/random/uniform_real_distribution.hpp>
 
+#include "natgrad/experiments/parallel_for.h"
 #include "natgrad/learners/true_gradient_learner.h"
 #include "natgrad/math/matrix_checks.h"
 #include "natgrad/math/quantiles.h"
@@ -59,23 +59,11 @@ std::vector<long long> Schedule(long long interval, double minutes) {
   return samples;
 }
 
-// Runs `run(i)` for every policy in parallel; each run depends on i alone. An exception
-// cannot leave an OpenMP loop: the one of the lowest index is kept and rethrown after it.
+// run(i) for every policy i, in parallel.
 template <typename Run>
-std::vector<LearnerSummary> ForEachPolicy(int count, Run run) {
+std::vector<LearnerSummary> ForEachPolicy(int count, const Run& run) {
   std::vector<LearnerSummary> runs(count);
-  std::vector<std::exception_ptr> errors(count);
-#pragma omp parallel for schedule(dynamic)
-  for (int i = 0; i < count; ++i) {
-    try {
-      runs[i] = run(i);
-    } catch (...) {
-      errors[i] = std::current_exception();
-    }
-  }
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  ParallelFor(count, [&](int i) { runs[i] = run(i); });
   return runs;
 }
 

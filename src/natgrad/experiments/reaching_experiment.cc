@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "natgrad/experiments/parallel_for.h"
 #include "natgrad/math/quantiles.h"
 #include "natgrad/reference/open_loop_lq_reference.h"
 
@@ -36,7 +37,7 @@ ReachingExperiment RunReachingExperiment(const std::vector<ReachingTask>& dofs,
                                          ReachingMethod method,
                                          const ReachingLearningOptions& options, std::uint64_t seed,
                                          int runs) {
-  RequireReachingOptions(dofs, method, options);  // before the parallel loop: no throw inside
+  RequireReachingOptions(dofs, method, options);  // refused before any work
   if (runs < 1) {
     throw std::invalid_argument("a reaching experiment needs >= 1 run, got " +
                                 std::to_string(runs));
@@ -46,10 +47,10 @@ ReachingExperiment RunReachingExperiment(const std::vector<ReachingTask>& dofs,
     e.initial_cost += task.Cost(Eigen::VectorXd::Zero(task.primitive().weight_count()));
     e.optimal_cost += task.Cost(reference::OpenLoopLqReference(task.LqProblem()).Minimiser());
   }
-#pragma omp parallel for schedule(dynamic)
-  for (int r = 0; r < runs; ++r)
+  ParallelFor(runs, [&](int r) {
     e.runs[r] = LearnReaching(dofs, method, options,
                               RandomSeed{seed, static_cast<std::uint64_t>(r) * dofs.size()});
+  });
   const double gap = e.initial_cost - e.optimal_cost;
   e.median_trials_to_low_cost = MedianTrials(e.runs, e.optimal_cost + 0.1 * gap);
   e.median_trials_to_converged = MedianTrials(e.runs, e.optimal_cost + 0.01 * gap);

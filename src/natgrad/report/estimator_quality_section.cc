@@ -1,98 +1,19 @@
 #include "natgrad/report/estimator_quality_section.h"
 
-#include <algorithm>
-#include <cmath>
-#include <functional>
-#include <memory>
-#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
 
-#include "natgrad/dmp/reaching_task.h"
-#include "natgrad/estimators/episodic_nac.h"
-#include "natgrad/estimators/likelihood_ratio.h"
-#include "natgrad/math/angles.h"
-#include "natgrad/math/quantiles.h"
-#include "natgrad/model/cart_pole.h"
-#include "natgrad/reference/finite_horizon_lq_reference.h"
-#include "natgrad/reference/open_loop_lq_reference.h"
-#include "natgrad/rollout/episode.h"
+#include "natgrad/experiments/estimator_quality.h"
+#include "natgrad/report/angle_table.h"
 
 namespace natgrad::report {
 namespace {
 
-constexpr double kCartPoleGamma = 0.99;
-constexpr int kCartPoleHorizon = 59;  // 1 s at 60 Hz
-constexpr const char* kEstimators[] = {"reinforce", "gpomdp", "enac"};
-
 struct Problem {
   std::string id, label;
-  double gamma;
-  Eigen::VectorXd gradient, natural;  // the targets of REINFORCE/GPOMDP and of eNAC
-  Eigen::MatrixXd fisher;             // the metric in which eNAC's angle is measured
-  std::function<EpisodeScores(RandomEngine&)> sample;
-  std::vector<int> sizes;
+  AngleSweep sweep;
 };
-
-// Median angles (degrees) per batch size; batch b of size i draws episode e from
-// RandomStream(seed, (i·R + b)·10⁶ + e).
-DataTable Angles(const Problem& p, int repetitions, std::uint64_t seed) {
-  DataTable table{p.id + "_angles", {"episodes", "reinforce_deg", "gpomdp_deg", "enac_deg"}, {}, 0};
-  table.rows.assign(p.sizes.size(), std::vector<double>(4, 0.0));
-#pragma omp parallel for schedule(dynamic)
-  for (std::size_t i = 0; i < p.sizes.size(); ++i) {
-    std::vector<std::vector<double>> angles(3);
-    for (int r = 0; r < repetitions; ++r) {
-      std::vector<EpisodeScores> batch;
-      for (int e = 0; e < p.sizes[i]; ++e) {
-        RandomEngine engine =
-            RandomStream(seed, (static_cast<std::uint64_t>(i) * repetitions + r) * 1000000 + e);
-        batch.push_back(p.sample(engine));
-      }
-      angles[0].push_back(
-          Degrees(Angle(EstimateReinforce(batch, Baseline::kOptimal).gradient, p.gradient)));
-      angles[1].push_back(
-          Degrees(Angle(EstimateGpomdp(batch, Baseline::kOptimal).gradient, p.gradient)));
-      angles[2].push_back(Degrees(MetricAngle(
-          EstimateEpisodicNac(batch, p.gamma, EnacBaseline::kConstant).w, p.natural, p.fisher)));
-    }
-    table.rows[i][0] = p.sizes[i];
-    for (int k = 0; k < 3; ++k) table.rows[i][k + 1] = Quartiles(angles[k])[1];
-  }
-  return table;
-}
-
-Problem CartPoleProblem(bool quick) {
-  const LinearQuadraticSystem system = CartPole(kCartPoleGamma);
-  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
-  const reference::FiniteHorizonLqReference ref(system, policy, kCartPoleHorizon);
-  const auto sampler = std::make_shared<EpisodeSampler>(system, policy);
-  return {"cartpole",
-          "cart-pole, centre policy, 1 s episodes",
-          kCartPoleGamma,
-          ref.Gradient(),
-          ref.EpisodicNacLimit(),
-          ref.Fisher(),
-          [sampler, policy](RandomEngine& engine) {
-            return ScoreEpisode(sampler->Sample(kCartPoleHorizon, engine), policy, kCartPoleGamma);
-          },
-          quick ? std::vector<int>{20, 200} : std::vector<int>{20, 50, 200, 500, 2000, 5000}};
-}
-
-Problem ReachingProblem(bool quick) {
-  const DmpConstants c;
-  const auto task = std::make_shared<ReachingTask>(
-      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100), 0.0, 1.0,
-      ReachingCostWeights{}, ForcingExploration::kFeatureSpan, 3.0);
-  const reference::OpenLoopLqReference ref(task->LqProblem());
-  const Eigen::VectorXd w = 0.5 * ref.Minimiser();
-  return {"reaching",
-          "reaching task, one DOF, w = w*/2",
-          1.0,
-          ref.Gradient(w),
-          ref.NaturalGradient(w),
-          ref.Fisher(),
-          [task, w](RandomEngine& engine) { return task->Sample(w, engine).scored; },
-          quick ? std::vector<int>{12, 50} : std::vector<int>{12, 20, 50, 100, 200, 500, 1000}};
-}
 
 }  // namespace
 
@@ -102,14 +23,24 @@ ReportSection EstimatorQualitySection(const ReportOptions& options) {
   s.id = "estimators";
   s.title = "Estimator quality: angle to the true direction against episodes";
   HtmlTable within{{"problem", "estimator", "fewest episodes with median angle ≤ 45°"}, {}};
-  for (const Problem& p : {CartPoleProblem(options.quick), ReachingProblem(options.quick)}) {
-    DataTable table = Angles(p, repetitions, options.seed);
-    for (int k = 0; k < 3; ++k) {
-      const std::optional<double> episodes = FirstRowAtMost(table, k + 1, 45.0);
-      if (episodes) s.headline[p.id + "_" + kEstimators[k] + "_episodes_to_45deg"] = *episodes;
-      within.rows.push_back({p.label, kEstimators[k],
-                             episodes ? std::to_string(static_cast<int>(*episodes))
-                                      : "not within " + std::to_string(p.sizes.back())});
+  const std::vector<int> cart_pole_episodes =
+      options.quick ? std::vector<int>{20, 200} : std::vector<int>{20, 50, 200, 500, 2000, 5000};
+  const std::vector<int> reaching_episodes =
+      options.quick ? std::vector<int>{12, 50} : std::vector<int>{12, 20, 50, 100, 200, 500, 1000};
+  const Problem problems[] = {
+      {"cartpole", "cart-pole, centre policy, 1 s episodes",
+       CartPoleEstimatorQuality(cart_pole_episodes, repetitions, options.seed)},
+      {"reaching", "reaching task, one DOF, w = w*/2",
+       ReachingEstimatorQuality(reaching_episodes, repetitions, options.seed)}};
+  for (const Problem& p : problems) {
+    DataTable table = AngleTable(p.id + "_angles", "episodes", p.sweep);
+    for (std::size_t k = 0; k < p.sweep.estimators.size(); ++k) {
+      const std::string& estimator = p.sweep.estimators[k];
+      const std::optional<int> episodes = p.sweep.FirstSizeWithin(k, 45.0);
+      if (episodes) s.headline[p.id + "_" + estimator + "_episodes_to_45deg"] = *episodes;
+      within.rows.push_back({p.label, estimator,
+                             episodes ? std::to_string(*episodes)
+                                      : "not within " + std::to_string(p.sweep.sizes.back())});
     }
     s.figures.push_back(
         {table.name,

@@ -1,12 +1,8 @@
 // The paper's footnote 2 (Baxter et al.: on a three-state, two-action MDP with γ = 0.95 about
 // 1000 samples give a policy-gradient estimate within 45° of the true gradient; Gullapalli's
 // estimator fewer than 20): the samples (transitions) each estimator of the library needs
-// before its median angle to the exact target falls below 45°, on ThreeStateChain() at the
-// uniformly random policy θ = 0. Episodic estimators use episodes of 50 steps and are
-// compared with the exact finite-horizon targets of EpisodicMdpReference (REINFORCE, GPOMDP:
-// ∇J_N, Euclidean angle; eNAC: its limit, angle in its metric Σ_t γ^{2t}F_t); NAC's LSTD-Q(λ)
-// critic runs on one continuing stream and is compared with the compatible weights
-// (1 − γ)F⁻¹∇J of FiniteMdpReference in the metric F.
+// before its median angle to the exact target falls below 45°, measured by
+// experiments/footnote_two.h, with the paper's figures beside them.
 #ifndef NATGRAD_REPORT_FOOTNOTE_TWO_SECTION_H_
 #define NATGRAD_REPORT_FOOTNOTE_TWO_SECTION_H_
 

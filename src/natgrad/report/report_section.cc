@@ -6,13 +6,6 @@
 
 namespace natgrad::report {
 
-std::optional<double> FirstRowAtMost(const DataTable& table, std::size_t column, double level) {
-  for (const std::vector<double>& row : table.rows) {
-    if (row[column] <= level) return row[0];
-  }
-  return std::nullopt;
-}
-
 std::string DataTable::Csv() const {
   std::ostringstream out;
   out.precision(17);

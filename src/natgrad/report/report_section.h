@@ -33,10 +33,6 @@ struct Figure {
   std::string script;
 };
 
-// Column 0 of the first row of `table` whose `column` is ≤ level (rows in increasing order of
-// column 0, e.g. sample sizes), if any: "how many samples until within 45°".
-std::optional<double> FirstRowAtMost(const DataTable& table, std::size_t column, double level);
-
 struct HtmlTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;  // cells are HTML-escaped when written
