@@ -1,36 +1,57 @@
-# One GoogleTest executable per unit; all are in the default `fast` label.
-set(NATGRAD_UNIT_TESTS
-  matrix_checks linear_quadratic_system cart_pole gaussian_linear_policy stein_equation
-  riccati_equation discounted_lq_reference finite_horizon_lq_reference random_stream episode
-  json_writer system_file richardson_gradient lstdq_critic sparse_lu
-  episodic_nac step_rule angle_window learners regularised_solve
-  transition_stream all_action finite_difference sparse_solve mean_tests sample_size
-  movement_primitive reaching_task reaching_learner dmp_fit humanoid_arm
-  inverse_kinematics arm_reaching report nac_diagnostics fisher_solve mdp_file verdict problem fisher_verdict
-  consistency angle_sweep)
-foreach(unit IN LISTS NATGRAD_UNIT_TESTS)
+# natgrad_test_program(<unit> <libraries>…): <unit>_test.cc linked with the highest layers it
+# includes (each brings the layers below it) and nothing more.
+function(natgrad_test_program unit)
   add_executable(${unit}_test ${unit}_test.cc)
-  target_link_libraries(${unit}_test
-    PRIVATE natgrad::verify natgrad::report GTest::gtest_main OpenMP::OpenMP_CXX natgrad_warnings)
+  target_link_libraries(${unit}_test PRIVATE ${ARGN} GTest::gtest_main natgrad_warnings)
   target_include_directories(${unit}_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+endfunction()
+
+# Unit suites, by the layer they need: one CTest test per GoogleTest case, label `fast`.
+set(NATGRAD_UNIT_TESTS_math matrix_checks regularised_solve fisher_solve)
+set(NATGRAD_UNIT_TESTS_model cart_pole linear_quadratic_system)
+set(NATGRAD_UNIT_TESTS_rollout episode random_stream sparse_lu sparse_solve transition_stream)
+set(NATGRAD_UNIT_TESTS_io json_writer mdp_file system_file)
+set(NATGRAD_UNIT_TESTS_learners angle_window lstdq_critic nac_diagnostics step_rule)
+set(NATGRAD_UNIT_TESTS_dmp dmp_fit movement_primitive)
+set(NATGRAD_UNIT_TESTS_arm humanoid_arm inverse_kinematics)
+set(NATGRAD_UNIT_TESTS_verify
+  discounted_lq_reference finite_horizon_lq_reference riccati_equation gaussian_linear_policy
+  stein_equation richardson_gradient mean_tests sample_size verdict fisher_verdict consistency
+  episodic_nac finite_difference)
+set(NATGRAD_UNIT_TESTS_experiments angle_sweep arm_reaching learners reaching_learner)
+set(NATGRAD_UNIT_TESTS_report report)
+foreach(layer math model rollout io learners dmp arm verify experiments report)
+  foreach(unit IN LISTS NATGRAD_UNIT_TESTS_${layer})
+    natgrad_test_program(${unit} natgrad::${layer})
+  endforeach()
+endforeach()
+natgrad_test_program(all_action natgrad::estimators natgrad::reference)
+natgrad_test_program(reaching_task natgrad::dmp natgrad::verify)
+natgrad_test_program(problem natgrad::verify_reaching)
+foreach(unit IN LISTS NATGRAD_UNIT_TESTS_math NATGRAD_UNIT_TESTS_model NATGRAD_UNIT_TESTS_rollout
+        NATGRAD_UNIT_TESTS_io NATGRAD_UNIT_TESTS_learners NATGRAD_UNIT_TESTS_dmp
+        NATGRAD_UNIT_TESTS_arm NATGRAD_UNIT_TESTS_verify NATGRAD_UNIT_TESTS_experiments
+        NATGRAD_UNIT_TESTS_report ITEMS all_action reaching_task problem)
   gtest_discover_tests(${unit}_test PROPERTIES LABELS fast
                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
-
-# The reaching task's Problem is a component of its own.
-target_link_libraries(problem_test PRIVATE natgrad::verify_reaching)
+# The tests that set OpenMP's thread count to show it does not change a result.
+foreach(unit angle_sweep learners reaching_learner report)
+  target_link_libraries(${unit}_test PRIVATE OpenMP::OpenMP_CXX)
+endforeach()
 # The file readers' tests read JSON themselves.
 target_link_libraries(system_file_test PRIVATE simdjson::simdjson)
 target_link_libraries(report_test PRIVATE simdjson::simdjson)
 
 # Statistical suites: one CTest test per program, labelled `fast` and `statistical`;
 # calibration repeats tests over many seeds and is kept out of the default run.
+foreach(unit monte_carlo_cost likelihood_ratio check_unbiased finite_mdp_reference mdp_estimators
+             calibration)
+  natgrad_test_program(${unit} natgrad::verify)
+endforeach()
+natgrad_test_program(reaching_estimators natgrad::dmp natgrad::verify)
 foreach(unit monte_carlo_cost likelihood_ratio check_unbiased finite_mdp_reference
              reaching_estimators mdp_estimators calibration)
-  add_executable(${unit}_test ${unit}_test.cc)
-  target_link_libraries(${unit}_test PRIVATE natgrad::verify natgrad::report GTest::gtest_main
-                                             natgrad_warnings)
-  target_include_directories(${unit}_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   add_test(NAME ${unit} COMMAND ${unit}_test WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
 set_tests_properties(monte_carlo_cost likelihood_ratio check_unbiased finite_mdp_reference

@@ -90,7 +90,8 @@ TEST(CartPoleExperiment, SameSeedGivesTheSameTracesWhateverTheThreadCount) {
 TEST(CartPoleExperiment, SummaryCountsPoliciesThatNeverArriveAsInfinitelySlow) {
   // Four traces reaching J ≤ 1.01·J* (J* = 100) at minutes 1, 2 and 3, and one never.
   const auto trace = [](double minute) {
-    LearnerSummary run{.trace = {{0, 0, 0.0, Eigen::VectorXd::Zero(5), 200.0}}};
+    LearnerSummary run;
+    run.trace.push_back({0, 0, 0.0, Eigen::VectorXd::Zero(5), 200.0});
     if (minute > 0) run.trace.push_back({1, 1, 60.0 * minute, Eigen::VectorXd::Zero(5), 100.5});
     return run;
   };
