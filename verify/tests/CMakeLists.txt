@@ -28,10 +28,11 @@ endforeach()
 natgrad_test_program(all_action natgrad::estimators natgrad::reference)
 natgrad_test_program(reaching_task natgrad::dmp natgrad::verify)
 natgrad_test_program(problem natgrad::verify_reaching)
+natgrad_test_program(options natgrad::experiments natgrad::verify)
 foreach(unit IN LISTS NATGRAD_UNIT_TESTS_math NATGRAD_UNIT_TESTS_model NATGRAD_UNIT_TESTS_rollout
         NATGRAD_UNIT_TESTS_io NATGRAD_UNIT_TESTS_learners NATGRAD_UNIT_TESTS_dmp
         NATGRAD_UNIT_TESTS_arm NATGRAD_UNIT_TESTS_verify NATGRAD_UNIT_TESTS_experiments
-        NATGRAD_UNIT_TESTS_report ITEMS all_action reaching_task problem)
+        NATGRAD_UNIT_TESTS_report ITEMS all_action reaching_task problem options)
   gtest_discover_tests(${unit}_test PROPERTIES LABELS fast
                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()

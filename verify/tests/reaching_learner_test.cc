@@ -86,7 +86,7 @@ TEST(ReachingLearner, RejectsBadOptionsWithTheRuleTheyBroke) {
               LearnReaching(dofs, ReachingMethod::kReinforce, {.episodes_per_update = 1},
                             RandomSeed{kSeed, 0});
             }),
-            "reaching needs >= 1 trial and >= 2 episodes per update, got 400 and 1");
+            "episodes_per_update: must be >= 2, got 1");
   EXPECT_THROW(LearnReaching(dofs, ReachingMethod::kEnac, {.step = -1.0}, RandomSeed{kSeed, 0}),
                std::invalid_argument);
   EXPECT_THROW(LearnReaching(dofs, ReachingMethod::kEnac, {.beta = 1.5}, RandomSeed{kSeed, 0}),

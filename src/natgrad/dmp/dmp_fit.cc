@@ -10,6 +10,7 @@
 #include <ceres/ceres.h>
 
 #include "natgrad/math/matrix_checks.h"
+#include "natgrad/math/option_checks.h"
 
 namespace natgrad {
 namespace {
@@ -97,8 +98,11 @@ Eigen::VectorXd FitByRegression(const MovementPrimitive& p, const DmpTrajectory&
   return w;
 }
 
+void DmpFitOptions::Validate() const { RequireOptionAtLeast("max_iterations", max_iterations, 1); }
+
 DmpFitSummary FitWithCeres(const MovementPrimitive& p, const DmpTrajectory& demo, double goal,
                            const DmpFitOptions& options) {
+  options.Validate();
   RequireTemplate(p, demo, goal);
   Eigen::VectorXd w = FitByRegression(p, demo, goal, RegressionKind::kGlobal);
   double tau = p.tau();

@@ -36,6 +36,9 @@ struct DmpFitOptions {
   bool fit_tau = false;
   bool fit_widths = false;
   int max_iterations = 200;
+
+  // @throws std::invalid_argument naming the field: max_iterations ≥ 1.
+  void Validate() const;
 };
 
 struct DmpFitSummary {
@@ -48,7 +51,7 @@ struct DmpFitSummary {
   std::string message;  // Ceres' own report, one line
 };
 
-// @throws std::invalid_argument as FitByRegression.
+// @throws std::invalid_argument as FitByRegression or DmpFitOptions::Validate.
 DmpFitSummary FitWithCeres(const MovementPrimitive& primitive, const DmpTrajectory& demo,
                            double goal, const DmpFitOptions& options = {});
 

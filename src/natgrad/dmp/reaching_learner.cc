@@ -9,6 +9,7 @@
 #include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/math/matrix_checks.h"
+#include "natgrad/math/option_checks.h"
 
 namespace natgrad {
 namespace {
@@ -29,22 +30,18 @@ double TotalCost(const std::vector<ReachingTask>& dofs, const std::vector<Eigen:
 
 }  // namespace
 
-void RequireReachingOptions(const std::vector<ReachingTask>& dofs, ReachingMethod method,
-                            const ReachingLearningOptions& o) {
-  if (dofs.empty()) throw std::invalid_argument("reaching needs at least one DOF");
-  const int min_batch = method == ReachingMethod::kReinforce ? 2 : 1;
-  if (o.trials < 1 || o.episodes_per_update < min_batch) {
-    throw std::invalid_argument("reaching needs >= 1 trial and >= " + std::to_string(min_batch) +
-                                " episodes per update, got " + std::to_string(o.trials) + " and " +
-                                std::to_string(o.episodes_per_update));
-  }
-  RequirePositive("reaching step size", o.step);
-  RequireInClosedInterval("forgetting factor beta", o.beta, 0.0, 1.0);
+void ReachingLearningOptions::Validate(ReachingMethod method) const {
+  RequireOptionAtLeast("trials", trials, 1);
+  RequireOptionAtLeast("episodes_per_update", episodes_per_update,
+                       method == ReachingMethod::kReinforce ? 2 : 1);
+  RequireOptionPositive("step", step);
+  RequireOptionIn("beta", beta, 0.0, 1.0);
 }
 
 ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod method,
                           const ReachingLearningOptions& o, RandomSeed first) {
-  RequireReachingOptions(dofs, method, o);
+  if (dofs.empty()) throw std::invalid_argument("reaching needs at least one DOF");
+  o.Validate(method);
   const std::size_t K = dofs.size();
   std::vector<RandomEngine> engines;
   std::vector<EpisodicNacCritic> critics;

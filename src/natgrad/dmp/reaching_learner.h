@@ -36,6 +36,10 @@ struct ReachingLearningOptions {
   int episodes_per_update = 15;
   double step = 120.0;  // κ for eNAC, α for REINFORCE (docs/dmp.md: best of grids, 120 and 30)
   double beta = 0.0;    // eNAC's forgetting factor
+
+  // @throws std::invalid_argument naming the field: trials ≥ 1, episodes_per_update ≥ 1
+  //   (≥ 2 for kReinforce's leave-one-out baseline), step finite and > 0, β ∈ [0, 1].
+  void Validate(ReachingMethod method) const;
 };
 
 struct ReachingTracePoint {
@@ -57,12 +61,7 @@ struct ReachingRun {
   [[nodiscard]] bool completed() const { return termination == ReachingTermination::kCompleted; }
 };
 
-// @throws std::invalid_argument if `dofs` is empty, trials < 1, episodes_per_update < 1
-//   (< 2 for kReinforce's baseline), the step is not finite and > 0, or β ∉ [0, 1].
-void RequireReachingOptions(const std::vector<ReachingTask>& dofs, ReachingMethod method,
-                            const ReachingLearningOptions& options);
-
-// @throws std::invalid_argument as RequireReachingOptions.
+// @throws std::invalid_argument if `dofs` is empty, or as ReachingLearningOptions::Validate.
 ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod method,
                           const ReachingLearningOptions& options, RandomSeed first);
 

@@ -3,20 +3,24 @@
 #include <stdexcept>
 #include <string>
 
+#include "natgrad/math/option_checks.h"
 #include "natgrad/rollout/episode.h"
 
 namespace natgrad {
+
+void FiniteDifferenceOptions::Validate() const {
+  RequireOptionAtLeast("perturbations", perturbations, 1);
+  RequireOptionPositive("step", step);
+  RequireOptionAtLeast("horizon", horizon, 0);
+}
 
 GradientEstimate EstimateFiniteDifference(const LinearQuadraticSystem& system,
                                           const GaussianLinearPolicy& policy,
                                           const FiniteDifferenceOptions& options,
                                           RandomEngine& engine) {
+  options.Validate();
   const Eigen::Index p = policy.ParameterCount();
-  if (options.perturbations < p || !(options.step > 0.0) || options.horizon < 0) {
-    throw std::invalid_argument("finite differences need perturbations >= " + std::to_string(p) +
-                                " (got " + std::to_string(options.perturbations) +
-                                "), step > 0 and horizon >= 0");
-  }
+  RequireOptionAtLeast("perturbations", options.perturbations, p);  // one per parameter
   const Eigen::VectorXd theta = policy.Theta();
   const auto at = [&](const Eigen::VectorXd& t) {
     return GaussianLinearPolicy::FromTheta(t, policy.state_dim(), policy.action_dim(),

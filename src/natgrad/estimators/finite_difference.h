@@ -17,9 +17,13 @@ struct FiniteDifferenceOptions {
   int perturbations = 40;  // M ≥ number of parameters
   double step = 0.05;      // s, in θ's units
   int horizon = 100;       // N: episodes have costs c_0 … c_N
+
+  // @throws std::invalid_argument naming the field: M ≥ 1, s finite and > 0, N ≥ 0.
+  void Validate() const;
 };
 
-// ∇_θ J_N. @throws std::invalid_argument if M < ParameterCount(), s ≤ 0 or N < 0.
+// ∇_θ J_N. @throws std::invalid_argument as FiniteDifferenceOptions::Validate, or if
+//   M < ParameterCount().
 GradientEstimate EstimateFiniteDifference(const LinearQuadraticSystem& system,
                                           const GaussianLinearPolicy& policy,
                                           const FiniteDifferenceOptions& options,

@@ -9,6 +9,7 @@
 #include <Eigen/SVD>
 
 #include "natgrad/math/matrix_checks.h"
+#include "natgrad/math/option_checks.h"
 
 namespace natgrad {
 namespace {
@@ -20,20 +21,19 @@ constexpr double kMinReciprocalCondition = 1e-12;
 
 }  // namespace
 
+void LstdqOptions::Validate() const {
+  RequireOptionIn("gamma", gamma, 0.0, 1.0, Bounds::kOpenBelow);
+  RequireOptionIn("lambda", lambda, 0.0, 1.0);
+  RequireOptionAtLeast("refresh_interval", refresh_interval, 1);
+}
+
 LstdqCritic::LstdqCritic(Eigen::Index value_features, Eigen::Index parameter_count,
                          LstdqOptions options)
     : value_features_(value_features), options_(options) {
   if (value_features < 1 || parameter_count < 1) {
     throw std::invalid_argument("LSTD-Q needs >= 1 value feature and >= 1 policy parameter");
   }
-  if (!(options.gamma > 0.0 && options.gamma <= 1.0)) {
-    throw std::invalid_argument("LSTD-Q gamma must lie in (0, 1], got " +
-                                FormatNumber(options.gamma));
-  }
-  RequireInClosedInterval("LSTD-Q lambda", options.lambda, 0.0, 1.0);
-  if (options.refresh_interval < 1) {
-    throw std::invalid_argument("LSTD-Q needs refresh_interval >= 1");
-  }
+  options.Validate();
   const Eigen::Index d = value_features + parameter_count;
   A_ = A_inverse_ = Eigen::MatrixXd::Zero(d, d);
   b_ = z_ = solution_ = Eigen::VectorXd::Zero(d);

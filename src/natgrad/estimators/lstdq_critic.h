@@ -27,12 +27,15 @@ struct LstdqOptions {
   double lambda = 0.0;  // eligibility rate λ ∈ [0, 1]
   bool rank_one = true;
   long long refresh_interval = 4096;
+
+  // @throws std::invalid_argument naming the field: γ ∈ (0, 1], λ ∈ [0, 1],
+  //   refresh_interval ≥ 1.
+  void Validate() const;
 };
 
 class LstdqCritic {
  public:
-  // @throws std::invalid_argument if a dimension is < 1, γ ∉ (0, 1], λ ∉ [0, 1] or
-  //   refresh_interval < 1.
+  // @throws std::invalid_argument if a dimension is < 1, or as LstdqOptions::Validate.
   LstdqCritic(Eigen::Index value_features, Eigen::Index parameter_count, LstdqOptions options);
 
   // One transition: φ(x_t), ∇log π(u_t|x_t), c_t, φ(x_{t+1}).

@@ -7,6 +7,7 @@
 
 #include "natgrad/arm/inverse_kinematics.h"
 #include "natgrad/math/matrix_checks.h"
+#include "natgrad/math/option_checks.h"
 
 namespace natgrad {
 namespace {
@@ -49,9 +50,15 @@ Eigen::VectorXd ArmRestPosture() {
   return q;
 }
 
+void ArmReachingOptions::Validate() const {
+  ValidateMember("learning", [&] { learning.Validate(method); });
+  RequireOptionPositive("sigma_per_reach", sigma_per_reach);
+  RequireOptionAtLeast("runs", runs, 1);
+}
+
 ArmReachingResult LearnArmReach(const HumanoidArm& arm, const Eigen::Vector3d& target,
                                 const ArmReachingOptions& o) {
-  RequirePositive("exploration sigma per reach", o.sigma_per_reach);
+  o.Validate();
   ArmData data(arm);  // the scratch space of every arm computation below
   // The arm (upper arm, forearm and hand of a 1.80 m human, about 0.8 m) cannot move its hand
   // further than twice its length from the rest position: farther targets are refused before

@@ -24,6 +24,10 @@ struct ArmReachingOptions {
   bool velocity_per_sample = true;   // the task's Δ (docs/dmp.md)
   std::uint64_t seed = 1;
   int runs = 1;
+
+  // @throws std::invalid_argument naming the field: sigma_per_reach finite and > 0,
+  //   runs ≥ 1, or as learning.Validate(method) ("learning.step: …").
+  void Validate() const;
 };
 
 struct ArmReachingResult {
@@ -40,7 +44,8 @@ struct ArmReachingResult {
 Eigen::VectorXd ArmRestPosture();
 
 // @throws std::invalid_argument if IK cannot reach the target within 1e-6 m (the message gives
-//   the remaining distance), for options out of range, or if a movement leaves the ranges.
+//   the remaining distance), as ArmReachingOptions::Validate, or if a movement leaves the
+//   ranges.
 ArmReachingResult LearnArmReach(const HumanoidArm& arm, const Eigen::Vector3d& target,
                                 const ArmReachingOptions& options);
 

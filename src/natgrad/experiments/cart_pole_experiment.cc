@@ -9,7 +9,7 @@
 
 #include "natgrad/experiments/parallel_for.h"
 #include "natgrad/learners/true_gradient_learner.h"
-#include "natgrad/math/matrix_checks.h"
+#include "natgrad/math/option_checks.h"
 #include "natgrad/math/quantiles.h"
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/reference/discounted_lq_reference.h"
@@ -155,24 +155,19 @@ std::optional<double> MinutesToReach(const Trace& trace, double target) {
 }
 
 void CartPoleExperimentOptions::Validate() const {
-  const auto refuse = [](const std::string& rule) { throw std::invalid_argument(rule); };
-  if (!(gamma > 0.0 && gamma < 1.0))
-    refuse("gamma: must lie in (0, 1), got " + FormatNumber(gamma));
-  if (!(noise_scale >= 0.0 && noise_scale <= kMaxNoiseScale)) {
-    refuse("noise_scale: must lie in [0, 1e+06], got " + FormatNumber(noise_scale));
-  }
-  if (policies < 1) refuse("policies: must be >= 1, got " + std::to_string(policies));
-  if (!(minutes > 0.0 && std::isfinite(minutes))) {
-    refuse("minutes: must be finite and > 0, got " + FormatNumber(minutes));
-  }
-  if (update_interval < 1) {
-    refuse("update_interval: must be >= 1, got " + std::to_string(update_interval));
-  }
+  RequireOptionIn("gamma", gamma, 0.0, 1.0, Bounds::kOpen);
+  RequireOptionIn("noise_scale", noise_scale, 0.0, kMaxNoiseScale);
+  RequireOptionAtLeast("policies", policies, 1);
+  RequireOptionPositive("minutes", minutes);
+  RequireOptionAtLeast("update_interval", update_interval, 1);
   const NacOptions nac_default;
   const EpisodicOptions episodic_default;
   const auto set_by_experiment = [&](bool changed, const std::string& field,
                                      const std::string& source) {
-    if (changed) refuse(field + ": set by the experiment from " + source + "; leave its default");
+    if (changed) {
+      throw std::invalid_argument(field + ": set by the experiment from " + source +
+                                  "; leave its default");
+    }
   };
   set_by_experiment(nac.max_transitions != nac_default.max_transitions, "nac.max_transitions",
                     "minutes");
@@ -183,6 +178,15 @@ void CartPoleExperimentOptions::Validate() const {
                     "episodic.seconds_per_step", "the cart-pole's 60 Hz");
   set_by_experiment(!(episodic.step == episodic_default.step), "episodic.step",
                     "nac.step (eNAC) or likelihood_ratio_step (REINFORCE, GPOMDP)");
+  ValidateMember("nac", [&] { nac.Validate(); });
+  ValidateMember("episodic", [&] { episodic.Validate(); });
+  ValidateMember("natural_step", [&] { natural_step.Validate(); });
+  ValidateMember("likelihood_ratio_step", [&] { likelihood_ratio_step.Validate(); });
+  if (vanilla_grid.empty()) throw std::invalid_argument("vanilla_grid: must not be empty");
+  for (std::size_t i = 0; i < vanilla_grid.size(); ++i) {
+    RequireOptionPositive("vanilla_grid[" + std::to_string(i) + "]", vanilla_grid[i]);
+  }
+  RequireOptionPositive("paired_vanilla_step", paired_vanilla_step);
 }
 
 CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {

@@ -57,7 +57,9 @@ struct CartPoleExperimentOptions {
   //   or a nested option the experiment sets itself (nac.max_transitions and
   //   nac.seconds_per_transition, episodic.updates, episodic.seconds_per_step and
   //   episodic.step: from `minutes`, the cart-pole's 60 Hz and nac.step or
-  //   likelihood_ratio_step) changed from its default.
+  //   likelihood_ratio_step) changed from its default, or as the nested options' Validate
+  //   ("nac.lambda: …"), the step rules', an empty vanilla_grid or one of its steps or
+  //   paired_vanilla_step not finite and > 0.
   void Validate() const;
 };
 

@@ -37,7 +37,6 @@ ReachingExperiment RunReachingExperiment(const std::vector<ReachingTask>& dofs,
                                          ReachingMethod method,
                                          const ReachingLearningOptions& options, std::uint64_t seed,
                                          int runs) {
-  RequireReachingOptions(dofs, method, options);  // refused before any work
   if (runs < 1) {
     throw std::invalid_argument("a reaching experiment needs >= 1 run, got " +
                                 std::to_string(runs));

@@ -7,17 +7,23 @@
 #include "natgrad/estimators/all_action.h"
 #include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/math/option_checks.h"
 #include "natgrad/rollout/episode.h"
 
 namespace natgrad {
 
+void EpisodicOptions::Validate() const {
+  RequireOptionAtLeast("horizon", horizon, 0);
+  RequireOptionAtLeast("episodes_per_update", episodes_per_update, 2);
+  RequireOptionAtLeast("updates", updates, 0);
+  RequireOptionIn("beta", beta, 0.0, 1.0);
+  ValidateMember("step", [&] { step.Validate(); });
+  RequireOptionPositive("seconds_per_step", seconds_per_step);
+}
+
 LearnerSummary RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
                            EpisodicMethod method, const EpisodicOptions& options, RandomSeed seed) {
-  if (options.horizon < 0 || options.episodes_per_update < 2 || options.updates < 0) {
-    throw std::invalid_argument(
-        "episodic learner needs horizon >= 0, >= 2 episodes per update "
-        "and updates >= 0");
-  }
+  options.Validate();
   GaussianLinearPolicy policy = initial;
   EpisodicNacCritic critic(policy.ParameterCount(), options.enac_baseline);
   const long long steps_per_episode = options.horizon + 1;

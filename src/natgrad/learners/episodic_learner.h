@@ -27,10 +27,16 @@ struct EpisodicOptions {
   EnacBaseline enac_baseline = EnacBaseline::kConstant;
   StepRule step;
   double seconds_per_step = 1.0 / 60.0;
+
+  // @throws std::invalid_argument naming the field: horizon ≥ 0, episodes_per_update ≥ 2
+  //   (REINFORCE's and GPOMDP's leave-one-out baselines), updates ≥ 0, β ∈ [0, 1], the step
+  //   rule's, seconds_per_step > 0.
+  void Validate() const;
 };
 
 // Episode e (counted over all updates) draws from seed.Substream(e).
-// @throws std::invalid_argument for options out of range or a policy that does not fit.
+// @throws std::invalid_argument as EpisodicOptions::Validate, or for a policy that does not
+//   fit the system.
 LearnerSummary RunEpisodic(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
                            EpisodicMethod method, const EpisodicOptions& options, RandomSeed seed);
 

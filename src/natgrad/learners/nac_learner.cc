@@ -9,6 +9,7 @@
 #include "natgrad/estimators/lstdq_critic.h"
 #include "natgrad/estimators/quadratic_features.h"
 #include "natgrad/learners/angle_window.h"
+#include "natgrad/math/option_checks.h"
 
 namespace natgrad {
 
@@ -18,11 +19,20 @@ void UpdateCritic(LstdqCritic& critic, const GaussianLinearPolicy& policy, const
   if (t.reset) critic.ResetTrace();
 }
 
+void NacOptions::Validate() const {
+  RequireOptionIn("lambda", lambda, 0.0, 1.0);
+  RequireOptionIn("beta", beta, 0.0, 1.0);
+  RequireOptionPositive("epsilon", epsilon);
+  RequireOptionAtLeast("window", window, 0);
+  RequireOptionAtLeast("min_transitions", min_transitions, 1);
+  RequireOptionAtLeast("max_transitions", max_transitions, 0);
+  ValidateMember("step", [&] { step.Validate(); });
+  RequireOptionPositive("seconds_per_transition", seconds_per_transition);
+}
+
 LearnerSummary RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
                       TransitionStream::Region inside, const NacOptions& options, RandomSeed seed) {
-  if (options.min_transitions < 1 || options.max_transitions < 0) {
-    throw std::invalid_argument("NAC needs min_transitions >= 1 and max_transitions >= 0");
-  }
+  options.Validate();
   const Eigen::Index n = system.state_dim();
   LstdqCritic critic(QuadraticFeatureCount(n), initial.ParameterCount(),
                      {.gamma = system.gamma(), .lambda = options.lambda});

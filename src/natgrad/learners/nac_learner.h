@@ -31,6 +31,10 @@ struct NacOptions {
   StepRule step{StepRule::Kind::kFixed, 50.0, 1.0, 0.5};
   long long max_transitions = 36'000;  // 10 simulated minutes of the cart-pole
   double seconds_per_transition = 1.0 / 60.0;
+
+  // @throws std::invalid_argument naming the field: λ, β ∈ [0, 1], ε finite and > 0, h ≥ 0,
+  //   min_transitions ≥ 1, max_transitions ≥ 0, the step rule's, seconds_per_transition > 0.
+  void Validate() const;
 };
 
 // Table 1's critic evaluation (steps 4.1–4.3) for one transition of an LQ stream: the
@@ -38,8 +42,8 @@ struct NacOptions {
 // stream reset after this transition.
 void UpdateCritic(LstdqCritic& critic, const GaussianLinearPolicy& policy, const Transition& t);
 
-// @throws std::invalid_argument for options out of range (ε ≤ 0, h < 0, β ∉ [0, 1], …) or a
-//   policy that does not fit the system.
+// @throws std::invalid_argument as NacOptions::Validate, or for a policy that does not fit the
+//   system.
 LearnerSummary RunNac(const LinearQuadraticSystem& system, const GaussianLinearPolicy& initial,
                       TransitionStream::Region inside, const NacOptions& options, RandomSeed seed);
 

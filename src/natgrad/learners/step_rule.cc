@@ -2,17 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "natgrad/math/matrix_checks.h"
+#include "natgrad/math/option_checks.h"
 
 namespace natgrad {
 
+void StepRule::Validate() const {
+  RequireOptionPositive("size", size);
+  RequireOptionPositive("max_eta_step", max_eta_step);
+  RequireOptionIn("max_fisher_length", max_fisher_length, 0.0, std::numeric_limits<double>::max());
+}
+
 Eigen::VectorXd StepFor(const StepRule& rule, const GaussianLinearPolicy& policy,
                         const Eigen::VectorXd& direction, const Eigen::MatrixXd& fisher) {
-  if (direction.size() != policy.ParameterCount() || !(rule.size > 0.0) ||
-      !(rule.max_eta_step > 0.0)) {
-    throw std::invalid_argument("step rule: direction size or step size invalid");
+  rule.Validate();
+  if (direction.size() != policy.ParameterCount()) {
+    throw std::invalid_argument("a step needs a direction of " +
+                                std::to_string(policy.ParameterCount()) + " entries, got " +
+                                std::to_string(direction.size()));
   }
   const auto fisher_length = [&](const Eigen::VectorXd& v) {
     const double metric = v.dot(fisher * v);

@@ -33,10 +33,13 @@ struct StepRule {
   double max_fisher_length = 0.0;  // bound on √(ΔθᵀFΔθ); 0 for none
 
   bool operator==(const StepRule&) const = default;
+  // @throws std::invalid_argument naming the field (option_checks.h): size and max_eta_step
+  //   finite and > 0, max_fisher_length in [0, ∞).
+  void Validate() const;
 };
 
-// Δθ for direction d. @throws std::invalid_argument if sizes differ, the size is not > 0, or a
-//   Fisher length is needed and dᵀFd ≤ 0.
+// Δθ for direction d. @throws std::invalid_argument as Validate, if the direction does not
+//   have one entry per parameter, or if a Fisher length is needed and dᵀFd ≤ 0.
 Eigen::VectorXd StepFor(const StepRule& rule, const GaussianLinearPolicy& policy,
                         const Eigen::VectorXd& direction, const Eigen::MatrixXd& fisher);
 

@@ -7,20 +7,20 @@
 #include <vector>
 
 #include "natgrad/math/matrix_checks.h"
+#include "natgrad/math/option_checks.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/verify/dependent_entries.h"
 #include "natgrad/verify/matrix_entries.h"
 
 namespace natgrad::verify {
-namespace {
 
-void RequireOptions(const UnbiasedCheckOptions& o) {
-  if (o.batches < 2 || o.episodes_per_batch < 1) {
-    throw std::invalid_argument("unbiasedness check needs >= 2 batches of >= 1 episode, got " +
-                                std::to_string(o.batches) + " of " +
-                                std::to_string(o.episodes_per_batch));
-  }
+void UnbiasedCheckOptions::Validate() const {
+  RequireOptionAtLeast("batches", batches, 2);
+  RequireOptionAtLeast("episodes_per_batch", episodes_per_batch, 1);
+  RequireOptionIn("false_failure_rate", false_failure_rate, 0.0, 1.0, Bounds::kOpen);
 }
+
+namespace {
 
 std::vector<Episode> Batch(const EpisodeSampler& sampler, const EpisodicLqProblem& p,
                            const UnbiasedCheckOptions& o, int batch) {
@@ -89,7 +89,7 @@ MeanTestResult CheckUnbiased(const EpisodicGradientEstimator& estimator, const E
 MeanTestResult CheckEstimateMean(const EpisodicGradientEstimator& estimator,
                                  const EpisodicLqProblem& p, const Eigen::VectorXd& target,
                                  const UnbiasedCheckOptions& o) {
-  RequireOptions(o);
+  o.Validate();
   const EpisodeSampler sampler(p.system, p.policy);
   MeanTestResult result = CheckMeanOfBatches(
       [&](int b) { return estimator(Batch(sampler, p, o, b), p.policy, p.system.gamma()); }, target,
@@ -120,7 +120,7 @@ MeanTestResult CheckSymmetricMeanOfBatches(const BatchMatrixEstimate& estimate_b
 MeanTestResult CheckFisherMean(const EpisodicFisherEstimator& estimator, const EpisodicLqProblem& p,
                                const Eigen::MatrixXd& target_matrix,
                                const UnbiasedCheckOptions& o) {
-  RequireOptions(o);
+  o.Validate();
   const Eigen::Index d = p.policy.ParameterCount();
   if (target_matrix.rows() != d || target_matrix.cols() != d) {
     throw std::invalid_argument("Fisher check: the target must be " + std::to_string(d) + "x" +

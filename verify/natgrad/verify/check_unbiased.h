@@ -30,6 +30,10 @@ struct UnbiasedCheckOptions {
   int episodes_per_batch = 20;  // what one call of the estimator sees
   double false_failure_rate = 1e-4;
   std::uint64_t seed = 1;  // batch b, episode e draws from RandomStream(seed, b·M + e)
+
+  // @throws std::invalid_argument naming the field: batches ≥ 2, episodes_per_batch ≥ 1,
+  //   false_failure_rate ∈ (0, 1).
+  void Validate() const;
 };
 
 // Maps one batch of episodes of `policy` (discount γ) to an estimate of ∇_θ J_N.

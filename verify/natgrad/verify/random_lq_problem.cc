@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "natgrad/math/option_checks.h"
 #include "natgrad/math/stein_equation.h"
 
 namespace natgrad::verify {
@@ -19,13 +20,16 @@ Eigen::MatrixXd RandomSpd(Eigen::Index n, RandomEngine& engine) {
   return L * L.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
 }
 
+void RandomLqOptions::Validate() const {
+  RequireOptionAtLeast("state_dim", state_dim, 1);
+  RequireOptionAtLeast("action_dim", action_dim, 1);
+  RequireOptionIn("gamma", gamma, 0.0, 1.0, Bounds::kOpen);
+  RequireOptionIn("discounted_radius", discounted_radius, 0.0, 1.0, Bounds::kOpen);
+  RequireOptionPositive("sigma_min", sigma_min);
+}
+
 RandomLqProblem DrawRandomLqProblem(const RandomLqOptions& o, RandomEngine& engine) {
-  if (o.state_dim < 1 || o.action_dim < 1 || !(o.gamma > 0.0 && o.gamma < 1.0) ||
-      !(o.discounted_radius > 0.0 && o.discounted_radius < 1.0)) {
-    throw std::invalid_argument(
-        "RandomLqOptions: need n, m >= 1, gamma in (0, 1) and "
-        "discounted_radius in (0, 1)");
-  }
+  o.Validate();
   const Eigen::Index n = o.state_dim, m = o.action_dim;
   const Eigen::MatrixXd B = RandomMatrix(n, m, engine);
   const Eigen::MatrixXd K = RandomMatrix(m, n, engine) / std::sqrt(static_cast<double>(n));

@@ -23,13 +23,16 @@ struct RandomLqOptions {
   double gamma = 0.9;
   double discounted_radius = 0.8;  // √γ·ρ(A + BK) of the drawn policy, in (0, 1)
   double sigma_min = 0.1;
+
+  // @throws std::invalid_argument naming the field: dimensions ≥ 1, γ and discounted_radius
+  //   in (0, 1), sigma_min finite and > 0.
+  void Validate() const;
 };
 
 // A random symmetric positive definite n×n matrix LLᵀ + εI (ε = 0.1).
 Eigen::MatrixXd RandomSpd(Eigen::Index n, RandomEngine& engine);
 
-// @throws std::invalid_argument if an option is out of range (dimensions < 1, γ ∉ (0, 1),
-//   discounted_radius ∉ (0, 1)).
+// @throws std::invalid_argument as RandomLqOptions::Validate.
 RandomLqProblem DrawRandomLqProblem(const RandomLqOptions& options, RandomEngine& engine);
 
 }  // namespace natgrad::verify

@@ -5,9 +5,20 @@
 #include <boost/random/uniform_01.hpp>
 #include <boost/random/uniform_int_distribution.hpp>
 
+#include "natgrad/math/option_checks.h"
+
 namespace natgrad::verify {
 
+void RandomMdpOptions::Validate() const {
+  RequireOptionAtLeast("states", states, 1);
+  RequireOptionAtLeast("actions", actions, 1);
+  RequireOptionAtLeast("features", features, 1);
+  RequireOptionAtLeast("branching", branching, 1);
+  RequireOptionIn("gamma", gamma, 0.0, 1.0, Bounds::kOpen);
+}
+
 RandomMdp DrawRandomMdp(const RandomMdpOptions& o, RandomEngine& engine) {
+  o.Validate();
   boost::random::uniform_01<double> uniform;
   boost::random::uniform_int_distribution<Eigen::Index> successor(0, o.states - 1);
   std::vector<FiniteMdp::Transitions> P;

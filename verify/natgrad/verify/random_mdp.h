@@ -21,9 +21,12 @@ struct RandomMdpOptions {
   Eigen::Index states = 10, actions = 3, features = 4;
   int branching = 3;
   double gamma = 0.9;
+
+  // @throws std::invalid_argument naming the field: sizes and branching ≥ 1, γ ∈ (0, 1).
+  void Validate() const;
 };
 
-// @throws std::invalid_argument if a size is < 1 or γ ∉ (0, 1) (from the model's checks).
+// @throws std::invalid_argument as RandomMdpOptions::Validate.
 RandomMdp DrawRandomMdp(const RandomMdpOptions& options, RandomEngine& engine);
 
 }  // namespace natgrad::verify

@@ -6,14 +6,19 @@
 #include <stdexcept>
 #include <vector>
 
+#include "natgrad/math/option_checks.h"
+
 namespace natgrad::verify {
+
+void RichardsonOptions::Validate() const {
+  RequireOptionPositive("relative_step", relative_step);
+  RequireOptionAtLeast("levels", levels, 2);
+}
 
 RichardsonGradient RichardsonDifferentiate(const std::function<double(const Eigen::VectorXd&)>& f,
                                            const Eigen::VectorXd& x,
                                            const RichardsonOptions& options) {
-  if (options.levels < 2 || !(options.relative_step > 0.0)) {
-    throw std::invalid_argument("RichardsonDifferentiate needs levels >= 2 and relative_step > 0");
-  }
+  options.Validate();
   RichardsonGradient result{Eigen::VectorXd(x.size()), Eigen::VectorXd(x.size())};
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     // T[k][j]: central difference at step h/2^k extrapolated j times.

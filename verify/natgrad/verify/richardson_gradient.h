@@ -18,6 +18,9 @@ namespace natgrad::verify {
 struct RichardsonOptions {
   double relative_step = 1e-3;  // h_i = relative_step · max(1, |x_i|)
   int levels = 6;               // h, h/2, …, h/2^(levels−1)
+
+  // @throws std::invalid_argument naming the field: relative_step finite and > 0, levels ≥ 2.
+  void Validate() const;
 };
 
 struct RichardsonGradient {
@@ -25,7 +28,7 @@ struct RichardsonGradient {
   Eigen::VectorXd error_estimate;  // per coordinate
 };
 
-// @throws std::invalid_argument if options.levels < 2 or relative_step ≤ 0.
+// @throws std::invalid_argument as RichardsonOptions::Validate.
 RichardsonGradient RichardsonDifferentiate(const std::function<double(const Eigen::VectorXd&)>& f,
                                            const Eigen::VectorXd& x,
                                            const RichardsonOptions& options = {});
