@@ -33,9 +33,9 @@ ArmReachingOptions ParseOptions(const Arguments& arguments) {
   const auto method = arguments.Text("--method");
   if (!method) throw std::invalid_argument("--method: required (see --help)");
   if (*method == "enac") {
-    o.method = ReachingMethod::kEnac;
+    o.method = EpisodicMethod::kEnac;
   } else if (*method == "reinforce") {
-    o.method = ReachingMethod::kReinforce;
+    o.method = EpisodicMethod::kReinforce;
     o.learning.step = 30.0;
   } else {
     throw std::invalid_argument("--method: must be enac or reinforce, got " + *method);

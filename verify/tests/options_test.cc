@@ -39,7 +39,7 @@ TEST(Options, DefaultsAreValid) {
   EXPECT_EQ(Refusal(verify::RichardsonOptions{}), "");
   EXPECT_EQ(Refusal(verify::RandomLqOptions{}), "");
   EXPECT_EQ(Refusal(verify::RandomMdpOptions{}), "");
-  EXPECT_EQ(testing::RefusalOf([] { ReachingLearningOptions{}.Validate(ReachingMethod::kEnac); }),
+  EXPECT_EQ(testing::RefusalOf([] { ReachingLearningOptions{}.Validate(EpisodicMethod::kEnac); }),
             "");
 }
 
@@ -62,7 +62,7 @@ TEST(Options, EachStructNamesTheFieldTheRuleAndTheValue) {
   EXPECT_EQ(Refusal(verify::RandomMdpOptions{.branching = 0}), "branching: must be >= 1, got 0");
   EXPECT_EQ(
       testing::RefusalOf([] {
-        ReachingLearningOptions{.episodes_per_update = 1}.Validate(ReachingMethod::kReinforce);
+        ReachingLearningOptions{.episodes_per_update = 1}.Validate(EpisodicMethod::kReinforce);
       }),
       "episodes_per_update: must be >= 2, got 1");
 }
@@ -78,7 +78,7 @@ TEST(Options, NestedRefusalsCarryTheMembersName) {
   cart_pole.vanilla_grid = {1.0, -1.0};
   EXPECT_EQ(Refusal(cart_pole), "vanilla_grid[1]: must be finite and > 0, got -1");
   ArmReachingOptions arm;
-  arm.method = ReachingMethod::kReinforce;
+  arm.method = EpisodicMethod::kReinforce;
   arm.learning.episodes_per_update = 1;
   EXPECT_EQ(Refusal(arm), "learning.episodes_per_update: must be >= 2, got 1");
 }

@@ -31,7 +31,7 @@ std::vector<ReachingTask> SevenDofReach() {
 
 TEST(ReachingLearner, EnacReachesLowCostInUnder100TrialsAndConvergesBy400) {
   const ReachingExperiment e =
-      RunReachingExperiment(SevenDofReach(), ReachingMethod::kEnac,
+      RunReachingExperiment(SevenDofReach(), EpisodicMethod::kEnac,
                             {.trials = 400, .episodes_per_update = 15}, kSeed, kRuns);
   ASSERT_TRUE(e.median_trials_to_low_cost.has_value());
   ASSERT_TRUE(e.median_trials_to_converged.has_value());
@@ -44,7 +44,7 @@ TEST(ReachingLearner, ReinforceNeedsOverFiveTimesAsManyTrials) {
   // (α = 30) has not got there by 1000 (measured: 34 % of the gap left at 1000 trials, 25 %
   // at 6000).
   const ReachingExperiment e = RunReachingExperiment(
-      SevenDofReach(), ReachingMethod::kReinforce,
+      SevenDofReach(), EpisodicMethod::kReinforce,
       {.trials = 1000, .episodes_per_update = 15, .step = 30.0}, kSeed, kRuns);
   EXPECT_FALSE(e.median_trials_to_low_cost.has_value());
   for (const ReachingRun& run : e.runs) {
@@ -55,7 +55,7 @@ TEST(ReachingLearner, ReinforceNeedsOverFiveTimesAsManyTrials) {
 TEST(ReachingLearner, OneSeedGivesTheSameRunsWhateverTheThreadCount) {
   const auto runs = [](int threads) {
     omp_set_num_threads(threads);
-    return RunReachingExperiment(SevenDofReach(), ReachingMethod::kEnac, {.trials = 60}, kSeed, 4)
+    return RunReachingExperiment(SevenDofReach(), EpisodicMethod::kEnac, {.trials = 60}, kSeed, 4)
         .runs;
   };
   const std::vector<ReachingRun> one = runs(1), two = runs(2);
@@ -69,7 +69,7 @@ TEST(ReachingLearner, OneSeedGivesTheSameRunsWhateverTheThreadCount) {
 
 TEST(ReachingLearner, DivergingStepsEndTheRunAndSaySo) {
   // α far beyond REINFORCE's stability bound 2/λ_max(H) ≈ 72.
-  const ReachingRun run = LearnReaching(SevenDofReach(), ReachingMethod::kReinforce,
+  const ReachingRun run = LearnReaching(SevenDofReach(), EpisodicMethod::kReinforce,
                                         {.trials = 3000, .step = 1e4}, RandomSeed{kSeed, 0});
   EXPECT_EQ(run.termination, ReachingTermination::kDiverged);
   EXPECT_GT(run.trace.back().cost, 1e6 * run.trace.front().cost);
@@ -80,18 +80,18 @@ TEST(ReachingLearner, DivergingStepsEndTheRunAndSaySo) {
 
 TEST(ReachingLearner, RejectsBadOptionsWithTheRuleTheyBroke) {
   const std::vector<ReachingTask> dofs = SevenDofReach();
-  EXPECT_THROW(LearnReaching({}, ReachingMethod::kEnac, {}, RandomSeed{kSeed, 0}),
+  EXPECT_THROW(LearnReaching({}, EpisodicMethod::kEnac, {}, RandomSeed{kSeed, 0}),
                std::invalid_argument);
   EXPECT_EQ(testing::RefusalOf([&] {
-              LearnReaching(dofs, ReachingMethod::kReinforce, {.episodes_per_update = 1},
+              LearnReaching(dofs, EpisodicMethod::kReinforce, {.episodes_per_update = 1},
                             RandomSeed{kSeed, 0});
             }),
             "episodes_per_update: must be >= 2, got 1");
-  EXPECT_THROW(LearnReaching(dofs, ReachingMethod::kEnac, {.step = -1.0}, RandomSeed{kSeed, 0}),
+  EXPECT_THROW(LearnReaching(dofs, EpisodicMethod::kEnac, {.step = -1.0}, RandomSeed{kSeed, 0}),
                std::invalid_argument);
-  EXPECT_THROW(LearnReaching(dofs, ReachingMethod::kEnac, {.beta = 1.5}, RandomSeed{kSeed, 0}),
+  EXPECT_THROW(LearnReaching(dofs, EpisodicMethod::kEnac, {.beta = 1.5}, RandomSeed{kSeed, 0}),
                std::invalid_argument);
-  EXPECT_THROW(RunReachingExperiment(dofs, ReachingMethod::kEnac, {}, kSeed, 0),
+  EXPECT_THROW(RunReachingExperiment(dofs, EpisodicMethod::kEnac, {}, kSeed, 0),
                std::invalid_argument);
 }
 

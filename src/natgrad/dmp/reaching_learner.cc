@@ -6,8 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "natgrad/estimators/episodic_nac.h"
-#include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/math/matrix_checks.h"
 #include "natgrad/math/option_checks.h"
 
@@ -30,25 +28,26 @@ double TotalCost(const std::vector<ReachingTask>& dofs, const std::vector<Eigen:
 
 }  // namespace
 
-void ReachingLearningOptions::Validate(ReachingMethod method) const {
+void ReachingLearningOptions::Validate(EpisodicMethod method) const {
   RequireOptionAtLeast("trials", trials, 1);
   RequireOptionAtLeast("episodes_per_update", episodes_per_update,
-                       method == ReachingMethod::kReinforce ? 2 : 1);
+                       method == EpisodicMethod::kEnac ? 1 : 2);
   RequireOptionPositive("step", step);
   RequireOptionIn("beta", beta, 0.0, 1.0);
 }
 
-ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod method,
+ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, EpisodicMethod method,
                           const ReachingLearningOptions& o, RandomSeed first) {
   if (dofs.empty()) throw std::invalid_argument("reaching needs at least one DOF");
   o.Validate(method);
   const std::size_t K = dofs.size();
   std::vector<RandomEngine> engines;
-  std::vector<EpisodicNacCritic> critics;
+  std::vector<EpisodicDirection> directions;
   ReachingRun result;
   for (std::size_t k = 0; k < K; ++k) {
     engines.push_back(first.Offset(k).Engine());
-    critics.emplace_back(dofs[k].primitive().weight_count(), EnacBaseline::kConstant);
+    directions.emplace_back(method, dofs[k].primitive().weight_count(), EnacBaseline::kConstant,
+                            o.beta);
     result.weights.push_back(Eigen::VectorXd::Zero(dofs[k].primitive().weight_count()));
   }
   result.trace.push_back({0, TotalCost(dofs, result.weights)});
@@ -59,16 +58,10 @@ ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod 
       for (int e = 0; e < o.episodes_per_update; ++e) {
         batch.push_back(dofs[k].Sample(result.weights[k], engines[k]).scored);
       }
-      if (method == ReachingMethod::kEnac) {
-        for (const EpisodeScores& s : batch) critics[k].Add(s, 1.0);
-        const double sigma = dofs[k].sigma();
-        result.weights[k] -= o.step / (sigma * sigma) * critics[k].Solve().w;
-        critics[k].Forget(o.beta);
-      } else {
-        const double amplitude = dofs[k].goal() - dofs[k].start();
-        result.weights[k] -= o.step / (amplitude * amplitude) *
-                             EstimateReinforce(batch, Baseline::kOptimal).gradient;
-      }
+      // κ/σ² for eNAC's natural gradient, α/(g − y_0)² for the vanilla ones.
+      const double scale =
+          method == EpisodicMethod::kEnac ? dofs[k].sigma() : dofs[k].goal() - dofs[k].start();
+      result.weights[k] -= o.step / (scale * scale) * directions[k].Next(batch, 1.0);
     }
     const double cost = TotalCost(dofs, result.weights);
     result.trace.push_back({trials, cost});

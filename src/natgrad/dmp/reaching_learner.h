@@ -1,14 +1,14 @@
 // Episodic learning of movement primitives on the reaching task (section 4.2): one primitive
 // per DOF, each optimised independently from w = 0, while every trial executes all DOFs once
 // (each DOF with its own exploration draws). After every `episodes_per_update` trials each DOF
-// steps w ← w − Δw:
+// takes the direction of EpisodicDirection (γ = 1) and steps w ← w − Δw:
 //
-//   kEnac:      Table 2 with γ = 1 and the constant basis function (EpisodicNacCritic), then
-//               forgetting β (step 5.2); Δw = (κ/σ²)·ŵ. Since ŵ estimates F⁻¹∇J = σ²(ΦᵀΦ)⁻¹∇J,
-//               the step κ(ΦᵀΦ)⁻¹∇J does not depend on the exploration σ.
-//   kReinforce: episodic REINFORCE with the leave-one-out optimal baseline; Δw = α·ĝ/(g − y_0)².
-//               Φ and so ∇J's dependence on w scale with g − y_0: the division makes one α
-//               serve DOFs of every amplitude, as κ does for eNAC.
+//   kEnac:      Table 2 with the constant basis function, then forgetting β (step 5.2);
+//               Δw = (κ/σ²)·ŵ. Since ŵ estimates F⁻¹∇J = σ²(ΦᵀΦ)⁻¹∇J, the step κ(ΦᵀΦ)⁻¹∇J
+//               does not depend on the exploration σ.
+//   kReinforce, kGpomdp: episodic REINFORCE or GPOMDP with the leave-one-out optimal baseline;
+//               Δw = α·ĝ/(g − y_0)². Φ and so ∇J's dependence on w scale with g − y_0: the
+//               division makes one α serve DOFs of every amplitude, as κ does for eNAC.
 //
 // The trace records the noise-free cost Σ_k C_k(w_k) after every update; a run whose cost
 // exceeds 10⁶ times its initial cost has diverged and ends there (ReachingTermination::
@@ -25,11 +25,10 @@
 #include <Eigen/Core>
 
 #include "natgrad/dmp/reaching_task.h"
+#include "natgrad/estimators/episodic_direction.h"
 #include "natgrad/rollout/random_stream.h"
 
 namespace natgrad {
-
-enum class ReachingMethod { kEnac, kReinforce };
 
 struct ReachingLearningOptions {
   int trials = 400;
@@ -38,8 +37,9 @@ struct ReachingLearningOptions {
   double beta = 0.0;    // eNAC's forgetting factor
 
   // @throws std::invalid_argument naming the field: trials ≥ 1, episodes_per_update ≥ 1
-  //   (≥ 2 for kReinforce's leave-one-out baseline), step finite and > 0, β ∈ [0, 1].
-  void Validate(ReachingMethod method) const;
+  //   (≥ 2 for the leave-one-out baselines of kReinforce and kGpomdp), step finite and > 0,
+  //   β ∈ [0, 1].
+  void Validate(EpisodicMethod method) const;
 };
 
 struct ReachingTracePoint {
@@ -62,7 +62,7 @@ struct ReachingRun {
 };
 
 // @throws std::invalid_argument if `dofs` is empty, or as ReachingLearningOptions::Validate.
-ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, ReachingMethod method,
+ReachingRun LearnReaching(const std::vector<ReachingTask>& dofs, EpisodicMethod method,
                           const ReachingLearningOptions& options, RandomSeed first);
 
 }  // namespace natgrad

@@ -18,7 +18,7 @@
 namespace natgrad {
 
 struct ArmReachingOptions {
-  ReachingMethod method = ReachingMethod::kEnac;
+  EpisodicMethod method = EpisodicMethod::kEnac;
   ReachingLearningOptions learning;  // its step: κ = 120 for eNAC; set α (30) for REINFORCE
   double sigma_per_reach = 3.0;      // exploration σ_k = this × |g_k − y_0,k|
   bool velocity_per_sample = true;   // the task's Δ (docs/dmp.md)

@@ -34,7 +34,7 @@ std::optional<int> MedianTrials(const std::vector<ReachingRun>& runs, double lev
 }  // namespace
 
 ReachingExperiment RunReachingExperiment(const std::vector<ReachingTask>& dofs,
-                                         ReachingMethod method,
+                                         EpisodicMethod method,
                                          const ReachingLearningOptions& options, std::uint64_t seed,
                                          int runs) {
   if (runs < 1) {

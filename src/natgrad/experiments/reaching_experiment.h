@@ -29,7 +29,7 @@ struct ReachingExperiment {
 
 // @throws std::invalid_argument as LearnReaching, or if runs < 1.
 ReachingExperiment RunReachingExperiment(const std::vector<ReachingTask>& dofs,
-                                         ReachingMethod method,
+                                         EpisodicMethod method,
                                          const ReachingLearningOptions& options, std::uint64_t seed,
                                          int runs);
 

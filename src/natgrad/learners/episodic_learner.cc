@@ -5,8 +5,7 @@
 #include <vector>
 
 #include "natgrad/estimators/all_action.h"
-#include "natgrad/estimators/episodic_nac.h"
-#include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/estimators/score_sums.h"
 #include "natgrad/math/option_checks.h"
 #include "natgrad/rollout/episode.h"
 
@@ -25,7 +24,8 @@ LearnerSummary RunEpisodic(const LinearQuadraticSystem& system, const GaussianLi
                            EpisodicMethod method, const EpisodicOptions& options, RandomSeed seed) {
   options.Validate();
   GaussianLinearPolicy policy = initial;
-  EpisodicNacCritic critic(policy.ParameterCount(), options.enac_baseline);
+  EpisodicDirection directions(method, policy.ParameterCount(), options.enac_baseline,
+                               options.beta);
   const long long steps_per_episode = options.horizon + 1;
   Trace trace{{0, 0, 0.0, policy.Theta(), ClosedFormCost(system, policy)}};
   const RandomSeed episode_streams = seed.Substream(0);
@@ -37,16 +37,8 @@ LearnerSummary RunEpisodic(const LinearQuadraticSystem& system, const GaussianLi
       RandomEngine engine = episode_streams.Offset(episode_index++).Engine();
       episodes.push_back(sampler.Sample(options.horizon, engine));
     }
-    Eigen::VectorXd direction;
-    if (method == EpisodicMethod::kEnac) {
-      for (const Episode& e : episodes) critic.Add(e, policy, system.gamma());
-      direction = critic.Solve().w;
-      critic.Forget(options.beta);
-    } else if (method == EpisodicMethod::kReinforce) {
-      direction = EstimateReinforce(episodes, policy, system.gamma(), Baseline::kOptimal).gradient;
-    } else {
-      direction = EstimateGpomdp(episodes, policy, system.gamma(), Baseline::kOptimal).gradient;
-    }
+    const Eigen::VectorXd direction =
+        directions.Next(ScoreEpisodes(episodes, policy, system.gamma()), system.gamma());
     const Eigen::MatrixXd fisher = AllActionFisher(episodes, policy, system.gamma());
     policy = GaussianLinearPolicy::FromTheta(
         policy.Theta() - StepFor(options.step, policy, direction, fisher), system.state_dim(),

@@ -1,21 +1,17 @@
-// Episodic actor loops: each update samples `episodes_per_update` episodes of N + 1 steps from
-// p(x_0) with the current policy, estimates a direction and steps θ ← θ − Δθ (StepRule):
-//
-//   kEnac:      Table 2's natural gradient w (EpisodicNacCritic, forgetting β after each step);
-//               the Fisher-normalised step uses the all-action F̂ of the update's episodes;
-//   kReinforce: episodic REINFORCE's ∇J_N; kGpomdp: GPOMDP's ∇J_N; both with the optimal
-//               baseline, and their Fisher-normalised step uses the same F̂.
+// The episodic actor on an LQ system: each update samples `episodes_per_update` episodes of
+// N + 1 steps from p(x_0) with the current policy, takes the direction of EpisodicDirection
+// (eNAC's w with forgetting β, or REINFORCE's or GPOMDP's ∇J_N with optimal baselines) and
+// steps θ ← θ − Δθ (StepRule), whose Fisher metric is the all-action F̂ of the update's
+// episodes.
 #ifndef NATGRAD_LEARNERS_EPISODIC_LEARNER_H_
 #define NATGRAD_LEARNERS_EPISODIC_LEARNER_H_
 
-#include "natgrad/estimators/episodic_nac.h"
+#include "natgrad/estimators/episodic_direction.h"
 #include "natgrad/learners/step_rule.h"
 #include "natgrad/learners/trace.h"
 #include "natgrad/rollout/random_stream.h"
 
 namespace natgrad {
-
-enum class EpisodicMethod { kEnac, kReinforce, kGpomdp };
 
 struct EpisodicOptions {
   int horizon = 59;  // N: costs c_0 … c_N (1 s of cart-pole)

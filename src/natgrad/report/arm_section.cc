@@ -58,7 +58,7 @@ ReportSection ArmSection(const ReportOptions& options) {
   enac.runs = options.quick ? 3 : 10;
   enac.learning.trials = options.quick ? 150 : 1500;
   ArmReachingOptions reinforce = enac;
-  reinforce.method = ReachingMethod::kReinforce;
+  reinforce.method = EpisodicMethod::kReinforce;
   reinforce.learning.step = 30.0;
   const ArmReachingResult a = LearnArmReach(arm, kTarget, enac);
   const ArmReachingResult b = LearnArmReach(arm, kTarget, reinforce);
