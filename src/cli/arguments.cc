@@ -85,4 +85,19 @@ std::optional<Eigen::VectorXd> Arguments::NumberList(const std::string& flag) co
   return Eigen::Map<const Eigen::VectorXd>(values.data(), values.size());
 }
 
+void ValidateAsFlags(const std::function<void()>& validate,
+                     const std::map<std::string, std::string>& flags) {
+  try {
+    validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    for (const auto& [field, flag] : flags) {
+      if (message.rfind(field + ": ", 0) == 0) {
+        throw std::invalid_argument(flag + message.substr(field.size()));
+      }
+    }
+    throw;
+  }
+}
+
 }  // namespace natgrad::cli

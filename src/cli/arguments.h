@@ -5,6 +5,7 @@
 #define NATGRAD_CLI_ARGUMENTS_H_
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -35,6 +36,13 @@ class Arguments {
  private:
   std::map<std::string, std::string> values_;
 };
+
+// Runs an Options::Validate and, for a field that a flag sets, names the flag: the library's
+// "noise_scale: must lie in [0, 1e+06], got -1" becomes "--noise-scale: …". `flags` maps the
+// fields (as the library spells them, "learning.step") to their flags.
+// @throws std::invalid_argument as `validate`.
+void ValidateAsFlags(const std::function<void()>& validate,
+                     const std::map<std::string, std::string>& flags);
 
 }  // namespace natgrad::cli
 

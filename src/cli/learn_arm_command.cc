@@ -55,18 +55,14 @@ ArmReachingOptions ParseOptions(const Arguments& arguments) {
     }
     o.learning.trials = static_cast<int>(*trials);
   }
-  if (const auto step = arguments.Number("--step")) {
-    if (!(*step > 0.0)) {
-      throw std::invalid_argument("--step: must be > 0, got " + arguments.Text("--step").value());
-    }
-    o.learning.step = *step;
-  }
+  if (const auto step = arguments.Number("--step")) o.learning.step = *step;
   if (const auto cost = arguments.Text("--cost")) {
     if (*cost != "per-sample" && *cost != "integral") {
       throw std::invalid_argument("--cost: must be per-sample or integral, got " + *cost);
     }
     o.velocity_per_sample = *cost == "per-sample";
   }
+  ValidateAsFlags([&] { o.Validate(); }, {{"learning.step", "--step"}});
   return o;
 }
 

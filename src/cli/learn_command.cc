@@ -8,7 +8,6 @@
 #include "atomic_file.h"
 #include "natgrad/experiments/cart_pole_experiment.h"
 #include "natgrad/io/json_writer.h"
-#include "natgrad/math/matrix_checks.h"
 
 namespace natgrad::cli {
 
@@ -181,13 +180,7 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
     }
     options.policies = static_cast<int>(*policies);
   }
-  if (const auto gamma = arguments.Number("--gamma")) {
-    if (!(*gamma > 0.0 && *gamma < 1.0)) {
-      throw std::invalid_argument("--gamma: must lie in (0, 1) for the cart-pole experiment, got " +
-                                  arguments.Text("--gamma").value());
-    }
-    options.gamma = *gamma;
-  }
+  if (const auto gamma = arguments.Number("--gamma")) options.gamma = *gamma;
   if (const auto minutes = arguments.Number("--minutes")) {
     if (!(*minutes > 0.0 && *minutes <= 10000.0)) {
       throw std::invalid_argument("--minutes: must lie in (0, 10000], got " +
@@ -195,13 +188,7 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
     }
     options.minutes = *minutes;
   }
-  if (const auto noise = arguments.Number("--noise-scale")) {
-    if (!(*noise >= 0.0 && *noise <= CartPoleExperimentOptions::kMaxNoiseScale)) {
-      throw std::invalid_argument("--noise-scale: must lie in [0, 1e+06], got " +
-                                  FormatNumber(*noise));
-    }
-    options.noise_scale = *noise;
-  }
+  if (const auto noise = arguments.Number("--noise-scale")) options.noise_scale = *noise;
   if (arguments.Has("--paired")) {
     if (options.method != CartPoleMethod::kNac) {
       throw std::invalid_argument(
@@ -232,6 +219,8 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
     }
     options.episodic.enac_baseline = EnacBaseline::kStartState;
   }
+  ValidateAsFlags([&] { options.Validate(); },
+                  {{"gamma", "--gamma"}, {"noise_scale", "--noise-scale"}});
   const CartPoleExperiment experiment = RunCartPoleExperiment(options);
   if (const auto path = arguments.Text("--out")) {
     WriteFileAtomically(*path, Csv(experiment, *method));

@@ -53,7 +53,7 @@ expect 0 'usage: natgrad learn cartpole' learn cartpole --help
 expect 2 '--method: required' learn cartpole --policies 2
 expect 2 '--method: must be one of nac, vanilla, natural, enac, reinforce, gpomdp; got .sarsa' learn cartpole --method sarsa
 expect 2 '--policies: must be in \[1, 100000\], got 0' learn cartpole --method nac --policies 0
-expect 2 '--gamma: must lie in \(0, 1\) for the cart-pole experiment, got 1' learn cartpole --method nac --gamma 1
+expect 2 '--gamma: must lie in \(0, 1\), got 1' learn cartpole --method nac --gamma 1
 expect 2 '--minutes: must lie in \(0, 10000\], got -1' learn cartpole --method nac --minutes -1
 expect 2 '--noise-scale: must lie in \[0, 1e\+06\], got -1' learn cartpole --method nac --noise-scale -1 --policies 1
 expect 2 '--paired: .* needs --method nac, got --method natural' learn cartpole --method natural --paired
@@ -74,6 +74,7 @@ expect 2 '--target: needs x,y,z \(3 numbers\), got 2' learn arm --method enac --
 expect 2 'out of the arm.s reach: the closest hand position inside the joint ranges is 0.8[0-9]* m away' learn arm --method enac --target 1.5,0,0
 expect 2 '--cost: must be per-sample or integral, got dt' learn arm --method enac --cost dt
 expect 2 '--trials: must be in \[15, 1000000\]' learn arm --method enac --trials 3
+expect 2 '--step: must be finite and > 0, got -1' learn arm --method enac --step -1
 arm_dir=$(mktemp -d)
 expect 0 'method enac' learn arm --method enac --trials 60 --out "$arm_dir/arm.csv"
 if ! head -1 "$arm_dir/arm.csv" | grep -q '^method,run,trials,cost$'; then
