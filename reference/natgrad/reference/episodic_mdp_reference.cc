@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "natgrad/math/fisher_solve.h"
+#include "natgrad/reference/policy_chain.h"
 
 namespace natgrad::reference {
 
@@ -15,12 +16,10 @@ EpisodicMdpReference::EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPoli
     throw std::invalid_argument("an episodic MDP reference needs N >= 0, got " +
                                 std::to_string(horizon));
   }
-  RequirePolicyFits(mdp, policy);
   const double gamma = mdp.gamma();
-  Eigen::MatrixXd pi(S, A);
-  for (Eigen::Index s = 0; s < S; ++s) pi.row(s) = policy.Probabilities(s).transpose();
-  Eigen::MatrixXd P_pi = Eigen::MatrixXd::Zero(S, S);
-  for (Eigen::Index a = 0; a < A; ++a) P_pi += pi.col(a).asDiagonal() * Eigen::MatrixXd(mdp.P(a));
+  const PolicyChain chain = MakePolicyChain(mdp, policy);
+  const Eigen::MatrixXd& pi = chain.pi;
+  const Eigen::MatrixXd P_pi(chain.P);
 
   // Q_k for k = 0 … N (k + 1 steps to go).
   std::vector<Eigen::MatrixXd> Q(horizon + 1);

@@ -5,24 +5,20 @@
 
 #include "natgrad/math/fisher_solve.h"
 #include "natgrad/math/sparse_lu.h"
+#include "natgrad/reference/policy_chain.h"
 
 namespace natgrad::reference {
 
 FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy)
     : gamma_(mdp.gamma()) {
   const Eigen::Index S = mdp.state_count(), A = mdp.action_count(), k = policy.ParameterCount();
-  RequirePolicyFits(mdp, policy);
-  Eigen::MatrixXd pi(S, A);
-  for (Eigen::Index s = 0; s < S; ++s) pi.row(s) = policy.Probabilities(s).transpose();
-
-  FiniteMdp::Transitions P_pi(S, S);
-  for (Eigen::Index a = 0; a < A; ++a) P_pi += pi.col(a).asDiagonal() * mdp.P(a);
-  const Eigen::VectorXd c_pi = pi.cwiseProduct(mdp.costs()).rowwise().sum();
+  const PolicyChain chain = MakePolicyChain(mdp, policy);
+  const Eigen::MatrixXd& pi = chain.pi;
 
   Eigen::SparseMatrix<double> identity(S, S);
   identity.setIdentity();
-  const SparseLu lu(identity - gamma_ * Eigen::SparseMatrix<double>(P_pi), "finite MDP's I − γP_π");
-  V_ = lu.Solve(c_pi);
+  const SparseLu lu(identity - gamma_ * chain.P, "finite MDP's I − γP_π");
+  V_ = lu.Solve(chain.c);
   const Eigen::VectorXd occupancy = lu.SolveTransposed(mdp.start());
   d_ = (1.0 - gamma_) * occupancy;
   J_ = mdp.start().dot(V_);

@@ -1,0 +1,18 @@
+#include "natgrad/reference/policy_chain.h"
+
+namespace natgrad::reference {
+
+PolicyChain MakePolicyChain(const FiniteMdp& mdp, const GibbsPolicy& policy) {
+  RequirePolicyFits(mdp, policy);
+  const Eigen::Index S = mdp.state_count(), A = mdp.action_count();
+  PolicyChain chain;
+  chain.pi.resize(S, A);
+  for (Eigen::Index s = 0; s < S; ++s) chain.pi.row(s) = policy.Probabilities(s).transpose();
+  FiniteMdp::Transitions P(S, S);
+  for (Eigen::Index a = 0; a < A; ++a) P += chain.pi.col(a).asDiagonal() * mdp.P(a);
+  chain.P = Eigen::SparseMatrix<double>(P);
+  chain.c = chain.pi.cwiseProduct(mdp.costs()).rowwise().sum();
+  return chain;
+}
+
+}  // namespace natgrad::reference
