@@ -17,7 +17,7 @@ set(NATGRAD_UNIT_TESTS_arm humanoid_arm inverse_kinematics)
 set(NATGRAD_UNIT_TESTS_verify
   discounted_lq_reference finite_horizon_lq_reference riccati_equation gaussian_linear_policy
   stein_equation richardson_gradient mean_tests sample_size verdict fisher_verdict consistency
-  episodic_nac finite_difference average_cost_mdp_reference)
+  episodic_nac finite_difference average_cost_mdp_reference gpomdp_stream)
 set(NATGRAD_UNIT_TESTS_experiments angle_sweep arm_reaching learners reaching_learner)
 set(NATGRAD_UNIT_TESTS_report report)
 foreach(layer math model rollout io learners dmp arm verify experiments report)
