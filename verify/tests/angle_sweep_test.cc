@@ -41,14 +41,15 @@ TEST(AngleSweep, RepetitionRofSizeIDrawsStreamIRPlusRAndTheMedianIsInDegrees) {
 }
 
 TEST(AngleSweep, TheThreadCountDoesNotChangeAMeasuredSweep) {
-  // Footnote 2's chain at two sizes, 3 repetitions: 1 thread against the default.
-  const AngleSweep parallel = FootnoteTwoAngles({100, 1000}, 3, 4);
+  // Footnote 2's MDP at two sizes, 3 repetitions: 1 thread against the default.
+  const FootnoteTwo parallel = RunFootnoteTwo({0.0, 0.95}, {100, 1000}, 3, 4);
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
-  const AngleSweep serial = FootnoteTwoAngles({100, 1000}, 3, 4);
+  const FootnoteTwo serial = RunFootnoteTwo({0.0, 0.95}, {100, 1000}, 3, 4);
   omp_set_num_threads(threads);
-  EXPECT_EQ(parallel.median_degrees, serial.median_degrees);
-  EXPECT_EQ(parallel.estimators, (std::vector<std::string>{"reinforce", "gpomdp", "enac", "nac"}));
+  EXPECT_EQ(parallel.sweep.median_degrees, serial.sweep.median_degrees);
+  EXPECT_EQ(parallel.sweep.estimators,
+            (std::vector<std::string>{"gpomdp_beta_0", "gpomdp_beta_0.95", "nac"}));
 }
 
 TEST(AngleSweep, RefusesEmptyOrBadSizesAndAWrongNumberOfAngles) {
@@ -60,8 +61,8 @@ TEST(AngleSweep, RefusesEmptyOrBadSizesAndAWrongNumberOfAngles) {
             "angle sweep sizes must be >= 1, got 0");
   EXPECT_EQ(testing::RefusalOf([] { (void)SweepAngles({"a"}, Encoding, {10}, 5, 9); }),
             "a repetition gave 2 angles for 1 estimators");
-  EXPECT_EQ(testing::RefusalOf([] { (void)FootnoteTwoAngles({49}, 3, 4); }),
-            "footnote 2 sizes must hold >= one episode of 50 steps, got 49");
+  EXPECT_EQ(testing::RefusalOf([] { (void)RunFootnoteTwo({1.0}, {100}, 3, 4); }),
+            "GPOMDP's eligibility discount beta must lie in [0, 1), got 1");
 }
 
 TEST(AngleSweep, AnErrorInsideTheParallelLoopReachesTheCallerFromTheLowestSize) {

@@ -1,60 +1,69 @@
 #include "natgrad/experiments/footnote_two.h"
 
-#include <stdexcept>
-#include <string>
 #include <utility>
 
-#include "natgrad/estimators/episodic_nac.h"
-#include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/estimators/gpomdp_stream.h"
 #include "natgrad/estimators/lstdq_critic.h"
 #include "natgrad/math/angles.h"
-#include "natgrad/model/three_state_chain.h"
-#include "natgrad/reference/episodic_mdp_reference.h"
+#include "natgrad/math/matrix_checks.h"
+#include "natgrad/model/baxter_three_state.h"
+#include "natgrad/reference/average_cost_mdp_reference.h"
 #include "natgrad/reference/finite_mdp_reference.h"
 #include "natgrad/rollout/mdp_sampler.h"
 
 namespace natgrad {
+namespace {
 
-AngleSweep FootnoteTwoAngles(std::vector<int> samples, int repetitions, std::uint64_t seed) {
-  for (int size : samples) {
-    if (size < kFootnoteTwoEpisodeSteps) {
-      throw std::invalid_argument("footnote 2 sizes must hold >= one episode of " +
-                                  std::to_string(kFootnoteTwoEpisodeSteps) + " steps, got " +
-                                  std::to_string(size));
-    }
+constexpr double kCriticLambda = 0.5;
+
+}  // namespace
+
+std::string GpomdpName(double beta) { return "gpomdp_beta_" + FormatNumber(beta); }
+
+FootnoteTwo RunFootnoteTwo(std::vector<double> betas, std::vector<int> samples, int repetitions,
+                           std::uint64_t seed) {
+  const FiniteMdp mdp = BaxterThreeStateMdp();
+  const GibbsPolicy policy = BaxterThreeStatePolicy(Eigen::Vector2d::Zero());
+  const Eigen::Vector3d reward = BaxterThreeStateRewards();
+  const reference::AverageCostMdpReference average(mdp, policy);
+  const reference::FiniteMdpReference discounted(mdp, policy);
+  const Eigen::VectorXd nac_target = discounted.CompatibleWeights();
+  FootnoteTwo result{std::move(betas), {}, {}};
+  std::vector<std::string> names;
+  for (double beta : result.betas) {
+    result.exact_degrees.push_back(
+        Degrees(Angle(average.DiscountedTraceGradient(beta), average.Gradient())));
+    names.push_back(GpomdpName(beta));
   }
-  const FiniteMdp mdp = ThreeStateChain();
-  const GibbsPolicy policy = ThreeStateChainPolicy(Eigen::Vector3d::Zero());
-  const reference::EpisodicMdpReference episodic(mdp, policy, kFootnoteTwoEpisodeSteps - 1);
-  const reference::FiniteMdpReference infinite(mdp, policy);
-  const Eigen::VectorXd enac_target = episodic.EpisodicNacLimit();
-  const Eigen::VectorXd nac_target = infinite.CompatibleWeights();
+  names.push_back("nac");
   const MdpSampler sampler(mdp, policy);
-  return SweepAngles(
-      {"reinforce", "gpomdp", "enac", "nac"},
+  const Eigen::Index states = mdp.state_count();
+  result.sweep = SweepAngles(
+      std::move(names),
       [&](int size, RandomSeed repetition) {
         RandomEngine engine = repetition.Engine();
-        std::vector<EpisodeScores> batch;
-        for (int e = 0; e < size / kFootnoteTwoEpisodeSteps; ++e) {
-          batch.push_back(sampler.SampleEpisode(kFootnoteTwoEpisodeSteps - 1, mdp.gamma(), engine));
-        }
-        // NAC's critic on one continuing stream of the same number of transitions.
-        LstdqCritic critic(3, 3, {.gamma = mdp.gamma(), .lambda = 0.5});
+        std::vector<GpomdpStream> gpomdp;
+        for (double beta : result.betas) gpomdp.emplace_back(policy.ParameterCount(), beta);
+        LstdqCritic critic(states, policy.ParameterCount(),
+                           {.gamma = mdp.gamma(), .lambda = kCriticLambda});
         Eigen::Index s = sampler.StartState(engine);
         for (int t = 0; t < size; ++t) {
-          const MdpTransition tr = sampler.Step(s, engine);
-          critic.Update(Eigen::VectorXd::Unit(3, tr.state), policy.Score(tr.state, tr.action),
-                        tr.cost, Eigen::VectorXd::Unit(3, tr.next_state));
-          s = tr.next_state;
+          const MdpTransition step = sampler.Step(s, engine);
+          const Eigen::VectorXd score = policy.Score(s, step.action);
+          const double cost = -reward(step.next_state);  // realised; its mean is step.cost
+          for (GpomdpStream& g : gpomdp) g.Update(score, cost);
+          critic.Update(Eigen::VectorXd::Unit(states, s), score, cost,
+                        Eigen::VectorXd::Unit(states, step.next_state));
+          s = step.next_state;
         }
-        return std::vector<double>{
-            Angle(EstimateReinforce(batch, Baseline::kOptimal).gradient, episodic.Gradient()),
-            Angle(EstimateGpomdp(batch, Baseline::kOptimal).gradient, episodic.Gradient()),
-            MetricAngle(EstimateEpisodicNac(batch, mdp.gamma(), EnacBaseline::kConstant).w,
-                        enac_target, episodic.EpisodicNacFisher()),
-            MetricAngle(critic.w(), nac_target, infinite.Fisher())};
+        std::vector<double> angles;
+        for (const GpomdpStream& g : gpomdp)
+          angles.push_back(Angle(g.Gradient(), average.Gradient()));
+        angles.push_back(MetricAngle(critic.w(), nac_target, discounted.Fisher()));
+        return angles;
       },
       std::move(samples), repetitions, seed);
+  return result;
 }
 
 }  // namespace natgrad

@@ -11,7 +11,8 @@
 
 namespace natgrad::report {
 
-// Headline keys: <estimator>_samples_to_45deg (absent when never within 45°).
+// Headline keys: <estimator>_samples_to_45deg (absent when never within 45°) and, for each
+// GPOMDP β, <estimator>_exact_deg, the angle of ∇_βη to ∇η.
 ReportSection FootnoteTwoSection(const ReportOptions& options);
 
 }  // namespace natgrad::report
