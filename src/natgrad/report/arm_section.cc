@@ -89,22 +89,29 @@ ReportSection ArmSection(const ReportOptions& options) {
        "median and interquartile "
        "band over " +
            std::to_string(enac.runs) + " seeds; grey: the closed-form optimum C*.",
-       common +
-           "set logscale x\nset logscale y\nset xlabel 'trials'\nset ylabel 'cost'\n"
+       common + "set logscale x\nset logscale y\nset xrange [" +
+           std::to_string(enac.learning.episodes_per_update) + ":" +
+           std::to_string(enac.learning.trials) +
+           "]\nset xlabel 'trials'\nset ylabel 'cost'\n"
            "set style fill transparent solid 0.2 noborder\nplot "
            "'fig3a_cost.csv' skip 1 every ::1 using 1:2:4 with filledcurves lc 1 notitle, "
            "'' skip 1 every ::1 using 1:3 with lines lw 2 lc 1 title 'eNAC', "
            "'' skip 1 every ::1 using 1:5:7 with filledcurves lc 2 notitle, "
            "'' skip 1 every ::1 using 1:6 with lines lw 2 lc 2 title 'REINFORCE', " +
            std::string(optimum) + " with lines dt 3 lc rgb 'gray' title 'C*'\n"});
+  // Each joint titled by name (`skip 1` drops the header row that columnheader would read).
+  std::string joints = common + "set xlabel 'seconds'\nset ylabel 'joint angle (rad)'\nplot ";
+  for (int j = 0; j < kArmJoints; ++j) {
+    const std::string column = std::to_string(j + 2), colour = std::to_string(j + 1);
+    joints += "'fig3a_learned_joints.csv' skip 1 using 1:" + column + " with lines lw 2 lc " +
+              colour + " title '" + HumanoidArm::JointNames()[j] +
+              "', 'fig3a_initial_joints.csv' skip 1 using 1:" + column + " with lines dt 2 lc " +
+              colour + " notitle" + (j + 1 < kArmJoints ? ", " : "\n");
+  }
   s.figures.push_back(
       {"fig3a_joints",
        "The joint trajectories of seed 0: zero weights (dashed) and learned by eNAC (solid).",
-       common + "set xlabel 'seconds'\nset ylabel 'joint angle (rad)'\nplot "
-                "for [j=2:8] 'fig3a_learned_joints.csv' skip 1 using 1:j with lines lw 2 lc j-1 "
-                "title columnheader(j), "
-                "for [j=2:8] 'fig3a_initial_joints.csv' skip 1 using 1:j with lines dt 2 "
-                "lc j-1 notitle\n"});
+       joints});
   s.figures.push_back(
       {"fig3a_hand",
        "The hand's path as executed in MuJoCo (metres, shoulder frame), zero weights and "

@@ -48,14 +48,16 @@ void Headline(ReportSection& s, const std::string& key, const ConvergenceSummary
   if (c.median_minutes_to_1pct) s.headline[key + "_median_minutes"] = *c.median_minutes_to_1pct;
 }
 
-std::string Minutes(const ConvergenceSummary& c) {
-  char text[96];
+// The share within 1 % by the end of runs of `minutes` (at most the paper's 10), and the median.
+std::string Minutes(const ConvergenceSummary& c, double minutes) {
+  char text[112];
+  const double by = std::min(minutes, 10.0);
   if (c.median_minutes_to_1pct) {
-    std::snprintf(text, sizeof text, "%.0f %% within 1 %% by 10 min, median %.2f min",
-                  100.0 * c.fraction_within_1pct_10min, *c.median_minutes_to_1pct);
+    std::snprintf(text, sizeof text, "%.0f %% within 1 %% by %g min, median %.2f min",
+                  100.0 * c.fraction_within_1pct_10min, by, *c.median_minutes_to_1pct);
   } else {
-    std::snprintf(text, sizeof text, "%.0f %% within 1 %% by 10 min, median not reached",
-                  100.0 * c.fraction_within_1pct_10min);
+    std::snprintf(text, sizeof text, "%.0f %% within 1 %% by %g min, median not reached",
+                  100.0 * c.fraction_within_1pct_10min, by);
   }
   return text;
 }
@@ -130,14 +132,17 @@ ReportSection CartPoleSection(const ReportOptions& options) {
                 "'' skip 1 using 1:8:10 with filledcurves lc 3 notitle, "
                 "'' skip 1 using 1:9 with lines lw 2 lc 3 title 'true natural', "
                 "0.01 with lines dt 3 lc rgb 'gray' title 'within 1 %'\n"});
-  s.text = "<p>" + std::to_string(o.policies) + " initial policies drawn as in the paper, " +
-           std::to_string(static_cast<int>(o.minutes)) +
-           " simulated minutes each at 60 Hz, &gamma; = 0.99, deterministic transitions. NAC: " +
-           Minutes(e.summary) + "; true vanilla gradient (&alpha; = 1) at NAC's update times: " +
-           Minutes(e.paired_vanilla_summary) +
-           "; true natural gradient at the same times: " + Minutes(e.paired_natural_summary) +
-           ". With the paper's transition noise NAC gets " + Minutes(n.summary) +
-           ": its LSTD-Q critic's TD noise swamps the advantage (docs/learners.md).</p>";
+  s.text =
+      "<p>" + std::to_string(o.policies) + " initial policies drawn as in the paper, " +
+      std::to_string(static_cast<int>(o.minutes)) +
+      (o.minutes == 1.0 ? " simulated minute" : " simulated minutes") +
+      " each at 60 Hz, &gamma; = 0.99, deterministic transitions. NAC: " +
+      Minutes(e.summary, o.minutes) +
+      "; true vanilla gradient (&alpha; = 1) at NAC's update times: " +
+      Minutes(e.paired_vanilla_summary, o.minutes) +
+      "; true natural gradient at the same times: " + Minutes(e.paired_natural_summary, o.minutes) +
+      ". With the paper's transition noise NAC gets " + Minutes(n.summary, o.minutes) +
+      ": its LSTD-Q critic's TD noise swamps the advantage (docs/learners.md).</p>";
   s.headline["J_opt"] = e.summary.J_opt;
   for (int i = 0; i < 4; ++i) s.headline[std::string("K") + char('1' + i)] = K_star(0, i);
   Headline(s, "nac", e.summary);

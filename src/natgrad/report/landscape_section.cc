@@ -11,6 +11,9 @@ namespace {
 
 constexpr double kSigmaMin = 0.1;
 constexpr double kLowK = -1.9, kHighK = -0.1, kLowSigma = 0.12, kHighSigma = 1.05;
+// Room below the grid for the cross at (k*, kLowSigma), which the frame would cut in half
+// (drawn in black, so that it shows on the grid and on the white strip below it).
+constexpr double kCrossMargin = 0.04;
 
 LinearQuadraticSystem ScalarSystem() {
   const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(1, 1);
@@ -79,7 +82,8 @@ ReportSection LandscapeSection(const ReportOptions& options) {
       "set datafile separator ','\nset key off\nset xlabel 'gain k'\nset ylabel 'sigma'\n"
       "set xrange [" +
       std::to_string(kLowK) + ":" + std::to_string(kHighK) + "]\nset yrange [" +
-      std::to_string(kLowSigma) + ":" + std::to_string(kHighSigma) +
+      std::to_string(kLowSigma - kCrossMargin * (kHighSigma - kLowSigma)) + ":" +
+      std::to_string(kHighSigma) +
       "]\n"
       "set view map\nset pm3d map\nset palette rgb 33,13,10\nset logscale cb\n"
       "set cblabel 'J(k, sigma)'\n";
@@ -96,7 +100,7 @@ ReportSection LandscapeSection(const ReportOptions& options) {
                              ".csv' skip 1 using 1:2:(0):3:4:(0) with vectors head filled "
                              "lc rgb 'black', '+' using (" +
                              std::to_string(k_star) + "):(" + std::to_string(kLowSigma) +
-                             "):(0) with points pt 2 ps 3 lc rgb 'white'\n"});
+                             "):(0) with points pt 2 ps 3 lw 2 lc rgb 'black'\n"});
   }
   s.data = {std::move(cost), std::move(vanilla), std::move(natural)};
   s.headline["k_star"] = k_star;

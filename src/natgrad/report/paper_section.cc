@@ -21,6 +21,13 @@ std::string Number(const std::map<std::string, double>& h, const std::string& ke
   return text;
 }
 
+// A share in [0, 1] as a percentage, "88 %".
+std::string Share(const std::map<std::string, double>& h, const std::string& key) {
+  const auto it = h.find(key);
+  if (it == h.end()) return "?";
+  return Number({{key, 100.0 * it->second}}, key, "%.0f %%", "?");
+}
+
 }  // namespace
 
 SuiteResults ReadCtestJunit(const std::string& path) {
@@ -67,10 +74,10 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
                         Number(cart, "K4", "%.2f", "?") + "] at γ = 0.99"});
   t.rows.push_back({"NAC converges (within 1 % of J*)", "under 10 simulated minutes",
                     "median " + Number(cart, "nac_median_minutes", "%.2f min", "not reached") +
-                        ", " + Number(cart, "nac_fraction", "%.2f", "?") +
+                        ", " + Share(cart, "nac_fraction") +
                         " of the policies by 10 min (deterministic transitions); with the "
                         "paper's noise " +
-                        Number(cart, "noisy_nac_fraction", "%.2f", "?") + ", its critic still " +
+                        Share(cart, "noisy_nac_fraction") + ", its critic still " +
                         Number(nac, "critic_paper_median_deg", "%.0f°", "?") +
                         " off the natural gradient after " +
                         Number(nac, "critic_transitions", "%.0f", "?") +

@@ -85,7 +85,7 @@ ReportResult WriteInto(const fs::path& staging, const ReportOptions& o,
   const bool plots = GnuplotAvailable();
   const std::vector<std::pair<const char*, std::function<ReportSection(const ReportOptions&)>>>
       builders{{"figure 1: cost landscape", LandscapeSection},
-               {"figure 2: cart-pole, 100 initial policies", CartPoleSection},
+               {"figure 2: cart-pole, the paper's initial policies", CartPoleSection},
                {"figure 3: motor primitives on the arm", ArmSection},
                {"estimator quality", EstimatorQualitySection},
                {"NAC on the noisy cart-pole", NacDiagnosticsSection},
