@@ -1,9 +1,10 @@
 find_package(benchmark REQUIRED)
-foreach(program reference_benchmark sampling_benchmark mdp_benchmark)
+foreach(program reference_benchmark sampling_benchmark mdp_benchmark io_benchmark)
   add_executable(${program} ${program}.cc)
   target_link_libraries(${program} PRIVATE natgrad::verify benchmark::benchmark_main natgrad_warnings)
 endforeach()
 target_link_libraries(mdp_benchmark PRIVATE SuiteSparse::UMFPACK)  # the sparse-vs-dense solve
+target_link_libraries(io_benchmark PRIVATE natgrad::io)
 if(TARGET natgrad::experiments)  # the arm at the experiment's rest posture
   add_executable(arm_benchmark arm_benchmark.cc)
   target_link_libraries(arm_benchmark PRIVATE natgrad::experiments benchmark::benchmark_main

@@ -1,6 +1,9 @@
 #include "fields_output.h"
 
+#include <algorithm>
 #include <iomanip>
+#include <set>
+#include <stdexcept>
 #include <type_traits>
 
 #include "natgrad/io/json_writer.h"
@@ -56,6 +59,28 @@ void WriteFields(const Fields& fields, bool json, std::ostream& out) {
   } else {
     WriteText(fields, out);
   }
+}
+
+Fields SelectFields(Fields fields, const std::optional<std::string>& names) {
+  if (!names) return fields;
+  std::set<std::string> wanted;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = names->find(',', start);
+    wanted.insert(names->substr(start, comma == std::string::npos ? comma : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  std::string known;
+  for (const auto& [key, field] : fields) known += (known.empty() ? "" : ", ") + key;
+  for (const std::string& name : wanted) {
+    const bool found =
+        std::any_of(fields.begin(), fields.end(), [&](const auto& f) { return f.first == name; });
+    if (!found) {
+      throw std::invalid_argument("--fields: unknown field '" + name + "'; known: " + known);
+    }
+  }
+  std::erase_if(fields, [&](const auto& f) { return !wanted.contains(f.first); });
+  return fields;
 }
 
 }  // namespace natgrad::cli

@@ -4,6 +4,7 @@
 #define NATGRAD_CLI_FIELDS_OUTPUT_H_
 
 #include <cstddef>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -17,6 +18,12 @@ namespace natgrad::cli {
 using Field =
     std::variant<std::nullptr_t, double, long long, std::string, Eigen::VectorXd, Eigen::MatrixXd>;
 using Fields = std::vector<std::pair<std::string, Field>>;
+
+// The fields named in `names` (comma-separated, "J,grad"), in the order computed; all fields
+// if `names` is empty, so that the output is only as large as what was asked.
+// @throws std::invalid_argument "--fields: unknown field 'x'; known: …" for a name not among
+//   them, or for an empty name.
+Fields SelectFields(Fields fields, const std::optional<std::string>& names);
 
 void WriteFields(const Fields& fields, bool json, std::ostream& out);
 

@@ -21,12 +21,14 @@ namespace natgrad::cli {
 
 const char kReferenceLqUsage[] =
     "usage: natgrad reference lq [--system FILE.json] [--theta v1,v2,...] [--gamma G]\n"
-    "                            [--horizon N] [--json]\n"
+    "                            [--horizon N] [--fields K1,K2,...] [--json]\n"
     "Closed-form J, grad J, Fisher F, natural gradient, compatible w, P and the optimal gain\n"
     "of a Gaussian linear policy u ~ N(Kx, diag(sigma^2)), sigma = sigma_min + 1/(1+exp(eta)),\n"
     "theta = [K row-major; eta], on an LQ system. Default: the paper's cart-pole with\n"
     "gamma = 0.95 and theta = 10,15,-90,-25,0; for a system file, K = 0 and eta = 0.\n"
     "--horizon N gives the finite-horizon J_N = E[sum_{t=0}^N gamma^t c_t] instead.\n"
+    "--fields prints only the named output keys (e.g. J,grad): large systems' matrices\n"
+    "are most of the output.\n"
     "See docs/cli.md for every output key.\n";
 
 namespace {
@@ -96,7 +98,8 @@ void AddFiniteHorizon(const LinearQuadraticSystem& system, const GaussianLinearP
 }  // namespace
 
 void RunReferenceLq(const std::vector<std::string>& args, std::ostream& out) {
-  const Arguments arguments(args, {"--system", "--theta", "--gamma", "--horizon"}, {"--json"});
+  const Arguments arguments(args, {"--system", "--theta", "--gamma", "--horizon", "--fields"},
+                            {"--json"});
   const Problem problem = LoadProblem(arguments);
   const LinearQuadraticSystem& system = problem.system;
   const Eigen::VectorXd theta = arguments.NumberList("--theta").value_or(problem.default_theta);
@@ -121,7 +124,8 @@ void RunReferenceLq(const std::vector<std::string>& args, std::ostream& out) {
   }
   AddOptimalGain(system, problem.sigma_min, fields);
 
-  WriteFields(fields, arguments.Has("--json"), out);
+  WriteFields(SelectFields(std::move(fields), arguments.Text("--fields")), arguments.Has("--json"),
+              out);
 }
 
 }  // namespace natgrad::cli

@@ -10,13 +10,15 @@
 namespace natgrad::cli {
 
 const char kReferenceMdpUsage[] =
-    "usage: natgrad reference mdp --model FILE.json [--theta v1,v2,...] [--json]\n"
+    "usage: natgrad reference mdp --model FILE.json [--theta v1,v2,...] [--fields K1,...]\n"
+    "                             [--json]\n"
     "Exact V, J, grad J, Fisher F, natural gradient and compatible w of a Gibbs policy\n"
     "pi(a|s) ~ exp(theta . phi(s, a)) on a finite MDP (docs/mdp-file.md for the format,\n"
-    "docs/cli.md for the output keys). --theta overrides the file's theta.\n";
+    "docs/cli.md for the output keys). --theta overrides the file's theta; --fields prints\n"
+    "only the named output keys.\n";
 
 void RunReferenceMdp(const std::vector<std::string>& args, std::ostream& out) {
-  const Arguments arguments(args, {"--model", "--theta"}, {"--json"});
+  const Arguments arguments(args, {"--model", "--theta", "--fields"}, {"--json"});
   const auto path = arguments.Text("--model");
   if (!path) throw std::invalid_argument("--model: required (see --help)");
   MdpFile file = ReadMdpFile(*path);
@@ -36,7 +38,8 @@ void RunReferenceMdp(const std::vector<std::string>& args, std::ostream& out) {
                          {"compatible_w", ref.CompatibleWeights()},
                          {"V", ref.V()},
                          {"state_distribution", ref.StateDistribution()}};
-  WriteFields(fields, arguments.Has("--json"), out);
+  WriteFields(SelectFields(std::move(fields), arguments.Text("--fields")), arguments.Has("--json"),
+              out);
 }
 
 }  // namespace natgrad::cli

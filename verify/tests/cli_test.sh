@@ -39,6 +39,11 @@ expect 2 '--horizon: must be an integer, got .x' reference lq --horizon x
 expect 2 'horizon: must be an integer in \[0, 10000000\], got -3' reference lq --horizon -3
 expect 2 'unknown argument .--bogus' reference lq --bogus
 expect 2 '--gamma: needs a value' reference lq --gamma
+# --fields keeps the named keys alone, in the order computed.
+fields_out=$("$natgrad" reference lq --fields grad,J --json)
+[[ $(grep -oE '^  "[A-Za-z_]+"' <<<"$fields_out" | tr -d ' "' | paste -sd, -) == "J,grad" ]] ||
+  { echo "FAIL: reference lq --fields grad,J printed: $fields_out"; failures=$((failures + 1)); }
+expect 2 "--fields: unknown field 'Jx'; known: system, gamma" reference lq --fields J,Jx
 expect 2 '/nonexistent.json: cannot read the system file: No such file or directory' reference lq --system /nonexistent.json
 expect 2 '/tmp: cannot read the system file: it is a directory' reference lq --system /tmp
 expect 2 'usage: natgrad <command>'  # bare natgrad: usage on stderr, exit 2

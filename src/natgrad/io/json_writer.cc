@@ -1,24 +1,46 @@
 #include "natgrad/io/json_writer.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
 namespace natgrad {
+namespace {
 
-std::string JsonWriter::Number(double v) const {
-  if (!std::isfinite(v)) return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
+constexpr std::size_t kBlock = 64 * 1024;
+
+}  // namespace
+
+void JsonWriter::Number(double v) {
+  if (!std::isfinite(v)) {
+    buffer_ += "null";
+    return;
+  }
+  char digits[32];
+  const std::to_chars_result end = std::to_chars(digits, digits + sizeof digits, v);
+  buffer_.append(digits, end.ptr);
 }
 
-void JsonWriter::NewLine() { out_ << '\n' << std::string(2 * levels_.size(), ' '); }
+void JsonWriter::Flush() {
+  out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+  buffer_.clear();
+}
+
+void JsonWriter::FlushIfFull() {
+  if (buffer_.size() >= kBlock) Flush();
+}
+
+void JsonWriter::NewLine() {
+  buffer_ += '\n';
+  buffer_.append(2 * levels_.size(), ' ');
+}
 
 void JsonWriter::BeforeValue() {
+  FlushIfFull();
   if (after_key_) {
     after_key_ = false;
   } else if (!levels_.empty() && levels_.back().is_array) {
-    if (!levels_.back().empty) out_ << ',';
+    if (!levels_.back().empty) buffer_ += ',';
     levels_.back().empty = false;
     NewLine();
   }
@@ -26,7 +48,7 @@ void JsonWriter::BeforeValue() {
 
 void JsonWriter::Open(char bracket, bool is_array) {
   BeforeValue();
-  out_ << bracket;
+  buffer_ += bracket;
   levels_.push_back({is_array});
 }
 
@@ -34,8 +56,11 @@ void JsonWriter::Close(char bracket) {
   const bool empty = levels_.back().empty;
   levels_.pop_back();
   if (!empty) NewLine();
-  out_ << bracket;
-  if (levels_.empty()) out_ << '\n';
+  buffer_ += bracket;
+  if (levels_.empty()) {
+    buffer_ += '\n';
+    Flush();
+  }
 }
 
 JsonWriter& JsonWriter::BeginObject() {
@@ -59,79 +84,89 @@ JsonWriter& JsonWriter::EndArray() {
 }
 
 JsonWriter& JsonWriter::Key(std::string_view key) {
-  if (!levels_.back().empty) out_ << ',';
+  if (!levels_.back().empty) buffer_ += ',';
   levels_.back().empty = false;
   NewLine();
   Value(key);
-  out_ << ": ";
+  buffer_ += ": ";
   after_key_ = true;
   return *this;
 }
 
 JsonWriter& JsonWriter::Null() {
   BeforeValue();
-  out_ << "null";
+  buffer_ += "null";
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(double v) {
   BeforeValue();
-  out_ << Number(v);
+  Number(v);
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(long long v) {
   BeforeValue();
-  out_ << v;
+  char digits[24];
+  const std::to_chars_result end = std::to_chars(digits, digits + sizeof digits, v);
+  buffer_.append(digits, end.ptr);
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(bool v) {
   BeforeValue();
-  out_ << (v ? "true" : "false");
+  buffer_ += v ? "true" : "false";
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(std::string_view v) {
   BeforeValue();
-  out_ << '"';
+  buffer_ += '"';
   for (const char c : v) {
     switch (c) {
-      case '"': out_ << "\\\""; break;
-      case '\\': out_ << "\\\\"; break;
-      case '\n': out_ << "\\n"; break;
-      case '\t': out_ << "\\t"; break;
+      case '"': buffer_ += "\\\""; break;
+      case '\\': buffer_ += "\\\\"; break;
+      case '\n': buffer_ += "\\n"; break;
+      case '\t': buffer_ += "\\t"; break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-          out_ << buffer;
+          char escaped[8];
+          std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+          buffer_ += escaped;
         } else {
-          out_ << c;
+          buffer_ += c;
         }
     }
   }
-  out_ << '"';
+  buffer_ += '"';
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(const Eigen::VectorXd& v) {
   BeforeValue();
-  out_ << '[';
-  for (Eigen::Index i = 0; i < v.size(); ++i) out_ << (i > 0 ? ", " : "") << Number(v(i));
-  out_ << ']';
+  buffer_ += '[';
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (i > 0) buffer_ += ", ";
+    Number(v(i));
+  }
+  buffer_ += ']';
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(const Eigen::MatrixXd& M) {
   BeforeValue();
-  out_ << '[';
+  buffer_ += '[';
   for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    out_ << (i > 0 ? ", " : "") << '[';
-    for (Eigen::Index j = 0; j < M.cols(); ++j) out_ << (j > 0 ? ", " : "") << Number(M(i, j));
-    out_ << ']';
+    if (i > 0) buffer_ += ", ";
+    buffer_ += '[';
+    for (Eigen::Index j = 0; j < M.cols(); ++j) {
+      if (j > 0) buffer_ += ", ";
+      Number(M(i, j));
+    }
+    buffer_ += ']';
+    FlushIfFull();
   }
-  out_ << ']';
+  buffer_ += ']';
   return *this;
 }
 

@@ -1,7 +1,10 @@
 // A small streaming JSON writer for the CLI's --json output: objects and arrays of objects are
 // indented one entry a line, arrays of numbers (vectors, matrices) stay on one line; numbers
-// are printed with 17 significant digits (round-trip exact), non-finite numbers as null.
-// The caller pairs every Key with one value (or Begin…), and every Begin with its End.
+// are printed in the shortest form that reads back to the same double (std::to_chars),
+// non-finite numbers as null. The caller pairs every Key with one value (or Begin…), and every
+// Begin with its End. Output is gathered in a buffer and handed to the stream in blocks of
+// 64 KiB, when the outermost value closes, and on destruction (docs/benchmarks.md: 75 MB/s
+// through the stream a number at a time before).
 #ifndef NATGRAD_IO_JSON_WRITER_H_
 #define NATGRAD_IO_JSON_WRITER_H_
 
@@ -17,6 +20,9 @@ namespace natgrad {
 class JsonWriter {
  public:
   explicit JsonWriter(std::ostream& out) : out_(out) {}
+  ~JsonWriter() { Flush(); }
+  JsonWriter(const JsonWriter&) = delete;
+  JsonWriter& operator=(const JsonWriter&) = delete;
 
   JsonWriter& BeginObject();
   JsonWriter& EndObject();
@@ -42,9 +48,12 @@ class JsonWriter {
   void Open(char bracket, bool is_array);
   void Close(char bracket);
   void NewLine();
-  std::string Number(double v) const;
+  void Number(double v);
+  void Flush();
+  void FlushIfFull();
 
   std::ostream& out_;
+  std::string buffer_;
   std::vector<Level> levels_;
   bool after_key_ = false;
 };
