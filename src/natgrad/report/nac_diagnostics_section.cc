@@ -23,11 +23,18 @@ struct NoiseLevel {
   const char* name;   // for people
   double scale;       // Σ_T = scale · 0.01Σ_0
 };
-constexpr NoiseLevel kNoise[] = {{"paper", "the paper's", 1.0},
-                                 {"0.1x", "0.1 × the paper's", 0.1},
-                                 {"0.01x", "0.01 × the paper's", 0.01},
-                                 {"none", "none", 0.0}};
-constexpr int kCriticLevels[] = {0, 2, 3};  // the critic figure's noise levels
+// The critic figure's noise levels.
+constexpr NoiseLevel kCriticNoise[] = {
+    {"paper", "the paper's", 1.0}, {"0.01x", "0.01 × the paper's", 0.01}, {"none", "none", 0.0}};
+// The sweep of NAC as run, from the paper's Σ_T down to none.
+constexpr NoiseLevel kSweepNoise[] = {{"paper", "the paper's", 1.0},
+                                      {"1/60x", "1/60 × the paper's", 1.0 / 60.0},
+                                      {"1e-6x", "1e-6 × the paper's", 1e-6},
+                                      {"1e-8x", "1e-8 × the paper's", 1e-8},
+                                      {"1e-10x", "1e-10 × the paper's", 1e-10},
+                                      {"none", "none", 0.0}};
+// "Within 1 %, 5 %, 10 % of J*".
+constexpr double kExcess[] = {0.01, 0.05, 0.10};
 
 std::string Percent(double share) {
   return std::to_string(static_cast<int>(100.0 * share + 0.5)) + " %";
@@ -52,16 +59,17 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
 
   // Critic with the actor frozen: median angle per checkpoint, per noise level.
   DataTable critic{"nac_critic_angles", {"transitions"}, {}, 0};
-  for (const int level : kCriticLevels)
-    critic.columns.push_back(std::string(kNoise[level].label) + "_deg");
-  critic.rows.assign(checkpoints.size(), std::vector<double>(1 + std::size(kCriticLevels)));
+  for (const NoiseLevel& noise : kCriticNoise) {
+    critic.columns.push_back(std::string(noise.label) + "_deg");
+  }
+  critic.rows.assign(checkpoints.size(), std::vector<double>(1 + std::size(kCriticNoise)));
   HtmlTable budget{
       {"transition noise",
        "critic's median angle after " + std::to_string(checkpoints.back()) + " transitions",
        "initial policies within 45°"},
       {}};
-  for (std::size_t c = 0; c < std::size(kCriticLevels); ++c) {
-    const NoiseLevel& noise = kNoise[kCriticLevels[c]];
+  for (std::size_t c = 0; c < std::size(kCriticNoise); ++c) {
+    const NoiseLevel& noise = kCriticNoise[c];
     const LinearQuadraticSystem system = CartPoleWithNoiseScale(kGamma, noise.scale);
     const std::vector<GaussianLinearPolicy> initial =
         DrawPaperInitialPolicies(system, policies, options.seed);
@@ -114,9 +122,9 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
                    "step angle to the natural "
                    "descent: quartiles",
                    "median gain-step length in the exact F", "ascent steps (> 90°)",
-                   "within 1 % by 10 min", "unstable at the end"},
+                   "within 1 % / 5 % / 10 % of J* by the end", "unstable at the end"},
                   {}};
-  for (const NoiseLevel& noise : kNoise) {
+  for (const NoiseLevel& noise : kSweepNoise) {
     CartPoleExperimentOptions o;
     o.gamma = kGamma;
     o.noise_scale = noise.scale;
@@ -143,11 +151,23 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
         static_cast<double>(angles.size());
     char length_text[16];
     std::snprintf(length_text, sizeof length_text, "%.2f", length);
+    std::string within;
+    for (const double excess : kExcess) {
+      const auto arrived =
+          std::count_if(e.runs.begin(), e.runs.end(), [&](const LearnerSummary& r) {
+            return MinutesToReach(r.trace, (1.0 + excess) * e.summary.J_opt).has_value();
+          });
+      const double share = static_cast<double>(arrived) / static_cast<double>(o.policies);
+      within += (within.empty() ? "" : " / ") + Percent(share);
+      char key[64];
+      std::snprintf(key, sizeof key, "sweep_%s_within_%.0fpct_share", noise.label, 100.0 * excess);
+      s.headline[key] = share;
+    }
     steps.rows.push_back({noise.name, std::to_string(angles.size() / o.policies),
                           DegreesText(q[0]) + ", " + DegreesText(q[1]) + ", " + DegreesText(q[2]),
-                          length_text, Percent(ascent),
-                          Percent(e.summary.fraction_within_1pct_10min),
+                          length_text, Percent(ascent), within,
                           std::to_string(unstable) + " of " + std::to_string(o.policies)});
+    s.headline[std::string("sweep_") + noise.label + "_unstable"] = unstable;
     s.headline[std::string("steps_") + noise.label + "_median_fisher_length"] = length;
     s.headline[std::string("steps_") + noise.label + "_median_deg"] = Degrees(q[1]);
     s.headline[std::string("steps_") + noise.label + "_ascent_share"] = ascent;
