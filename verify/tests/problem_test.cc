@@ -161,10 +161,7 @@ TEST(Problem, DiscountedMdpVerdicts) {
 }
 
 TEST(Problem, TheReachingTaskGivesVerdictsAgainstItsClosedForm) {
-  const DmpConstants c;
-  const ReachingTask task(
-      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100), 0.0, 1.0,
-      ReachingCostWeights{}, ForcingExploration::kFeatureSpan, 3.0);
+  const ReachingTask task = UnitReach();
   const reference::OpenLoopLqReference ref(task.LqProblem());
   const Eigen::VectorXd w = 0.5 * ref.Minimiser();
   const Problem problem = ReachingProblem(task, w);

@@ -21,13 +21,6 @@ constexpr int kEpisodesPerBatch = 20;
 
 std::uint64_t Seed() { return verify::SeedFromEnvironment(4242); }
 
-ReachingTask Task(ForcingExploration exploration) {
-  const DmpConstants c;
-  return ReachingTask(
-      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100), 0.0, 1.0,
-      ReachingCostWeights{}, exploration, 3.0);
-}
-
 Eigen::VectorXd HalfwayWeights(const reference::OpenLoopLqReference& ref) {
   return 0.5 * ref.Minimiser();
 }
@@ -45,7 +38,7 @@ std::vector<EpisodeScores> Batch(const ReachingTask& task, const Eigen::VectorXd
 class ReachingEstimators : public ::testing::TestWithParam<ForcingExploration> {};
 
 TEST_P(ReachingEstimators, MeanEpisodeCostIsTheClosedFormJ) {
-  const ReachingTask task = Task(GetParam());
+  const ReachingTask task = UnitReach(GetParam());
   const reference::OpenLoopLqReference ref(task.LqProblem());
   const Eigen::VectorXd w = HalfwayWeights(ref);
   const auto cost = [&](int b) {
@@ -65,7 +58,7 @@ TEST_P(ReachingEstimators, MeanEpisodeCostIsTheClosedFormJ) {
 }
 
 TEST_P(ReachingEstimators, ReinforceIsUnbiasedForTheVanillaGradient) {
-  const ReachingTask task = Task(GetParam());
+  const ReachingTask task = UnitReach(GetParam());
   const reference::OpenLoopLqReference ref(task.LqProblem());
   const Eigen::VectorXd w = HalfwayWeights(ref);
   const auto estimate = [&](int b) {
@@ -83,7 +76,7 @@ TEST_P(ReachingEstimators, ReinforceIsUnbiasedForTheVanillaGradient) {
 TEST_P(ReachingEstimators, EpisodicNacIsUnbiasedForTheNaturalGradient) {
   // The return is quadratic in the Gaussian noise ξ and the score linear, so flipping every ξ
   // flips eNAC's w − F⁻¹∇J and keeps its law: eNAC is exactly unbiased here at any batch size.
-  const ReachingTask task = Task(GetParam());
+  const ReachingTask task = UnitReach(GetParam());
   const reference::OpenLoopLqReference ref(task.LqProblem());
   const Eigen::VectorXd w = HalfwayWeights(ref);
   const auto estimate = [&](int b) {

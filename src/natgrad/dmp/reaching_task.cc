@@ -95,4 +95,11 @@ reference::OpenLoopLqProblem ReachingTask::LqProblem() const {
   return problem;
 }
 
+ReachingTask UnitReach(ForcingExploration exploration) {
+  const DmpConstants c;
+  return ReachingTask(
+      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100), 0.0, 1.0,
+      ReachingCostWeights{}, exploration, 3.0);
+}
+
 }  // namespace natgrad

@@ -80,6 +80,11 @@ class ReachingTask {
   Eigen::MatrixXd Lc_;   // Cholesky factor of Φ_{0:N−1}ᵀΦ_{0:N−1} (kFeatureSpan)
 };
 
+// The one-DOF reach the estimator checks and the estimator-quality study share: 10 evenly
+// timed basis functions, τ = 0.5 s in N = 100 steps of 5 ms, from 0 to 1, the default cost
+// weights, exploration σ = 3 (three times the reach).
+ReachingTask UnitReach(ForcingExploration exploration = ForcingExploration::kFeatureSpan);
+
 }  // namespace natgrad
 
 #endif  // NATGRAD_DMP_REACHING_TASK_H_

@@ -63,10 +63,7 @@ AngleSweep CartPoleEstimatorQuality(std::vector<int> episodes, int repetitions,
 
 AngleSweep ReachingEstimatorQuality(std::vector<int> episodes, int repetitions,
                                     std::uint64_t seed) {
-  const DmpConstants c;
-  const ReachingTask task(
-      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100), 0.0, 1.0,
-      ReachingCostWeights{}, ForcingExploration::kFeatureSpan, 3.0);
+  const ReachingTask task = UnitReach();
   const reference::OpenLoopLqReference ref(task.LqProblem());
   const Eigen::VectorXd w = 0.5 * ref.Minimiser();
   return Sweep(

@@ -36,10 +36,6 @@ constexpr NoiseLevel kSweepNoise[] = {{"paper", "the paper's", 1.0},
 // "Within 1 %, 5 %, 10 % of J*".
 constexpr double kExcess[] = {0.01, 0.05, 0.10};
 
-std::string Percent(double share) {
-  return std::to_string(static_cast<int>(100.0 * share + 0.5)) + " %";
-}
-
 std::string DegreesText(double radians) {
   char text[16];
   std::snprintf(text, sizeof text, "%.1f°", Degrees(radians));

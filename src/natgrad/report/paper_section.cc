@@ -26,11 +26,10 @@ std::string Number(const std::map<std::string, double>& h, const std::string& ke
   return text;
 }
 
-// A share in [0, 1] as a percentage, "88 %".
+// The headline share `key` as a percentage, "?" if absent.
 std::string Share(const std::map<std::string, double>& h, const std::string& key) {
   const auto it = h.find(key);
-  if (it == h.end()) return "?";
-  return Number({{key, 100.0 * it->second}}, key, "%.0f %%", "?");
+  return it == h.end() ? "?" : Percent(it->second);
 }
 
 }  // namespace

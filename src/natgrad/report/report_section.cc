@@ -6,6 +6,10 @@
 
 namespace natgrad::report {
 
+std::string Percent(double share) {
+  return std::to_string(static_cast<int>(100.0 * share + 0.5)) + " %";
+}
+
 std::string DataTable::Csv() const {
   std::ostringstream out;
   out.precision(17);

@@ -33,6 +33,9 @@ struct Figure {
   std::string script;
 };
 
+// A share in [0, 1] as a whole percentage, "88 %".
+std::string Percent(double share);
+
 struct HtmlTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;  // cells are HTML-escaped when written
