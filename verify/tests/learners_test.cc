@@ -63,13 +63,24 @@ TEST(TrueGradientLearner, NaturalGradientReachesTheRiccatiOptimum) {
 
 TEST(NacLearner, ReachesTheOptimumWhenTheCriticIsExact) {
   // With deterministic transitions LSTD-Q is exact (lstdq_critic_test), so NAC must behave as
-  // the true natural gradient: 10 policies, 10 simulated minutes, at least 8 within 1 %.
-  CartPoleExperimentOptions options;
-  options.gamma = 0.99;
-  options.noise_scale = 0.0;
-  options.policies = 10;
-  const CartPoleExperiment e = RunCartPoleExperiment(options);
-  EXPECT_GE(e.summary.fraction_within_1pct_10min, 0.8);
+  // the true natural gradient, which takes every initial policy within 1 % of J* in 10
+  // simulated minutes. Provenance: the 12 of the paper's 100 initial policies (seed 1, γ =
+  // 0.99) that missed 1 % while the critic refused A below an LU reciprocal condition of 1e-12:
+  // high gains put the states so close to a subspace that κ(A) ≈ 1e14, and these runs went
+  // without a critic for more than 80 % of their transitions. With that test relaxed to d·ε,
+  // Sherman–Morrison updates of such an A turned 25 of the 100 runs unstable.
+  const LinearQuadraticSystem system = CartPoleWithNoiseScale(0.99, 0.0);
+  const std::vector<GaussianLinearPolicy> initial = DrawPaperInitialPolicies(system, 100, 1);
+  const double J_opt =
+      reference::DiscountedCost(system, reference::SolveDiscountedRiccati(system).K,
+                                Eigen::VectorXd::Constant(1, kPaperSigmaMin));
+  NacOptions options;
+  for (const int i : {1, 39, 40, 45, 46, 50, 60, 62, 65, 84, 87, 88}) {
+    const LearnerSummary run = RunNac(system, initial[i], CartPoleAcceptableRegion{}, options,
+                                      RandomSeed{1, static_cast<std::uint64_t>(i)});
+    EXPECT_TRUE(MinutesToReach(run.trace, 1.01 * J_opt).has_value())
+        << "initial policy " << i << ": " << run.message;
+  }
 }
 
 TEST(CartPoleExperiment, SameSeedGivesTheSameTracesWhateverTheThreadCount) {

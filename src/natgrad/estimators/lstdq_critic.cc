@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include "natgrad/math/matrix_checks.h"
@@ -14,10 +14,14 @@
 namespace natgrad {
 namespace {
 
-// Below this |1 + dᵀA⁻¹z| the Sherman–Morrison step is ill-conditioned: re-invert instead.
+// Below this |1 + dᵀA⁻¹z| the Sherman–Morrison step is ill-conditioned: refactorise instead.
 constexpr double kMinShermanMorrisonDenominator = 1e-8;
-// LU's reciprocal condition estimate of the equilibrated A below which A counts as singular.
-constexpr double kMinReciprocalCondition = 1e-12;
+// Rank-one updates of A⁻¹ carry its round-off forward, amplified by κ(A) at every step; below
+// this reciprocal condition of the equilibrated A (|R_dd/R_11| of its pivoted QR) they are not
+// trusted and every transition refactorises A instead (a backward-stable QR solve). Measured
+// on the noise-free cart-pole (docs/learners.md): with rank-one steps down to d·ε, 25 of 100
+// NAC runs were turned unstable by the drift; from 1e-12 up to 1e-8 none is.
+constexpr double kMinRankOneReciprocalCondition = 1e-12;
 
 }  // namespace
 
@@ -63,54 +67,52 @@ void LstdqCritic::Update(const Eigen::VectorXd& phi, const Eigen::VectorXd& scor
   ++transitions_;
   ++since_restart_;
   // Step 4.3.
-  if (!has_inverse_) {
-    if (since_restart_ >= d) Refresh();
-  } else if (options_.rank_one) {
+  if (since_restart_ < d) return;  // A has rank < d: v and w stay 0
+  if (inverse_current_) {
     UpdateInverse(difference);
+  } else {
+    Factorise();
   }
-  UpdateSolution();
 }
 
 void LstdqCritic::UpdateInverse(const Eigen::VectorXd& difference) {
   const Eigen::VectorXd Ainv_z = A_inverse_ * z_;
   const Eigen::RowVectorXd dT_Ainv = difference.transpose() * A_inverse_;
   const double denominator = 1.0 + dT_Ainv.dot(z_);
-  // Early inverses come from a barely invertible A; re-inverting at every power of two of the
+  // Early inverses come from a barely invertible A; refactorising at every power of two of the
   // transitions since the restart keeps their round-off from propagating (O(d³ log t) in all).
   const bool power_of_two = (since_restart_ & (since_restart_ - 1)) == 0;
   if (std::abs(denominator) < kMinShermanMorrisonDenominator || power_of_two ||
       ++since_refresh_ >= options_.refresh_interval) {
-    Refresh();
+    Factorise();
   } else {
     A_inverse_.noalias() -= (Ainv_z / denominator) * dT_Ainv;
+    solution_.noalias() = A_inverse_ * b_;
   }
 }
 
-void LstdqCritic::Refresh() {
-  // Equilibrate first (rows, then columns, to unit max-norm), so that the singularity test
-  // does not depend on the features' scales: A = D_r⁻¹ Â D_c⁻¹, A⁻¹ = D_c Â⁻¹ D_r.
+void LstdqCritic::Factorise() {
+  // Equilibrate first (rows, then columns, to unit max-norm), so that the rank decision does
+  // not depend on the features' scales: A = D_r⁻¹ Â D_c⁻¹, A⁻¹ = D_c Â⁻¹ D_r.
   const Eigen::VectorXd row_scale = A_.cwiseAbs().rowwise().maxCoeff().cwiseInverse();
   const Eigen::MatrixXd row_scaled = row_scale.asDiagonal() * A_;
   const Eigen::VectorXd column_scale =
       row_scaled.cwiseAbs().colwise().maxCoeff().transpose().cwiseInverse();
-  has_inverse_ = row_scale.allFinite() && column_scale.allFinite();
-  if (has_inverse_) {
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(row_scaled * column_scale.asDiagonal());
-    has_inverse_ = lu.rcond() > kMinReciprocalCondition;
-    if (has_inverse_) {
-      A_inverse_ = column_scale.asDiagonal() * lu.inverse() * row_scale.asDiagonal();
-    }
-  }
   since_refresh_ = 0;
-}
-
-void LstdqCritic::UpdateSolution() {
-  if (!has_inverse_) {
-    solution_.setZero();
-  } else if (options_.rank_one) {
-    solution_.noalias() = A_inverse_ * b_;
-  } else {
-    solution_ = A_.partialPivLu().solve(b_);
+  solved_ = inverse_current_ = false;
+  solution_.setZero();
+  if (!row_scale.allFinite() || !column_scale.allFinite()) return;  // a zero row or column
+  // Column-pivoted QR, ÂΠ = QR, reveals the numerical rank: Â counts as singular if some
+  // |R_ii| ≤ d·ε·|R_11|.
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(row_scaled * column_scale.asDiagonal());
+  const Eigen::Index d = A_.rows();
+  if (qr.rank() < d) return;
+  solved_ = true;
+  solution_ = column_scale.asDiagonal() * qr.solve(row_scale.asDiagonal() * b_);
+  const double reciprocal_condition = std::abs(qr.matrixR()(d - 1, d - 1) / qr.matrixR()(0, 0));
+  inverse_current_ = options_.rank_one && reciprocal_condition >= kMinRankOneReciprocalCondition;
+  if (inverse_current_) {
+    A_inverse_ = column_scale.asDiagonal() * qr.inverse() * row_scale.asDiagonal();
   }
 }
 
@@ -119,13 +121,14 @@ void LstdqCritic::Forget(double beta) {
   z_ *= beta;
   b_ *= beta;
   A_ *= beta;
+  // A and b scale alike, so a solution, if there is one, stays A⁻¹b.
   if (beta == 0.0) {
-    has_inverse_ = false;
+    solved_ = inverse_current_ = false;
+    solution_.setZero();
     since_restart_ = 0;
   } else {
     A_inverse_ /= beta;
   }
-  UpdateSolution();
 }
 
 SolveDiagnostics LstdqCritic::Diagnostics() const {

@@ -4,15 +4,20 @@
 //   z ← λz + φ̂_t,  A ← A + z(φ̂_t − γφ̃_t)ᵀ,  b ← b + z c_t,  [v; w] = A⁻¹b,
 //   after an actor step z ← βz, A ← βA, b ← βb.
 //
-// A starts at 0 as in the paper, so no prior biases the solution. Until A is invertible (at
-// the earliest after d transitions; checked by LU of the row- and column-equilibrated A, so
-// that badly scaled features do not count as singular)
-// v and w are 0. From then on A⁻¹ is kept current by the Sherman–Morrison formula for the
-// rank-one update z(φ̂ − γφ̃)ᵀ, O(d²) per transition in d = dim φ̂, and re-inverted from A
-// (O(d³)) at every power of two of the transitions since the restart, every
-// `refresh_interval` transitions, and when the update is ill-conditioned, to stop round-off
-// drift. `rank_one = false` solves A x = b afresh every step, O(d³): the naive
-// reference the benchmark compares against.
+// A starts at 0 as in the paper, so no prior biases the solution. Until A has seen d
+// transitions (d = dim φ̂), and while the column-pivoted QR of the row- and column-equilibrated
+// A finds it numerically singular (some |R_ii| ≤ d·ε·|R_11|; equilibrated so that badly scaled
+// features do not count as singular), v and w are 0. Otherwise [v; w] comes from that QR, a
+// backward-stable solve; while A is not too ill-conditioned (|R_dd/R_11| ≥ 1e-12) the next
+// solutions come from A⁻¹ kept current by the Sherman–Morrison formula for the rank-one update
+// z(φ̂ − γφ̃)ᵀ, O(d²) per transition, with A refactorised (O(d³)) at every power of two of the
+// transitions since the restart, every `refresh_interval` transitions, and when the update is
+// ill-conditioned, to stop round-off drift. A more ill-conditioned A is refactorised at every
+// transition: the states of a high-gain policy without transition noise lie so close to a
+// subspace that their quadratic features are nearly collinear (κ(A) ≈ 1e14), and rank-one
+// updates of such an inverse drift far enough to turn w around (docs/learners.md).
+// `rank_one = false` refactorises at every transition: the naive reference the benchmark
+// compares against.
 #ifndef NATGRAD_ESTIMATORS_LSTDQ_CRITIC_H_
 #define NATGRAD_ESTIMATORS_LSTDQ_CRITIC_H_
 
@@ -49,7 +54,7 @@ class LstdqCritic {
 
   // The current critic: V^π(x) ≈ φ(x)ᵀv, A^π(x, u) ≈ ∇log πᵀw; w is the compatible
   // weight vector, (1−γ)F⁻¹∇J in the limit (docs/conventions.md). Both 0 while A is singular.
-  bool solved() const { return has_inverse_; }
+  bool solved() const { return solved_; }
   Eigen::VectorXd v() const { return solution_.head(value_features_); }
   Eigen::VectorXd w() const { return solution_.tail(solution_.size() - value_features_); }
   // The condition number of A (by SVD, O(d³): call it for diagnostics, not every step);
@@ -62,16 +67,16 @@ class LstdqCritic {
   const Eigen::VectorXd& b() const { return b_; }
 
  private:
-  void UpdateInverse(const Eigen::VectorXd& difference);  // Sherman–Morrison or Refresh
-  void Refresh();                                         // A⁻¹ from A by LU, if invertible
-  void UpdateSolution();                                  // [v; w] = A⁻¹b
+  void UpdateInverse(const Eigen::VectorXd& difference);  // Sherman–Morrison or Factorise
+  void Factorise();  // [v; w] by LU of the equilibrated A, and A⁻¹ if well conditioned
 
   Eigen::Index value_features_;
   LstdqOptions options_;
   Eigen::MatrixXd A_, A_inverse_;
   Eigen::VectorXd b_, z_, solution_;
   long long transitions_ = 0, since_refresh_ = 0, since_restart_ = 0;
-  bool has_inverse_ = false;
+  bool solved_ = false;           // A numerically invertible, [v; w] = A⁻¹b
+  bool inverse_current_ = false;  // A_inverse_ is A⁻¹: the next step may be rank-one
 };
 
 }  // namespace natgrad

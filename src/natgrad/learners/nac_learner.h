@@ -27,7 +27,7 @@ struct NacOptions {
   // θ ← θ − 50·w, at most Fisher length 0.5 (docs/learners.md): α = 50 is the largest of
   // {50, 250, 500} with which the true natural gradient converges at σ_min instead of
   // entering a limit cycle; the 0.5 trust region cut the cart-pole runs NAC destabilises
-  // with the paper's noise from 33 to 1 of 100 and keeps 88 % within 1 % noise-free.
+  // with the paper's noise from 33 to 1 of 100 and keeps 100 % within 1 % noise-free.
   StepRule step{StepRule::Kind::kFixed, 50.0, 1.0, 0.5};
   long long max_transitions = 36'000;  // 10 simulated minutes of the cart-pole
   double seconds_per_transition = 1.0 / 60.0;
