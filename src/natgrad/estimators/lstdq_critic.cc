@@ -104,7 +104,8 @@ void LstdqCritic::Factorise() {
   if (!row_scale.allFinite() || !column_scale.allFinite()) return;  // a zero row or column
   // Column-pivoted QR, ÂΠ = QR, reveals the numerical rank: Â counts as singular if some
   // |R_ii| ≤ d·ε·|R_11|.
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(row_scaled * column_scale.asDiagonal());
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd>& qr =
+      qr_.compute(row_scaled * column_scale.asDiagonal());  // reuses qr_'s storage
   const Eigen::Index d = A_.rows();
   if (qr.rank() < d) return;
   solved_ = true;

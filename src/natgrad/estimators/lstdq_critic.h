@@ -22,6 +22,7 @@
 #define NATGRAD_ESTIMATORS_LSTDQ_CRITIC_H_
 
 #include <Eigen/Core>
+#include <Eigen/QR>
 
 #include "natgrad/math/regularised_solve.h"
 
@@ -74,6 +75,7 @@ class LstdqCritic {
   LstdqOptions options_;
   Eigen::MatrixXd A_, A_inverse_;
   Eigen::VectorXd b_, z_, solution_;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;  // of the equilibrated A
   long long transitions_ = 0, since_refresh_ = 0, since_restart_ = 0;
   bool solved_ = false;           // A numerically invertible, [v; w] = A⁻¹b
   bool inverse_current_ = false;  // A_inverse_ is A⁻¹: the next step may be rank-one

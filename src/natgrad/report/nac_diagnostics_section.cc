@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "natgrad/experiments/cart_pole_experiment.h"
+#include "natgrad/experiments/parallel_for.h"
 #include "natgrad/learners/nac_diagnostics.h"
 #include "natgrad/math/angles.h"
 #include "natgrad/model/cart_pole.h"
@@ -70,12 +71,11 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     const std::vector<GaussianLinearPolicy> initial =
         DrawPaperInitialPolicies(system, policies, options.seed);
     std::vector<std::vector<std::optional<double>>> angles(policies);
-#pragma omp parallel for schedule(dynamic)
-    for (int i = 0; i < policies; ++i) {
+    ParallelFor(policies, [&](int i) {
       angles[i] =
           FrozenCriticAngles(system, initial[i], CartPoleAcceptableRegion{}, 0.0, checkpoints,
                              RandomSeed{options.seed, static_cast<std::uint64_t>(i)});
-    }
+    });
     for (std::size_t k = 0; k < checkpoints.size(); ++k) {
       std::vector<double> at_k;  // a critic whose A is still singular counts as the worst, π
       for (const auto& a : angles) at_k.push_back(a[k].value_or(std::numbers::pi));
@@ -129,16 +129,19 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     o.seed = options.seed;
     const CartPoleExperiment e = RunCartPoleExperiment(o);
     const LinearQuadraticSystem system = CartPoleWithNoiseScale(kGamma, noise.scale);
+    std::vector<std::vector<NaturalStepComparison>> comparisons(e.runs.size());
+    ParallelFor(static_cast<int>(e.runs.size()), [&](int i) {
+      comparisons[i] = CompareWithNaturalSteps(system, e.runs[i].trace, kPaperSigmaMin);
+    });
     std::vector<double> angles, lengths;
-    int unstable = 0;
-    for (const LearnerSummary& run : e.runs) {
-      for (const NaturalStepComparison& step :
-           CompareWithNaturalSteps(system, run.trace, kPaperSigmaMin)) {
+    for (const auto& run : comparisons) {
+      for (const NaturalStepComparison& step : run) {
         angles.push_back(step.angle);
         lengths.push_back(step.fisher_length);
       }
-      unstable += run.completed() ? 0 : 1;
     }
+    const auto unstable = std::count_if(e.runs.begin(), e.runs.end(),
+                                        [](const LearnerSummary& run) { return !run.completed(); });
     const std::array<double, 3> q = Quartiles(angles);
     const double length = Quartiles(lengths)[1];
     const double ascent =
@@ -163,7 +166,7 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
                           DegreesText(q[0]) + ", " + DegreesText(q[1]) + ", " + DegreesText(q[2]),
                           length_text, Percent(ascent), within,
                           std::to_string(unstable) + " of " + std::to_string(o.policies)});
-    s.headline[std::string("sweep_") + noise.label + "_unstable"] = unstable;
+    s.headline[std::string("sweep_") + noise.label + "_unstable"] = static_cast<double>(unstable);
     s.headline[std::string("steps_") + noise.label + "_median_fisher_length"] = length;
     s.headline[std::string("steps_") + noise.label + "_median_deg"] = Degrees(q[1]);
     s.headline[std::string("steps_") + noise.label + "_ascent_share"] = ascent;
