@@ -11,7 +11,8 @@ set(NATGRAD_UNIT_TESTS_math matrix_checks regularised_solve fisher_solve)
 set(NATGRAD_UNIT_TESTS_model cart_pole linear_quadratic_system)
 set(NATGRAD_UNIT_TESTS_rollout episode random_stream sparse_lu sparse_solve transition_stream)
 set(NATGRAD_UNIT_TESTS_io json_writer mdp_file system_file)
-set(NATGRAD_UNIT_TESTS_learners angle_window lstdq_critic nac_diagnostics step_rule)
+set(NATGRAD_UNIT_TESTS_learners angle_window lstdq_critic nac_diagnostics step_rule
+  critic_covariance)
 set(NATGRAD_UNIT_TESTS_dmp dmp_fit movement_primitive)
 set(NATGRAD_UNIT_TESTS_arm humanoid_arm inverse_kinematics)
 set(NATGRAD_UNIT_TESTS_verify
