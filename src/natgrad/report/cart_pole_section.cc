@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -58,6 +59,37 @@ std::string Minutes(const ConvergenceSummary& c, double minutes) {
   } else {
     std::snprintf(text, sizeof text, "%.0f %% within 1 %% by %g min, median not reached",
                   100.0 * c.fraction_within_1pct_10min, by);
+  }
+  return text;
+}
+
+std::string StepText(double alpha) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%g", alpha);
+  return text;
+}
+
+// The vanilla step's rule and the paper's ratio of the vanilla gradient's time to NAC's (over
+// 2 hours against under 10 minutes) next to the measured ratio of the medians.
+std::string VanillaRatio(const CartPoleExperiment& e) {
+  std::string text =
+      "Every method's step follows a stated rule: NAC and the true natural gradient take "
+      "&alpha; = 50 on w within a Fisher trust region of 0.5 (the largest &alpha; of {50, 250, "
+      "500} with which the true natural gradient converges instead of entering a limit "
+      "cycle); the vanilla gradient takes the best fixed &alpha; of the grid {0.3, 1, 3, 10, "
+      "30} by median minutes to 1 % at NAC's update times, measured once at seed 1 "
+      "(docs/learners.md). The paper's ratio "
+      "of the vanilla gradient's time to NAC's is over 12 (over 2 hours against under 10 "
+      "minutes); measured, ";
+  const auto& nac = e.summary.median_minutes_to_1pct;
+  const auto& vanilla = e.paired_vanilla_summary.median_minutes_to_1pct;
+  if (nac && vanilla) {
+    char ratio[64];
+    std::snprintf(ratio, sizeof ratio, "%.2f (median %.2f against %.2f minutes).", *vanilla / *nac,
+                  *vanilla, *nac);
+    text += ratio;
+  } else {
+    text += "no ratio: a median was not reached.";
   }
   return text;
 }
@@ -138,15 +170,17 @@ ReportSection CartPoleSection(const ReportOptions& options) {
       (o.minutes == 1.0 ? " simulated minute" : " simulated minutes") +
       " each at 60 Hz, &gamma; = 0.99, deterministic transitions. NAC: " +
       Minutes(e.summary, o.minutes) +
-      "; true vanilla gradient (&alpha; = 1) at NAC's update times: " +
-      Minutes(e.paired_vanilla_summary, o.minutes) +
+      "; true vanilla gradient (&alpha; = " + StepText(o.paired_vanilla_step) +
+      ") at NAC's update times: " + Minutes(e.paired_vanilla_summary, o.minutes) +
       "; true natural gradient at the same times: " + Minutes(e.paired_natural_summary, o.minutes) +
-      ". With the paper's transition noise NAC gets " + Minutes(n.summary, o.minutes) +
+      ". " + VanillaRatio(e) + " With the paper's transition noise NAC gets " +
+      Minutes(n.summary, o.minutes) +
       ": its LSTD-Q critic's TD noise swamps the advantage (docs/learners.md).</p>";
   s.headline["J_opt"] = e.summary.J_opt;
   for (int i = 0; i < 4; ++i) s.headline[std::string("K") + char('1' + i)] = K_star(0, i);
   Headline(s, "nac", e.summary);
   Headline(s, "vanilla", e.paired_vanilla_summary);
+  s.headline["vanilla_step"] = o.paired_vanilla_step;
   Headline(s, "natural", e.paired_natural_summary);
   Headline(s, "noisy_nac", n.summary);
   s.headline["policies"] = o.policies;

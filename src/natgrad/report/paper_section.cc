@@ -32,6 +32,15 @@ std::string Share(const std::map<std::string, double>& h, const std::string& key
   return it == h.end() ? "?" : Percent(it->second);
 }
 
+// The vanilla gradient's median minutes to 1 % over NAC's, "1.01 ×", or "?" if either is absent.
+std::string VanillaToNac(const std::map<std::string, double>& cart) {
+  const auto vanilla = cart.find("vanilla_median_minutes"), nac = cart.find("nac_median_minutes");
+  if (vanilla == cart.end() || nac == cart.end()) return "? ×";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f ×", vanilla->second / nac->second);
+  return text;
+}
+
 }  // namespace
 
 SuiteResults ReadCtestJunit(const std::string& path) {
@@ -130,14 +139,17 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
        nac_settings});
 
   const auto vanilla = value(cart, "vanilla_median_minutes");
+  const std::string alpha = Number(cart, "vanilla_step", "%g", "?");
   t.rows.push_back(
-      {"true vanilla gradient converges", "over 2 hours",
+      {"true vanilla gradient converges", "over 2 hours (over 12 × NAC's time)",
        "median " + Number(cart, "vanilla_median_minutes", "%.2f min", "not reached in 10 min") +
-           " at NAC's update times (α = 1)",
+           " at NAC's update times (α = " + alpha + "), " + VanillaToNac(cart) + " NAC's",
        vanilla && *vanilla <= 10.0
            ? "not reproduced: within 1 % in under 10 minutes for most policies"
            : "consistent: not within 1 % by 10 minutes (2 hours are not simulated)",
-       "γ = 0.99, fixed step α = 1 † at NAC's update times"});
+       "γ = 0.99, fixed step α = " + alpha +
+           " †, the best of {0.3, 1, 3, 10, 30} by median minutes to 1 % at NAC's update "
+           "times"});
 
   const auto enac_low = value(arm, "enac_trials_to_low_cost");
   t.rows.push_back({"eNAC reaches a low cost", "within 100 trials",
