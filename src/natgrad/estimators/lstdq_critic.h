@@ -69,7 +69,7 @@ class LstdqCritic {
 
  private:
   void UpdateInverse(const Eigen::VectorXd& difference);  // Sherman–Morrison or Factorise
-  void Factorise();  // [v; w] by LU of the equilibrated A, and A⁻¹ if well conditioned
+  void Factorise();  // [v; w] by QR of the equilibrated A, and A⁻¹ if well conditioned
 
   Eigen::Index value_features_;
   LstdqOptions options_;

@@ -46,10 +46,11 @@ struct CartPoleExperimentOptions {
   EpisodicOptions episodic;
   StepRule likelihood_ratio_step{StepRule::Kind::kFixed, 1.0, 1.0, 2.0};
   bool paired_baselines = false;  // kNac: also run the true gradients at NAC's update times
-  // The vanilla step by the rule of kVanilla's grid (fewest median minutes to 1 %) at NAC's
-  // update times, γ = 0.99, deterministic transitions: α = 0.3, 1, 3, 10, 30 reach 1 % for 0,
-  // 97, 100, 0, 0 % of the policies (docs/learners.md).
+  // The vanilla step by the rule of kVanilla's grid (fewest median minutes to 1 %) over
+  // kPairedVanillaGrid at NAC's update times, γ = 0.99, deterministic transitions: α = 0.3, 1,
+  // 3, 10, 30 reach 1 % for 0, 97, 100, 0, 0 % of the policies (docs/learners.md).
   double paired_vanilla_step = 3.0;
+  static constexpr char kPairedVanillaGrid[] = "{0.3, 1, 3, 10, 30}";
 
   // Far above any useful noise, and far below the scale at which the costs overflow (at
   // 1e308 every policy's J is infinite).

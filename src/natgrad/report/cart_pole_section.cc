@@ -76,8 +76,9 @@ std::string VanillaRatio(const CartPoleExperiment& e) {
       "Every method's step follows a stated rule: NAC and the true natural gradient take "
       "&alpha; = 50 on w within a Fisher trust region of 0.5 (the largest &alpha; of {50, 250, "
       "500} with which the true natural gradient converges instead of entering a limit "
-      "cycle); the vanilla gradient takes the best fixed &alpha; of the grid {0.3, 1, 3, 10, "
-      "30} by median minutes to 1 % at NAC's update times, measured once at seed 1 "
+      "cycle); the vanilla gradient takes the best fixed &alpha; of the grid " +
+      std::string(CartPoleExperimentOptions::kPairedVanillaGrid) +
+      " by median minutes to 1 % at NAC's update times, measured once at seed 1 "
       "(docs/learners.md). The paper's ratio "
       "of the vanilla gradient's time to NAC's is over 12 (over 2 hours against under 10 "
       "minutes); measured, ";

@@ -10,6 +10,7 @@
 
 #include <pugixml.hpp>
 
+#include "natgrad/experiments/cart_pole_experiment.h"
 #include "natgrad/experiments/footnote_two.h"
 #include "natgrad/learners/nac_learner.h"
 #include "natgrad/verify/sample_size.h"
@@ -147,9 +148,9 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
        vanilla && *vanilla <= 10.0
            ? "not reproduced: within 1 % in under 10 minutes for most policies"
            : "consistent: not within 1 % by 10 minutes (2 hours are not simulated)",
-       "γ = 0.99, fixed step α = " + alpha +
-           " †, the best of {0.3, 1, 3, 10, 30} by median minutes to 1 % at NAC's update "
-           "times"});
+       "γ = 0.99, fixed step α = " + alpha + " †, the best of " +
+           CartPoleExperimentOptions::kPairedVanillaGrid +
+           " by median minutes to 1 % at NAC's update times"});
 
   const auto enac_low = value(arm, "enac_trials_to_low_cost");
   t.rows.push_back({"eNAC reaches a low cost", "within 100 trials",
