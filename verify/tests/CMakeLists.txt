@@ -7,19 +7,21 @@ function(natgrad_test_program unit)
 endfunction()
 
 # Unit suites, by the layer they need: one CTest test per GoogleTest case, label `fast`.
-set(NATGRAD_UNIT_TESTS_math matrix_checks regularised_solve fisher_solve)
+set(NATGRAD_UNIT_TESTS_math matrix_checks regularised_solve fisher_solve sample_intervals)
 set(NATGRAD_UNIT_TESTS_model cart_pole linear_quadratic_system)
 set(NATGRAD_UNIT_TESTS_rollout episode random_stream sparse_lu sparse_solve transition_stream)
 set(NATGRAD_UNIT_TESTS_io json_writer mdp_file system_file)
 set(NATGRAD_UNIT_TESTS_learners angle_window lstdq_critic nac_diagnostics step_rule
   critic_covariance)
+set(NATGRAD_UNIT_TESTS_learners_verify policy_improvement)
 set(NATGRAD_UNIT_TESTS_dmp dmp_fit movement_primitive)
 set(NATGRAD_UNIT_TESTS_arm humanoid_arm inverse_kinematics)
 set(NATGRAD_UNIT_TESTS_verify
   discounted_lq_reference finite_horizon_lq_reference riccati_equation gaussian_linear_policy
   stein_equation richardson_gradient mean_tests sample_size verdict fisher_verdict consistency
   episodic_nac finite_difference average_cost_mdp_reference gpomdp_stream)
-set(NATGRAD_UNIT_TESTS_experiments angle_sweep arm_reaching learners reaching_learner)
+set(NATGRAD_UNIT_TESTS_experiments angle_sweep arm_reaching learners reaching_learner
+  critic_information)
 set(NATGRAD_UNIT_TESTS_report report)
 foreach(layer math model rollout io learners dmp arm verify experiments report)
   foreach(unit IN LISTS NATGRAD_UNIT_TESTS_${layer})
@@ -30,10 +32,13 @@ natgrad_test_program(all_action natgrad::estimators natgrad::reference)
 natgrad_test_program(reaching_task natgrad::dmp natgrad::verify)
 natgrad_test_program(problem natgrad::verify_reaching)
 natgrad_test_program(options natgrad::experiments natgrad::verify)
+foreach(unit IN LISTS NATGRAD_UNIT_TESTS_learners_verify)
+  natgrad_test_program(${unit} natgrad::learners natgrad::verify)
+endforeach()
 foreach(unit IN LISTS NATGRAD_UNIT_TESTS_math NATGRAD_UNIT_TESTS_model NATGRAD_UNIT_TESTS_rollout
         NATGRAD_UNIT_TESTS_io NATGRAD_UNIT_TESTS_learners NATGRAD_UNIT_TESTS_dmp
         NATGRAD_UNIT_TESTS_arm NATGRAD_UNIT_TESTS_verify NATGRAD_UNIT_TESTS_experiments
-        NATGRAD_UNIT_TESTS_report ITEMS all_action reaching_task problem options)
+        NATGRAD_UNIT_TESTS_report NATGRAD_UNIT_TESTS_learners_verify ITEMS all_action reaching_task problem options)
   gtest_discover_tests(${unit}_test PROPERTIES LABELS fast
                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()

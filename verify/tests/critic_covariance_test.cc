@@ -7,7 +7,11 @@
 #include <gtest/gtest.h>
 
 #include "natgrad/estimators/quadratic_features.h"
+#include "natgrad/learners/nac_diagnostics.h"
 #include "natgrad/learners/nac_learner.h"
+#include "natgrad/math/angles.h"
+#include "natgrad/math/quantiles.h"
+#include "natgrad/math/sample_intervals.h"
 #include "natgrad/model/cart_pole.h"
 
 namespace natgrad {
@@ -68,6 +72,53 @@ TEST(CriticCovariance, PredictsTheCriticsMeanSquaredError) {
   EXPECT_NEAR(c.td_error_sd, 5.7, 0.3);
 }
 
+TEST(CriticResampler, IsExactWithoutTransitionNoise) {
+  // Deterministic transitions: every piece's Σφ̂δ is 0 up to round-off, so every replicate is
+  // w* (relative 1e-6: Â of the replicate has κ up to ~1e8 in the equilibrated scale).
+  const LinearQuadraticSystem system = CartPoleWithNoiseScale(0.99, 0.0);
+  const CriticResampler resampler(
+      system, CartPoleCentrePolicy(), CartPoleAcceptableRegion{},
+      {.starts = 5, .start_length = 1000, .block_length = 500, .stream_length = 20000},
+      RandomSeed{67, 0});
+  RandomEngine engine = RandomSeed{68, 0}.Engine();
+  const Eigen::VectorXd& exact = resampler.covariance().exact_w;
+  EXPECT_LT((resampler.DrawW(3000, engine) - exact).norm(), 1e-6 * exact.norm());
+  EXPECT_LT(ResampledMedianAngle(resampler, 3000, 50, RandomSeed{69, 0}), 1e-6);
+}
+
+TEST(CriticResampler, PredictsTheMedianAngleOfIndependentStreams) {
+  // At 0.01 × the paper's noise (γ = 0.99, centre policy) the resampled median angle after
+  // 36 000 transitions against the median over 60 independent streams of LSTD-Q(0) as NAC
+  // runs it. The measured median's distribution-free 99.9 % interval misses an exact
+  // prediction with probability ≤ 1e-3 (the false-failure rate). Measured: 34° predicted, 39°
+  // measured, interval [27°, 47°]. Negative control: the prediction for a tenth of the
+  // transitions (52°) must fall outside, so the interval can see a tenfold error in
+  // the information.
+  const LinearQuadraticSystem system = CartPoleWithNoiseScale(0.99, 0.01);
+  const GaussianLinearPolicy policy = CartPoleCentrePolicy();
+  const CriticResampler resampler(system, policy, CartPoleAcceptableRegion{}, {},
+                                  RandomSeed{70, 0});
+  constexpr long long kTransitions = 36000;
+  std::vector<double> measured;
+  for (int s = 0; s < 60; ++s) {
+    measured.push_back(FrozenCriticAngles(system, policy, CartPoleAcceptableRegion{}, 0.0,
+                                          {kTransitions},
+                                          RandomSeed{71, static_cast<std::uint64_t>(s)})[0]
+                           .value_or(3.14159));
+  }
+  const Interval interval = MedianInterval(measured, 0.999);
+  const double predicted = ResampledMedianAngle(resampler, kTransitions, 1000, RandomSeed{72, 0});
+  const double control =
+      ResampledMedianAngle(resampler, kTransitions / 10, 1000, RandomSeed{72, 0});
+  std::cout << "measured median " << Degrees(Quantile(measured, 0.5)) << "° in ["
+            << Degrees(interval.low) << "°, " << Degrees(interval.high) << "°], predicted "
+            << Degrees(predicted) << "°, control " << Degrees(control) << "°\n";
+  EXPECT_GE(predicted, interval.low);
+  EXPECT_LE(predicted, interval.high);
+  EXPECT_FALSE(control >= interval.low && control <= interval.high)
+      << "the interval cannot see a tenfold error in the transitions";
+}
+
 TEST(CriticCovariance, RefusesEmptyStreamsAndDraws) {
   const LinearQuadraticSystem system = CartPole(0.99);
   EXPECT_THROW(
@@ -77,6 +128,16 @@ TEST(CriticCovariance, RefusesEmptyStreamsAndDraws) {
       EstimateCriticCovariance(system, CartPoleCentrePolicy(), nullptr, 2000, RandomSeed{65, 0});
   EXPECT_THROW(PredictedMedianAngle(c, 0, 10, RandomSeed{66, 0}), std::invalid_argument);
   EXPECT_THROW(PredictedMedianAngle(c, 10, 0, RandomSeed{66, 0}), std::invalid_argument);
+  const CriticResampler resampler(
+      system, CartPoleCentrePolicy(), nullptr,
+      {.starts = 2, .start_length = 100, .block_length = 100, .stream_length = 2000},
+      RandomSeed{65, 1});
+  RandomEngine engine = RandomSeed{66, 1}.Engine();
+  EXPECT_THROW(resampler.DrawW(99, engine), std::invalid_argument);
+  EXPECT_THROW(ResampledMedianAngle(resampler, 200, 0, RandomSeed{66, 2}), std::invalid_argument);
+  EXPECT_THROW(CriticResampler(system, CartPoleCentrePolicy(), nullptr,
+                               {.block_length = 2000, .stream_length = 1000}, RandomSeed{65, 2}),
+               std::invalid_argument);
 }
 
 }  // namespace

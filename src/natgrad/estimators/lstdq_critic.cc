@@ -40,7 +40,8 @@ LstdqCritic::LstdqCritic(Eigen::Index value_features, Eigen::Index parameter_cou
   options.Validate();
   const Eigen::Index d = value_features + parameter_count;
   A_ = A_inverse_ = Eigen::MatrixXd::Zero(d, d);
-  b_ = z_ = solution_ = Eigen::VectorXd::Zero(d);
+  b_ = z_ = solution_ = phi_hat_ = difference_ = Ainv_z_ = Eigen::VectorXd::Zero(d);
+  dT_Ainv_ = Eigen::RowVectorXd::Zero(d);
 }
 
 void LstdqCritic::Update(const Eigen::VectorXd& phi, const Eigen::VectorXd& score, double cost,
@@ -56,29 +57,28 @@ void LstdqCritic::Update(const Eigen::VectorXd& phi, const Eigen::VectorXd& scor
     throw std::invalid_argument("LSTD-Q update: non-finite transition");
   }
   // Step 4.1: φ̂ and the difference d = φ̂ − γφ̃.
-  Eigen::VectorXd phi_hat(d);
-  phi_hat << phi, score;
-  Eigen::VectorXd difference = phi_hat;
-  difference.head(value_features_) -= options_.gamma * phi_next;
+  phi_hat_ << phi, score;
+  difference_ = phi_hat_;
+  difference_.head(value_features_) -= options_.gamma * phi_next;
   // Step 4.2.
-  z_ = options_.lambda * z_ + phi_hat;
-  A_.noalias() += z_ * difference.transpose();
+  z_ = options_.lambda * z_ + phi_hat_;
+  A_.noalias() += z_ * difference_.transpose();
   b_ += cost * z_;
   ++transitions_;
   ++since_restart_;
   // Step 4.3.
   if (since_restart_ < d) return;  // A has rank < d: v and w stay 0
   if (inverse_current_) {
-    UpdateInverse(difference);
+    UpdateInverse();
   } else {
     Factorise();
   }
 }
 
-void LstdqCritic::UpdateInverse(const Eigen::VectorXd& difference) {
-  const Eigen::VectorXd Ainv_z = A_inverse_ * z_;
-  const Eigen::RowVectorXd dT_Ainv = difference.transpose() * A_inverse_;
-  const double denominator = 1.0 + dT_Ainv.dot(z_);
+void LstdqCritic::UpdateInverse() {
+  Ainv_z_.noalias() = A_inverse_ * z_;
+  dT_Ainv_.noalias() = difference_.transpose() * A_inverse_;
+  const double denominator = 1.0 + dT_Ainv_.dot(z_);
   // Early inverses come from a barely invertible A; refactorising at every power of two of the
   // transitions since the restart keeps their round-off from propagating (O(d³ log t) in all).
   const bool power_of_two = (since_restart_ & (since_restart_ - 1)) == 0;
@@ -86,7 +86,7 @@ void LstdqCritic::UpdateInverse(const Eigen::VectorXd& difference) {
       ++since_refresh_ >= options_.refresh_interval) {
     Factorise();
   } else {
-    A_inverse_.noalias() -= (Ainv_z / denominator) * dT_Ainv;
+    A_inverse_.noalias() -= (Ainv_z_ / denominator) * dT_Ainv_;
     solution_.noalias() = A_inverse_ * b_;
   }
 }

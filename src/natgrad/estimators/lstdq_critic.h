@@ -56,8 +56,10 @@ class LstdqCritic {
   // The current critic: V^π(x) ≈ φ(x)ᵀv, A^π(x, u) ≈ ∇log πᵀw; w is the compatible
   // weight vector, (1−γ)F⁻¹∇J in the limit (docs/conventions.md). Both 0 while A is singular.
   bool solved() const { return solved_; }
-  Eigen::VectorXd v() const { return solution_.head(value_features_); }
-  Eigen::VectorXd w() const { return solution_.tail(solution_.size() - value_features_); }
+  Eigen::VectorBlock<const Eigen::VectorXd> v() const { return solution_.head(value_features_); }
+  Eigen::VectorBlock<const Eigen::VectorXd> w() const {
+    return solution_.tail(solution_.size() - value_features_);
+  }
   // The condition number of A (by SVD, O(d³): call it for diagnostics, not every step);
   // regularisation is always 0 (none is applied).
   SolveDiagnostics Diagnostics() const;
@@ -68,13 +70,15 @@ class LstdqCritic {
   const Eigen::VectorXd& b() const { return b_; }
 
  private:
-  void UpdateInverse(const Eigen::VectorXd& difference);  // Sherman–Morrison or Factorise
-  void Factorise();  // [v; w] by QR of the equilibrated A, and A⁻¹ if well conditioned
+  void UpdateInverse();  // Sherman–Morrison with z_ and difference_, or Factorise
+  void Factorise();      // [v; w] by QR of the equilibrated A, and A⁻¹ if well conditioned
 
   Eigen::Index value_features_;
   LstdqOptions options_;
   Eigen::MatrixXd A_, A_inverse_;
   Eigen::VectorXd b_, z_, solution_;
+  Eigen::VectorXd phi_hat_, difference_, Ainv_z_;  // per-transition scratch
+  Eigen::RowVectorXd dT_Ainv_;
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;  // of the equilibrated A
   long long transitions_ = 0, since_refresh_ = 0, since_restart_ = 0;
   bool solved_ = false;           // A numerically invertible, [v; w] = A⁻¹b

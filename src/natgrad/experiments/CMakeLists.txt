@@ -2,6 +2,6 @@
 # arm): applications of the library, used by the natgrad program and its report, not installed.
 natgrad_library(experiments ROOT "${PROJECT_SOURCE_DIR}/src"
   SOURCES cart_pole_experiment.cc reaching_experiment.cc arm_reaching.cc angle_sweep.cc
-          estimator_quality.cc footnote_two.cc
+          estimator_quality.cc footnote_two.cc critic_information.cc
   PUBLIC natgrad::learners natgrad::arm
   PRIVATE OpenMP::OpenMP_CXX)

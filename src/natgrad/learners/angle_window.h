@@ -3,7 +3,7 @@
 #ifndef NATGRAD_LEARNERS_ANGLE_WINDOW_H_
 #define NATGRAD_LEARNERS_ANGLE_WINDOW_H_
 
-#include <deque>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -18,12 +18,12 @@ class AngleWindow {
 
   // Adds w_{t+1}; true if the h + 1 solutions before it are all within ε of it.
   bool Converged(const Eigen::VectorXd& w);
-  void Clear() { history_.clear(); }
+  void Clear() { count_ = next_ = 0; }
 
  private:
-  std::size_t window_;
   double epsilon_;
-  std::deque<Eigen::VectorXd> history_;
+  std::vector<Eigen::VectorXd> history_;  // a ring of h + 1 solutions, storage reused
+  std::size_t count_ = 0, next_ = 0;      // how many it holds; where the next one goes
 };
 
 }  // namespace natgrad

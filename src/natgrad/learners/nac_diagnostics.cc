@@ -12,12 +12,10 @@
 
 namespace natgrad {
 
-std::vector<std::optional<double>> FrozenCriticAngles(const LinearQuadraticSystem& system,
-                                                      const GaussianLinearPolicy& policy,
-                                                      TransitionStream::Region inside,
-                                                      double lambda,
-                                                      const std::vector<long long>& checkpoints,
-                                                      RandomSeed seed) {
+std::vector<std::optional<Eigen::VectorXd>> FrozenCriticWeights(
+    const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
+    TransitionStream::Region inside, double lambda, const std::vector<long long>& checkpoints,
+    RandomSeed seed) {
   for (std::size_t i = 0; i < checkpoints.size(); ++i) {
     if (checkpoints[i] < 1 || (i > 0 && checkpoints[i] <= checkpoints[i - 1])) {
       throw std::invalid_argument("critic checkpoints must be positive and increasing, got " +
@@ -25,17 +23,30 @@ std::vector<std::optional<double>> FrozenCriticAngles(const LinearQuadraticSyste
                                   std::to_string(i));
     }
   }
-  const reference::DiscountedLqReference ref(system, policy);
-  const Eigen::VectorXd exact = ref.CompatibleWeights();
   LstdqCritic critic(QuadraticFeatureCount(system.state_dim()), policy.ParameterCount(),
                      {.gamma = system.gamma(), .lambda = lambda});
   TransitionStream stream(system, std::move(inside), seed);
-  std::vector<std::optional<double>> angles;
+  std::vector<std::optional<Eigen::VectorXd>> weights;
   for (const long long checkpoint : checkpoints) {
     while (stream.steps() < checkpoint) UpdateCritic(critic, policy, stream.Next(policy));
-    angles.push_back(critic.solved()
-                         ? std::optional<double>(MetricAngle(critic.w(), exact, ref.Fisher()))
-                         : std::nullopt);
+    weights.push_back(critic.solved() ? std::optional<Eigen::VectorXd>(critic.w()) : std::nullopt);
+  }
+  return weights;
+}
+
+std::vector<std::optional<double>> FrozenCriticAngles(const LinearQuadraticSystem& system,
+                                                      const GaussianLinearPolicy& policy,
+                                                      TransitionStream::Region inside,
+                                                      double lambda,
+                                                      const std::vector<long long>& checkpoints,
+                                                      RandomSeed seed) {
+  const reference::DiscountedLqReference ref(system, policy);
+  const Eigen::VectorXd exact = ref.CompatibleWeights();
+  std::vector<std::optional<double>> angles;
+  for (const auto& w :
+       FrozenCriticWeights(system, policy, std::move(inside), lambda, checkpoints, seed)) {
+    angles.push_back(w ? std::optional<double>(MetricAngle(*w, exact, ref.Fisher()))
+                       : std::nullopt);
   }
   return angles;
 }

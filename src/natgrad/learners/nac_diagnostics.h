@@ -9,6 +9,8 @@
 #include <optional>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "natgrad/learners/trace.h"
 #include "natgrad/model/gaussian_linear_policy.h"
 #include "natgrad/model/linear_quadratic_system.h"
@@ -18,10 +20,17 @@
 namespace natgrad {
 
 // The actor frozen at `policy`: the critic of Table 1 (quadratic basis, trace cleared at
-// resets, no forgetting) takes the stream's transitions; after checkpoints[i] transitions the
-// angle (radians) between its w and (1 − γ)F⁻¹∇J; empty while its A is still singular.
-// @throws std::invalid_argument if J(θ) does not exist, the checkpoints are not positive and
-//   increasing, or λ ∉ [0, 1].
+// resets, no forgetting) takes the stream's transitions; its w after checkpoints[i]
+// transitions, empty while its A is still singular.
+// @throws std::invalid_argument if the checkpoints are not positive and increasing, or
+//   λ ∉ [0, 1].
+std::vector<std::optional<Eigen::VectorXd>> FrozenCriticWeights(
+    const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
+    TransitionStream::Region inside, double lambda, const std::vector<long long>& checkpoints,
+    RandomSeed seed);
+
+// The angles (radians) between those w and (1 − γ)F⁻¹∇J in the Fisher metric.
+// @throws std::invalid_argument if J(θ) does not exist, or as FrozenCriticWeights.
 std::vector<std::optional<double>> FrozenCriticAngles(const LinearQuadraticSystem& system,
                                                       const GaussianLinearPolicy& policy,
                                                       TransitionStream::Region inside,

@@ -40,6 +40,7 @@ LearnerSummary RunNac(const LinearQuadraticSystem& system, const GaussianLinearP
   TransitionStream stream(system, std::move(inside), seed);
   GaussianLinearPolicy policy = initial;
   std::vector<Eigen::VectorXd> states;  // visited since the last update, for F̂
+  Eigen::VectorXd w;
 
   Trace trace;
   const auto record = [&](long long update) {
@@ -53,7 +54,7 @@ LearnerSummary RunNac(const LinearQuadraticSystem& system, const GaussianLinearP
     const Transition t = stream.Next(policy);
     UpdateCritic(critic, policy, t);
     states.push_back(t.x);
-    const Eigen::VectorXd w = critic.w();
+    w = critic.w();
     if (!window.Converged(w) || static_cast<int>(states.size()) < options.min_transitions) {
       continue;
     }

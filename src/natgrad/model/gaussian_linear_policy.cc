@@ -36,6 +36,8 @@ GaussianLinearPolicy::GaussianLinearPolicy(Eigen::MatrixXd K, Eigen::VectorXd et
   RequireFinite("eta", eta_);
   RequireDimension("eta", eta_.size(), K_.rows());
   RequirePositive("sigma_min", sigma_min_);
+  sigma_ = eta_.unaryExpr([&](double e) { return sigma_min_ + Logistic(e); });
+  sigma_derivative_ = eta_.unaryExpr([](double e) { return -Logistic(e) * Logistic(-e); });
 }
 
 GaussianLinearPolicy GaussianLinearPolicy::FromTheta(const Eigen::VectorXd& theta,
@@ -59,14 +61,6 @@ Eigen::VectorXd GaussianLinearPolicy::Theta() const {
   return theta;
 }
 
-Eigen::VectorXd GaussianLinearPolicy::Sigma() const {
-  return eta_.unaryExpr([&](double e) { return sigma_min_ + Logistic(e); });
-}
-
-Eigen::VectorXd GaussianLinearPolicy::SigmaDerivative() const {
-  return eta_.unaryExpr([](double e) { return -Logistic(e) * Logistic(-e); });
-}
-
 Eigen::VectorXd GaussianLinearPolicy::SigmaSecondDerivative() const {
   return eta_.unaryExpr([](double e) {
     const double s = Logistic(e);
@@ -87,7 +81,7 @@ Eigen::VectorXd GaussianLinearPolicy::Action(const Eigen::VectorXd& x,
 
 double GaussianLinearPolicy::LogDensity(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   RequireDimension("u", u.size(), action_dim());
-  const Eigen::VectorXd sigma = Sigma();
+  const Eigen::VectorXd& sigma = Sigma();
   const Eigen::VectorXd z = (u - Mean(x)).cwiseQuotient(sigma);
   return -0.5 * z.squaredNorm() - sigma.array().log().sum() -
          0.5 * static_cast<double>(action_dim()) * std::log(2.0 * std::numbers::pi);
@@ -96,8 +90,8 @@ double GaussianLinearPolicy::LogDensity(const Eigen::VectorXd& x, const Eigen::V
 Eigen::VectorXd GaussianLinearPolicy::Score(const Eigen::VectorXd& x,
                                             const Eigen::VectorXd& u) const {
   RequireDimension("u", u.size(), action_dim());
-  const Eigen::VectorXd sigma = Sigma();
-  const Eigen::VectorXd dsigma = SigmaDerivative();
+  const Eigen::VectorXd& sigma = sigma_;
+  const Eigen::VectorXd& dsigma = sigma_derivative_;
   const Eigen::VectorXd e = u - Mean(x);
   Eigen::VectorXd score(ParameterCount());
   for (Eigen::Index i = 0; i < action_dim(); ++i) {
@@ -112,8 +106,8 @@ Eigen::MatrixXd GaussianLinearPolicy::ScoreHessian(const Eigen::VectorXd& x,
                                                    const Eigen::VectorXd& u) const {
   RequireDimension("u", u.size(), action_dim());
   const Eigen::Index n = state_dim();
-  const Eigen::VectorXd sigma = Sigma();
-  const Eigen::VectorXd d1 = SigmaDerivative();
+  const Eigen::VectorXd& sigma = Sigma();
+  const Eigen::VectorXd& d1 = SigmaDerivative();
   const Eigen::VectorXd d2 = SigmaSecondDerivative();
   const Eigen::VectorXd e = u - Mean(x);
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(ParameterCount(), ParameterCount());
@@ -140,8 +134,8 @@ Eigen::MatrixXd GaussianLinearPolicy::StateMomentFisher(const Eigen::MatrixXd& M
                                                         double count) const {
   const Eigen::Index n = state_dim();
   RequireShape("state moment", M, n, n);
-  const Eigen::VectorXd sigma = Sigma();
-  const Eigen::VectorXd d1 = SigmaDerivative();
+  const Eigen::VectorXd& sigma = Sigma();
+  const Eigen::VectorXd& d1 = SigmaDerivative();
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(ParameterCount(), ParameterCount());
   for (Eigen::Index i = 0; i < action_dim(); ++i) {
     const Eigen::Index k = GainIndex(i, 0, n);

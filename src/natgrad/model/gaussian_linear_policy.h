@@ -38,8 +38,8 @@ class GaussianLinearPolicy {
 
   // σ(η), dσ/dη = −s(1−s) and d²σ/dη² = s(1−s)(1−2s), with s = 1/(1+exp(η)) evaluated
   // without overflow for any finite η.
-  Eigen::VectorXd Sigma() const;
-  Eigen::VectorXd SigmaDerivative() const;
+  const Eigen::VectorXd& Sigma() const { return sigma_; }
+  const Eigen::VectorXd& SigmaDerivative() const { return sigma_derivative_; }
   Eigen::VectorXd SigmaSecondDerivative() const;
 
   // The mean action Kx, and the action Kx + σ∘ε for standard normal noise ε.
@@ -64,6 +64,7 @@ class GaussianLinearPolicy {
   Eigen::MatrixXd K_;
   Eigen::VectorXd eta_;
   double sigma_min_;
+  Eigen::VectorXd sigma_, sigma_derivative_;  // σ(η) and dσ/dη, fixed with η
 };
 
 }  // namespace natgrad

@@ -37,12 +37,6 @@ constexpr NoiseLevel kSweepNoise[] = {{"paper", "the paper's", 1.0},
 // "Within 1 %, 5 %, 10 % of J*".
 constexpr double kExcess[] = {0.01, 0.05, 0.10};
 
-std::string DegreesText(double radians) {
-  char text[16];
-  std::snprintf(text, sizeof text, "%.1f°", Degrees(radians));
-  return text;
-}
-
 }  // namespace
 
 ReportSection NacDiagnosticsSection(const ReportOptions& options) {

@@ -77,7 +77,7 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
     return it == headlines.end() ? std::map<std::string, double>{} : it->second;
   };
   const auto cart = section("cartpole"), arm = section("arm"), nac = section("nac_diagnostics"),
-             footnote = section("footnote2");
+             information = section("nac_information"), footnote = section("footnote2");
   ReportSection s;
   s.id = "paper";
   s.title = "Paper vs measured";
@@ -132,11 +132,17 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
            Number(nac, "critic_paper_median_deg", "%.0f°", "?") +
            " off the natural gradient after " + Number(nac, "critic_transitions", "%.0f", "?") +
            " transitions (median; 36 000 = 10 minutes)",
-       !nac_arrives    ? "not reproduced: most policies miss 1 % by 10 minutes"
-       : noisy_arrives ? "reproduced"
-                       : "reproduced with a stated deviation: only without transition noise; with "
-                         "the paper's Σ_T the critic's TD noise leaves it far from the natural "
-                         "gradient",
+       !nac_arrives ? "not reproduced: most policies miss 1 % by 10 minutes"
+       : noisy_arrives
+           ? "reproduced"
+           : "reproduced with a stated deviation: only without transition noise; with "
+             "the paper's Σ_T the information is not there: an ideal "
+             "policy-iteration step from the optimum with a critic of " +
+                 Number(information, "optimum_transitions", "%.0f", "?") +
+                 " transitions stays within 1 % in " +
+                 Number(information, "optimum_paper_within", "%.0f", "?") + " of " +
+                 Number(information, "optimum_paper_runs", "%.0f", "?") + " runs (predicted " +
+                 Share(information, "optimum_paper_resampled_share") + ")",
        nac_settings});
 
   const auto vanilla = value(cart, "vanilla_median_minutes");

@@ -11,6 +11,7 @@
 #include "natgrad/io/json_writer.h"
 #include "natgrad/report/arm_section.h"
 #include "natgrad/report/cart_pole_section.h"
+#include "natgrad/report/critic_information_section.h"
 #include "natgrad/report/estimator_quality_section.h"
 #include "natgrad/report/footnote_two_section.h"
 #include "natgrad/report/gnuplot.h"
@@ -89,6 +90,7 @@ ReportResult WriteInto(const fs::path& staging, const ReportOptions& o,
                {"figure 3: motor primitives on the arm", ArmSection},
                {"estimator quality", EstimatorQualitySection},
                {"NAC on the noisy cart-pole", NacDiagnosticsSection},
+               {"NAC's information limit", CriticInformationSection},
                {"footnote 2: a three-state MDP", FootnoteTwoSection}};
   Progress bar(progress, terminal, static_cast<int>(builders.size()) + 1);
   std::vector<ReportSection> sections;

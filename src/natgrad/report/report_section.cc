@@ -2,12 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
+
+#include "natgrad/math/angles.h"
 
 namespace natgrad::report {
 
 std::string Percent(double share) {
   return std::to_string(static_cast<int>(100.0 * share + 0.5)) + " %";
+}
+
+std::string DegreesText(double radians) {
+  char text[24];
+  std::snprintf(text, sizeof text, "%.1f°", Degrees(radians));
+  return text;
 }
 
 std::string DataTable::Csv() const {

@@ -35,6 +35,8 @@ struct Figure {
 
 // A share in [0, 1] as a whole percentage, "88 %".
 std::string Percent(double share);
+// An angle given in radians, in degrees with one decimal, "12.3°".
+std::string DegreesText(double radians);
 
 struct HtmlTable {
   std::vector<std::string> header;
