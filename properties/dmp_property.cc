@@ -31,9 +31,11 @@ rc::Gen<Case> Cases() {
       rc::gen::element(0.0, 10.0, 300.0, 3000.0), rc::gen::arbitrary<std::uint64_t>());
 }
 
-MovementPrimitive Primitive(double tau, double dt, int steps) {
+MovementPrimitive Primitive(double tau, double dt, int steps,
+                            DmpIntegrator integrator = DmpIntegrator::kExactHold) {
   const DmpConstants c;
-  return MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), tau, dt, steps);
+  return MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), tau, dt, steps,
+                           integrator);
 }
 
 RC_GTEST_PROP(MovementPrimitive, AnyWeightsConvergeToTheGoal, ()) {
@@ -48,13 +50,14 @@ RC_GTEST_PROP(MovementPrimitive, AnyWeightsConvergeToTheGoal, ()) {
 }
 
 RC_GTEST_PROP(MovementPrimitive, ZeroWeightsGiveTheCriticallyDampedResponse, ()) {
-  // With w = 0 and β_z = α_z/4: y − g = (y_0 − g)(1 + ωt)e^{−ωt}, ω = α_z/(2τ). The Euler step
-  // is first order, so over [0, τ] the largest deviation halves with dt (ratio 2 ± 0.1), and at
-  // dt = τ/4000 it stays below 0.2 % of the reach (measured: 1.6e-3 at any τ, since the
-  // discrete system depends on dt/τ alone).
+  // With w = 0 and β_z = α_z/4: y − g = (y_0 − g)(1 + ωt)e^{−ωt}, ω = α_z/(2τ). The exact hold
+  // is that response at every sample whatever the step (dt from τ/2000 to τ/10: round-off,
+  // 1e-12 of the reach); semi-implicit Euler is first order, so over [0, τ] its largest
+  // deviation halves with dt (ratio 2 ± 0.1), and at dt = τ/4000 it stays below 0.2 % of the
+  // reach (measured: 1.6e-3 at any τ, since the discrete system depends on dt/τ alone).
   const Case c = *Cases();
-  const auto deviation = [&](int steps) {
-    const MovementPrimitive p = Primitive(c.tau, c.tau / steps, steps);
+  const auto deviation = [&](int steps, DmpIntegrator integrator) {
+    const MovementPrimitive p = Primitive(c.tau, c.tau / steps, steps, integrator);
     const DmpTrajectory t = p.Rollout(c.y0, c.g, Eigen::VectorXd::Zero(10));
     const double omega = p.constants().alpha_z / (2.0 * c.tau);
     double worst = 0.0;
@@ -65,7 +68,10 @@ RC_GTEST_PROP(MovementPrimitive, ZeroWeightsGiveTheCriticallyDampedResponse, ())
     }
     return worst;
   };
-  const double coarse = deviation(2000), fine = deviation(4000);
+  const int exact_steps = *rc::gen::inRange(10, 2001);
+  RC_ASSERT(deviation(exact_steps, DmpIntegrator::kExactHold) <= 1e-12 * std::abs(c.g - c.y0));
+  const double coarse = deviation(2000, DmpIntegrator::kSemiImplicitEuler),
+               fine = deviation(4000, DmpIntegrator::kSemiImplicitEuler);
   RC_ASSERT(std::abs(coarse / fine - 2.0) <= 0.1);
   RC_ASSERT(fine <= 2e-3 * std::abs(c.g - c.y0));
 }

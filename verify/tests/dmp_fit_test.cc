@@ -1,6 +1,7 @@
 // Fitting movement primitives to templates: Ceres against the closed-form regressions.
 #include "natgrad/dmp/dmp_fit.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <Eigen/QR>
@@ -12,10 +13,15 @@
 namespace natgrad {
 namespace {
 
-MovementPrimitive Primitive(double tau) {
+MovementPrimitive Primitive(double tau,
+                            DmpIntegrator integrator = DmpIntegrator::kSemiImplicitEuler) {
   const DmpConstants c;
-  return MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), tau, 0.005, 100);
+  return MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), tau, 0.005, 100,
+                           integrator);
 }
+
+constexpr DmpIntegrator kIntegrators[] = {DmpIntegrator::kSemiImplicitEuler,
+                                          DmpIntegrator::kExactHold};
 
 Eigen::VectorXd SomeWeights() {
   Eigen::VectorXd w(10);
@@ -38,25 +44,39 @@ Eigen::VectorXd PositionLeastSquares(const MovementPrimitive& p, const DmpTrajec
 }
 
 TEST(DmpFit, GlobalRegressionRecoversTheWeightsOfAPrimitivesOwnRollout) {
-  const MovementPrimitive p = Primitive(0.5);
-  const DmpTrajectory demo = p.Rollout(0.1, 0.9, SomeWeights());
-  // The forcing targets are exact (round-off), and Φ has full column rank.
-  EXPECT_MATRICES_NEAR(FitByRegression(p, demo, 0.9, RegressionKind::kGlobal), SomeWeights(), 1e-8);
+  // The forcing targets are exact (round-off), and Φ has full column rank; for the exact hold
+  // the targets are the held values, regressed on the features at the steps' midpoints.
+  for (DmpIntegrator integrator : kIntegrators) {
+    const MovementPrimitive p = Primitive(0.5, integrator);
+    const DmpTrajectory demo = p.Rollout(0.1, 0.9, SomeWeights());
+    EXPECT_MATRICES_NEAR(FitByRegression(p, demo, 0.9, RegressionKind::kGlobal), SomeWeights(),
+                         1e-8);
+  }
 }
 
 TEST(DmpFit, CeresFindsTheExactLeastSquaresFitOfAMinimumJerkTemplate) {
-  const MovementPrimitive p = Primitive(0.5);
-  const DmpTrajectory demo = MinimumJerkTemplate(p, 0.0, 1.2);
-  const DmpFitSummary fit = FitWithCeres(p, demo, 1.2);
-  EXPECT_TRUE(fit.converged) << fit.message;
-  // The problem is badly conditioned in w (late kernels barely move the positions), so the
-  // routes are compared by what they fit: the trajectories agree to 1e-7 of the reach.
-  const Eigen::VectorXd oracle = PositionLeastSquares(p, demo, 1.2);
-  EXPECT_MATRICES_NEAR(p.Rollout(0.0, 1.2, fit.weights).position,
-                       p.Rollout(0.0, 1.2, oracle).position, 1e-7);
-  // 10 basis functions reproduce minimum jerk within 0.25 % of the 1.2 rad reach (measured
-  // 2.41e-3 rad rms, 0.20 %).
-  EXPECT_LT(fit.rms_position_error, 2.5e-3 * 1.2);
+  for (DmpIntegrator integrator : kIntegrators) {
+    SCOPED_TRACE(static_cast<int>(integrator));
+    const MovementPrimitive p = Primitive(0.5, integrator);
+    const DmpTrajectory demo = MinimumJerkTemplate(p, 0.0, 1.2);
+    const DmpFitSummary fit = FitWithCeres(p, demo, 1.2);
+    EXPECT_TRUE(fit.converged) << fit.message;
+    // The problem is badly conditioned in w (late kernels barely move the positions), so the
+    // routes are compared by what they fit: Ceres' rms error is at most 1e-8 above the least
+    // squares optimum (measured 5e-9 for the exact hold) and the trajectories agree to 1e-6
+    // of the reach (measured below 1e-7 for semi-implicit Euler, 2.9e-7 for the exact hold,
+    // whose flat direction is flatter).
+    const Eigen::VectorXd oracle = PositionLeastSquares(p, demo, 1.2);
+    const Eigen::VectorXd oracle_positions = p.Rollout(0.0, 1.2, oracle).position;
+    EXPECT_MATRICES_NEAR(p.Rollout(0.0, 1.2, fit.weights).position, oracle_positions, 1e-6);
+    const double oracle_rms =
+        std::sqrt((oracle_positions - demo.position).tail(p.steps()).squaredNorm() / p.steps());
+    EXPECT_LE(fit.rms_position_error, (1.0 + 1e-8) * oracle_rms);
+    EXPECT_LE(oracle_rms, (1.0 + 1e-12) * fit.rms_position_error);
+    // 10 basis functions reproduce minimum jerk within 0.25 % of the 1.2 rad reach (measured
+    // 2.41e-3 and 2.14e-3 rad rms, 0.20 % and 0.18 %).
+    EXPECT_LT(fit.rms_position_error, 2.5e-3 * 1.2);
+  }
 }
 
 TEST(DmpFit, RegressionsAgreeWithCeresWhereBothApply) {
@@ -79,13 +99,18 @@ TEST(DmpFit, RegressionsAgreeWithCeresWhereBothApply) {
 }
 
 TEST(DmpFit, CeresRecoversTheDurationAndTheWeights) {
-  // A template made with τ = 0.5 s, fitted by a primitive that starts from τ = 0.45 s.
-  const DmpTrajectory demo = Primitive(0.5).Rollout(0.0, 1.0, SomeWeights());
-  const DmpFitSummary fit = FitWithCeres(Primitive(0.45), demo, 1.0, {.fit_tau = true});
-  EXPECT_TRUE(fit.converged) << fit.message;
-  EXPECT_NEAR(fit.tau, 0.5, 1e-7);
-  EXPECT_MATRICES_NEAR(fit.weights, SomeWeights(), 1e-5);
-  EXPECT_LT(fit.rms_position_error, 1e-9);
+  // A template made with τ = 0.5 s, fitted by a primitive that starts from τ = 0.45 s: the
+  // automatic derivatives in τ pass through either integrator's step.
+  for (DmpIntegrator integrator : kIntegrators) {
+    SCOPED_TRACE(static_cast<int>(integrator));
+    const DmpTrajectory demo = Primitive(0.5, integrator).Rollout(0.0, 1.0, SomeWeights());
+    const DmpFitSummary fit =
+        FitWithCeres(Primitive(0.45, integrator), demo, 1.0, {.fit_tau = true});
+    EXPECT_TRUE(fit.converged) << fit.message;
+    EXPECT_NEAR(fit.tau, 0.5, 1e-7);
+    EXPECT_MATRICES_NEAR(fit.weights, SomeWeights(), 1e-5);
+    EXPECT_LT(fit.rms_position_error, 1e-9);
+  }
 }
 
 TEST(DmpFit, FittingTheWidthsNeverFitsWorse) {

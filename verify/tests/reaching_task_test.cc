@@ -21,12 +21,16 @@ constexpr double kRouteTolerance = 1e-10;
 // measured error ≤ 1e-7 relative.
 constexpr double kDifferenceTolerance = 1e-6;
 
-ReachingTask Task(ForcingExploration exploration, ReachingCostWeights weights = {}) {
+ReachingTask Task(ForcingExploration exploration, ReachingCostWeights weights = {},
+                  DmpIntegrator integrator = DmpIntegrator::kSemiImplicitEuler) {
   const DmpConstants c;
   return ReachingTask(
-      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100), 0.2, 1.1,
-      weights, exploration, 3.0);
+      MovementPrimitive(c, GaussianBasis::EvenlyTimed(10, c.alpha_x), 0.5, 0.005, 100, integrator),
+      0.2, 1.1, weights, exploration, 3.0);
 }
+
+constexpr DmpIntegrator kIntegrators[] = {DmpIntegrator::kSemiImplicitEuler,
+                                          DmpIntegrator::kExactHold};
 
 Eigen::VectorXd SomeWeights() {
   Eigen::VectorXd w(10);
@@ -37,17 +41,21 @@ Eigen::VectorXd SomeWeights() {
 TEST(ReachingTask, NoiseFreeCostEqualsTheReferenceWithoutExploration) {
   for (ForcingExploration e : {ForcingExploration::kPerStep, ForcingExploration::kFeatureSpan}) {
     for (bool per_sample : {true, false}) {
-      const ReachingTask task = Task(e, {.velocity_per_sample = per_sample});
-      const reference::OpenLoopLqReference ref(task.LqProblem());
-      for (const Eigen::VectorXd& w : {Eigen::VectorXd(Eigen::VectorXd::Zero(10)), SomeWeights()}) {
-        EXPECT_NEAR(task.Cost(w), ref.J(w) - ref.ExplorationCost(), kRouteTolerance * ref.J(w));
+      for (DmpIntegrator integrator : kIntegrators) {
+        SCOPED_TRACE(static_cast<int>(integrator));
+        const ReachingTask task = Task(e, {.velocity_per_sample = per_sample}, integrator);
+        const reference::OpenLoopLqReference ref(task.LqProblem());
+        for (const Eigen::VectorXd& w :
+             {Eigen::VectorXd(Eigen::VectorXd::Zero(10)), SomeWeights()}) {
+          EXPECT_NEAR(task.Cost(w), ref.J(w) - ref.ExplorationCost(), kRouteTolerance * ref.J(w));
+        }
       }
     }
   }
 }
 
-TEST(ReachingTask, ReferenceMeanStatesAreTheRollout) {
-  const ReachingTask task = Task(ForcingExploration::kPerStep);
+// The reference's mean states s_{1:N} against the rollout's positions and velocities.
+void ReferenceMeanStatesAreTheRollout(const ReachingTask& task) {
   const reference::OpenLoopLqReference ref(task.LqProblem());
   const DmpTrajectory tr = task.primitive().Rollout(task.start(), task.goal(), SomeWeights());
   const Eigen::MatrixXd states = ref.MeanStates(SomeWeights());
@@ -57,12 +65,22 @@ TEST(ReachingTask, ReferenceMeanStatesAreTheRollout) {
                        kRouteTolerance);
 }
 
+TEST(ReachingTask, ReferenceMeanStatesAreTheRollout) {
+  for (DmpIntegrator integrator : kIntegrators) {
+    SCOPED_TRACE(static_cast<int>(integrator));
+    ReferenceMeanStatesAreTheRollout(Task(ForcingExploration::kPerStep, {}, integrator));
+  }
+}
+
 TEST(ReachingTask, ClosedFormGradientMatchesRichardsonDifferencesOfTheRollout) {
-  const ReachingTask task = Task(ForcingExploration::kFeatureSpan);
-  const reference::OpenLoopLqReference ref(task.LqProblem());
-  const verify::RichardsonGradient fd = verify::RichardsonDifferentiate(
-      [&](const Eigen::VectorXd& w) { return task.Cost(w); }, SomeWeights());
-  EXPECT_MATRICES_NEAR(ref.Gradient(SomeWeights()), fd.gradient, kDifferenceTolerance);
+  for (DmpIntegrator integrator : kIntegrators) {
+    SCOPED_TRACE(static_cast<int>(integrator));
+    const ReachingTask task = Task(ForcingExploration::kFeatureSpan, {}, integrator);
+    const reference::OpenLoopLqReference ref(task.LqProblem());
+    const verify::RichardsonGradient fd = verify::RichardsonDifferentiate(
+        [&](const Eigen::VectorXd& w) { return task.Cost(w); }, SomeWeights());
+    EXPECT_MATRICES_NEAR(ref.Gradient(SomeWeights()), fd.gradient, kDifferenceTolerance);
+  }
 }
 
 TEST(ReachingTask, MinimiserZeroesTheGradientAndBeatsItsNeighbours) {

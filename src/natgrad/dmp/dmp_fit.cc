@@ -50,14 +50,14 @@ class TrajectoryResidual {
     const double y0 = demo_.position(0), g = goal_;
     std::vector<T> forcing(N), phi(n), y(N + 1);
     for (int k = 0; k < N; ++k) {
-      using std::exp;
-      const T x = exp(-p_.constants().alpha_x * (k * p_.dt()) / tau);
+      const T x =
+          MovementPrimitive::ForcingPhase(p_.constants(), p_.integrator(), tau, p_.dt(), k, N);
       GaussianBasis::Features(x, p_.basis().centres(), h.data(), phi.data());
       forcing[k] = T(0.0);
       for (Eigen::Index i = 0; i < n; ++i) forcing[k] += (g - y0) * phi[i] * w[i];
     }
-    MovementPrimitive::IntegratePositions(p_.constants(), tau, p_.dt(), y0, g, forcing.data(), N,
-                                          y.data());
+    MovementPrimitive::IntegratePositions(p_.constants(), p_.integrator(), tau, p_.dt(), y0, g,
+                                          forcing.data(), N, y.data());
     for (int k = 1; k <= N; ++k) residuals[k - 1] = y[k] - demo_.position(k);
     return true;
   }

@@ -1,13 +1,17 @@
-// Gaussian basis functions of the DMP's canonical phase x ∈ (0, 1] (Ijspeert, Nakanishi &
-// Schaal 2003, the paper's refs. [16, 17]):
+// Gaussian basis functions of the DMP's first-order canonical phase x ∈ (0, 1], in the form of
+// Ijspeert, Nakanishi, Hoffmann, Pastor & Schaal (Neural Computation 25, 2013), the later
+// version of the paper's refs. [16, 17]:
 //
 //   ψ_i(x) = exp(−h_i (x − c_i)²),   i = 0 … n−1,
 //   φ_i(x) = ψ_i(x) x / Σ_j ψ_j(x),  so that the forcing term is f(x) = (g − y_0) Σ_i φ_i(x) w_i.
 //
 // EvenlyTimed places c_i = exp(−α_x i/(n−1)): the phase x(t) = exp(−α_x t/τ) passes c_i at
 // t = iτ/(n−1), so the centres are evenly spaced in time over the movement, and sets
-// h_i = overlap/(c_{i+1} − c_i)² (the last width repeats the one before it), so that
-// neighbouring kernels cross at ψ = exp(−overlap/4). Immutable.
+// h_i = overlap/(c_{i+1} − c_i)² (the last width repeats the one before it). Kernel i is then
+// sized to the gap on its later side, so neighbours cross at ψ = exp(−overlap/(1 + r)²) with
+// r = (c_{i+1} − c_{i+2})/(c_i − c_{i+1}) = exp(−α_x/(n − 1)): 0.599 for the first n − 2 pairs
+// of the experiments' basis (n = 10, α_x = 25/3), and exp(−overlap/4) = 0.779 only for the last
+// pair, whose widths are equal. Immutable.
 #ifndef NATGRAD_DMP_GAUSSIAN_BASIS_H_
 #define NATGRAD_DMP_GAUSSIAN_BASIS_H_
 

@@ -9,8 +9,13 @@
 namespace natgrad {
 
 MovementPrimitive::MovementPrimitive(DmpConstants constants, GaussianBasis basis, double tau,
-                                     double dt, int steps)
-    : constants_(constants), basis_(std::move(basis)), tau_(tau), dt_(dt), steps_(steps) {
+                                     double dt, int steps, DmpIntegrator integrator)
+    : constants_(constants),
+      basis_(std::move(basis)),
+      tau_(tau),
+      dt_(dt),
+      steps_(steps),
+      integrator_(integrator) {
   RequirePositive("DMP constant alpha_z", constants_.alpha_z);
   RequirePositive("DMP constant beta_z", constants_.beta_z);
   RequirePositive("DMP constant alpha_x", constants_.alpha_x);
@@ -24,7 +29,11 @@ MovementPrimitive::MovementPrimitive(DmpConstants constants, GaussianBasis basis
 
 Eigen::VectorXd MovementPrimitive::Phase() const {
   Eigen::VectorXd x(steps_ + 1);
-  for (int k = 0; k <= steps_; ++k) x(k) = std::exp(-constants_.alpha_x * k * dt_ / tau_);
+  for (int k = 0; k <= steps_; ++k) {
+    x(k) = integrator_ == DmpIntegrator::kSemiImplicitEuler
+               ? std::exp(-constants_.alpha_x * k * dt_ / tau_)
+               : ForcingPhase(constants_, integrator_, tau_, dt_, k, steps_);
+  }
   return x;
 }
 
@@ -48,11 +57,15 @@ DmpTrajectory MovementPrimitive::RolloutForcing(double y0, double g,
   const DmpConstants& c = constants_;
   DmpTrajectory out{dt_, Eigen::VectorXd(steps_ + 1), Eigen::VectorXd(steps_ + 1),
                     Eigen::VectorXd(steps_ + 1)};
-  IntegratePositions(c, tau_, dt_, y0, g, forcing.data(), steps_, out.position.data());
-  // z_k = τ(y_k − y_{k−1})/dt from the position step; q̈_d = ż/τ from the ODE.
+  Eigen::VectorXd z_state(steps_ + 1);
+  IntegratePositions(c, integrator_, tau_, dt_, y0, g, forcing.data(), steps_, out.position.data(),
+                     z_state.data());
+  // Semi-implicit Euler: z_k = τ(y_k − y_{k−1})/dt from its position step; the exact hold
+  // carries z. q̈_d = ż/τ from the ODE.
+  const bool euler = integrator_ == DmpIntegrator::kSemiImplicitEuler;
   double z = 0.0;
   for (int k = 0; k <= steps_; ++k) {
-    if (k > 0) z = tau_ * (out.position(k) - out.position(k - 1)) / dt_;
+    if (k > 0) z = euler ? tau_ * (out.position(k) - out.position(k - 1)) / dt_ : z_state(k);
     out.velocity(k) = z / tau_;
     out.acceleration(k) =
         (c.alpha_z * (c.beta_z * (g - out.position(k)) - z) + forcing(k)) / (tau_ * tau_);
@@ -61,16 +74,15 @@ DmpTrajectory MovementPrimitive::RolloutForcing(double y0, double g,
 }
 
 Eigen::Matrix2d MovementPrimitive::TransitionMatrix() const {
-  // z' = z + h(−k e − a z + f), e' = e + h z' with h = dt/τ, k = α_zβ_z, a = α_z.
-  const double h = dt_ / tau_, k = constants_.alpha_z * constants_.beta_z, a = constants_.alpha_z;
+  const std::array<double, 6> m = StepMatrices(constants_, integrator_, tau_, dt_);
   Eigen::Matrix2d A;
-  A << 1.0 - h * h * k, h - h * h * a, -h * k, 1.0 - h * a;
+  A << m[0], m[1], m[2], m[3];
   return A;
 }
 
 Eigen::Vector2d MovementPrimitive::InputMatrix() const {
-  const double h = dt_ / tau_;
-  return {h * h, h};
+  const std::array<double, 6> m = StepMatrices(constants_, integrator_, tau_, dt_);
+  return {m[4], m[5]};
 }
 
 }  // namespace natgrad

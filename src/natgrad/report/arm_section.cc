@@ -127,7 +127,8 @@ ReportSection ArmSection(const ReportOptions& options) {
   char text[1024];
   std::snprintf(
       text, sizeof text,
-      "<p>Seven joints, one movement primitive each (10 weights, &tau; = 0.5 s), the paper's "
+      "<p>Seven joints, one movement primitive each (10 weights, &tau; = 0.5 s, dt = 5 ms, "
+      "stepped exactly for a forcing term held over each step), the paper's "
       "reaching cost with its velocity sum over samples; low cost = 90 %% of the possible "
       "improvement, converged = 99 %%. eNAC: low cost after %s trials, converged after %s "
       "(medians of %d seeds). REINFORCE (&alpha; = 30): low cost %s. The learned movement is "

@@ -105,7 +105,8 @@ ReportSection CriticInformationSection(const ReportOptions& options) {
 
   std::string plot =
       "set datafile separator ','\nset key outside right\nset logscale x\n"
-      "set xlabel 'transitions'\nset ylabel 'median angle (degrees)'\nset yrange [0:120]\n"
+      "set xlabel 'transitions'\nset ylabel 'median angle (degrees)'\nset xrange [700:50000]\nset "
+      "yrange [0:120]\n"
       "plot ";
   for (std::size_t j = 0; j < info.angles.size(); ++j) {
     const std::string title = NoiseLabel(info.angles[j].noise_scale);
