@@ -46,7 +46,7 @@ struct DmpConstants {
 
 enum class DmpIntegrator {
   kExactHold,          // exact for a forcing term held over each step, second order; the default
-  kSemiImplicitEuler,  // first order, as in dcp.m-style code; kept for comparison
+  kSemiImplicitEuler,  // first order, the Euler step common in DMP codes; kept for comparison
 };
 
 // Samples k = 0 … N of q_d, q̇_d and q̈_d = ż/τ (q̈_d at k uses f_k: the value held over step
