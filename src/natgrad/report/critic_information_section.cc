@@ -177,7 +177,7 @@ ReportSection CriticInformationSection(const ReportOptions& options) {
       "&theta;&#770; &minus; &theta;* = &Acirc;<sup>-1</sup>&Sigma;&phi;&#770;<sub>t</sub>"
       "&delta;<sub>t</sub>, with &delta;<sub>t</sub> the TD errors of the exact critic "
       "(DiscountedLqReference). The Gaussian prediction uses its asymptotic sandwich "
-      "covariance &Abar;<sup>-1</sup>S&Abar;<sup>-T</sup>/n; the resampled one sums one "
+      "covariance Ā<sup>-1</sup>SĀ<sup>-T</sup>/n; the resampled one sums one "
       "start (the first " +
       std::to_string(o.resampling.start_length) + " transitions from p(x<sub>0</sub>)) and " +
       std::to_string(o.resampling.block_length) + "-transition blocks of a " +
