@@ -12,8 +12,7 @@ namespace {
 // The truncation's shift as a fraction of the tolerance beyond which it refuses.
 constexpr double kTruncationShare = 0.01;
 
-BatchDraw Draw(const BatchEstimator& estimator, const Problem& problem,
-               const VerdictOptions& options) {
+BatchDraw Draw(const BatchEstimator& estimator, const Problem& problem) {
   return [&estimator, &problem](RandomSeed first, int episodes) {
     return estimator(problem.Sample(first, episodes));
   };
@@ -57,13 +56,13 @@ VerdictReport VerifyUnbiased(const BatchEstimator& estimator, const Problem& pro
 VerdictReport VerifyExpectation(const BatchEstimator& estimator, const Problem& problem,
                                 const Eigen::VectorXd& target, const VerdictOptions& options) {
   RequireTarget(target, problem);
-  return VerifyMean(Draw(estimator, problem, options), target, problem.labels(), options);
+  return VerifyMean(Draw(estimator, problem), target, problem.labels(), options);
 }
 
 VerdictReport VerifyConsistent(const BatchEstimator& estimator, const Problem& problem,
                                const Eigen::VectorXd& limit, const VerdictOptions& options) {
   RequireTarget(limit, problem);
-  return VerifyLimit(Draw(estimator, problem, options), limit, problem.labels(), options);
+  return VerifyLimit(Draw(estimator, problem), limit, problem.labels(), options);
 }
 
 VerdictReport VerifyFisher(const MatrixEstimator& estimator, const Problem& problem,
