@@ -33,6 +33,20 @@ std::string ShareInterval(const Interval& i) {
   return "[" + Percent(i.low) + ", " + Percent(i.high) + "]";
 }
 
+// The verdict's rule, from the optimum test at the paper's noise: limited by information when
+// the 95 % interval of the share of ideal steps that stay within 1 % lies below one half and
+// holds the resampled prediction; not limited when it lies above one half; otherwise
+// inconclusive (the runs cannot tell, or the prediction disagrees with them).
+enum class InformationVerdict { kLimited, kNotLimited, kInconclusive };
+
+InformationVerdict Judge(const OptimumStepLevel& paper) {
+  if (paper.interval.low >= 0.5) return InformationVerdict::kNotLimited;
+  if (paper.interval.high < 0.5 && Inside(paper.resampled_share, paper.interval)) {
+    return InformationVerdict::kLimited;
+  }
+  return InformationVerdict::kInconclusive;
+}
+
 CriticInformationOptions Options(const ReportOptions& options) {
   CriticInformationOptions o;
   o.seed = options.seed;
@@ -157,10 +171,20 @@ ReportSection CriticInformationSection(const ReportOptions& options) {
   const std::string budget = std::to_string(o.checkpoints.back());
   char eta[16];
   std::snprintf(eta, sizeof eta, "%g", o.optimum_eta);
+  const InformationVerdict verdict = Judge(paper_optimum);
+  s.headline["information_limited"] = verdict == InformationVerdict::kLimited ? 1.0 : 0.0;
+  const char* verdict_text =
+      verdict == InformationVerdict::kLimited
+          ? "With the paper's transition noise NAC is limited by the information in its "
+            "10-minute budget, not by its code: "
+      : verdict == InformationVerdict::kNotLimited
+          ? "With the paper's transition noise the 10-minute budget holds enough information "
+            "for an ideal actor, so NAC's misses are its own: "
+          : "Inconclusive: these runs cannot tell whether the paper's noise limits NAC by "
+            "information, or the prediction disagrees with them: ";
   s.text =
-      "<p><b>Verdict.</b> With the paper's transition noise NAC is limited by the information "
-      "in its 10-minute budget, not by its code: after " +
-      budget + " transitions its critic is " + DegreesText(paper.points.back().measured) +
+      std::string("<p><b>Verdict.</b> ") + verdict_text + "after " + budget +
+      " transitions its critic is " + DegreesText(paper.points.back().measured) +
       " from the natural gradient (median of " + std::to_string(o.streams) +
       " streams; predicted " + DegreesText(paper.points.back().resampled) +
       " from independent streams), and one ideal policy-iteration step from the optimum with "
@@ -172,7 +196,9 @@ ReportSection CriticInformationSection(const ReportOptions& options) {
       " resampled predictions and " + std::to_string(gaussian_inside) + " of " +
       std::to_string(points) +
       " Gaussian ones fall inside the measured medians' 95 % intervals (an exact prediction "
-      "would miss about 1 in 20).</p>"
+      "would miss about 1 in 20). The rule: limited when the 95 % interval of that share lies "
+      "below one half and holds the resampled prediction, not limited when it lies above one "
+      "half, inconclusive otherwise.</p>"
       "<p>How it is predicted (learners/critic_covariance.h): LSTD-Q(0)'s error is exactly "
       "&theta;&#770; &minus; &theta;* = &Acirc;<sup>-1</sup>&Sigma;&phi;&#770;<sub>t</sub>"
       "&delta;<sub>t</sub>, with &delta;<sub>t</sub> the TD errors of the exact critic "

@@ -15,7 +15,8 @@ namespace natgrad::report {
 // all points angle_points, angle_resampled_inside, angle_gaussian_inside (predictions inside
 // the measured median's 95 % interval); per optimum level <label> (paper, 0.01x, 1e-6x)
 // optimum_<label>_within, optimum_<label>_runs, optimum_<label>_resampled_share and
-// optimum_<label>_gaussian_share; optimum_transitions.
+// optimum_<label>_gaussian_share; optimum_transitions; information_limited (1 when the
+// verdict's rule finds the paper's noise limits NAC by information, else 0).
 ReportSection CriticInformationSection(const ReportOptions& options);
 
 }  // namespace natgrad::report

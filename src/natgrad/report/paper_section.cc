@@ -135,9 +135,12 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
        !nac_arrives ? "not reproduced: most policies miss 1 % by 10 minutes"
        : noisy_arrives
            ? "reproduced"
-           : "reproduced with a stated deviation: only without transition noise; with "
-             "the paper's Σ_T the information is not there: an ideal "
-             "policy-iteration step from the optimum with a critic of " +
+           : std::string("reproduced with a stated deviation: only without transition noise; "
+                         "with the paper's Σ_T ") +
+                 (value(information, "information_limited").value_or(0.0) == 1.0
+                      ? "the information is not there"
+                      : "the optimum test does not show an information limit") +
+                 ": an ideal policy-iteration step from the optimum with a critic of " +
                  Number(information, "optimum_transitions", "%.0f", "?") +
                  " transitions stays within 1 % in " +
                  Number(information, "optimum_paper_within", "%.0f", "?") + " of " +
