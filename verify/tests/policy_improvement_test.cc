@@ -33,7 +33,7 @@ void ExpectGreedy(const LinearQuadraticSystem& system, const GaussianLinearPolic
   }
 }
 
-TEST(ImprovePolicy, IsTheGreedyPolicyOfQWithTheExactCompatibleWeights) {
+TEST(PolicyImprovement, IsTheGreedyPolicyOfQWithTheExactCompatibleWeights) {
   // Random systems with two actions and unequal σ_i, so that the per-row scaling 1/(2σ_i²)
   // of w_K is tested; the cart-pole's centre policy.
   RandomEngine engine = RandomSeed{71, 0}.Engine();
@@ -44,16 +44,17 @@ TEST(ImprovePolicy, IsTheGreedyPolicyOfQWithTheExactCompatibleWeights) {
     const verify::RandomLqProblem p = verify::DrawRandomLqProblem(options, engine);
     const GaussianLinearPolicy policy(p.policy.K(), Eigen::Vector2d(-0.5, 1.5), 0.1);
     const reference::DiscountedLqReference ref(p.system, policy);
-    ExpectGreedy(p.system, policy, ImprovePolicy(p.system, policy, ref.CompatibleWeights()),
-                 engine);
+    ExpectGreedy(p.system, policy,
+                 PolicyImprovement(p.system, policy).Improve(ref.CompatibleWeights()), engine);
   }
   const LinearQuadraticSystem cart = CartPole(0.99);
   const GaussianLinearPolicy centre = CartPoleCentrePolicy();
   const reference::DiscountedLqReference ref(cart, centre);
-  ExpectGreedy(cart, centre, ImprovePolicy(cart, centre, ref.CompatibleWeights()), engine);
+  ExpectGreedy(cart, centre, PolicyImprovement(cart, centre).Improve(ref.CompatibleWeights()),
+               engine);
 }
 
-TEST(ImprovePolicy, IteratedWithExactWeightsReachesTheRiccatiGain) {
+TEST(PolicyImprovement, IteratedWithExactWeightsReachesTheRiccatiGain) {
   // Hewer's policy iteration converges quadratically: 8 steps from the centre policy reach
   // the Riccati solver's K* (an independent route, by the stable invariant subspace) to
   // round-off, 1e-9 of ‖K*‖ ≈ 100.
@@ -61,14 +62,14 @@ TEST(ImprovePolicy, IteratedWithExactWeightsReachesTheRiccatiGain) {
   GaussianLinearPolicy policy = CartPoleCentrePolicy();
   for (int step = 0; step < 8; ++step) {
     const reference::DiscountedLqReference ref(system, policy);
-    policy = ImprovePolicy(system, policy, ref.CompatibleWeights());
+    policy = PolicyImprovement(system, policy).Improve(ref.CompatibleWeights());
   }
   const Eigen::MatrixXd K_opt = reference::SolveDiscountedRiccati(system).K;
   EXPECT_LT((policy.K() - K_opt).norm(), 1e-9 * K_opt.norm());
   EXPECT_EQ(policy.eta(), CartPoleCentrePolicy().eta());  // η is kept
 }
 
-TEST(ImprovePolicy, MovesTheGainByTheCriticsErrorAlone) {
+TEST(PolicyImprovement, MovesTheGainByTheCriticsErrorAlone) {
   // At K* the exact gain weights vanish, so an error Δw in row 0's gain weights moves K by
   // −H⁻¹Δw/(2σ²): a step of twice the error in w moves K twice as far (linear in w).
   const LinearQuadraticSystem system = CartPole(0.99);
@@ -78,11 +79,12 @@ TEST(ImprovePolicy, MovesTheGainByTheCriticsErrorAlone) {
   EXPECT_LT(w.head(4).norm(), 1e-9 * w.norm() + 1e-12);
   Eigen::VectorXd error = Eigen::VectorXd::Zero(w.size());
   error(2) = 1e-3;
-  const Eigen::MatrixXd once = ImprovePolicy(system, optimum, w + error).K() - optimum.K();
-  const Eigen::MatrixXd twice = ImprovePolicy(system, optimum, w + 2.0 * error).K() - optimum.K();
+  const PolicyImprovement improvement(system, optimum);
+  const Eigen::MatrixXd once = improvement.Improve(w + error).K() - optimum.K();
+  const Eigen::MatrixXd twice = improvement.Improve(w + 2.0 * error).K() - optimum.K();
   EXPECT_GT(once.norm(), 0.0);
   EXPECT_LT((twice - 2.0 * once).norm(), 1e-9 * once.norm());
-  EXPECT_THROW(ImprovePolicy(system, optimum, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+  EXPECT_THROW(improvement.Improve(Eigen::VectorXd::Zero(3)), std::invalid_argument);
 }
 
 }  // namespace

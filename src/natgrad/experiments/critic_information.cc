@@ -88,13 +88,14 @@ std::vector<OptimumStepLevel> TestOptimumSteps(const CriticInformationOptions& o
         system, optimum.K(), Eigen::VectorXd::Constant(optimum.action_dim(), kPaperSigmaMin));
     const double bound = (1.0 + o.excess) * J_opt;
     const RandomSeed level_seed{o.seed, 300 + j};
+    const PolicyImprovement improvement(system, optimum);
     std::vector<char> within(o.optimum_runs);
     ParallelFor(o.optimum_runs, [&](int i) {
       const std::optional<Eigen::VectorXd> w = FrozenCriticWeights(
           system, optimum, CartPoleAcceptableRegion{}, 0.0, {o.optimum_transitions},
           level_seed.Substream(static_cast<std::uint64_t>(i)))[0];
-      within[i] = CostWithin(
-          system, ImprovePolicy(system, optimum, w.value_or(Eigen::VectorXd::Zero(p))), bound);
+      within[i] =
+          CostWithin(system, improvement.Improve(w.value_or(Eigen::VectorXd::Zero(p))), bound);
     });
     const CriticResampler& resampler = *resamplers[j];
     const CriticCovariance& c = resampler.covariance();
@@ -103,11 +104,9 @@ std::vector<OptimumStepLevel> TestOptimumSteps(const CriticInformationOptions& o
     RandomEngine engine = RandomSeed{o.seed, 500 + j}.Engine();
     int gaussian_within = 0, resampled_within = 0;
     for (int k = 0; k < o.draws; ++k) {
-      gaussian_within +=
-          CostWithin(system, ImprovePolicy(system, optimum, gaussian.Draw(engine)), bound);
+      gaussian_within += CostWithin(system, improvement.Improve(gaussian.Draw(engine)), bound);
       resampled_within += CostWithin(
-          system, ImprovePolicy(system, optimum, resampler.DrawW(o.optimum_transitions, engine)),
-          bound);
+          system, improvement.Improve(resampler.DrawW(o.optimum_transitions, engine)), bound);
     }
     const int measured = static_cast<int>(std::count(within.begin(), within.end(), 1));
     levels.push_back({o.optimum_noise_scales[j],

@@ -15,16 +15,26 @@
 #define NATGRAD_LEARNERS_POLICY_IMPROVEMENT_H_
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include "natgrad/model/gaussian_linear_policy.h"
 #include "natgrad/model/linear_quadratic_system.h"
 
 namespace natgrad {
 
-// @throws std::invalid_argument if J(θ) does not exist, w.size() ≠ θ.size(), or H is
-//   singular.
-GaussianLinearPolicy ImprovePolicy(const LinearQuadraticSystem& system,
-                                   const GaussianLinearPolicy& policy, const Eigen::VectorXd& w);
+// H is factorised once per policy, so many critics' w can be stepped from it.
+class PolicyImprovement {
+ public:
+  // @throws std::invalid_argument if J(θ) does not exist or H is singular.
+  PolicyImprovement(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy);
+
+  // K' = K − H⁻¹E for the critic's w. @throws std::invalid_argument if w.size() ≠ θ.size().
+  GaussianLinearPolicy Improve(const Eigen::VectorXd& w) const;
+
+ private:
+  GaussianLinearPolicy policy_;
+  Eigen::FullPivLU<Eigen::MatrixXd> curvature_;  // of H
+};
 
 }  // namespace natgrad
 
