@@ -1,8 +1,10 @@
 #include "natgrad/io/mdp_file.h"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -31,6 +33,34 @@ TEST(MdpFile, ParsesTheDocumentedExample) {
   EXPECT_EQ(file.mdp.action_count(), 2);
   EXPECT_EQ(file.mdp.gamma(), 0.9);
   EXPECT_EQ(file.policy.theta(), Eigen::Vector2d(0.5, -0.5));
+}
+
+TEST(MdpFile, WhatIsWrittenReadsBackBitForBit) {
+  // Probabilities and features with no short decimal form (1/3, 1/7, √2), and θ ≠ 0.
+  std::vector<FiniteMdp::Transitions> P(2, FiniteMdp::Transitions(3, 3));
+  const std::vector<Eigen::Triplet<double>> first = {
+      {0, 0, 1.0 / 3}, {0, 2, 2.0 / 3}, {1, 1, 1.0}, {2, 0, 1.0 / 7}, {2, 1, 6.0 / 7}};
+  const std::vector<Eigen::Triplet<double>> second = {{0, 1, 1.0}, {1, 2, 1.0}, {2, 2, 1.0}};
+  P[0].setFromTriplets(first.begin(), first.end());
+  P[1].setFromTriplets(second.begin(), second.end());
+  const FiniteMdp mdp(P, Eigen::MatrixXd::Constant(3, 2, std::sqrt(2.0)),
+                      Eigen::Vector3d(0.1, 0.2, 0.7), 0.95);
+  const GibbsPolicy policy(3, 2, Eigen::MatrixXd::Constant(6, 2, 1.0 / 3).cwiseSqrt(),
+                           Eigen::Vector2d(0.3, -1.0 / 7));
+  std::ostringstream out;
+  WriteMdpFile(out, mdp, policy);
+  std::istringstream in(out.str());
+  const MdpFile file = ParseMdpFile(in, "written.json");
+  for (Eigen::Index a = 0; a < 2; ++a) {
+    EXPECT_EQ(Eigen::MatrixXd(file.mdp.P(a)), Eigen::MatrixXd(mdp.P(a))) << "action " << a;
+  }
+  EXPECT_EQ(file.mdp.costs(), mdp.costs());
+  EXPECT_EQ(file.mdp.start(), mdp.start());
+  EXPECT_EQ(file.mdp.gamma(), mdp.gamma());
+  EXPECT_EQ(file.policy.features(), policy.features());
+  EXPECT_EQ(file.policy.theta(), policy.theta());
+  const GibbsPolicy other(2, 2, Eigen::MatrixXd::Ones(4, 1), Eigen::VectorXd::Zero(1));
+  EXPECT_THROW(WriteMdpFile(out, mdp, other), std::invalid_argument);
 }
 
 TEST(MdpFile, CountsMustBeBackedByTheDataBeforeAnythingIsAllocated) {

@@ -48,6 +48,24 @@ TEST(SystemFile, TheDocumentedCartPoleExampleIsThePapersCartPole) {
   EXPECT_EQ(file.sigma_min, kPaperSigmaMin);
 }
 
+TEST(SystemFile, WhatIsWrittenReadsBackBitForBit) {
+  // The cart-pole's A and B are products of irrational steps: no entry is short in decimal.
+  const LinearQuadraticSystem paper = CartPole();
+  std::ostringstream out;
+  WriteSystemFile(out, paper, kPaperSigmaMin);
+  std::istringstream in(out.str());
+  const SystemFile file = ParseSystemFile(in, "written.json");
+  EXPECT_EQ(file.system.A(), paper.A());
+  EXPECT_EQ(file.system.B(), paper.B());
+  EXPECT_EQ(file.system.Q(), paper.Q());
+  EXPECT_EQ(file.system.R(), paper.R());
+  EXPECT_EQ(file.system.Sigma0(), paper.Sigma0());
+  EXPECT_EQ(file.system.SigmaT(), paper.SigmaT());
+  EXPECT_EQ(file.system.mu0(), paper.mu0());
+  EXPECT_EQ(file.system.gamma(), paper.gamma());
+  EXPECT_EQ(file.sigma_min, kPaperSigmaMin);
+}
+
 TEST(SystemFile, ErrorsNameTheSourceTheFieldAndTheRule) {
   ExpectRefusals(
       &ParseSystemFile, kValid, "sys.json",

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "natgrad/io/json_reader.h"
+#include "natgrad/io/json_writer.h"
 
 namespace natgrad {
 namespace {
@@ -89,6 +90,31 @@ MdpFile ParseMdpFile(std::istream& in, const std::string& source) {
 
 MdpFile ReadMdpFile(const std::string& path) {
   return ParseJson(ReadWholeFile(path, "MDP file"), path, FromJson);
+}
+
+void WriteMdpFile(std::ostream& out, const FiniteMdp& mdp, const GibbsPolicy& policy) {
+  RequirePolicyFits(mdp, policy);
+  JsonWriter json(out);
+  json.BeginObject();
+  json.Key("states").Value(static_cast<long long>(mdp.state_count()));
+  json.Key("actions").Value(static_cast<long long>(mdp.action_count()));
+  json.Key("gamma").Value(mdp.gamma());
+  json.Key("transitions").BeginArray();
+  Eigen::VectorXd quadruple(4);  // [s, a, s', P(s'|s, a)]
+  for (Eigen::Index a = 0; a < mdp.action_count(); ++a) {
+    const FiniteMdp::Transitions& P = mdp.P(a);
+    for (Eigen::Index s = 0; s < P.outerSize(); ++s) {
+      for (FiniteMdp::Transitions::InnerIterator it(P, s); it; ++it) {
+        quadruple << static_cast<double>(s), static_cast<double>(a),
+            static_cast<double>(it.col()), it.value();
+        json.Value(quadruple);
+      }
+    }
+  }
+  json.EndArray();
+  json.Key("costs").Value(mdp.costs()).Key("start").Value(mdp.start());
+  json.Key("features").Value(policy.features()).Key("theta").Value(policy.theta());
+  json.EndObject();
 }
 
 }  // namespace natgrad

@@ -1,4 +1,4 @@
-// Reads a finite-MDP file (docs/mdp-file.md): a JSON object with "states" S, "actions" A,
+// Reads and writes a finite-MDP file (docs/mdp-file.md): a JSON object with "states" S, "actions" A,
 // "gamma", "transitions" (an array of [s, a, s', P(s'|s, a)] quadruples; repeated entries add
 // up), "costs" (S rows of A numbers), "start" (S numbers), "features" (S·A rows of k numbers,
 // row s·A + a is φ(s, a)) and optionally "theta" (k numbers, default 0). No other key.
@@ -6,6 +6,7 @@
 #define NATGRAD_IO_MDP_FILE_H_
 
 #include <istream>
+#include <ostream>
 #include <string>
 
 #include "natgrad/model/finite_mdp.h"
@@ -21,6 +22,11 @@ struct MdpFile {
 //   unknown key, an index out of range, or any rule of FiniteMdp and GibbsPolicy.
 MdpFile ParseMdpFile(std::istream& in, const std::string& source);
 MdpFile ReadMdpFile(const std::string& path);
+
+// The file ParseMdpFile reads back to the same MDP and policy, bit for bit (the stored non-zero
+// transition probabilities, every number in its shortest exact form, θ included).
+// @throws std::invalid_argument naming both counts unless the policy fits the MDP.
+void WriteMdpFile(std::ostream& out, const FiniteMdp& mdp, const GibbsPolicy& policy);
 
 }  // namespace natgrad
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "natgrad/io/json_reader.h"
+#include "natgrad/io/json_writer.h"
 
 namespace natgrad {
 namespace {
@@ -29,6 +30,17 @@ SystemFile ParseSystemFile(std::istream& in, const std::string& source) {
 
 SystemFile ReadSystemFile(const std::string& path) {
   return ParseJson(ReadWholeFile(path, "system file"), path, FromJson);
+}
+
+void WriteSystemFile(std::ostream& out, const LinearQuadraticSystem& system, double sigma_min) {
+  JsonWriter json(out);
+  json.BeginObject();
+  json.Key("A").Value(system.A()).Key("B").Value(system.B());
+  json.Key("Q").Value(system.Q()).Key("R").Value(system.R());
+  json.Key("Sigma0").Value(system.Sigma0()).Key("SigmaT").Value(system.SigmaT());
+  json.Key("mu0").Value(system.mu0()).Key("gamma").Value(system.gamma());
+  json.Key("sigma_min").Value(sigma_min);
+  json.EndObject();
 }
 
 }  // namespace natgrad

@@ -1,10 +1,11 @@
-// Reads an LQ system file (docs/system-file.md): a JSON object with the keys
+// Reads and writes an LQ system file (docs/system-file.md): a JSON object with the keys
 // A, B, Q, R, Sigma0, SigmaT (matrices as arrays of rows), mu0 (an array), gamma and
 // sigma_min (numbers). Every key is required and no other key is allowed.
 #ifndef NATGRAD_IO_SYSTEM_FILE_H_
 #define NATGRAD_IO_SYSTEM_FILE_H_
 
 #include <istream>
+#include <ostream>
 #include <string>
 
 #include "natgrad/model/linear_quadratic_system.h"
@@ -20,6 +21,10 @@ struct SystemFile {
 //   unknown key, a non-numeric entry, ragged rows, or any rule of LinearQuadraticSystem.
 SystemFile ParseSystemFile(std::istream& in, const std::string& source);
 SystemFile ReadSystemFile(const std::string& path);
+
+// The file ParseSystemFile reads back to the same system and σ_min, bit for bit (every number
+// in its shortest exact form).
+void WriteSystemFile(std::ostream& out, const LinearQuadraticSystem& system, double sigma_min);
 
 }  // namespace natgrad
 

@@ -46,6 +46,7 @@ class GibbsPolicy {
               Eigen::VectorXd theta);
 
   const Eigen::VectorXd& theta() const { return theta_; }
+  const Eigen::MatrixXd& features() const { return features_; }  // row s·A + a is φ(s, a)ᵀ
   Eigen::Index ParameterCount() const { return theta_.size(); }
   Eigen::Index state_count() const { return states_; }
   Eigen::Index action_count() const { return actions_; }
