@@ -105,8 +105,8 @@ void WriteMdpFile(std::ostream& out, const FiniteMdp& mdp, const GibbsPolicy& po
     const FiniteMdp::Transitions& P = mdp.P(a);
     for (Eigen::Index s = 0; s < P.outerSize(); ++s) {
       for (FiniteMdp::Transitions::InnerIterator it(P, s); it; ++it) {
-        quadruple << static_cast<double>(s), static_cast<double>(a),
-            static_cast<double>(it.col()), it.value();
+        quadruple << static_cast<double>(s), static_cast<double>(a), static_cast<double>(it.col()),
+            it.value();
         json.Value(quadruple);
       }
     }
