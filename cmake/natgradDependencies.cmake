@@ -16,7 +16,7 @@ find_package(simdjson 3 REQUIRED)         # input files: strict, non-recursive J
 find_package(nlohmann_json 3 REQUIRED)    # locating a JSON syntax error (line, column)
 # The optional components: dmp needs Ceres, arm needs MuJoCo and dmp. Without them natgrad is
 # the references, estimators, learners and the harness; the applications (the natgrad program
-# and its report), the tests and the benchmarks need both.
+# and its report), the tests and the benchmarks need both. verify_rapidcheck needs RapidCheck.
 if(NATGRAD_BUILD_APPLICATIONS OR NATGRAD_BUILD_TESTS OR NATGRAD_BUILD_BENCHMARKS)
   set(NATGRAD_COMPONENT_DEPENDENCY REQUIRED)
 else()
@@ -24,6 +24,7 @@ else()
 endif()
 find_package(Ceres 2.1 ${NATGRAD_COMPONENT_DEPENDENCY})   # natgrad::dmp: nonlinear least squares
 find_package(mujoco 2.2 ${NATGRAD_COMPONENT_DEPENDENCY})  # natgrad::arm: the arm's physics
+find_package(rapidcheck ${NATGRAD_COMPONENT_DEPENDENCY})  # natgrad::verify_rapidcheck: generators
 if(Ceres_FOUND)
   include(natgradCeresBlas)
 endif()

@@ -1,6 +1,7 @@
 # Installs natgrad's libraries, headers and an exported CMake package (natgradConfig.cmake)
 # with optional components: the library's layers and the harness (natgradTargets), dmp and
-# verify_reaching (natgradDmpTargets: need Ceres), arm (natgradArmTargets: needs MuJoCo). The
+# verify_reaching (natgradDmpTargets: need Ceres), arm (natgradArmTargets: needs MuJoCo),
+# verify_rapidcheck (natgradRapidcheckTargets: needs RapidCheck). The
 # experiments and the report are applications of the library and are not installed; the
 # natgrad program is.
 include(CMakePackageConfigHelpers)
@@ -23,6 +24,11 @@ if(TARGET natgrad_dmp)
   natgrad_install_targets(natgradDmpTargets natgrad_dmp natgrad_verify_reaching)
 else()
   list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/dmp($|/)" EXCLUDE REGEX "reaching_problem\\.h$" EXCLUDE)
+endif()
+if(TARGET natgrad_verify_rapidcheck)
+  natgrad_install_targets(natgradRapidcheckTargets natgrad_verify_rapidcheck)
+else()
+  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/verify/rapidcheck($|/)" EXCLUDE)
 endif()
 if(TARGET natgrad_arm)
   natgrad_install_targets(natgradArmTargets natgrad_arm)

@@ -1,8 +1,8 @@
 # natgrad_library(<layer> ROOT <include root> SOURCES … [PUBLIC …] [PRIVATE …])
 # One layer of the library: the target natgrad_<layer>, exported as natgrad::<layer>, whose
 # headers are included as "natgrad/<layer>/…" from ROOT. Its link line is the layering: a
-# layer can include only the headers of the layers it links (cmake/natgradLayering.cmake and
-# scripts/check_layering.sh hold the table the tests enforce).
+# layer can include only the headers of the layers it links (scripts/check_layering.sh holds
+# the table the tests enforce).
 function(natgrad_library layer)
   cmake_parse_arguments(ARG "" "ROOT" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(natgrad_${layer} ${ARG_SOURCES})

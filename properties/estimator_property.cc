@@ -1,41 +1,91 @@
-// REINFORCE and GPOMDP are unbiased for the closed-form ∇J_N on random LQ problems, tested by
-// the harness with the Monte Carlo seed drawn from the property's generator (so RapidCheck's
-// `reproduce=` replays a failure exactly).
+// REINFORCE and GPOMDP (eq. 12, with and without the optimal baseline) are unbiased on every
+// problem family the generators make (natgrad/verify/rapidcheck/), eNAC's w (Table 2) converges
+// to its limit, and the trajectory score's outer product is the Fisher matrix F_N (section
+// 3.1): each case is a verdict of the harness at the property's rate split over the cases; a
+// "fail" anywhere fails the property.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/estimators/likelihood_ratio.h"
-#include "natgrad/verify/check_unbiased.h"
-#include "natgrad/verify/sample_size.h"
-#include "support/lq_generators.h"
+#include "natgrad/verify/rapidcheck/generators.h"
+#include "natgrad/verify/rapidcheck/verdict_property.h"
 
-namespace natgrad::properties {
+namespace natgrad::verify {
 namespace {
 
-// 200 cases, two assertions each: 400 assertions share 1e-4 of the suite's budget.
-const double kRate = verify::BonferroniRate(1e-4, 400);
+// Six properties, 1e-4 of the suite's budget each (docs/verification.md); 5 000 episodes a
+// case in batches of 10 (most LQ cases are inconclusive at δ = 25 % on that budget, and the
+// tags say so: the property's power is against larger biases, docs/verification.md).
+const PropertyCheckOptions kOptions{.family_false_failure_rate = 1e-4,
+                                    .batch_sizes = {10},
+                                    .pilot_batches = 50,
+                                    .max_episodes_per_case = 5000};
 
-RC_GTEST_PROP(Estimators, ReinforceAndGpomdpAreUnbiased, ()) {
-  verify::RandomLqProblem p = (*GenLqCase(4, 2)).Draw();
-  const verify::EpisodicLqProblem problem{std::move(p.system), std::move(p.policy),
-                                          *rc::gen::inRange(0, 10)};
-  const verify::UnbiasedCheckOptions options{.batches = 60,
-                                             .episodes_per_batch = 10,
-                                             .false_failure_rate = kRate,
-                                             .seed = *rc::gen::arbitrary<std::uint64_t>()};
-  const Baseline baseline = *rc::gen::element(Baseline::kNone, Baseline::kOptimal);
-  RC_ASSERT(!verify::CheckUnbiased(
-                 [&](const auto& e, const auto& pol, double g) {
-                   return EstimateReinforce(e, pol, g, baseline).gradient;
-                 },
-                 problem, options)
-                 .rejected);
-  RC_ASSERT(
-      !verify::CheckUnbiased([&](const auto& e, const auto& pol,
-                                 double g) { return EstimateGpomdp(e, pol, g, baseline).gradient; },
-                             problem, options)
-           .rejected);
+// The truncating families' horizon: shift ≤ 1e-3‖∇J‖, 0.4 % of the tolerance.
+constexpr double kTruncation = 1e-3;
+
+// Drawn as a bool, which RapidCheck prints.
+Baseline PickBaseline() {
+  const bool optimal = *rc::gen::arbitrary<bool>();
+  return optimal ? Baseline::kOptimal : Baseline::kNone;
+}
+
+BatchEstimator Reinforce(Baseline baseline) {
+  return
+      [baseline](const EpisodeBatch& b) { return EstimateReinforce(b.scored, baseline).gradient; };
+}
+BatchEstimator Gpomdp(Baseline baseline) {
+  return [baseline](const EpisodeBatch& b) { return EstimateGpomdp(b.scored, baseline).gradient; };
+}
+
+RC_GTEST_PROP(Estimators, ReinforceIsUnbiasedOnFiniteHorizonLq, (const LqCase& c)) {
+  RequireUnbiased(Reinforce(PickBaseline()), c, kOptions);
+}
+
+RC_GTEST_PROP(Estimators, GpomdpIsUnbiasedOnTruncatedDiscountedLq, ()) {
+  const LqCase c = *GenLqCase({.kind = HorizonKind::kDiscounted,
+                               .max_state_dim = 3,
+                               .gammas = {0.5, 0.8},
+                               .truncation = kTruncation});
+  RequireUnbiased(Gpomdp(PickBaseline()), c, kOptions);
+}
+
+RC_GTEST_PROP(Estimators, ReinforceIsUnbiasedOnFiniteMdps, (const MdpCase& c)) {
+  RequireUnbiased(Reinforce(PickBaseline()), c, kOptions);
+}
+
+RC_GTEST_PROP(Estimators, GpomdpIsUnbiasedOnTruncatedDiscountedMdps, ()) {
+  const MdpCase c = *GenMdpCase(
+      {.kind = HorizonKind::kDiscounted, .gammas = {0.5, 0.8}, .truncation = kTruncation});
+  RequireUnbiased(Gpomdp(PickBaseline()), c, kOptions);
+}
+
+RC_GTEST_PROP(EpisodicNac, IsConsistentForItsLimitOnFiniteMdps, (const MdpCase& c)) {
+  // n = 20 episodes (each draw 3n): the O(1/n²) remainder of the regression's bias is far below
+  // δ there (docs/verification.md, "Estimators that converge without being unbiased").
+  PropertyCheckOptions options = kOptions;
+  options.batch_sizes = {20};
+  RequireConsistentWithEpisodicNac(
+      [](const EpisodeBatch& b) {
+        return EstimateEpisodicNac(b.scored, b.gamma, EnacBaseline::kConstant).w;
+      },
+      c, options);
+}
+
+RC_GTEST_PROP(GEqualsF, TrajectoryScoreOuterProductOnFiniteMdps, (const MdpCase& c)) {
+  RequireFisher(
+      [](const EpisodeBatch& b) {
+        const Eigen::Index d = b.scored.front().scores.rows();
+        Eigen::MatrixXd G = Eigen::MatrixXd::Zero(d, d);
+        for (const EpisodeScores& e : b.scored) {
+          const Eigen::VectorXd psi = e.scores.rowwise().sum();  // ∇log p(τ) = Σ_t ∇log π_t
+          G += psi * psi.transpose();
+        }
+        return Eigen::MatrixXd(G / static_cast<double>(b.scored.size()));
+      },
+      c, kOptions);
 }
 
 }  // namespace
-}  // namespace natgrad::properties
+}  // namespace natgrad::verify

@@ -17,7 +17,7 @@ layers=(
   "io|src/natgrad/io|math model"
   "dmp|src/natgrad/dmp|math model rollout estimators reference"
   "arm|src/natgrad/arm|math model rollout estimators reference dmp"
-  "verify|verify/natgrad/verify|math model rollout estimators reference dmp"
+  "verify|verify/natgrad/verify|math model rollout estimators reference io dmp"
   "experiments|src/natgrad/experiments|math model rollout estimators reference learners io dmp arm"
   "report|src/natgrad/report|math model rollout estimators reference learners io dmp arm experiments verify"
 )

@@ -4,8 +4,17 @@ natgrad_library(verify ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
           natgrad/verify/check_unbiased.cc natgrad/verify/random_mdp.cc natgrad/verify/seed.cc
           natgrad/verify/verdict.cc natgrad/verify/problem.cc
           natgrad/verify/dependent_entries.cc natgrad/verify/matrix_entries.cc
-          natgrad/verify/verify_unbiased.cc
-  PUBLIC natgrad::estimators natgrad::reference Boost::headers)
+          natgrad/verify/verify_unbiased.cc natgrad/verify/problem_case.cc
+  PUBLIC natgrad::estimators natgrad::reference Boost::headers
+  PRIVATE natgrad::io)
+
+# The RapidCheck generators of the problems and the verdicts inside properties: apart, so that
+# only a consumer who property-tests needs RapidCheck.
+if(rapidcheck_FOUND)
+  natgrad_library(verify_rapidcheck ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
+    SOURCES natgrad/verify/rapidcheck/generators.cc natgrad/verify/rapidcheck/verdict_property.cc
+    PUBLIC natgrad::verify rapidcheck)
+endif()
 
 # The reaching task as a harness Problem: apart, so that the harness itself needs no dmp.
 if(TARGET natgrad_dmp)

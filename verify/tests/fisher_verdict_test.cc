@@ -57,9 +57,10 @@ TEST(FisherVerdict, TheOuterProductOfStateSumsFails) {
   EXPECT_EQ(r.verdict, Verdict::kFail) << r.Describe();
 }
 
-TEST(FisherVerdict, AConstantEntryOffItsTargetFailsByName) {
+TEST(FisherVerdict, AConstantEntryOffItsTargetIsNamedAndNeverPasses) {
   // F_ηη of the summed point Fisher is 2(N + 1) in every batch: 1 % more breaks the relation
-  // that T² cannot see.
+  // that T² cannot see. No sample tells that from an entry that varies only after an event too
+  // rare to be drawn, so the verdict is inconclusive, naming the entry; never a pass.
   const VerdictReport r =
       VerifyFisher(Averaged([](const Episode& e, const GaussianLinearPolicy& policy) {
                      Eigen::MatrixXd F = SummedPointFisher(e, policy);
@@ -67,9 +68,10 @@ TEST(FisherVerdict, AConstantEntryOffItsTargetFailsByName) {
                      return F;
                    }),
                    testing::DoubleIntegrator(), Options());
-  EXPECT_EQ(r.verdict, Verdict::kFail) << r.Describe();
+  EXPECT_EQ(r.verdict, Verdict::kInconclusive) << r.Describe();
   ASSERT_FALSE(r.sizes.empty());
   EXPECT_EQ(r.sizes.front().broken_relation, "(eta[0], eta[0])") << r.Describe();
+  EXPECT_NE(r.reason.find("the target breaks that relation"), std::string::npos) << r.reason;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <boost/random/uniform_01.hpp>
 #include <gtest/gtest.h>
 
 #include "natgrad/estimators/likelihood_ratio.h"
@@ -80,6 +81,41 @@ TEST(Verdict, ABudgetTooSmallForTheToleranceIsInconclusiveNeverPass) {
   EXPECT_EQ(r.verdict, Verdict::kInconclusive) << r.Describe();
   EXPECT_NE(r.reason.find("would be needed"), std::string::npos) << r.reason;
   EXPECT_LE(r.episodes, o.max_episodes);
+}
+
+TEST(Verdict, ARelationOnlyThePilotSawIsInconclusiveNotAnError) {
+  // x_1 = x_0 except after an event of probability 1e-3 per batch, which 200 pilot batches miss
+  // with probability 0.82 (at this seed they do) and the tested batches do not.
+  const BatchDraw draw = [](RandomSeed first, int) {
+    RandomEngine engine = first.Engine();
+    const double x0 = 1.0 + StandardNormalVector(1, engine)(0);
+    const bool rare = boost::random::uniform_01<double>()(engine) < 1e-3;
+    return Eigen::Vector2d(x0, rare ? x0 + 1.0 : x0).eval();
+  };
+  VerdictOptions o;
+  o.batch_sizes = {1};
+  o.seed = 3;
+  const VerdictReport r = VerifyMean(draw, Eigen::Vector2d(1.0, 1.0), {"x0", "x1"}, o);
+  EXPECT_EQ(r.verdict, Verdict::kInconclusive) << r.Describe();
+  EXPECT_EQ(r.sizes[0].pilot_missed, "x1");
+  EXPECT_NE(r.reason.find("the pilot did not see the estimate's variation"), std::string::npos)
+      << r.reason;
+}
+
+TEST(Verdict, AnEstimateThatNeverVariesIsInconclusiveWithItsDistance) {
+  const BatchDraw constant = [](RandomSeed, int) { return Eigen::Vector2d(1.0, 2.0).eval(); };
+  const VerdictReport r = VerifyMean(constant, Eigen::Vector2d(1.0, 2.2), {}, VerdictOptions{});
+  EXPECT_EQ(r.verdict, Verdict::kInconclusive) << r.Describe();
+  EXPECT_NEAR(r.sizes[0].constant_gap, 0.2 / std::sqrt(5.84), 1e-12);
+  EXPECT_NE(r.reason.find("every entry was the same"), std::string::npos) << r.reason;
+  // The same constant with round-off spread, as a regression whose value is fixed returns it.
+  const BatchDraw rounded = [](RandomSeed first, int) {
+    RandomEngine engine = first.Engine();
+    return Eigen::Vector2d(1.0 + 1e-15 * StandardNormalVector(1, engine)(0), 2.0).eval();
+  };
+  const VerdictReport r2 = VerifyMean(rounded, Eigen::Vector2d(1.0, 2.2), {}, VerdictOptions{});
+  EXPECT_EQ(r2.verdict, Verdict::kInconclusive) << r2.Describe();
+  EXPECT_NEAR(r2.sizes[0].constant_gap, 0.2 / std::sqrt(5.84), 1e-12);
 }
 
 TEST(Verdict, OneSeedReplaysTheSameReport) {

@@ -7,6 +7,13 @@
 #include <Eigen/QR>
 
 namespace natgrad::verify {
+namespace {
+
+// A spread below this fraction of the largest column's norm is round-off (of a regression or a
+// ratio whose value is fixed, computed in doubles).
+constexpr double kRoundOffSpread = 1e-10;
+
+}  // namespace
 
 EntryDependence FindEntryDependence(const Eigen::MatrixXd& samples) {
   if (samples.rows() < 2) {
@@ -19,7 +26,11 @@ EntryDependence FindEntryDependence(const Eigen::MatrixXd& samples) {
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(centred.rows(), centred.cols());
   qr.setThreshold(1e-9);
   qr.compute(centred);
-  for (Eigen::Index k = 0; k < qr.rank(); ++k) {
+  // Spread at round-off level of the values themselves is no variation: the relative
+  // threshold alone would count it when every entry is such a constant.
+  const double scale = samples.colwise().norm().maxCoeff();
+  const bool varies = centred.colwise().norm().maxCoeff() > kRoundOffSpread * scale;
+  for (Eigen::Index k = 0; varies && k < qr.rank(); ++k) {
     d.independent.push_back(qr.colsPermutation().indices()(k));
   }
   std::sort(d.independent.begin(), d.independent.end());

@@ -2,7 +2,8 @@
 // action's gain block proportional to another's, a score confined to fewer directions than θ
 // has, a structural zero. Their covariance is singular, so T² cannot test them; they are found
 // by a rank-revealing QR of the centred sample (pivots below 1e-9 of the largest count as
-// dependence), the rest is tested, and the target must obey the same relations.
+// dependence; if no entry spreads by more than 1e-10 of the values' norm, all are constants),
+// the rest is tested, and the target must obey the same relations.
 #ifndef NATGRAD_VERIFY_DEPENDENT_ENTRIES_H_
 #define NATGRAD_VERIFY_DEPENDENT_ENTRIES_H_
 

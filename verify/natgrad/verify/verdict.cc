@@ -244,10 +244,9 @@ SizeVerdict TestSize(Run& run, std::size_t size_index, int M, const Eigen::Vecto
         " is an exact function of the others: give relative_tolerance, not absolute_tolerance, "
         "for an estimate with dependent entries");
   }
-  if (r == 0) {
-    throw std::invalid_argument(
-        "every entry is the same in all batches: compare the estimate "
-        "with the target directly");
+  if (r == 0) {  // nothing varies: no test applies, and no pass is earned (see below)
+    v.constant_gap = (p.mean - target).norm() / target.norm();
+    return v;
   }
   std::vector<std::string> tested_labels;
   for (const Eigen::Index k : tested) tested_labels.push_back(labels[static_cast<std::size_t>(k)]);
@@ -272,11 +271,12 @@ SizeVerdict TestSize(Run& run, std::size_t size_index, int M, const Eigen::Vecto
   v.batches = std::min(v.planned_batches, available);
 
   const Sample t = run.Draw(size_index, 1, v.batches, M);
+  // A relation of the pilot that the tested batches break was the pilot's accident (an event
+  // too rare for its batches): its plan and the entries it tested are not to be trusted.
   const Eigen::Index broken_in_sample = dependence.FirstBrokenRelation(t.mean);
   if (broken_in_sample >= 0) {
-    throw std::invalid_argument("entry " + labels[static_cast<std::size_t>(broken_in_sample)] +
-                                " was fixed by the others in the pilot batches but not in the "
-                                "tested ones");
+    v.pilot_missed = labels[static_cast<std::size_t>(broken_in_sample)];
+    return v;  // inconclusive
   }
   const double n = static_cast<double>(v.batches);
   const Eigen::MatrixXd S = t.covariance(tested, tested);
@@ -288,10 +288,7 @@ SizeVerdict TestSize(Run& run, std::size_t size_index, int M, const Eigen::Vecto
       HotellingT2Test(SelectColumns(t.estimates, tested), SelectEntries(target, tested), plan.alpha)
           .p_value;
   const Eigen::Index broken = dependence.FirstBrokenRelation(target);
-  if (broken >= 0) {
-    v.p_value = 0.0;
-    v.broken_relation = labels[static_cast<std::size_t>(broken)];
-  }
+  if (broken >= 0) v.broken_relation = labels[static_cast<std::size_t>(broken)];
   const double c_beta = HotellingQuantile(n, static_cast<double>(r), plan.beta);
   v.bias_bound = plan.relative
                      ? (error.norm() + std::sqrt(c_beta * lambda_max / n)) / tolerance
@@ -307,9 +304,12 @@ SizeVerdict TestSize(Run& run, std::size_t size_index, int M, const Eigen::Vecto
                                           .sqrt()
                                           .cwiseQuotient(per_component.array())
                                           .maxCoeff();
-  v.verdict = v.p_value < plan.alpha                            ? Verdict::kFail
-              : v.bias_bound <= 1.0 && v.detectable_bias <= 1.0 ? Verdict::kPass
-                                                                : Verdict::kInconclusive;
+  // A relation the target breaks cannot fail: no sample tells a biased estimate from one whose
+  // entry varies only after an event too rare to have been drawn. It cannot pass either.
+  v.verdict = v.p_value < plan.alpha ? Verdict::kFail
+              : v.broken_relation.empty() && v.bias_bound <= 1.0 && v.detectable_bias <= 1.0
+                  ? Verdict::kPass
+                  : Verdict::kInconclusive;
   return v;
 }
 
@@ -366,13 +366,7 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
   const auto open = std::find_if(report.sizes.begin(), report.sizes.end(),
                                  [](const SizeVerdict& v) { return v.verdict != Verdict::kPass; });
   const double beta = plan.beta;
-  if (failing != report.sizes.end() && !failing->broken_relation.empty()) {
-    report.verdict = Verdict::kFail;
-    std::snprintf(text, sizeof text,
-                  "at %d episodes per batch entry %s is fixed by the others, and the target "
-                  "breaks that relation",
-                  failing->episodes_per_batch, failing->broken_relation.c_str());
-  } else if (failing != report.sizes.end()) {
+  if (failing != report.sizes.end()) {
     report.verdict = Verdict::kFail;
     std::snprintf(text, sizeof text,
                   "at %d episodes per batch the mean differs from the target: T² p-value %.3g < "
@@ -390,6 +384,29 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
                                              return a.bias_bound < b.bias_bound;
                                            })
                               ->bias_bound);
+  } else if (!open->broken_relation.empty()) {
+    report.verdict = Verdict::kInconclusive;
+    std::snprintf(text, sizeof text,
+                  "at %d episodes per batch entry %s was an exact function of the others in all "
+                  "%lld pilot and tested batches, and the target breaks that relation: the "
+                  "estimate is biased, or that entry varies only after an event rarer than about "
+                  "3 in %lld batches (a larger budget can tell)",
+                  open->episodes_per_batch, open->broken_relation.c_str(),
+                  plan.pilot + open->batches, plan.pilot + open->batches);
+  } else if (open->constant_gap >= 0.0) {
+    report.verdict = Verdict::kInconclusive;
+    std::snprintf(text, sizeof text,
+                  "at %d episodes per batch every entry was the same in all %lld pilot batches, "
+                  "%.3g of the target's norm away from it: no test applies (an estimate that "
+                  "varies only after an event too rare to be drawn looks the same)",
+                  open->episodes_per_batch, plan.pilot, open->constant_gap);
+  } else if (!open->pilot_missed.empty()) {
+    report.verdict = Verdict::kInconclusive;
+    std::snprintf(text, sizeof text,
+                  "at %d episodes per batch entry %s was fixed by the others in all %lld pilot "
+                  "batches but not in the tested ones: the pilot did not see the estimate's "
+                  "variation (raise pilot_batches)",
+                  open->episodes_per_batch, open->pilot_missed.c_str(), plan.pilot);
   } else if (open->planned_batches < 0) {
     report.verdict = Verdict::kInconclusive;
     std::snprintf(text, sizeof text,
@@ -450,13 +467,24 @@ std::string VerdictReport::Describe() const {
       out << "not tested (budget)\n";
       continue;
     }
+    if (v.constant_gap >= 0.0) {
+      out << "inconclusive: every entry the same in all pilot batches, " << 100.0 * v.constant_gap
+          << " % of the target's norm away from it\n";
+      continue;
+    }
+    if (!v.pilot_missed.empty()) {
+      out << "inconclusive: " << v.pilot_missed
+          << " was fixed by the others in the pilot batches but varies in the tested ones\n";
+      continue;
+    }
     out << VerdictName(v.verdict) << ", " << v.batches << " batches (" << v.planned_batches
         << " planned), p-value " << v.p_value << " (alpha " << v.false_failure_rate
         << "), bias bound " << 100.0 * v.bias_bound << " % and detectable bias "
         << 100.0 * v.detectable_bias << " % of the tolerance";
     if (!v.broken_relation.empty()) {
       out << "\n    " << v.broken_relation
-          << " is fixed by the other entries in every batch; the target breaks that relation";
+          << " is fixed by the other entries in every batch; the target breaks that relation"
+             " (inconclusive: biased, or varying only after a rare event)";
     }
     out << "\n    z (largest first):";
     std::vector<Eigen::Index> order, fixed;

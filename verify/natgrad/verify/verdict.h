@@ -57,8 +57,16 @@ struct SizeVerdict {
   long long planned_batches = 0;  // what δ needs at this size, from the pilot; −1: untested
   double p_value = 1.0;           // of T² against "bias = 0"; 0 if a relation is broken
   // An entry that is an exact affine function of others in every batch (found from the pilot;
-  // the others are tested by T²) whose target breaks that relation: the size fails.
+  // the others are tested by T²) whose target breaks that relation: the size is inconclusive
+  // unless T² fails (no sample tells a biased entry from one that varies only after an event
+  // too rare to have been drawn).
   std::string broken_relation;
+  // An entry the pilot saw as such a function of others but the tested batches did not (an
+  // event too rare for the pilot): the size is inconclusive, untested.
+  std::string pilot_missed;
+  // ‖pilot mean − target‖/‖target‖ if every entry was the same in all pilot batches (the size
+  // is inconclusive, untested); −1 otherwise.
+  double constant_gap = -1.0;
   double false_failure_rate = 0;  // α of this size
   Eigen::VectorXd mean;           // of the batch estimates
   // (mean_k − target_k) / standard error_k; NaN for an entry fixed by the others (tested as a

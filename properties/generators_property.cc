@@ -1,0 +1,171 @@
+// The public generators (natgrad/verify/rapidcheck/): every case is valid as documented and
+// prints files that read back to it; and what a failing property reports: a property that
+// fails on every case ends on the simplest case the generators make, and a REINFORCE whose
+// return drops its discount fails and shrinks to one state and one action, with the verdict and
+// a system file that the reader (and so `natgrad reference lq --system`) takes.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/io/mdp_file.h"
+#include "natgrad/io/system_file.h"
+#include "natgrad/math/stein_equation.h"
+#include "natgrad/verify/rapidcheck/generators.h"
+#include "natgrad/verify/rapidcheck/verdict_property.h"
+
+namespace natgrad::verify {
+namespace {
+
+// RapidCheck's run of `property`, which must fail: the failure's description and the printed
+// counterexample (the case).
+struct Failure {
+  std::string description;
+  std::string counterexample;
+};
+
+template <class Property>
+Failure FailureOf(Property property) {
+  const rc::detail::TestResult result = rc::detail::checkTestable(property);
+  rc::detail::FailureResult failure;
+  if (!result.match(failure)) {
+    ADD_FAILURE() << "the property did not fail";
+    return {};
+  }
+  std::string shown;
+  for (const auto& [type, value] : failure.counterExample) shown += value + "\n";
+  return {failure.description, shown};
+}
+
+// The file after the "case.json:" line of a printed case.
+std::string CaseFile(const std::string& printed) {
+  const std::string marker = "case.json:\n";
+  const auto at = printed.find(marker);
+  if (at == std::string::npos) return "";
+  const std::string rest = printed.substr(at + marker.size());
+  return rest.substr(0, rest.find("\n}") + 2);
+}
+
+double SmallestEigenvalue(const Eigen::MatrixXd& M) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues()(0);
+}
+
+// Round-off of the eigenvalue solve and of A = A_K − BK at entries of order 1.
+constexpr double kRoundOff = 1e-9;
+
+RC_GTEST_PROP(Generators, LqCasesAreValidAsDocumented, ()) {
+  const auto kind = *rc::gen::element(HorizonKind::kFinite, HorizonKind::kDiscounted);
+  const LqCaseOptions options{.kind = kind, .max_state_dim = 4, .max_action_dim = 3};
+  const LqCase c = *GenLqCase(options);
+  const Eigen::Index n = c.system.state_dim(), m = c.system.action_dim();
+  RC_ASSERT(n >= 1 && n <= 4 && m >= 1 && m <= 3);
+  RC_ASSERT(SmallestEigenvalue(c.system.Q()) >= 0.1 - kRoundOff);
+  RC_ASSERT(SmallestEigenvalue(c.system.R()) >= 0.1 - kRoundOff);
+  RC_ASSERT(SmallestEigenvalue(c.system.Sigma0()) >= 0.01 - kRoundOff);
+  RC_ASSERT(c.system.mu0()(0) >= 0.5);
+  // √γ·ρ(A + BK) is one of the radii, or 0 for a nilpotent closed loop.
+  const double radius =
+      std::sqrt(c.system.gamma()) * SpectralRadius(c.system.A() + c.system.B() * c.policy.K());
+  const auto& radii = options.discounted_radii;
+  RC_ASSERT(radius < kRoundOff || std::any_of(radii.begin(), radii.end(), [&](double r) {
+              return std::abs(radius - r) < 1e-6;
+            }));
+  const Problem problem = c.ToProblem();
+  if (kind == HorizonKind::kDiscounted) {
+    RC_ASSERT(c.system.gamma() < 1.0);
+    RC_ASSERT(problem.targets().truncation_bias.norm() <=
+              options.truncation * problem.targets().gradient.norm());
+  } else {
+    RC_ASSERT(c.horizon >= 0 && c.horizon <= options.max_horizon);
+  }
+  std::istringstream file(c.SystemFile());
+  const SystemFile read = ParseSystemFile(file, "case.json");
+  RC_ASSERT(read.system.A() == c.system.A());
+  RC_ASSERT(read.system.SigmaT() == c.system.SigmaT());
+  RC_ASSERT(read.sigma_min == c.policy.sigma_min());
+}
+
+RC_GTEST_PROP(Generators, MdpCasesAreValidAsDocumented, ()) {
+  const auto kind = *rc::gen::element(HorizonKind::kFinite, HorizonKind::kDiscounted);
+  const MdpCaseOptions options{.kind = kind, .max_states = 8, .max_branching = 2};
+  const MdpCase c = *GenMdpCase(options);
+  const Eigen::Index S = c.mdp.state_count(), A = c.mdp.action_count();
+  RC_ASSERT(S >= 1 && S <= 8 && A >= 2 && A <= 3);
+  for (Eigen::Index a = 0; a < A; ++a) {
+    for (Eigen::Index s = 0; s < S; ++s) RC_ASSERT(c.mdp.P(a).row(s).nonZeros() <= 2);
+  }
+  for (Eigen::Index s = 0; s < S; ++s) {
+    RC_ASSERT(c.policy.Probabilities(s).minCoeff() >=
+              std::exp(-options.max_logit_spread) / static_cast<double>(A) - kRoundOff);
+  }
+  const Problem problem = c.ToProblem();
+  RC_ASSERT(problem.targets().gradient.norm() > 1e-9);
+  if (kind == HorizonKind::kDiscounted) {
+    RC_ASSERT(problem.targets().truncation_bias.norm() <=
+              options.truncation * problem.targets().gradient.norm());
+  }
+  std::istringstream file(c.ModelFile());
+  const MdpFile read = ParseMdpFile(file, "case.json");
+  for (Eigen::Index a = 0; a < A; ++a) {
+    RC_ASSERT(Eigen::MatrixXd(read.mdp.P(a)) == Eigen::MatrixXd(c.mdp.P(a)));
+  }
+  RC_ASSERT(read.policy.features() == c.policy.features());
+  RC_ASSERT(read.policy.theta() == c.policy.theta());
+}
+
+TEST(VerdictProperty, AFailingLqPropertyEndsOnTheSimplestLqCase) {
+  const Failure f = FailureOf([](const LqCase&) { RC_FAIL("always"); });
+  EXPECT_NE(f.counterexample.find("LQ, N = 0 (finite horizon): n = 1, m = 1, seed 0"),
+            std::string::npos)
+      << f.counterexample;
+  EXPECT_NE(f.counterexample.find("--theta 0,0 --horizon 0"), std::string::npos);
+  std::istringstream file(CaseFile(f.counterexample));
+  const SystemFile simplest = ParseSystemFile(file, "case.json");
+  EXPECT_EQ(simplest.system.A()(0, 0), 0.0);  // x' = u + w
+  EXPECT_EQ(simplest.system.B()(0, 0), 1.0);
+  EXPECT_EQ(simplest.system.Q()(0, 0), 1.0);
+  EXPECT_EQ(simplest.system.gamma(), 1.0);
+}
+
+TEST(VerdictProperty, AFailingMdpPropertyEndsOnTheSimplestMdpCase) {
+  const Failure f = FailureOf([](const MdpCase&) { RC_FAIL("always"); });
+  EXPECT_NE(f.counterexample.find("finite MDP, N = 0 (finite horizon): S = 1, A = 2, k = 1"),
+            std::string::npos)
+      << f.counterexample;
+  std::istringstream file(CaseFile(f.counterexample));
+  const MdpFile simplest = ParseMdpFile(file, "case.json");
+  EXPECT_EQ(simplest.policy.theta()(0), 0.0);  // the uniform policy
+  EXPECT_EQ(simplest.mdp.costs()(0, 1), 1.0);  // c(s, a) = a
+}
+
+TEST(VerdictProperty, AReinforceWithoutItsDiscountShrinksToOneStateAndOneAction) {
+  // Planted: the return summed without γ^t. Invisible at γ = 1 and at N = 0.
+  const BatchEstimator undiscounted = [](const EpisodeBatch& b) {
+    return EstimateReinforce(b.episodes, *b.policy, 1.0, Baseline::kNone).gradient;
+  };
+  const PropertyCheckOptions fast{.batch_sizes = {20}};
+  const Failure f = FailureOf([&](const LqCase& c) { RequireUnbiased(undiscounted, c, fast); });
+  EXPECT_NE(f.description.find("verdict: fail"), std::string::npos) << f.description;
+  EXPECT_NE(f.counterexample.find("n = 1, m = 1"), std::string::npos) << f.counterexample;
+  std::istringstream file(CaseFile(f.counterexample));
+  const SystemFile shrunk = ParseSystemFile(file, "case.json");
+  EXPECT_LT(shrunk.system.gamma(), 1.0);
+}
+
+TEST(VerdictProperty, TheCaseRateIsTheFamilyRateOverTheCases) {
+  const int cases = rc::detail::configuration().testParams.maxSuccess;
+  EXPECT_DOUBLE_EQ(CaseFalseFailureRate(1e-3), 1e-3 / cases);
+  EXPECT_THROW((void)CaseFalseFailureRate(0.0), std::invalid_argument);
+  EXPECT_THROW((void)GenLqCase({.kind = HorizonKind::kDiscounted, .gammas = {1.0}}),
+               std::invalid_argument);
+  EXPECT_THROW((void)GenMdpCase({.max_actions = 1}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace natgrad::verify

@@ -1,0 +1,90 @@
+#include "natgrad/verify/problem_case.h"
+
+#include <charconv>
+#include <sstream>
+
+#include "natgrad/io/mdp_file.h"
+#include "natgrad/io/system_file.h"
+
+namespace natgrad::verify {
+namespace {
+
+constexpr char kCaseFile[] = "case.json";
+
+// The shortest decimal form that reads back to the same double (the command replays θ exactly).
+std::string ExactNumber(double v) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
+}
+
+const char* KindName(HorizonKind kind) {
+  return kind == HorizonKind::kFinite ? "finite horizon" : "infinite horizon, truncated";
+}
+
+// "<family>, N = <horizon> (<kind>): <sizes>, seed <seed>", the command, "case.json:", the file.
+template <class Case>
+std::ostream& Print(std::ostream& out, const Case& c, const char* family, const std::string& sizes,
+                    const std::string& file) {
+  return out << family << ", N = " << c.horizon << " (" << KindName(c.kind) << "): " << sizes
+             << ", seed " << c.seed << "\nreferences: " << c.ReferenceCommand(kCaseFile) << "\n"
+             << kCaseFile << ":\n"
+             << file << "\n";
+}
+
+}  // namespace
+
+Problem LqCase::ToProblem() const {
+  return kind == HorizonKind::kFinite ? Problem::FiniteHorizonLq(system, policy, horizon)
+                                      : Problem::DiscountedLq(system, policy, horizon);
+}
+
+std::string LqCase::SystemFile() const {
+  std::ostringstream out;
+  WriteSystemFile(out, system, policy.sigma_min());
+  return out.str();
+}
+
+std::string LqCase::ReferenceCommand(const std::string& path) const {
+  std::string command = "natgrad reference lq --system ";
+  command += path;
+  command += " --theta ";
+  const Eigen::VectorXd theta = policy.Theta();
+  for (Eigen::Index i = 0; i < theta.size(); ++i) {
+    if (i > 0) command += ",";
+    command += ExactNumber(theta(i));
+  }
+  if (kind == HorizonKind::kFinite) command += " --horizon " + std::to_string(horizon);
+  return command;
+}
+
+Problem MdpCase::ToProblem() const {
+  return kind == HorizonKind::kFinite ? Problem::EpisodicMdp(mdp, policy, horizon)
+                                      : Problem::DiscountedMdp(mdp, policy, horizon);
+}
+
+std::string MdpCase::ModelFile() const {
+  std::ostringstream out;
+  WriteMdpFile(out, mdp, policy);
+  return out.str();
+}
+
+std::string MdpCase::ReferenceCommand(const std::string& path) const {
+  std::string command = "natgrad reference mdp --model ";
+  return command += path;
+}
+
+std::ostream& operator<<(std::ostream& out, const LqCase& c) {
+  const std::string sizes = "n = " + std::to_string(c.system.state_dim()) +
+                            ", m = " + std::to_string(c.system.action_dim());
+  return Print(out, c, "LQ", sizes, c.SystemFile());
+}
+
+std::ostream& operator<<(std::ostream& out, const MdpCase& c) {
+  std::string sizes = "S = " + std::to_string(c.mdp.state_count());
+  sizes += ", A = " + std::to_string(c.mdp.action_count());
+  sizes += ", k = " + std::to_string(c.policy.ParameterCount());
+  return Print(out, c, "finite MDP", sizes, c.ModelFile());
+}
+
+}  // namespace natgrad::verify

@@ -1,0 +1,34 @@
+#include "natgrad/verify/rapidcheck/verdict_property.h"
+
+#include <string>
+
+#include <rapidcheck.h>
+
+#include "natgrad/math/option_checks.h"
+
+namespace natgrad::verify {
+
+double CaseFalseFailureRate(double family_false_failure_rate) {
+  RequireOptionIn("family_false_failure_rate", family_false_failure_rate, 0.0, 1.0, Bounds::kOpen);
+  const int cases = rc::detail::configuration().testParams.maxSuccess;
+  return family_false_failure_rate / (cases > 0 ? cases : 1);
+}
+
+VerdictOptions CaseVerdictOptions(const PropertyCheckOptions& options, std::uint64_t seed) {
+  VerdictOptions verdict;
+  verdict.relative_tolerance = options.relative_tolerance;
+  verdict.false_failure_rate = CaseFalseFailureRate(options.family_false_failure_rate);
+  verdict.false_pass_rate = options.false_pass_rate;
+  verdict.batch_sizes = options.batch_sizes;
+  verdict.pilot_batches = options.pilot_batches;
+  verdict.max_episodes = options.max_episodes_per_case;
+  verdict.seed = seed;
+  return verdict;
+}
+
+void RequireNoFail(const VerdictReport& report) {
+  RC_TAG(std::string(VerdictName(report.verdict)));
+  if (report.verdict == Verdict::kFail) RC_FAIL(report.Describe());
+}
+
+}  // namespace natgrad::verify
