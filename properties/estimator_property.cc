@@ -3,6 +3,8 @@
 // to its limit, and the trajectory score's outer product is the Fisher matrix F_N (section
 // 3.1): each case is a verdict of the harness at the property's rate split over the cases; a
 // "fail" anywhere fails the property.
+#include <string>
+
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -10,14 +12,15 @@
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/rapidcheck/generators.h"
 #include "natgrad/verify/rapidcheck/verdict_property.h"
+#include "support/failure_of.h"
 
 namespace natgrad::verify {
 namespace {
 
-// Six properties, 1e-4 of the suite's budget each (docs/verification.md); 5 000 episodes a
+// Six properties share 1e-4 of the suite's budget (docs/verification.md); 5 000 episodes a
 // case in batches of 10 (most LQ cases are inconclusive at δ = 25 % on that budget, and the
 // tags say so: the property's power is against larger biases, docs/verification.md).
-const PropertyCheckOptions kOptions{.family_false_failure_rate = 1e-4,
+const PropertyCheckOptions kOptions{.family_false_failure_rate = 1e-4 / 6,
                                     .batch_sizes = {10},
                                     .pilot_batches = 50,
                                     .max_episodes_per_case = 5000};
@@ -85,6 +88,22 @@ RC_GTEST_PROP(GEqualsF, TrajectoryScoreOuterProductOnFiniteMdps, (const MdpCase&
         return Eigen::MatrixXd(G / static_cast<double>(b.scored.size()));
       },
       c, kOptions);
+}
+
+// The negative control at the properties' budget: REINFORCE's gradient 50 % too long fails on
+// both families (a bias of twice δ).
+TEST(Estimators, TheirPropertiesRejectAGradientHalfAsLongAgain) {
+  const BatchEstimator longer = [](const EpisodeBatch& b) {
+    return Eigen::VectorXd(1.5 * EstimateReinforce(b.scored, Baseline::kOptimal).gradient);
+  };
+  EXPECT_NE(properties::FailureOf([&](const LqCase& c) {
+              RequireUnbiased(longer, c, kOptions);
+            }).description.find("verdict: fail"),
+            std::string::npos);
+  EXPECT_NE(properties::FailureOf([&](const MdpCase& c) {
+              RequireUnbiased(longer, c, kOptions);
+            }).description.find("verdict: fail"),
+            std::string::npos);
 }
 
 }  // namespace

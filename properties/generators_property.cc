@@ -19,29 +19,13 @@
 #include "natgrad/math/stein_equation.h"
 #include "natgrad/verify/rapidcheck/generators.h"
 #include "natgrad/verify/rapidcheck/verdict_property.h"
+#include "support/failure_of.h"
 
 namespace natgrad::verify {
 namespace {
 
-// RapidCheck's run of `property`, which must fail: the failure's description and the printed
-// counterexample (the case).
-struct Failure {
-  std::string description;
-  std::string counterexample;
-};
-
-template <class Property>
-Failure FailureOf(Property property) {
-  const rc::detail::TestResult result = rc::detail::checkTestable(property);
-  rc::detail::FailureResult failure;
-  if (!result.match(failure)) {
-    ADD_FAILURE() << "the property did not fail";
-    return {};
-  }
-  std::string shown;
-  for (const auto& [type, value] : failure.counterExample) shown += value + "\n";
-  return {failure.description, shown};
-}
+using properties::Failure;
+using properties::FailureOf;
 
 // The file after the "case.json:" line of a printed case.
 std::string CaseFile(const std::string& printed) {

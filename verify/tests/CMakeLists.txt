@@ -72,6 +72,10 @@ add_test(NAME cli_exit_codes
 add_test(NAME installed_examples
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install_examples_test.sh"
                  "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/docs/examples")
+# The property-test example: 200 cases pass, planted bugs shrink to the smallest problem.
+add_test(NAME property_example
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/property_example_test.sh"
+                 "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/docs/examples/property_test")
 # The layering of docs/architecture.md, on the tree and against planted violations.
 add_test(NAME layering
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh" "${PROJECT_SOURCE_DIR}")
@@ -84,8 +88,9 @@ add_test(NAME interrupted_runs
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh" "$<TARGET_FILE:natgrad>")
 set_tests_properties(cli_exit_codes installed_examples interrupted_runs layering format
                      PROPERTIES LABELS fast)
-# A build of its own (minutes on 2 cores): label `install`, run by CI after the test command.
-set_tests_properties(minimal_install PROPERTIES LABELS install)
+# A build of its own, or minutes of properties (on 2 cores): label `install`, run by CI after the
+# test command.
+set_tests_properties(minimal_install property_example PROPERTIES LABELS install)
 add_test(NAME report_in_browser
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh" "$<TARGET_FILE:natgrad>")
 set_tests_properties(report_in_browser PROPERTIES LABELS "fast;browser")

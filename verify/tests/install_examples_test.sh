@@ -2,8 +2,10 @@
 # Installs natgrad from the build tree into a temporary prefix, then configures, builds and
 # runs every example under docs/examples that is a CMake project against it, as an outside
 # project would: find_package(natgrad REQUIRED) and nothing from the source tree. Each example
-# exits 0 when what it shows holds; the consumer must print the cart-pole's J.
+# exits 0 when what it shows holds; the consumer must print the cart-pole's J. The property
+# example runs 25 cases a property here (property_example runs 200, and plants bugs).
 set -euo pipefail
+export RC_PARAMS="seed=20261214 max_success=25"
 build_dir=$1
 examples_dir=$2
 work=$(mktemp -d)
@@ -21,4 +23,4 @@ for example in "$examples_dir"/*/; do
 done
 grep -q "J = 75.6525" "$work/consumer.txt"
 echo "examples built and run against the installed natgrad: $built"
-[[ $built -ge 2 ]]
+[[ $built -ge 3 ]]
