@@ -1,107 +1,51 @@
-// REINFORCE and GPOMDP (eq. 12, with and without the optimal baseline) are unbiased on every
-// problem family the generators make (natgrad/verify/rapidcheck/), eNAC's w (Table 2) converges
-// to its limit, and the trajectory score's outer product is the Fisher matrix F_N (section
-// 3.1): each case is a verdict of the harness at the property's rate split over the cases; a
-// "fail" anywhere fails the property.
+// natgrad's self-checks (natgrad/verify/rapidcheck/self_checks.h, what `natgrad-selftest` runs
+// on an installed natgrad) as the suite's properties, at RapidCheck's configured seed and case
+// count: REINFORCE and GPOMDP unbiased, eNAC consistent, E[ψψᵀ] = F_N and the closed-form
+// gradients against Richardson differences, on the generated problems of every family. The
+// statistical checks share 1e-4 of the suite's budget; their negative control below.
+#include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <rapidcheck/gtest.h>
+#include <rapidcheck.h>
 
-#include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/rapidcheck/generators.h"
-#include "natgrad/verify/rapidcheck/verdict_property.h"
+#include "natgrad/verify/rapidcheck/self_checks.h"
 #include "support/failure_of.h"
 
 namespace natgrad::verify {
 namespace {
 
-// Six properties share 1e-4 of the suite's budget (docs/verification.md); 5 000 episodes a
-// case in batches of 10 (most LQ cases are inconclusive at δ = 25 % on that budget, and the
-// tags say so: the property's power is against larger biases, docs/verification.md).
-const PropertyCheckOptions kOptions{.family_false_failure_rate = 1e-4 / 6,
-                                    .batch_sizes = {10},
-                                    .pilot_batches = 50,
-                                    .max_episodes_per_case = 5000};
+class SelfChecksPass : public ::testing::TestWithParam<SelfCheck> {};
 
-// The truncating families' horizon: shift ≤ 1e-3‖∇J‖, 0.4 % of the tolerance.
-constexpr double kTruncation = 1e-3;
-
-// Drawn as a bool, which RapidCheck prints.
-Baseline PickBaseline() {
-  const bool optimal = *rc::gen::arbitrary<bool>();
-  return optimal ? Baseline::kOptimal : Baseline::kNone;
+TEST_P(SelfChecksPass, AtTheConfiguredSeed) {
+  const rc::detail::TestParams& params = rc::detail::configuration().testParams;
+  const SelfCheckResult r = RunSelfCheck(GetParam(), params.seed, params.maxSuccess);
+  EXPECT_TRUE(r.passed) << GetParam().claim << "\n" << r.failure;
+  for (const auto& [tag, count] : r.verdicts) std::cout << "  " << count << " " << tag << "\n";
 }
 
-BatchEstimator Reinforce(Baseline baseline) {
-  return
-      [baseline](const EpisodeBatch& b) { return EstimateReinforce(b.scored, baseline).gradient; };
-}
-BatchEstimator Gpomdp(Baseline baseline) {
-  return [baseline](const EpisodeBatch& b) { return EstimateGpomdp(b.scored, baseline).gradient; };
-}
+INSTANTIATE_TEST_SUITE_P(Natgrad, SelfChecksPass, ::testing::ValuesIn(SelfChecks()),
+                         [](const ::testing::TestParamInfo<SelfCheck>& info) {
+                           std::string name = info.param.family + "_" + std::to_string(info.index);
+                           for (char& c : name) c = c == '-' ? '_' : c;
+                           return name;
+                         });
 
-RC_GTEST_PROP(Estimators, ReinforceIsUnbiasedOnFiniteHorizonLq, (const LqCase& c)) {
-  RequireUnbiased(Reinforce(PickBaseline()), c, kOptions);
-}
-
-RC_GTEST_PROP(Estimators, GpomdpIsUnbiasedOnTruncatedDiscountedLq, ()) {
-  const LqCase c = *GenLqCase({.kind = HorizonKind::kDiscounted,
-                               .max_state_dim = 3,
-                               .gammas = {0.5, 0.8},
-                               .truncation = kTruncation});
-  RequireUnbiased(Gpomdp(PickBaseline()), c, kOptions);
-}
-
-RC_GTEST_PROP(Estimators, ReinforceIsUnbiasedOnFiniteMdps, (const MdpCase& c)) {
-  RequireUnbiased(Reinforce(PickBaseline()), c, kOptions);
-}
-
-RC_GTEST_PROP(Estimators, GpomdpIsUnbiasedOnTruncatedDiscountedMdps, ()) {
-  const MdpCase c = *GenMdpCase(
-      {.kind = HorizonKind::kDiscounted, .gammas = {0.5, 0.8}, .truncation = kTruncation});
-  RequireUnbiased(Gpomdp(PickBaseline()), c, kOptions);
-}
-
-RC_GTEST_PROP(EpisodicNac, IsConsistentForItsLimitOnFiniteMdps, (const MdpCase& c)) {
-  // n = 20 episodes (each draw 3n): the O(1/n²) remainder of the regression's bias is far below
-  // δ there (docs/verification.md, "Estimators that converge without being unbiased").
-  PropertyCheckOptions options = kOptions;
-  options.batch_sizes = {20};
-  RequireConsistentWithEpisodicNac(
-      [](const EpisodeBatch& b) {
-        return EstimateEpisodicNac(b.scored, b.gamma, EnacBaseline::kConstant).w;
-      },
-      c, options);
-}
-
-RC_GTEST_PROP(GEqualsF, TrajectoryScoreOuterProductOnFiniteMdps, (const MdpCase& c)) {
-  RequireFisher(
-      [](const EpisodeBatch& b) {
-        const Eigen::Index d = b.scored.front().scores.rows();
-        Eigen::MatrixXd G = Eigen::MatrixXd::Zero(d, d);
-        for (const EpisodeScores& e : b.scored) {
-          const Eigen::VectorXd psi = e.scores.rowwise().sum();  // ∇log p(τ) = Σ_t ∇log π_t
-          G += psi * psi.transpose();
-        }
-        return Eigen::MatrixXd(G / static_cast<double>(b.scored.size()));
-      },
-      c, kOptions);
-}
-
-// The negative control at the properties' budget: REINFORCE's gradient 50 % too long fails on
-// both families (a bias of twice δ).
-TEST(Estimators, TheirPropertiesRejectAGradientHalfAsLongAgain) {
+// The negative control at the checks' budget: REINFORCE's gradient 50 % too long (a bias of
+// twice δ) fails on both families.
+TEST(SelfChecks, RejectAGradientHalfAsLongAgain) {
   const BatchEstimator longer = [](const EpisodeBatch& b) {
     return Eigen::VectorXd(1.5 * EstimateReinforce(b.scored, Baseline::kOptimal).gradient);
   };
+  const PropertyCheckOptions options = SelfCheckVerdictOptions(0);
   EXPECT_NE(properties::FailureOf([&](const LqCase& c) {
-              RequireUnbiased(longer, c, kOptions);
+              RequireUnbiased(longer, c, options);
             }).description.find("verdict: fail"),
             std::string::npos);
   EXPECT_NE(properties::FailureOf([&](const MdpCase& c) {
-              RequireUnbiased(longer, c, kOptions);
+              RequireUnbiased(longer, c, options);
             }).description.find("verdict: fail"),
             std::string::npos);
 }

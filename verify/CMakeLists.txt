@@ -13,7 +13,12 @@ natgrad_library(verify ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
 if(rapidcheck_FOUND)
   natgrad_library(verify_rapidcheck ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
     SOURCES natgrad/verify/rapidcheck/generators.cc natgrad/verify/rapidcheck/verdict_property.cc
+            natgrad/verify/rapidcheck/self_checks.cc
     PUBLIC natgrad::verify rapidcheck)
+  # natgrad-selftest: the checks of natgrad against the library it links, installed.
+  add_executable(natgrad_selftest selftest/main.cc)
+  set_target_properties(natgrad_selftest PROPERTIES OUTPUT_NAME natgrad-selftest)
+  target_link_libraries(natgrad_selftest PRIVATE natgrad::verify_rapidcheck natgrad_warnings)
 endif()
 
 # The reaching task as a harness Problem: apart, so that the harness itself needs no dmp.

@@ -76,6 +76,10 @@ add_test(NAME installed_examples
 add_test(NAME property_example
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/property_example_test.sh"
                  "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/docs/examples/property_test")
+# natgrad-selftest installed passes; built from sources with a planted defect, it fails.
+add_test(NAME selftest
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/selftest_test.sh" "${PROJECT_BINARY_DIR}"
+                 "${PROJECT_SOURCE_DIR}")
 # The layering of docs/architecture.md, on the tree and against planted violations.
 add_test(NAME layering
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh" "${PROJECT_SOURCE_DIR}")
@@ -90,7 +94,7 @@ set_tests_properties(cli_exit_codes installed_examples interrupted_runs layering
                      PROPERTIES LABELS fast)
 # A build of its own, or minutes of properties (on 2 cores): label `install`, run by CI after the
 # test command.
-set_tests_properties(minimal_install property_example PROPERTIES LABELS install)
+set_tests_properties(minimal_install property_example selftest PROPERTIES LABELS install)
 add_test(NAME report_in_browser
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh" "$<TARGET_FILE:natgrad>")
 set_tests_properties(report_in_browser PROPERTIES LABELS "fast;browser")

@@ -5,6 +5,10 @@
 
 #include "natgrad/io/mdp_file.h"
 #include "natgrad/io/system_file.h"
+#include "natgrad/reference/discounted_lq_reference.h"
+#include "natgrad/reference/episodic_mdp_reference.h"
+#include "natgrad/reference/finite_horizon_lq_reference.h"
+#include "natgrad/reference/finite_mdp_reference.h"
 
 namespace natgrad::verify {
 namespace {
@@ -39,6 +43,13 @@ Problem LqCase::ToProblem() const {
                                       : Problem::DiscountedLq(system, policy, horizon);
 }
 
+double LqCase::Cost(const Eigen::VectorXd& theta) const {
+  const GaussianLinearPolicy at = GaussianLinearPolicy::FromTheta(
+      theta, policy.state_dim(), policy.action_dim(), policy.sigma_min());
+  return kind == HorizonKind::kFinite ? reference::FiniteHorizonLqReference(system, at, horizon).J()
+                                      : reference::DiscountedLqReference(system, at).J();
+}
+
 std::string LqCase::SystemFile() const {
   std::ostringstream out;
   WriteSystemFile(out, system, policy.sigma_min());
@@ -61,6 +72,12 @@ std::string LqCase::ReferenceCommand(const std::string& path) const {
 Problem MdpCase::ToProblem() const {
   return kind == HorizonKind::kFinite ? Problem::EpisodicMdp(mdp, policy, horizon)
                                       : Problem::DiscountedMdp(mdp, policy, horizon);
+}
+
+double MdpCase::Cost(const Eigen::VectorXd& theta) const {
+  const GibbsPolicy at = policy.WithTheta(theta);
+  return kind == HorizonKind::kFinite ? reference::EpisodicMdpReference(mdp, at, horizon).J()
+                                      : reference::FiniteMdpReference(mdp, at).J();
 }
 
 std::string MdpCase::ModelFile() const {

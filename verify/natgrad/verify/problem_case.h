@@ -31,6 +31,8 @@ struct LqCase {
 
   // Problem::FiniteHorizonLq or Problem::DiscountedLq. @throws as they do.
   [[nodiscard]] Problem ToProblem() const;
+  // The exact cost the targets differentiate, at parameters θ (J_N, or J for kDiscounted).
+  [[nodiscard]] double Cost(const Eigen::VectorXd& theta) const;
   // The system file of `system` and the policy's σ_min.
   [[nodiscard]] std::string SystemFile() const;
   // "natgrad reference lq --system <path> --theta … [--horizon N]": the references of this case.
@@ -46,6 +48,7 @@ struct MdpCase {
 
   // Problem::EpisodicMdp or Problem::DiscountedMdp. @throws as they do.
   [[nodiscard]] Problem ToProblem() const;
+  [[nodiscard]] double Cost(const Eigen::VectorXd& theta) const;  // as LqCase::Cost
   // The MDP file of `mdp` with the policy's features and θ.
   [[nodiscard]] std::string ModelFile() const;
   // "natgrad reference mdp --model <path>": its infinite-horizon references.

@@ -8,16 +8,18 @@
 
 namespace natgrad::verify {
 
-double CaseFalseFailureRate(double family_false_failure_rate) {
+double CaseFalseFailureRate(double family_false_failure_rate, int cases) {
   RequireOptionIn("family_false_failure_rate", family_false_failure_rate, 0.0, 1.0, Bounds::kOpen);
-  const int cases = rc::detail::configuration().testParams.maxSuccess;
+  RequireOptionAtLeast("cases", cases, 0);
+  if (cases == 0) cases = rc::detail::configuration().testParams.maxSuccess;
   return family_false_failure_rate / (cases > 0 ? cases : 1);
 }
 
 VerdictOptions CaseVerdictOptions(const PropertyCheckOptions& options, std::uint64_t seed) {
   VerdictOptions verdict;
   verdict.relative_tolerance = options.relative_tolerance;
-  verdict.false_failure_rate = CaseFalseFailureRate(options.family_false_failure_rate);
+  verdict.false_failure_rate =
+      CaseFalseFailureRate(options.family_false_failure_rate, options.cases);
   verdict.false_pass_rate = options.false_pass_rate;
   verdict.batch_sizes = options.batch_sizes;
   verdict.pilot_batches = options.pilot_batches;

@@ -36,11 +36,13 @@ struct PropertyCheckOptions {
   std::vector<int> batch_sizes = {2, 20};
   int pilot_batches = 100;
   long long max_episodes_per_case = 40'000;
+  int cases = 0;  // the property's case count; 0: RapidCheck's max_success
 };
 
-// α_family / (the running property's case count).
-// @throws std::invalid_argument naming family_false_failure_rate unless it lies in (0, 1).
-[[nodiscard]] double CaseFalseFailureRate(double family_false_failure_rate);
+// α_family / cases, the running property's case count if cases = 0.
+// @throws std::invalid_argument naming family_false_failure_rate unless it lies in (0, 1), or
+//   cases if it is < 0.
+[[nodiscard]] double CaseFalseFailureRate(double family_false_failure_rate, int cases = 0);
 
 // The verdict options of one case: the options above, α_case and the case's seed.
 // @throws std::invalid_argument as CaseFalseFailureRate.
