@@ -23,7 +23,8 @@ set(NATGRAD_HEADER_EXCLUDES REGEX "io/json_reader\\.h$" EXCLUDE  # the readers' 
 if(TARGET natgrad_dmp)
   natgrad_install_targets(natgradDmpTargets natgrad_dmp natgrad_verify_reaching)
 else()
-  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/dmp($|/)" EXCLUDE REGEX "reaching_problem\\.h$" EXCLUDE)
+  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/dmp($|/)" EXCLUDE REGEX "reaching_problem\\.h$" EXCLUDE
+                                     REGEX "reaching_generators\\.h$" EXCLUDE)
 endif()
 if(TARGET natgrad_verify_rapidcheck)
   natgrad_install_targets(natgradRapidcheckTargets natgrad_verify_rapidcheck)

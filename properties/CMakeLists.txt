@@ -14,7 +14,8 @@ foreach(property closed_form_gradient stein_equation fisher compatibility estima
     LABELS "fast;property" ENVIRONMENT "RC_PARAMS=${NATGRAD_RC_PARAMS}")
 endforeach()
 # The generators' test reads back the files its cases print.
-target_link_libraries(generators_property PRIVATE natgrad::io)
+target_link_libraries(generators_property PRIVATE natgrad::io natgrad::verify_reaching)
+target_link_libraries(estimator_property PRIVATE natgrad::verify_reaching)
 # The readers' fuzz test: 3 000 mutated documents for each of the three readers.
 target_link_libraries(reader_fuzz_property PRIVATE natgrad::report)
 set_tests_properties(reader_fuzz_property PROPERTIES

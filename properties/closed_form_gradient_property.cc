@@ -9,7 +9,7 @@
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/verify/richardson_gradient.h"
-#include "support/lq_generators.h"
+#include "support/generators.h"
 
 namespace natgrad::properties {
 namespace {
@@ -26,8 +26,7 @@ GaussianLinearPolicy WithTheta(const GaussianLinearPolicy& policy, const Eigen::
 }
 
 RC_GTEST_PROP(ClosedFormGradient, DiscountedMatchesRichardson, ()) {
-  const LqCase c = *GenLqCase();
-  const verify::RandomLqProblem p = c.Draw();
+  const verify::LqCase p = *GenDiscountableLq();
   const reference::DiscountedLqReference ref(p.system, p.policy);
   const auto fd = verify::RichardsonDifferentiate(
       [&](const Eigen::VectorXd& theta) {
@@ -38,9 +37,8 @@ RC_GTEST_PROP(ClosedFormGradient, DiscountedMatchesRichardson, ()) {
 }
 
 RC_GTEST_PROP(ClosedFormGradient, FiniteHorizonMatchesRichardson, ()) {
-  const LqCase c = *GenLqCase();
+  const verify::LqCase p = *GenDiscountableLq();
   const int horizon = *rc::gen::inRange(0, 41);
-  const verify::RandomLqProblem p = c.Draw();
   const reference::FiniteHorizonLqReference ref(p.system, p.policy, horizon);
   const auto fd = verify::RichardsonDifferentiate(
       [&](const Eigen::VectorXd& theta) {
@@ -53,7 +51,7 @@ RC_GTEST_PROP(ClosedFormGradient, FiniteHorizonMatchesRichardson, ()) {
 
 RC_GTEST_PROP(ClosedFormGradient, NaturalGradientIsWithinNinetyDegrees, ()) {
   // Section 2.2: ∇Jᵀ F⁻¹ ∇J > 0 for positive definite F.
-  const verify::RandomLqProblem p = (*GenLqCase()).Draw();
+  const verify::LqCase p = *GenDiscountableLq();
   const reference::DiscountedLqReference ref(p.system, p.policy);
   RC_ASSERT(ref.NaturalGradient().dot(ref.Gradient()) > 0.0);
 }

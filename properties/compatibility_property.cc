@@ -6,7 +6,7 @@
 #include <rapidcheck/gtest.h>
 
 #include "natgrad/reference/discounted_lq_reference.h"
-#include "support/lq_generators.h"
+#include "support/generators.h"
 #include "support/quadrature.h"
 
 namespace natgrad::properties {
@@ -14,15 +14,11 @@ namespace {
 
 constexpr double kRoundOff = 1e-8;  // closed forms vs quadrature, relative
 
-verify::RandomLqProblem OneActionProblem() {
-  LqCase c = *GenLqCase();
-  c.options.action_dim = 1;
-  return c.Draw();
-}
+verify::LqCase OneActionProblem() { return *GenDiscountableLq(5, 1); }
 
 RC_GTEST_PROP(Compatibility, AdvantageLiesInTheSpanOfTheScore, ()) {
   // A^π(x, u) = ∇log π(u|x)ᵀ w exactly, w = (1−γ)F⁻¹∇J, at a random (x, u).
-  const verify::RandomLqProblem p = OneActionProblem();
+  const verify::LqCase p = OneActionProblem();
   const reference::DiscountedLqReference ref(p.system, p.policy);
   RandomEngine engine = RandomStream(*rc::gen::arbitrary<std::uint64_t>(), 0);
   const Eigen::VectorXd x = StandardNormalVector(p.system.state_dim(), engine);
@@ -34,7 +30,7 @@ RC_GTEST_PROP(Compatibility, AdvantageLiesInTheSpanOfTheScore, ()) {
 
 RC_GTEST_PROP(Compatibility, FisherTimesWIsTheScaledGradient, ()) {
   // Eq. 17 in natgrad's normalisation: F w = (1−γ)∇J.
-  const verify::RandomLqProblem p = (*GenLqCase()).Draw();
+  const verify::LqCase p = *GenDiscountableLq();
   const reference::DiscountedLqReference ref(p.system, p.policy);
   const Eigen::VectorXd lhs = ref.Fisher() * ref.CompatibleWeights();
   const Eigen::VectorXd rhs = (1.0 - p.system.gamma()) * ref.Gradient();
@@ -45,7 +41,7 @@ RC_GTEST_PROP(Compatibility, LeastSquaresWeightsAreTheClosedForm, ()) {
   // w = argmin E_{d^π,π}[(∇log πᵀw − A^π)²] = F⁻¹ E[∇log π A^π]: the action integral by
   // quadrature, the state integral exactly by sigma points matching d^π's first two moments
   // (the integrand is quadratic in x), against the Lyapunov-based closed form.
-  const verify::RandomLqProblem p = OneActionProblem();
+  const verify::LqCase p = OneActionProblem();
   const reference::DiscountedLqReference ref(p.system, p.policy);
   const Eigen::Index n = p.system.state_dim();
   const Eigen::VectorXd m = ref.StateMean();
@@ -69,7 +65,7 @@ RC_GTEST_PROP(Compatibility, LeastSquaresWeightsAreTheClosedForm, ()) {
 
 RC_GTEST_PROP(Compatibility, BaselineDoesNotChangeThePolicyGradientTerm, ()) {
   // E_π[∇log π (Q^π(x, u) − b(x))] is the same for b = 0 and any b(x) (eq. 12).
-  const verify::RandomLqProblem p = OneActionProblem();
+  const verify::LqCase p = OneActionProblem();
   const reference::DiscountedLqReference ref(p.system, p.policy);
   RandomEngine engine = RandomStream(*rc::gen::arbitrary<std::uint64_t>(), 0);
   const Eigen::VectorXd x = StandardNormalVector(p.system.state_dim(), engine);

@@ -11,7 +11,7 @@
 #include "natgrad/estimators/quadratic_features.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/rollout/transition_stream.h"
-#include "support/lq_generators.h"
+#include "support/generators.h"
 
 namespace natgrad::properties {
 namespace {
@@ -19,10 +19,8 @@ namespace {
 RC_GTEST_PROP(Consistency, LstdqIsExactForDeterministicTransitions, ()) {
   // A stable closed loop, ρ(A + BK) ≤ 0.8: with ρ > 1 (allowed for γ < 1) 20 steps grow the
   // quadratic features by up to 10⁶ and A's condition number beyond what LU can certify.
-  LqCase c = *GenLqCase(4, 1);
-  c.options.discounted_radius =
-      std::min(c.options.discounted_radius, 0.8 * std::sqrt(c.options.gamma));
-  const verify::RandomLqProblem p = c.Draw();
+  // √γ·ρ ≤ 0.4 with γ ≥ 0.3 gives ρ ≤ 0.73.
+  const verify::LqCase p = *GenDiscountableLq(4, 1, {0.4, 0.2});
   const LinearQuadraticSystem& s = p.system;
   const LinearQuadraticSystem deterministic =
       s.WithTransitionNoise(Eigen::MatrixXd::Zero(s.state_dim(), s.state_dim()));
@@ -32,7 +30,7 @@ RC_GTEST_PROP(Consistency, LstdqIsExactForDeterministicTransitions, ()) {
                      {.gamma = s.gamma(), .lambda = lambda});
   // Restart from p(x_0) every 20 steps so that the states stay excited.
   for (std::uint64_t episode = 0; episode < 100; ++episode) {
-    TransitionStream fresh(deterministic, nullptr, RandomSeed{c.seed, 2 + episode});
+    TransitionStream fresh(deterministic, nullptr, RandomSeed{p.seed, 2 + episode});
     for (int t = 0; t < 20; ++t) {
       const Transition tr = fresh.Next(p.policy);
       critic.Update(QuadraticFeatures(tr.x), p.policy.Score(tr.x, tr.u), tr.cost,

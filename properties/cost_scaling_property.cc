@@ -12,7 +12,7 @@
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/reference/riccati_equation.h"
-#include "support/lq_generators.h"
+#include "support/generators.h"
 
 namespace natgrad::properties {
 namespace {
@@ -34,9 +34,8 @@ LinearQuadraticSystem WithCostsScaled(const LinearQuadraticSystem& s, double c) 
 }
 
 RC_GTEST_PROP(CostScaling, ClosedFormsScaleWithTheCostsAndTheOptimalGainDoesNot, ()) {
-  const LqCase lq = *GenLqCase();
   const double c = std::pow(10.0, *rc::gen::element(-12, -9, -6, -3, -1, 0, 1, 3, 6, 9, 12));
-  const verify::RandomLqProblem p = lq.Draw();
+  const verify::LqCase p = *GenDiscountableLq();
   const LinearQuadraticSystem scaled = WithCostsScaled(p.system, c);
 
   const reference::DiscountedLqReference one(p.system, p.policy), many(scaled, p.policy);

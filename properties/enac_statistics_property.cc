@@ -13,7 +13,7 @@
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/sample_size.h"
-#include "support/lq_generators.h"
+#include "support/generators.h"
 
 namespace natgrad::properties {
 namespace {
@@ -30,12 +30,14 @@ std::pair<Eigen::VectorXd, double> ScoreSumAndReturn(const Episode& e,
 }
 
 RC_GTEST_PROP(EpisodicNac, ItsStatisticsHaveTheClosedFormMeans, ()) {
-  verify::RandomLqProblem p = (*GenLqCase(3, 2)).Draw();
+  const verify::LqCase p = *GenDiscountableLq(3, 2);
   const int horizon = *rc::gen::inRange(0, 10);
   const reference::FiniteHorizonLqReference ref(p.system, p.policy, horizon);
   const verify::EpisodicLqProblem problem{p.system, p.policy, horizon};
-  const verify::UnbiasedCheckOptions options{.batches = 60,
-                                             .episodes_per_batch = 10,
+  // 200 batches of 20: ψψᵀ's entries have the tails of ε⁴, and T² at a rate of 2.5e-7 needs
+  // batch means near normal (60 batches of 10 rejected a correct case of n = m = 1, p = 1.4e-7).
+  const verify::UnbiasedCheckOptions options{.batches = 200,
+                                             .episodes_per_batch = 20,
                                              .false_failure_rate = kRate,
                                              .seed = *rc::gen::arbitrary<std::uint64_t>()};
   const double gamma = p.system.gamma();

@@ -8,9 +8,11 @@
 
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
 
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/rapidcheck/generators.h"
+#include "natgrad/verify/rapidcheck/reaching_generators.h"
 #include "natgrad/verify/rapidcheck/self_checks.h"
 #include "support/failure_of.h"
 
@@ -32,6 +34,31 @@ INSTANTIATE_TEST_SUITE_P(Natgrad, SelfChecksPass, ::testing::ValuesIn(SelfChecks
                            for (char& c : name) c = c == '-' ? '_' : c;
                            return name;
                          });
+
+// The reaching task (not in the self-test, which needs no dmp component): natgrad's REINFORCE
+// is unbiased for ∇J(w), at 5e-6 of the suite's budget, with its own negative control.
+PropertyCheckOptions ReachingOptions() {
+  PropertyCheckOptions options = SelfCheckVerdictOptions(0);
+  options.family_false_failure_rate = 5e-6;
+  return options;
+}
+
+BatchEstimator ReachingReinforce(double scale) {
+  return [scale](const EpisodeBatch& b) {
+    return Eigen::VectorXd(scale * EstimateReinforce(b.scored, Baseline::kOptimal).gradient);
+  };
+}
+
+RC_GTEST_PROP(Reaching, ReinforceIsUnbiased, (const ReachingCase& c)) {
+  RequireUnbiased(ReachingReinforce(1.0), c, ReachingOptions());
+}
+
+TEST(Reaching, ItsPropertyRejectsAGradientHalfAsLongAgain) {
+  EXPECT_NE(properties::FailureOf([](const ReachingCase& c) {
+              RequireUnbiased(ReachingReinforce(1.5), c, ReachingOptions());
+            }).description.find("verdict: fail"),
+            std::string::npos);
+}
 
 // The negative control at the checks' budget: REINFORCE's gradient 50 % too long (a bias of
 // twice δ) fails on both families.

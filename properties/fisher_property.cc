@@ -13,7 +13,7 @@
 #include "natgrad/reference/lq_quantities.h"
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/sample_size.h"
-#include "support/lq_generators.h"
+#include "support/generators.h"
 #include "support/quadrature.h"
 
 namespace natgrad::properties {
@@ -24,9 +24,9 @@ namespace {
 const double kRate = verify::BonferroniRate(1e-4, 600);
 constexpr double kQuadratureTolerance = 1e-8;  // relative, 61-point Gauss–Kronrod
 
-verify::EpisodicLqProblem SmallProblem(const LqCase& c, int horizon) {
-  verify::RandomLqProblem p = c.Draw();
-  return {std::move(p.system), std::move(p.policy), horizon};
+verify::EpisodicLqProblem SmallProblem(int horizon) {
+  const verify::LqCase p = *GenDiscountableLq(3, 2);
+  return {p.system, p.policy, horizon};
 }
 
 verify::UnbiasedCheckOptions Options(std::uint64_t seed) {
@@ -36,7 +36,6 @@ verify::UnbiasedCheckOptions Options(std::uint64_t seed) {
 
 RC_GTEST_PROP(GEqualsF, OuterProductOfTheTrajectoryScore, ()) {
   // E[∇log p(τ) ∇log p(τ)ᵀ] with ∇log p(τ) = Σ_t ∇log π(u_t|x_t) (eq. 24) equals F_N.
-  const LqCase c = *GenLqCase(3, 2);
   const int horizon = *rc::gen::inRange(0, 8);
   const auto result = verify::CheckFisherUnbiased(
       [](const Episode& e, const GaussianLinearPolicy& policy) {
@@ -45,13 +44,12 @@ RC_GTEST_PROP(GEqualsF, OuterProductOfTheTrajectoryScore, ()) {
           score += policy.Score(e.states[t], e.actions[t]);
         return Eigen::MatrixXd(score * score.transpose());
       },
-      SmallProblem(c, horizon), Options(*rc::gen::arbitrary<std::uint64_t>()));
+      SmallProblem(horizon), Options(*rc::gen::arbitrary<std::uint64_t>()));
   RC_ASSERT(!result.rejected);
 }
 
 RC_GTEST_PROP(GEqualsF, NegativeHessianOfTheTrajectoryLogDensity, ()) {
   // −E[∇² log p(τ)] = −E[Σ_t ∇² log π(u_t|x_t)] (eq. 23–25) equals F_N.
-  const LqCase c = *GenLqCase(3, 2);
   const int horizon = *rc::gen::inRange(0, 8);
   const auto result = verify::CheckFisherUnbiased(
       [](const Episode& e, const GaussianLinearPolicy& policy) {
@@ -60,19 +58,17 @@ RC_GTEST_PROP(GEqualsF, NegativeHessianOfTheTrajectoryLogDensity, ()) {
           H -= policy.ScoreHessian(e.states[t], e.actions[t]);
         return H;
       },
-      SmallProblem(c, horizon), Options(*rc::gen::arbitrary<std::uint64_t>()));
+      SmallProblem(horizon), Options(*rc::gen::arbitrary<std::uint64_t>()));
   RC_ASSERT(!result.rejected);
 }
 
 RC_GTEST_PROP(GEqualsF, DiscountedWeightingGivesTheInfiniteHorizonFisher, ()) {
   // Eq. 26: (1−γ)·E[Σ_t γ^t ∇log π_t ∇log π_tᵀ] → F(θ) over the normalised d^π. With γ ≤ 0.6
   // and N = 40 the truncated tail γ^41 < 1e-9 is far below what the test can see.
-  LqCase c = *GenLqCase(3, 2);
-  c.options.gamma = std::min(c.options.gamma, 0.6);
-  verify::RandomLqProblem lq = c.Draw();
+  const verify::LqCase lq = *GenDiscountableLq(3, 2, {0.5, 0.2, 0.8, 0.9}, {0.6, 0.3});
   const Eigen::MatrixXd F = reference::DiscountedLqReference(lq.system, lq.policy).Fisher();
   const double gamma = lq.system.gamma();
-  const verify::EpisodicLqProblem problem{std::move(lq.system), std::move(lq.policy), 40};
+  const verify::EpisodicLqProblem problem{lq.system, lq.policy, 40};
   const auto result = verify::CheckFisherMean(
       [gamma](const Episode& e, const GaussianLinearPolicy& policy) {
         Eigen::MatrixXd G = Eigen::MatrixXd::Zero(policy.ParameterCount(), policy.ParameterCount());
@@ -92,10 +88,8 @@ RC_GTEST_PROP(GEqualsF, TimeAverageConvergesToTheStationaryFisher, ()) {
   // loop, the stationary moment X_∞ = A_K X_∞ A_Kᵀ + W from the Stein solver. The gap is
   // Σ_t (X_t − X_∞)/(N + 1) = O(1/N): quadrupling N must cut it by 4 (to 10 % for the
   // geometric transient).
-  LqCase c = *GenLqCase(4, 2);
-  c.options.discounted_radius =
-      std::min(c.options.discounted_radius, 0.8 * std::sqrt(c.options.gamma));
-  const verify::RandomLqProblem p = c.Draw();
+  // √γ·ρ ≤ 0.4 with γ ≥ 0.3 gives ρ ≤ 0.73.
+  const verify::LqCase p = *GenDiscountableLq(4, 2, {0.4, 0.2});
   const reference::ClosedLoop loop(p.system, p.policy);
   const Eigen::MatrixXd X = SolveStein(loop.A_K, loop.W).X;
   const Eigen::MatrixXd stationary = p.policy.StateMomentFisher(X, 1.0);
@@ -110,11 +104,8 @@ RC_GTEST_PROP(GEqualsF, TimeAverageConvergesToTheStationaryFisher, ()) {
 }
 
 RC_GTEST_PROP(PointFisher, IsTheActionIntegralInBothForms, ()) {
-  const LqCase c = *GenLqCase();
-  LqCase one_action = c;
-  one_action.options.action_dim = 1;
-  const verify::RandomLqProblem p = one_action.Draw();
-  RandomEngine engine = RandomStream(c.seed, 1);
+  const verify::LqCase p = *GenDiscountableLq(5, 1);
+  RandomEngine engine = RandomStream(p.seed, 1);
   const Eigen::VectorXd x = StandardNormalVector(p.policy.state_dim(), engine);
   const Eigen::MatrixXd closed = p.policy.PointFisher(x);
   const Eigen::MatrixXd outer = ExpectOverAction(p.policy, x, [&](const Eigen::VectorXd& u) {
@@ -130,10 +121,8 @@ RC_GTEST_PROP(PointFisher, IsTheActionIntegralInBothForms, ()) {
 
 RC_GTEST_PROP(Score, HasMeanZero, ()) {
   // ∫ π ∇log π du = ∫ ∇π du = 0 (section 2.2), relative to the score's scale √diag F(θ, x).
-  LqCase c = *GenLqCase();
-  c.options.action_dim = 1;
-  const verify::RandomLqProblem p = c.Draw();
-  RandomEngine engine = RandomStream(c.seed, 2);
+  const verify::LqCase p = *GenDiscountableLq(5, 1);
+  RandomEngine engine = RandomStream(p.seed, 2);
   const Eigen::VectorXd x = StandardNormalVector(p.policy.state_dim(), engine);
   const Eigen::MatrixXd mean = ExpectOverAction(
       p.policy, x, [&](const Eigen::VectorXd& u) { return Eigen::MatrixXd(p.policy.Score(x, u)); });

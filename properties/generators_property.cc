@@ -18,6 +18,7 @@
 #include "natgrad/io/system_file.h"
 #include "natgrad/math/stein_equation.h"
 #include "natgrad/verify/rapidcheck/generators.h"
+#include "natgrad/verify/rapidcheck/reaching_generators.h"
 #include "natgrad/verify/rapidcheck/verdict_property.h"
 #include "support/failure_of.h"
 
@@ -101,6 +102,25 @@ RC_GTEST_PROP(Generators, MdpCasesAreValidAsDocumented, ()) {
   }
   RC_ASSERT(read.policy.features() == c.policy.features());
   RC_ASSERT(read.policy.theta() == c.policy.theta());
+}
+
+RC_GTEST_PROP(Generators, ReachingCasesAreValidAsDocumented, ()) {
+  const ReachingCase c = *GenReachingCase();
+  const Eigen::Index n = c.task.primitive().weight_count();
+  RC_ASSERT(n >= 2 && n <= 5 && c.w.size() == n);
+  RC_ASSERT(c.w.cwiseAbs().maxCoeff() <= 20.0);
+  RC_ASSERT(c.task.goal() >= 1.0 && c.task.goal() <= 3.0);
+  const Problem problem = c.ToProblem();
+  RC_ASSERT(problem.targets().gradient.size() == n);
+  RC_ASSERT(problem.targets().gradient.norm() > 0.0);
+}
+
+TEST(VerdictProperty, AFailingReachingPropertyEndsOnTheBareSpringDamper) {
+  const Failure f = FailureOf([](const ReachingCase&) { RC_FAIL("always"); });
+  EXPECT_NE(f.counterexample.find("reaching task: n = 2, N = 20 (tau = 0.5 s), 0 -> 1, sigma = 3 "
+                                  "on the features' span, seed 0\nw = [0, 0]"),
+            std::string::npos)
+      << f.counterexample;
 }
 
 TEST(VerdictProperty, AFailingLqPropertyEndsOnTheSimplestLqCase) {

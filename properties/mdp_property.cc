@@ -7,7 +7,7 @@
 #include <rapidcheck/gtest.h>
 
 #include "natgrad/reference/finite_mdp_reference.h"
-#include "support/mdp_generators.h"
+#include "support/generators.h"
 
 namespace natgrad::properties {
 namespace {
@@ -17,7 +17,7 @@ constexpr double kIdentityTolerance = 1e-9;  // sparse LU and O(S·A·k²) sums 
 RC_GTEST_PROP(FiniteMdp, PointFisherIsTheNegativeExpectedHessian, ()) {
   // −∇² log π(a|s) = Cov_π(φ(s, ·)) for a Gibbs policy, whatever a: so E_π[−∇² log π] equals
   // Σ_a π ∇log π∇log πᵀ state by state.
-  const verify::RandomMdp r = *GenRandomMdp();
+  const verify::MdpCase r = *GenRandomMdp();
   const GibbsPolicy& pi = r.policy;
   for (Eigen::Index s = 0; s < r.mdp.state_count(); ++s) {
     const Eigen::VectorXd p = pi.Probabilities(s);
@@ -34,7 +34,7 @@ RC_GTEST_PROP(FiniteMdp, PointFisherIsTheNegativeExpectedHessian, ()) {
 }
 
 RC_GTEST_PROP(FiniteMdp, CompatibleWeightsProjectTheAdvantage, ()) {
-  const verify::RandomMdp r = *GenRandomMdp();
+  const verify::MdpCase r = *GenRandomMdp();
   const reference::FiniteMdpReference ref(r.mdp, r.policy);
   Eigen::VectorXd projection = Eigen::VectorXd::Zero(r.policy.ParameterCount());
   for (Eigen::Index s = 0; s < r.mdp.state_count(); ++s) {

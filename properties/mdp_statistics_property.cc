@@ -13,7 +13,7 @@
 #include "natgrad/rollout/mdp_sampler.h"
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/sample_size.h"
-#include "support/mdp_generators.h"
+#include "support/generators.h"
 
 namespace natgrad::properties {
 namespace {
@@ -23,7 +23,7 @@ const double kRate = verify::BonferroniRate(5e-6, 200);
 constexpr int kBatches = 100, kEpisodesPerBatch = 10;
 
 RC_GTEST_PROP(GEqualsF, TrajectoryScoreOuterProductOnRandomMdps, ()) {
-  const verify::RandomMdp r = *GenRandomMdp();
+  const verify::MdpCase r = *GenRandomMdp();
   const int horizon = *rc::gen::inRange(0, 15);
   const std::uint64_t seed = *rc::gen::arbitrary<std::uint64_t>();
   const MdpSampler sampler(r.mdp, r.policy);

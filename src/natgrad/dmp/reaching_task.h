@@ -53,6 +53,7 @@ class ReachingTask {
   double start() const { return start_; }
   double goal() const { return goal_; }
   double sigma() const { return sigma_; }
+  ForcingExploration exploration() const { return exploration_; }
 
   // C of a trajectory of this primitive. @throws std::invalid_argument for another length.
   double Cost(const DmpTrajectory& trajectory) const;
