@@ -44,6 +44,18 @@ double SmallestEigenvalue(const Eigen::MatrixXd& M) {
 // Round-off of the eigenvalue solve and of A = A_K − BK at entries of order 1.
 constexpr double kRoundOff = 1e-9;
 
+// A truncating case's horizon truncates the infinite horizon within ε‖∇J‖; a finite one lies in
+// [0, max_horizon].
+template <class Case, class Options>
+void RequireDocumentedHorizon(const Case& c, const Options& options, const Problem& problem) {
+  if (c.kind == HorizonKind::kDiscounted) {
+    RC_ASSERT(problem.targets().truncation_bias.norm() <=
+              options.truncation * problem.targets().gradient.norm());
+  } else {
+    RC_ASSERT(c.horizon >= 0 && c.horizon <= options.max_horizon);
+  }
+}
+
 RC_GTEST_PROP(Generators, LqCasesAreValidAsDocumented, ()) {
   const auto kind = *rc::gen::element(HorizonKind::kFinite, HorizonKind::kDiscounted);
   const LqCaseOptions options{.kind = kind, .max_state_dim = 4, .max_action_dim = 3};
@@ -61,14 +73,8 @@ RC_GTEST_PROP(Generators, LqCasesAreValidAsDocumented, ()) {
   RC_ASSERT(radius < kRoundOff || std::any_of(radii.begin(), radii.end(), [&](double r) {
               return std::abs(radius - r) < 1e-6;
             }));
-  const Problem problem = c.ToProblem();
-  if (kind == HorizonKind::kDiscounted) {
-    RC_ASSERT(c.system.gamma() < 1.0);
-    RC_ASSERT(problem.targets().truncation_bias.norm() <=
-              options.truncation * problem.targets().gradient.norm());
-  } else {
-    RC_ASSERT(c.horizon >= 0 && c.horizon <= options.max_horizon);
-  }
+  RC_ASSERT(kind == HorizonKind::kFinite || c.system.gamma() < 1.0);
+  RequireDocumentedHorizon(c, options, c.ToProblem());
   std::istringstream file(c.SystemFile());
   const SystemFile read = ParseSystemFile(file, "case.json");
   RC_ASSERT(read.system.A() == c.system.A());
@@ -91,10 +97,7 @@ RC_GTEST_PROP(Generators, MdpCasesAreValidAsDocumented, ()) {
   }
   const Problem problem = c.ToProblem();
   RC_ASSERT(problem.targets().gradient.norm() > 1e-9);
-  if (kind == HorizonKind::kDiscounted) {
-    RC_ASSERT(problem.targets().truncation_bias.norm() <=
-              options.truncation * problem.targets().gradient.norm());
-  }
+  RequireDocumentedHorizon(c, options, problem);
   std::istringstream file(c.ModelFile());
   const MdpFile read = ParseMdpFile(file, "case.json");
   for (Eigen::Index a = 0; a < A; ++a) {

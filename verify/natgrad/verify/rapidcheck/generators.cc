@@ -16,18 +16,10 @@
 namespace natgrad::verify {
 namespace {
 
-constexpr int kGridSteps = 8;  // the grid: k/4 for k ∈ [−8, 8]
+constexpr int kGridSteps = 8;  // the grid: k·step for k ∈ [−8, 8]
 constexpr int kMaxTruncatedHorizon = 1 << 14;
 // ‖∇J‖ at or below this: no bias can be measured relative to it (the grid's costs are O(1)).
 constexpr double kVanishingGradient = 1e-9;
-
-// A grid entry, picked as z ∈ [0, 2·kGridSteps] and decoded 0, ¼, −¼, ½, −½, …: shrinking z
-// towards 0 moves the entry towards 0 through smaller magnitudes.
-double PickGridEntry() {
-  const int z = *rc::gen::inRange(0, 2 * kGridSteps + 1);
-  const int k = (z + 1) / 2;
-  return (z % 2 == 1 ? k : -k) / 4.0;
-}
 
 Eigen::MatrixXd PickGridMatrix(Eigen::Index rows, Eigen::Index cols) {
   Eigen::MatrixXd M(rows, cols);
@@ -57,11 +49,6 @@ double LogitSpreadScale(const Eigen::VectorXd& logits, Eigen::Index actions, dou
   return spread > cap ? cap / spread : 1.0;
 }
 
-template <class T>
-T PickFirstShrinking(const std::vector<T>& values) {
-  return values[static_cast<std::size_t>(*rc::gen::inRange<std::size_t>(0, values.size()))];
-}
-
 void ValidateGammas(const std::vector<double>& gammas, bool may_be_one) {
   if (gammas.empty()) throw std::invalid_argument("gammas: must not be empty");
   for (std::size_t i = 0; i < gammas.size(); ++i) {
@@ -86,6 +73,12 @@ Case WithTruncatedHorizon(Case c, double truncation, double gamma) {
 }
 
 }  // namespace
+
+double PickGridEntry(double step) {
+  const int z = *rc::gen::inRange(0, 2 * kGridSteps + 1);
+  const int k = (z + 1) / 2;
+  return (z % 2 == 1 ? k : -k) * step;
+}
 
 void LqCaseOptions::Validate() const {
   RequireOptionAtLeast("max_state_dim", max_state_dim, 1);

@@ -73,6 +73,16 @@ struct MdpCaseOptions {
   void Validate() const;
 };
 
+// Picks for generators of one's own, inside rc::gen::exec or a property: a grid entry
+// k·step, k ∈ [−8, 8], drawn as z ∈ [0, 16] decoded 0, step, −step, 2·step, …, so that
+// shrinking moves it towards 0 through smaller magnitudes; and an element of a non-empty list,
+// shrinking towards its first.
+[[nodiscard]] double PickGridEntry(double step = 0.25);
+template <class T>
+[[nodiscard]] T PickFirstShrinking(const std::vector<T>& values) {
+  return values[*rc::gen::inRange<std::size_t>(0, values.size())];
+}
+
 // @throws std::invalid_argument as the options' Validate, when called.
 [[nodiscard]] rc::Gen<LqCase> GenLqCase(const LqCaseOptions& options = {});
 [[nodiscard]] rc::Gen<MdpCase> GenMdpCase(const MdpCaseOptions& options = {});

@@ -18,6 +18,7 @@
 #include <rapidcheck.h>
 
 #include "natgrad/dmp/reaching_task.h"
+#include "natgrad/verify/rapidcheck/generators.h"
 #include "natgrad/verify/reaching_problem.h"
 
 namespace natgrad::verify {
@@ -53,15 +54,12 @@ struct ReachingCaseOptions {
     const ReachingCaseOptions& options = {}) {
   return rc::gen::exec([options] {
     const int n = *rc::gen::inRange(2, options.max_basis + 1);
-    const int steps = options.steps[*rc::gen::inRange<std::size_t>(0, options.steps.size())];
-    const double sigma = options.sigmas[*rc::gen::inRange<std::size_t>(0, options.sigmas.size())];
+    const int steps = PickFirstShrinking(options.steps);
+    const double sigma = PickFirstShrinking(options.sigmas);
     const bool span = *rc::gen::inRange(0, 2) == 0;
     const double goal = 1.0 + *rc::gen::inRange(0, 9) / 4.0;
     Eigen::VectorXd w(n);
-    for (int i = 0; i < n; ++i) {
-      const int z = *rc::gen::inRange(0, 17);  // 0, 2.5, −2.5, 5, … as generators.h's grid
-      w(i) = 2.5 * (z % 2 == 1 ? (z + 1) / 2 : -(z / 2));
-    }
+    for (int i = 0; i < n; ++i) w(i) = PickGridEntry(2.5);
     const DmpConstants constants;
     const double tau = 0.5;
     ReachingTask task(MovementPrimitive(constants, GaussianBasis::EvenlyTimed(n, constants.alpha_x),
