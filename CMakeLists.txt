@@ -18,6 +18,7 @@ option(NATGRAD_BUILD_BENCHMARKS "Build natgrad's Google Benchmarks" ${NATGRAD_TO
 option(NATGRAD_BUILD_APPLICATIONS
        "Build the natgrad program and its convergence report (they need the dmp and arm components)"
        ON)
+option(NATGRAD_BUILD_PYTHON "Build the Python module natgrad (it needs pybind11 and NumPy)" ON)
 include(natgradDependencies)
 
 # Compiler warnings for natgrad's own targets only.
@@ -45,8 +46,14 @@ if(NATGRAD_BUILD_TESTS)
   include(GoogleTest)
 endif()
 add_subdirectory(verify)  # the public harness; its tests when NATGRAD_BUILD_TESTS
+if(NATGRAD_BUILD_PYTHON AND pybind11_FOUND)
+  add_subdirectory(src/python)  # the Python module: after verify, whose reaching part it binds
+endif()
 if(NATGRAD_BUILD_TESTS)
   add_subdirectory(properties)
+  if(TARGET natgrad_python AND TARGET natgrad)
+    add_subdirectory(verify/python)
+  endif()
 endif()
 if(NATGRAD_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,5 +1,6 @@
 find_package(benchmark REQUIRED)
-foreach(program reference_benchmark sampling_benchmark mdp_benchmark io_benchmark)
+foreach(program reference_benchmark sampling_benchmark mdp_benchmark io_benchmark
+                verdict_benchmark)
   add_executable(${program} ${program}.cc)
   target_link_libraries(${program} PRIVATE natgrad::verify benchmark::benchmark_main natgrad_warnings)
 endforeach()

@@ -28,6 +28,15 @@ find_package(rapidcheck ${NATGRAD_COMPONENT_DEPENDENCY})  # natgrad::verify_rapi
 if(Ceres_FOUND)
   include(natgradCeresBlas)
 endif()
+# The Python module (src/python/): pybind11 and NumPy for the interpreter Python3_EXECUTABLE
+# (scripts/setup.sh names Debian's, which sees the Debian packages python3-numpy, -pytest, …).
+if(NATGRAD_BUILD_PYTHON)
+  find_package(Python3 3.9 ${NATGRAD_COMPONENT_DEPENDENCY}
+               COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_FOUND)
+    find_package(pybind11 2.10 CONFIG ${NATGRAD_COMPONENT_DEPENDENCY})
+  endif()
+endif()
 if(NATGRAD_BUILD_APPLICATIONS)
   find_package(pugixml 1.11 REQUIRED)     # CTest JUnit files for the report
 endif()

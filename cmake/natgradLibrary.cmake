@@ -7,7 +7,9 @@ function(natgrad_library layer)
   cmake_parse_arguments(ARG "" "ROOT" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(natgrad_${layer} ${ARG_SOURCES})
   add_library(natgrad::${layer} ALIAS natgrad_${layer})
-  set_target_properties(natgrad_${layer} PROPERTIES EXPORT_NAME ${layer})
+  # Position-independent: the static layers link into shared objects too (the Python module).
+  set_target_properties(natgrad_${layer} PROPERTIES EXPORT_NAME ${layer}
+                        POSITION_INDEPENDENT_CODE ON)
   target_compile_features(natgrad_${layer} PUBLIC cxx_std_20)
   target_include_directories(natgrad_${layer} PUBLIC
     "$<BUILD_INTERFACE:${ARG_ROOT}>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")

@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
-# Installs the Debian packages natgrad needs (scripts/install_packages.sh), then configures and
-# builds natgrad in build/.
+# Installs the Debian packages natgrad needs (scripts/install_packages.sh), configures and builds
+# natgrad in build/, and installs its Python package for Debian's python3 (`import natgrad`).
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 "$repo/scripts/install_packages.sh"
 
-cmake -S "$repo" -B "$repo/build" -DCMAKE_BUILD_TYPE=Release >&2
+# The Python module is built for Debian's interpreter, which sees the Debian packages above
+# (NumPy, pytest, Hypothesis, PyTorch) whatever other python3 comes first on PATH.
+cmake -S "$repo" -B "$repo/build" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 >&2
 # Build progress goes to stderr so that stdout carries only the commands' results.
 cmake --build "$repo/build" --parallel "$(nproc)" >&2
+# `import natgrad` for /usr/bin/python3: the package goes to its site-packages under /usr/local.
+sudo_cmd=()
+[[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
+"${sudo_cmd[@]}" cmake --install "$repo/build" --component python >&2

@@ -1,0 +1,32 @@
+// A batch of the harness's episodes (natgrad::verify::EpisodeBatch) as NumPy arrays, built once
+// per batch: what a Python estimator receives.
+#ifndef NATGRAD_PYTHON_BATCH_ARRAYS_H_
+#define NATGRAD_PYTHON_BATCH_ARRAYS_H_
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include "natgrad/verify/problem.h"
+
+namespace natgrad::python {
+
+// M episodes of N + 1 steps, d parameters. LQ: states (x_0 … x_N) [M, N+1, n], final_states
+// x_{N+1} [M, n], actions [M, N+1, m], float64; finite MDPs: the same as int64 indices [M, N+1]
+// and [M]; the reaching task: None (its policy acts open loop). Every family: costs c_t [M, N+1]
+// (None for the reaching task), scores ∇log π(u_t|x_t) [M, N+1, d], discounted_costs γ^t c_t
+// [M, N+1], start_features φ(x_0) [M, f] (None if the family has none), gamma, and the LQ
+// families' policy (None otherwise).
+struct BatchArrays {
+  pybind11::object states, final_states, actions, costs;
+  pybind11::array_t<double> scores, discounted_costs;
+  pybind11::object start_features;
+  double gamma = 1.0;
+  pybind11::object policy;
+};
+
+// Needs the GIL. @throws std::invalid_argument if the episodes differ in length or shape.
+[[nodiscard]] BatchArrays ToArrays(const verify::EpisodeBatch& batch);
+
+}  // namespace natgrad::python
+
+#endif  // NATGRAD_PYTHON_BATCH_ARRAYS_H_

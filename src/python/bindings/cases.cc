@@ -1,0 +1,81 @@
+// The harness's problems held as data (natgrad/verify/problem_case.h): what a property test
+// prints about the case it shrank to, the documented file and the natgrad call that computes
+// its references. natgrad.strategies draws them with Hypothesis.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include "bindings.h"
+#include "natgrad/verify/problem_case.h"
+
+namespace py = pybind11;
+
+namespace natgrad::python {
+namespace {
+
+template <class Case>
+std::string Printed(const Case& c) {
+  std::ostringstream out;
+  out << c;
+  return out.str();
+}
+
+}  // namespace
+
+void BindCases(py::module_& m) {
+  using verify::HorizonKind;
+  using verify::LqCase;
+  using verify::MdpCase;
+  py::enum_<HorizonKind>(m, "HorizonKind")
+      .value("FINITE", HorizonKind::kFinite, "targets of J_N = E[sum_{t=0}^N gamma^t c_t]")
+      .value("DISCOUNTED", HorizonKind::kDiscounted,
+             "the same episodes judged against the infinite horizon J");
+
+  py::class_<LqCase>(m, "LqCase",
+                     "An LQ problem as data: system, policy, horizon N, kind and Monte Carlo "
+                     "seed.\nstr() gives the family and sizes, the reference command and the "
+                     "system file after a line 'case.json:'.")
+      .def(py::init([](LinearQuadraticSystem system, GaussianLinearPolicy policy, int horizon,
+                       HorizonKind kind, std::uint64_t seed) {
+             return LqCase{std::move(system), std::move(policy), horizon, kind, seed};
+           }),
+           py::arg("system"), py::arg("policy"), py::arg("horizon"),
+           py::arg("kind") = HorizonKind::kFinite, py::arg("seed") = 1)
+      .def_readonly("system", &LqCase::system)
+      .def_readonly("policy", &LqCase::policy)
+      .def_readonly("horizon", &LqCase::horizon)
+      .def_readonly("kind", &LqCase::kind)
+      .def_readonly("seed", &LqCase::seed)
+      .def("problem", &LqCase::ToProblem)
+      .def("cost", &LqCase::Cost, py::arg("theta"),
+           "The exact cost the targets differentiate: J_N, or J for DISCOUNTED.")
+      .def("file_text", &LqCase::SystemFile)
+      .def("reference_command", &LqCase::ReferenceCommand, py::arg("path"))
+      .def("__str__", &Printed<LqCase>)
+      .def("__repr__", &Printed<LqCase>);
+
+  py::class_<MdpCase>(m, "MdpCase", "A finite-MDP problem as data, printed as LqCase is.")
+      .def(py::init([](FiniteMdp mdp, GibbsPolicy policy, int horizon, HorizonKind kind,
+                       std::uint64_t seed) {
+             return MdpCase{std::move(mdp), std::move(policy), horizon, kind, seed};
+           }),
+           py::arg("mdp"), py::arg("policy"), py::arg("horizon"),
+           py::arg("kind") = HorizonKind::kFinite, py::arg("seed") = 1)
+      .def_readonly("mdp", &MdpCase::mdp)
+      .def_readonly("policy", &MdpCase::policy)
+      .def_readonly("horizon", &MdpCase::horizon)
+      .def_readonly("kind", &MdpCase::kind)
+      .def_readonly("seed", &MdpCase::seed)
+      .def("problem", &MdpCase::ToProblem)
+      .def("cost", &MdpCase::Cost, py::arg("theta"))
+      .def("file_text", &MdpCase::ModelFile)
+      .def("reference_command", &MdpCase::ReferenceCommand, py::arg("path"))
+      .def("__str__", &Printed<MdpCase>)
+      .def("__repr__", &Printed<MdpCase>);
+}
+
+}  // namespace natgrad::python

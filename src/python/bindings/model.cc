@@ -1,0 +1,219 @@
+// The model layer in Python: LQ systems and the Gaussian linear policy (eq. 19), finite MDPs and
+// the Gibbs policy, and their JSON files (docs/system-file.md, docs/mdp-file.md).
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bindings.h"
+#include "natgrad/io/mdp_file.h"
+#include "natgrad/io/system_file.h"
+#include "natgrad/model/cart_pole.h"
+#include "natgrad/model/finite_mdp.h"
+#include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/model/linear_quadratic_system.h"
+
+namespace py = pybind11;
+
+namespace natgrad::python {
+namespace {
+
+using Matrix = Eigen::MatrixXd;
+using Vector = Eigen::VectorXd;
+using DenseTransitions = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// P[a, s, s'] = P(s'|s, a) as FiniteMdp's sparse rows (the exact zeros dropped).
+std::vector<FiniteMdp::Transitions> SparseTransitions(const DenseTransitions& P) {
+  if (P.ndim() != 3 || P.shape(1) != P.shape(2)) {
+    throw std::invalid_argument(
+        "transitions: must be an array of shape (A, S, S) with P[a, s, s'] = P(s'|s, a), got " +
+        std::to_string(P.ndim()) + " dimensions");
+  }
+  const auto p = P.unchecked<3>();
+  std::vector<FiniteMdp::Transitions> transitions;
+  for (py::ssize_t a = 0; a < P.shape(0); ++a) {
+    std::vector<Eigen::Triplet<double>> entries;
+    for (py::ssize_t s = 0; s < P.shape(1); ++s) {
+      for (py::ssize_t next = 0; next < P.shape(2); ++next) {
+        if (p(a, s, next) != 0.0) entries.emplace_back(s, next, p(a, s, next));
+      }
+    }
+    FiniteMdp::Transitions matrix(P.shape(1), P.shape(2));
+    matrix.setFromTriplets(entries.begin(), entries.end());
+    transitions.push_back(std::move(matrix));
+  }
+  return transitions;
+}
+
+// The C++ accessors take indices and vectors unchecked: Python gets a ValueError instead.
+void RequireIndex(const char* name, Eigen::Index value, Eigen::Index count) {
+  if (value < 0 || value >= count) {
+    throw std::invalid_argument(std::string(name) + ": must lie in [0, " +
+                                std::to_string(count - 1) + "], got " + std::to_string(value));
+  }
+}
+
+void RequireLength(const char* name, const Vector& v, Eigen::Index length) {
+  if (v.size() != length) {
+    throw std::invalid_argument(std::string(name) + " must have length " + std::to_string(length) +
+                                ", got " + std::to_string(v.size()));
+  }
+}
+
+double SystemCost(const LinearQuadraticSystem& system, const Vector& x, const Vector& u) {
+  RequireLength("x", x, system.state_dim());
+  RequireLength("u", u, system.action_dim());
+  return system.Cost(x, u);
+}
+
+Matrix DenseTransition(const FiniteMdp& mdp, Eigen::Index action) {
+  RequireIndex("action", action, mdp.action_count());
+  return Matrix(mdp.P(action));
+}
+
+Vector GibbsProbabilities(const GibbsPolicy& policy, Eigen::Index state) {
+  RequireIndex("state", state, policy.state_count());
+  return policy.Probabilities(state);
+}
+
+Vector GibbsScore(const GibbsPolicy& policy, Eigen::Index state, Eigen::Index action) {
+  RequireIndex("state", state, policy.state_count());
+  RequireIndex("action", action, policy.action_count());
+  return policy.Score(state, action);
+}
+
+std::string SystemFileText(const LinearQuadraticSystem& system, double sigma_min) {
+  std::ostringstream out;
+  WriteSystemFile(out, system, sigma_min);
+  return out.str();
+}
+
+std::string MdpFileText(const FiniteMdp& mdp, const GibbsPolicy& policy) {
+  std::ostringstream out;
+  WriteMdpFile(out, mdp, policy);
+  return out.str();
+}
+
+void BindLq(py::module_& m) {
+  py::class_<LinearQuadraticSystem>(
+      m, "LqSystem",
+      "x_{t+1} = A x_t + B u_t + w_t, w_t ~ N(0, SigmaT), x_0 ~ N(mu0, Sigma0),\n"
+      "cost c(x, u) = x'Qx + u'Ru, discount gamma in (0, 1]. Immutable.")
+      .def(py::init<Matrix, Matrix, Matrix, Matrix, Matrix, Matrix, Vector, double>(), py::arg("A"),
+           py::arg("B"), py::arg("Q"), py::arg("R"), py::arg("Sigma0"), py::arg("SigmaT"),
+           py::arg("mu0"), py::arg("gamma"),
+           "Raises ValueError naming the field and the rule (sizes, finite entries, Q, Sigma0 and "
+           "SigmaT positive semi-definite, R positive definite, gamma in (0, 1]).")
+      .def_property_readonly("A", &LinearQuadraticSystem::A)
+      .def_property_readonly("B", &LinearQuadraticSystem::B)
+      .def_property_readonly("Q", &LinearQuadraticSystem::Q)
+      .def_property_readonly("R", &LinearQuadraticSystem::R)
+      .def_property_readonly("Sigma0", &LinearQuadraticSystem::Sigma0)
+      .def_property_readonly("SigmaT", &LinearQuadraticSystem::SigmaT)
+      .def_property_readonly("mu0", &LinearQuadraticSystem::mu0)
+      .def_property_readonly("gamma", &LinearQuadraticSystem::gamma)
+      .def_property_readonly("state_dim", &LinearQuadraticSystem::state_dim)
+      .def_property_readonly("action_dim", &LinearQuadraticSystem::action_dim)
+      .def("cost", &SystemCost, py::arg("x"), py::arg("u"), "x'Qx + u'Ru.")
+      .def("with_gamma", &LinearQuadraticSystem::WithGamma, py::arg("gamma"))
+      .def("with_transition_noise", &LinearQuadraticSystem::WithTransitionNoise, py::arg("SigmaT"));
+
+  m.def("cart_pole", &CartPole, py::arg("gamma") = kCartPoleDefaultGamma,
+        "The paper's cart-pole (section 4.1) linearised at 60 Hz: state (x, x', alpha, alpha').");
+  m.attr("PAPER_SIGMA_MIN") = kPaperSigmaMin;
+
+  py::class_<GaussianLinearPolicy>(
+      m, "GaussianLinearPolicy",
+      "u ~ N(Kx, diag(sigma^2)), sigma = sigma_min + 1/(1 + exp(eta)); theta = [vec K "
+      "(row-major); eta].")
+      .def(py::init<Matrix, Vector, double>(), py::arg("K"), py::arg("eta"), py::arg("sigma_min"))
+      .def_static("from_theta", &GaussianLinearPolicy::FromTheta, py::arg("theta"),
+                  py::arg("state_dim"), py::arg("action_dim"), py::arg("sigma_min"))
+      .def_property_readonly("theta", &GaussianLinearPolicy::Theta)
+      .def_property_readonly("K", &GaussianLinearPolicy::K)
+      .def_property_readonly("eta", &GaussianLinearPolicy::eta)
+      .def_property_readonly("sigma", &GaussianLinearPolicy::Sigma)
+      .def_property_readonly("sigma_min", &GaussianLinearPolicy::sigma_min)
+      .def_property_readonly("parameter_count", &GaussianLinearPolicy::ParameterCount)
+      .def_property_readonly("state_dim", &GaussianLinearPolicy::state_dim)
+      .def_property_readonly("action_dim", &GaussianLinearPolicy::action_dim)
+      .def("mean", &GaussianLinearPolicy::Mean, py::arg("x"), "Kx.")
+      .def("log_density", &GaussianLinearPolicy::LogDensity, py::arg("x"), py::arg("u"),
+           "log pi(u|x), with the -(m/2) log 2 pi constant.")
+      .def("score", &GaussianLinearPolicy::Score, py::arg("x"), py::arg("u"),
+           "grad_theta log pi(u|x): e_i x_j / sigma_i^2 for K_ij, (e_i^2/sigma_i^3 - "
+           "1/sigma_i) sigma_i' for eta_i, e = u - Kx.")
+      .def("point_fisher", &GaussianLinearPolicy::PointFisher, py::arg("x"),
+           "F(theta, x) of eq. 19: blocks xx'/sigma_i^2 and 2 (sigma_i'/sigma_i)^2.");
+  m.def("cart_pole_centre_policy", &CartPoleCentrePolicy,
+        "The paper's cart-pole policy theta = (10, 15, -90, -25, 0), sigma_min = 0.1.");
+
+  m.def(
+      "read_system_file",
+      [](const std::string& path) {
+        SystemFile file = ReadSystemFile(path);
+        return std::make_pair(file.system, file.sigma_min);
+      },
+      py::arg("path"), "(system, sigma_min) of an LQ system file (docs/system-file.md).");
+  m.def("system_file_text", &SystemFileText, py::arg("system"), py::arg("sigma_min"),
+        "The system file that read_system_file takes back bit for bit.");
+}
+
+void BindMdp(py::module_& m) {
+  py::class_<FiniteMdp>(m, "FiniteMdp",
+                        "States s < S, actions a < A, P(s'|s, a), costs c(s, a), start "
+                        "distribution p(s_0), discount gamma in (0, 1). Immutable.")
+      .def(py::init(
+               [](const DenseTransitions& transitions, Matrix costs, Vector start, double gamma) {
+                 return FiniteMdp(SparseTransitions(transitions), std::move(costs),
+                                  std::move(start), gamma);
+               }),
+           py::arg("transitions"), py::arg("costs"), py::arg("start"), py::arg("gamma"),
+           "transitions[a, s, s'] = P(s'|s, a) (stored sparse), costs of shape (S, A).\n"
+           "Raises ValueError naming the field and the rule (rows summing to 1, sizes, gamma).")
+      .def_property_readonly("state_count", &FiniteMdp::state_count)
+      .def_property_readonly("action_count", &FiniteMdp::action_count)
+      .def_property_readonly("costs", &FiniteMdp::costs)
+      .def_property_readonly("start", &FiniteMdp::start)
+      .def_property_readonly("gamma", &FiniteMdp::gamma)
+      .def("transition", &DenseTransition, py::arg("action"), "P(.|., a) as a dense S x S array.");
+
+  py::class_<GibbsPolicy>(m, "GibbsPolicy",
+                          "pi(a|s) proportional to exp(theta' phi(s, a)); row s*A + a of features "
+                          "is phi(s, a). Score: phi(s, a) - sum_b pi(b|s) phi(s, b).")
+      .def(py::init<Eigen::Index, Eigen::Index, Matrix, Vector>(), py::arg("states"),
+           py::arg("actions"), py::arg("features"), py::arg("theta"))
+      .def_property_readonly("theta", &GibbsPolicy::theta)
+      .def_property_readonly("features", &GibbsPolicy::features)
+      .def_property_readonly("parameter_count", &GibbsPolicy::ParameterCount)
+      .def_property_readonly("state_count", &GibbsPolicy::state_count)
+      .def_property_readonly("action_count", &GibbsPolicy::action_count)
+      .def("with_theta", &GibbsPolicy::WithTheta, py::arg("theta"))
+      .def("probabilities", &GibbsProbabilities, py::arg("state"))
+      .def("score", &GibbsScore, py::arg("state"), py::arg("action"));
+
+  m.def(
+      "read_mdp_file",
+      [](const std::string& path) {
+        MdpFile file = ReadMdpFile(path);
+        return std::make_pair(file.mdp, file.policy);
+      },
+      py::arg("path"), "(mdp, policy) of a finite-MDP file (docs/mdp-file.md).");
+  m.def("mdp_file_text", &MdpFileText, py::arg("mdp"), py::arg("policy"),
+        "The MDP file that read_mdp_file takes back bit for bit.");
+}
+
+}  // namespace
+
+void BindModel(py::module_& m) {
+  BindLq(m);
+  BindMdp(m);
+}
+
+}  // namespace natgrad::python

@@ -1,0 +1,92 @@
+// The harness's problems in Python (natgrad/verify/problem.h): a sampler of seeded batches and
+// the exact targets. A batch drawn here at (seed, stream) holds the episodes the C++ Problem
+// draws there, bit for bit: both run the same sampler.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <utility>
+
+#include "batch_arrays.h"
+#include "bindings.h"
+#include "natgrad/verify/problem.h"
+
+namespace py = pybind11;
+
+namespace natgrad::python {
+
+void BindProblems(py::module_& m) {
+  py::class_<BatchArrays>(
+      m, "Batch",
+      "M episodes of N + 1 steps, d parameters, as arrays. LQ: states x_0..x_N [M, N+1, n], "
+      "final_states x_{N+1} [M, n],\nactions [M, N+1, m] (float64); finite MDPs: int64 indices "
+      "[M, N+1] and [M]; the reaching task: None.\ncosts c_t [M, N+1] (undiscounted; None for "
+      "the reaching task), scores grad log pi(u_t|x_t) [M, N+1, d],\ndiscounted_costs gamma^t "
+      "c_t [M, N+1], start_features phi(x_0) [M, f] or None, gamma, and the LQ policy or None.")
+      .def_readonly("states", &BatchArrays::states)
+      .def_readonly("final_states", &BatchArrays::final_states)
+      .def_readonly("actions", &BatchArrays::actions)
+      .def_readonly("costs", &BatchArrays::costs)
+      .def_readonly("scores", &BatchArrays::scores)
+      .def_readonly("discounted_costs", &BatchArrays::discounted_costs)
+      .def_readonly("start_features", &BatchArrays::start_features)
+      .def_readonly("gamma", &BatchArrays::gamma)
+      .def_readonly("policy", &BatchArrays::policy)
+      .def_property_readonly("episodes",
+                             [](const BatchArrays& b) { return b.discounted_costs.shape(0); })
+      .def("__repr__", [](const BatchArrays& b) {
+        return "<natgrad.Batch: " + std::to_string(b.scores.shape(0)) + " episodes of " +
+               std::to_string(b.scores.shape(1)) + " steps, " + std::to_string(b.scores.shape(2)) +
+               " parameters>";
+      });
+
+  py::class_<verify::ProblemTargets>(m, "ProblemTargets")
+      .def_readonly("gradient", &verify::ProblemTargets::gradient,
+                    "grad J_N, or grad J for the infinite-horizon families.")
+      .def_readonly("fisher", &verify::ProblemTargets::fisher, "F_N, or F (eq. 18).")
+      .def_readonly("natural_gradient", &verify::ProblemTargets::natural_gradient)
+      .def_readonly("episodic_nac_limit", &verify::ProblemTargets::episodic_nac_limit,
+                    "Table 2's w as episodes -> infinity, on these episodes.")
+      .def_readonly("truncation_bias", &verify::ProblemTargets::truncation_bias,
+                    "E[unbiased grad J_N estimator] - gradient: zero, or grad J_N - grad J when "
+                    "episodes truncate an infinite horizon.");
+
+  py::class_<verify::Problem>(
+      m, "Problem",
+      "A sampler of seeded batches coupled with the exact targets an estimator is judged "
+      "against.\nEpisode e of a batch drawn at (seed, stream) uses the C++ stream (seed, stream "
+      "+ e).")
+      .def_static("finite_horizon_lq", &verify::Problem::FiniteHorizonLq, py::arg("system"),
+                  py::arg("policy"), py::arg("horizon"),
+                  "Episodes of costs c_0..c_N; targets grad J_N, F_N, F_N^-1 grad J_N.")
+      .def_static("discounted_lq", &verify::Problem::DiscountedLq, py::arg("system"),
+                  py::arg("policy"), py::arg("horizon"),
+                  "The same episodes against the infinite horizon: grad J, F (eq. 18), F^-1 "
+                  "grad J.")
+      .def_static("episodic_mdp", &verify::Problem::EpisodicMdp, py::arg("mdp"), py::arg("policy"),
+                  py::arg("horizon"))
+      .def_static("discounted_mdp", &verify::Problem::DiscountedMdp, py::arg("mdp"),
+                  py::arg("policy"), py::arg("horizon"))
+      .def_property_readonly("description", &verify::Problem::description)
+      .def_property_readonly("labels", &verify::Problem::labels,
+                             "theta's entries by name ('K[0][1]', 'eta[0]', 'theta[2]', 'w[3]').")
+      .def_property_readonly("targets", &verify::Problem::targets)
+      .def(
+          "sample",
+          [](const verify::Problem& problem, int episodes, std::uint64_t seed,
+             std::uint64_t stream) {
+            verify::EpisodeBatch batch;
+            {
+              py::gil_scoped_release release;
+              batch = problem.Sample({seed, stream}, episodes);
+            }
+            return ToArrays(batch);
+          },
+          py::arg("episodes"), py::arg("seed") = 1, py::arg("stream") = 0,
+          "The batch of `episodes` episodes drawn from streams (seed, stream), (seed, stream + "
+          "1), ...")
+      .def("__repr__",
+           [](const verify::Problem& p) { return "<natgrad.Problem: " + p.description() + ">"; });
+}
+
+}  // namespace natgrad::python

@@ -1,0 +1,9 @@
+"""natgrad: exact references and verdicts with power for policy-gradient estimators.
+
+After Peters, Vijayakumar & Schaal, *Reinforcement Learning for Humanoid Robotics*. The closed
+forms (LQ systems finite and infinite horizon, finite MDPs, the movement-primitive reaching task),
+samplers of seeded batches that see the same episodes as natgrad's C++ streams, and the harness:
+``verify_unbiased(estimator, problem, options)`` and its siblings call ``estimator(batch)`` once
+per batch and return pass, fail or inconclusive with the power to see a bias of delta.
+"""
+from ._natgrad import *  # noqa: F401,F403

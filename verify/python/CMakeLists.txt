@@ -1,0 +1,12 @@
+# The Python module's tests (pytest, Hypothesis), run on the build tree's package: one ctest
+# test, label fast. NATGRAD_CLI names the natgrad program the references are compared with.
+add_test(NAME python COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                             "${CMAKE_CURRENT_SOURCE_DIR}")
+set_tests_properties(python PROPERTIES LABELS fast ENVIRONMENT
+  "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NATGRAD_CLI=$<TARGET_FILE:natgrad>;PYTHONDONTWRITEBYTECODE=1")
+
+# The component `python` installed under a fresh prefix and imported from there.
+add_test(NAME python_install
+         COMMAND "${PROJECT_SOURCE_DIR}/verify/tests/python_install_test.sh" "${PROJECT_BINARY_DIR}"
+                 "${Python3_EXECUTABLE}")
+set_tests_properties(python_install PROPERTIES LABELS fast)

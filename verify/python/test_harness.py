@@ -1,0 +1,91 @@
+"""The harness on Python estimators: the worked examples' verdicts (a correct estimator passes,
+its planted bug fails), eNAC in NumPy consistent with its exact limit and a planted bug
+inconsistent, a Fisher estimate, replay from the seed, and how a wrong estimator is refused."""
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+import natgrad
+from conftest import PYTHON_EXAMPLES
+from reinforce_numpy import double_integrator, policy, reinforce
+
+
+@pytest.fixture(scope="module")
+def problem():
+    return natgrad.Problem.finite_horizon_lq(double_integrator(), policy(), 5)
+
+
+@pytest.mark.parametrize("example", ["reinforce_numpy.py", "gpomdp_torch.py"])
+def test_worked_example_passes_and_its_planted_bug_fails(example):
+    run = subprocess.run([sys.executable, str(PYTHON_EXAMPLES / example)], capture_output=True,
+                         text=True)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert run.stdout.startswith("verdict: pass") and "\n\nverdict: fail" in run.stdout
+
+
+def enac(batch, discounted_score=True):
+    """Table 2's episodic NAC: regress the return on [psi, 1], psi = sum_t gamma^t grad log pi_t."""
+    steps = batch.scores.shape[1]
+    weights = batch.gamma ** np.arange(steps) if discounted_score else np.ones(steps)
+    psi = np.einsum("t,etk->ek", weights, batch.scores)
+    design = np.hstack([psi, np.ones((len(psi), 1))])
+    w_and_J, *_ = np.linalg.lstsq(design, batch.discounted_costs.sum(axis=1), rcond=None)
+    return w_and_J[:-1]
+
+
+def test_enac_is_consistent_and_an_undiscounted_score_is_not(problem):
+    options = natgrad.VerdictOptions(relative_tolerance=0.1, batch_sizes=[20, 40], seed=3)
+    limit = problem.targets.episodic_nac_limit
+    good = natgrad.verify_consistent(enac, problem, limit, options)
+    assert good.verdict == natgrad.Verdict.PASS, str(good)
+    broken = natgrad.verify_consistent(lambda b: enac(b, discounted_score=False), problem, limit,
+                                       options)
+    assert broken.verdict == natgrad.Verdict.FAIL, str(broken)
+
+
+def test_fisher_of_the_trajectory(problem):
+    """E[(sum_t grad log pi_t)(sum_t grad log pi_t)'] = F_N (section 3.1: G = F)."""
+    def outer(batch):
+        psi = batch.scores.sum(axis=1)
+        return psi.T @ psi / len(psi)
+    report = natgrad.verify_fisher(outer, problem, natgrad.VerdictOptions(relative_tolerance=0.1,
+                                                                           seed=4))
+    assert report.verdict == natgrad.Verdict.PASS, str(report)
+
+
+def test_report_fields_and_replay(problem):
+    options = natgrad.VerdictOptions(relative_tolerance=0.2, max_episodes=200_000, seed=9)
+    first = natgrad.verify_unbiased(reinforce, problem, options)
+    again = natgrad.verify_unbiased(reinforce, problem, options)
+    assert str(first) == str(again)  # one seed, the same run bit for bit
+    assert str(first).startswith(f"verdict: {first.verdict}")
+    assert first.labels == ["K[0][0]", "K[0][1]", "eta[0]"] == problem.labels
+    assert np.array_equal(first.target, problem.targets.gradient)
+    assert [s.episodes_per_batch for s in first.sizes] == [2, 20]
+    assert first.seed == 9 and first.episodes <= 200_000
+    assert first.passed == (first.verdict == natgrad.Verdict.PASS)
+
+
+def test_a_wrong_estimator_is_refused_by_name(problem):
+    options = natgrad.VerdictOptions(max_episodes=10_000)
+    with pytest.raises(ValueError, match=r"must return a 1-d array, got an array of shape \(3, 1\)"):
+        natgrad.verify_unbiased(lambda b: np.zeros((3, 1)), problem, options)
+    with pytest.raises(ValueError, match="must have 3 entries|size|entries"):
+        natgrad.verify_unbiased(lambda b: np.zeros(4), problem, options)
+    with pytest.raises(ValueError, match="NumPy cannot convert.*detach"):
+        natgrad.verify_unbiased(lambda b: torch.zeros(3, requires_grad=True), problem, options)
+    with pytest.raises(ValueError, match="relative_tolerance"):
+        natgrad.verify_unbiased(reinforce, problem, natgrad.VerdictOptions(relative_tolerance=-1))
+
+
+def test_the_estimators_own_exception_comes_through(problem):
+    class Planted(Exception):
+        pass
+
+    def raises(batch):
+        raise Planted("from the estimator")
+    with pytest.raises(Planted, match="from the estimator"):
+        natgrad.verify_unbiased(raises, problem)
