@@ -1,9 +1,13 @@
 # The Python module's tests (pytest, Hypothesis), run on the build tree's package: one ctest
-# test, label fast. NATGRAD_CLI names the natgrad program the references are compared with.
+# test, label fast. NATGRAD_CLI names the natgrad program the references are compared with,
+# NATGRAD_CUSTOM_ESTIMATOR the C++ custom-estimator example, whose reports the NumPy example
+# must print too (the same episodes, the same verdicts).
+add_executable(custom_estimator_example "${PROJECT_SOURCE_DIR}/docs/examples/custom_estimator/main.cc")
+target_link_libraries(custom_estimator_example PRIVATE natgrad::verify)
 add_test(NAME python COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                              "${CMAKE_CURRENT_SOURCE_DIR}")
 set_tests_properties(python PROPERTIES LABELS fast ENVIRONMENT
-  "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NATGRAD_CLI=$<TARGET_FILE:natgrad>;PYTHONDONTWRITEBYTECODE=1")
+  "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NATGRAD_CLI=$<TARGET_FILE:natgrad>;PYTHONDONTWRITEBYTECODE=1;NATGRAD_CUSTOM_ESTIMATOR=$<TARGET_FILE:custom_estimator_example>")
 
 # The component `python` installed under a fresh prefix and imported from there.
 add_test(NAME python_install

@@ -1,6 +1,7 @@
 """The harness on Python estimators: the worked examples' verdicts (a correct estimator passes,
 its planted bug fails), eNAC in NumPy consistent with its exact limit and a planted bug
 inconsistent, a Fisher estimate, replay from the seed, and how a wrong estimator is refused."""
+import os
 import subprocess
 import sys
 
@@ -18,12 +19,24 @@ def problem():
     return natgrad.Problem.finite_horizon_lq(double_integrator(), policy(), 5)
 
 
-@pytest.mark.parametrize("example", ["reinforce_numpy.py", "gpomdp_torch.py"])
-def test_worked_example_passes_and_its_planted_bug_fails(example):
-    run = subprocess.run([sys.executable, str(PYTHON_EXAMPLES / example)], capture_output=True,
-                         text=True)
+def run_example(program):
+    """A worked example's exit code 0 says its estimator passed and its planted bug failed."""
+    environment = {k: v for k, v in os.environ.items() if k != "NATGRAD_SEED"}
+    run = subprocess.run(program, capture_output=True, text=True, env=environment)
     assert run.returncode == 0, run.stdout + run.stderr
     assert run.stdout.startswith("verdict: pass") and "\n\nverdict: fail" in run.stdout
+    return run.stdout
+
+
+def test_numpy_example_prints_the_reports_of_the_cpp_example():
+    """The same estimator in NumPy and in C++ (docs/examples/custom_estimator), the same seed:
+    the same episodes reach both, so the reports agree to the last printed digit and batch."""
+    python = run_example([sys.executable, str(PYTHON_EXAMPLES / "reinforce_numpy.py")])
+    assert python == run_example([os.environ["NATGRAD_CUSTOM_ESTIMATOR"]])
+
+
+def test_torch_example_passes_and_its_planted_bug_fails():
+    run_example([sys.executable, str(PYTHON_EXAMPLES / "gpomdp_torch.py")])
 
 
 def enac(batch, discounted_score=True):

@@ -1,0 +1,69 @@
+"""natgrad.strategies: cases valid by construction (the closed loop at the drawn discounted
+radius, a truncating horizon within its epsilon, an MDP whose gradient does not vanish), printed
+with the file the natgrad program takes back, and shrinking to the simplest valid case."""
+import numpy as np
+from hypothesis import find, given, settings
+
+import natgrad
+from conftest import reference_json
+from natgrad.strategies import lq_cases, mdp_cases
+
+
+@settings(max_examples=40)
+@given(case=lq_cases(discounted_radii=(0.5, 0.9)))
+def test_lq_closed_loop_has_the_drawn_radius(case):
+    s, p = case.system, case.policy
+    radius = np.sqrt(s.gamma) * max(abs(np.linalg.eigvals(s.A + s.B @ p.K)))
+    # A nilpotent shape (rho = 0) stays as it is; otherwise the radius is one of the list's.
+    assert radius < 1e-6 or min(abs(radius - 0.5), abs(radius - 0.9)) < 1e-9
+    assert np.all(np.linalg.eigvalsh(s.R) >= 0.1 - 1e-12)
+    assert 0 <= case.horizon <= 10
+
+
+@settings(max_examples=20)
+@given(case=lq_cases(kind=natgrad.HorizonKind.DISCOUNTED, truncation=1e-3))
+def test_truncating_horizon_is_within_epsilon(case):
+    targets = case.problem().targets
+    assert np.linalg.norm(targets.truncation_bias) <= 1e-3 * np.linalg.norm(targets.gradient)
+
+
+@settings(max_examples=30)
+@given(case=mdp_cases(max_logit_spread=1.5))
+def test_mdp_cases_are_valid(case):
+    assert np.linalg.norm(case.problem().targets.gradient) > 1e-9
+    for s in range(case.mdp.state_count):
+        logits = np.log(case.policy.probabilities(s))
+        assert logits.max() - logits.min() <= 1.5 + 1e-9
+
+
+def test_lq_shrinks_to_the_simplest_case():
+    case = find(lq_cases(), lambda c: True)
+    s = case.system
+    assert (s.state_dim, s.action_dim, case.horizon, s.gamma) == (1, 1, 0, 1.0)
+    assert s.A.tolist() == [[0.0]] and s.B.tolist() == [[1.0]]
+    assert s.Q.tolist() == [[1.0]] and s.R.tolist() == [[1.0]]
+    assert case.policy.theta.tolist() == [0.0, 0.0] and case.seed == 0
+
+
+def test_mdp_shrinks_to_the_simplest_case():
+    case = find(mdp_cases(), lambda c: True)
+    assert (case.mdp.state_count, case.mdp.action_count, case.policy.parameter_count) == (1, 2, 1)
+    assert case.horizon == 0 and case.policy.theta.tolist() == [0.0]
+
+
+def test_a_planted_property_failure_shrinks_to_small_sizes():
+    """A property that fails once the state has two dimensions ends on n = 2, m = 1."""
+    case = find(lq_cases(), lambda c: c.system.state_dim >= 2)
+    assert (case.system.state_dim, case.system.action_dim, case.horizon) == (2, 1, 0)
+
+
+def test_a_printed_case_is_what_the_program_reads(tmp_path):
+    case = find(lq_cases(), lambda c: c.horizon >= 3)
+    printed = str(case)
+    assert printed.startswith("LQ, N = 3 (finite horizon): n = 1, m = 1, seed 0\n")
+    command, rest = printed.split("\n")[1], printed.split("case.json:\n", 1)[1]
+    assert command == "references: " + case.reference_command("case.json")
+    (tmp_path / "case.json").write_text(rest)
+    cli = reference_json(case.reference_command("case.json"), tmp_path / "case.json")
+    ref = natgrad.FiniteHorizonLqReference(case.system, case.policy, case.horizon)
+    assert cli["J"] == ref.J and cli["grad"] == ref.gradient.tolist()
