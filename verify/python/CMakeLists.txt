@@ -14,3 +14,19 @@ add_test(NAME python_install
          COMMAND "${PROJECT_SOURCE_DIR}/verify/tests/python_install_test.sh" "${PROJECT_BINARY_DIR}"
                  "${Python3_EXECUTABLE}")
 set_tests_properties(python_install PROPERTIES LABELS fast)
+
+# The bindings' memory under valgrind's memcheck (30 s): what the sanitizer run cannot cover
+# (an instrumented extension does not load into the uninstrumented interpreter). The batch
+# arrays' copies, a whole verdict's calls and conversions (the Fisher check), the refusals; not
+# the tests that import PyTorch, whose kernels use instructions valgrind does not emulate, nor
+# the long verdicts (8 minutes under memcheck).
+find_program(NATGRAD_VALGRIND valgrind REQUIRED)
+add_test(NAME python_memcheck
+         COMMAND "${NATGRAD_VALGRIND}" -q --error-exitcode=1 --leak-check=no
+                 "--suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp"
+                 "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                 "${CMAKE_CURRENT_SOURCE_DIR}/test_samplers.py"
+                 "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py"
+                 -k "not example and not torch and not consistent and not replay")
+set_tests_properties(python_memcheck PROPERTIES LABELS fast ENVIRONMENT
+  "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONMALLOC=malloc;PYTHONDONTWRITEBYTECODE=1")

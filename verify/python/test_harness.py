@@ -7,7 +7,6 @@ import sys
 
 import numpy as np
 import pytest
-import torch
 
 import natgrad
 from conftest import PYTHON_EXAMPLES
@@ -88,10 +87,15 @@ def test_a_wrong_estimator_is_refused_by_name(problem):
         natgrad.verify_unbiased(lambda b: np.zeros((3, 1)), problem, options)
     with pytest.raises(ValueError, match="must have 3 entries|size|entries"):
         natgrad.verify_unbiased(lambda b: np.zeros(4), problem, options)
-    with pytest.raises(ValueError, match="NumPy cannot convert.*detach"):
-        natgrad.verify_unbiased(lambda b: torch.zeros(3, requires_grad=True), problem, options)
     with pytest.raises(ValueError, match="relative_tolerance"):
         natgrad.verify_unbiased(reinforce, problem, natgrad.VerdictOptions(relative_tolerance=-1))
+
+
+def test_a_torch_tensor_with_grad_is_refused_by_name(problem):
+    import torch  # here alone: the other tests run where torch cannot (under valgrind)
+    with pytest.raises(ValueError, match="NumPy cannot convert.*detach"):
+        natgrad.verify_unbiased(lambda b: torch.zeros(3, requires_grad=True), problem,
+                                natgrad.VerdictOptions(max_episodes=10_000))
 
 
 def test_the_estimators_own_exception_comes_through(problem):

@@ -3,7 +3,6 @@
 // (batch_arrays.h). The check runs in C++ without the GIL, which is taken for each call of the
 // estimator alone; nothing that refers to a Python object is copied without it.
 #include <pybind11/eigen.h>
-#include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
