@@ -77,10 +77,7 @@ Eigen::VectorXd DiscountedLqReference::CompatibleWeights() const {
 }
 
 double DiscountedLqReference::V(const Eigen::VectorXd& x) const {
-  if (x.size() != P_.rows()) {
-    throw std::invalid_argument("x must have length " + std::to_string(P_.rows()) + ", got " +
-                                std::to_string(x.size()));
-  }
+  RequireLength("x", x.size(), P_.rows());
   return x.dot(P_ * x) + c_;
 }
 

@@ -62,6 +62,13 @@ void RequirePositive(const std::string& field, double value) {
   }
 }
 
+void RequireLength(const std::string& field, Eigen::Index length, Eigen::Index want) {
+  if (length != want) {
+    throw std::invalid_argument(field + " must have length " + std::to_string(want) + ", got " +
+                                std::to_string(length));
+  }
+}
+
 void RequireShape(const std::string& field, const Eigen::MatrixXd& M, Eigen::Index rows,
                   Eigen::Index cols) {
   if (M.rows() != rows || M.cols() != cols) {

@@ -18,6 +18,8 @@ std::string FormatMatrix(const Eigen::MatrixXd& M);
 void RequireInClosedInterval(const std::string& field, double value, double low, double high);
 // @throws std::invalid_argument "<field> must be finite and > 0, got <value>" otherwise.
 void RequirePositive(const std::string& field, double value);
+// @throws std::invalid_argument "<field> must have length <want>, got <length>" otherwise.
+void RequireLength(const std::string& field, Eigen::Index length, Eigen::Index want);
 // @throws std::invalid_argument unless M is rows×cols.
 void RequireShape(const std::string& field, const Eigen::MatrixXd& M, Eigen::Index rows,
                   Eigen::Index cols);

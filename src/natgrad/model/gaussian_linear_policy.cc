@@ -20,13 +20,6 @@ double Logistic(double eta) {
   return 1.0 / (1.0 + std::exp(eta));
 }
 
-void RequireDimension(const std::string& field, Eigen::Index got, Eigen::Index want) {
-  if (got != want) {
-    throw std::invalid_argument(field + " must have length " + std::to_string(want) + ", got " +
-                                std::to_string(got));
-  }
-}
-
 }  // namespace
 
 GaussianLinearPolicy::GaussianLinearPolicy(Eigen::MatrixXd K, Eigen::VectorXd eta, double sigma_min)
@@ -34,7 +27,7 @@ GaussianLinearPolicy::GaussianLinearPolicy(Eigen::MatrixXd K, Eigen::VectorXd et
   if (K_.size() == 0) throw std::invalid_argument("K must not be empty");
   RequireFinite("K", K_);
   RequireFinite("eta", eta_);
-  RequireDimension("eta", eta_.size(), K_.rows());
+  RequireLength("eta", eta_.size(), K_.rows());
   RequirePositive("sigma_min", sigma_min_);
   sigma_ = eta_.unaryExpr([&](double e) { return sigma_min_ + Logistic(e); });
   sigma_derivative_ = eta_.unaryExpr([](double e) { return -Logistic(e) * Logistic(-e); });
@@ -43,8 +36,8 @@ GaussianLinearPolicy::GaussianLinearPolicy(Eigen::MatrixXd K, Eigen::VectorXd et
 GaussianLinearPolicy GaussianLinearPolicy::FromTheta(const Eigen::VectorXd& theta,
                                                      Eigen::Index state_dim,
                                                      Eigen::Index action_dim, double sigma_min) {
-  RequireDimension("theta (m·n gains then m log-scale parameters η)", theta.size(),
-                   action_dim * state_dim + action_dim);
+  RequireLength("theta (m·n gains then m log-scale parameters η)", theta.size(),
+                action_dim * state_dim + action_dim);
   Eigen::MatrixXd K(action_dim, state_dim);
   for (Eigen::Index i = 0; i < action_dim; ++i) {
     for (Eigen::Index j = 0; j < state_dim; ++j) K(i, j) = theta(GainIndex(i, j, state_dim));
@@ -69,18 +62,18 @@ Eigen::VectorXd GaussianLinearPolicy::SigmaSecondDerivative() const {
 }
 
 Eigen::VectorXd GaussianLinearPolicy::Mean(const Eigen::VectorXd& x) const {
-  RequireDimension("x", x.size(), state_dim());
+  RequireLength("x", x.size(), state_dim());
   return K_ * x;
 }
 
 Eigen::VectorXd GaussianLinearPolicy::Action(const Eigen::VectorXd& x,
                                              const Eigen::VectorXd& epsilon) const {
-  RequireDimension("epsilon", epsilon.size(), action_dim());
+  RequireLength("epsilon", epsilon.size(), action_dim());
   return Mean(x) + Sigma().cwiseProduct(epsilon);
 }
 
 double GaussianLinearPolicy::LogDensity(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
-  RequireDimension("u", u.size(), action_dim());
+  RequireLength("u", u.size(), action_dim());
   const Eigen::VectorXd& sigma = Sigma();
   const Eigen::VectorXd z = (u - Mean(x)).cwiseQuotient(sigma);
   return -0.5 * z.squaredNorm() - sigma.array().log().sum() -
@@ -89,7 +82,7 @@ double GaussianLinearPolicy::LogDensity(const Eigen::VectorXd& x, const Eigen::V
 
 Eigen::VectorXd GaussianLinearPolicy::Score(const Eigen::VectorXd& x,
                                             const Eigen::VectorXd& u) const {
-  RequireDimension("u", u.size(), action_dim());
+  RequireLength("u", u.size(), action_dim());
   const Eigen::VectorXd& sigma = sigma_;
   const Eigen::VectorXd& dsigma = sigma_derivative_;
   const Eigen::VectorXd e = u - Mean(x);
@@ -104,7 +97,7 @@ Eigen::VectorXd GaussianLinearPolicy::Score(const Eigen::VectorXd& x,
 
 Eigen::MatrixXd GaussianLinearPolicy::ScoreHessian(const Eigen::VectorXd& x,
                                                    const Eigen::VectorXd& u) const {
-  RequireDimension("u", u.size(), action_dim());
+  RequireLength("u", u.size(), action_dim());
   const Eigen::Index n = state_dim();
   const Eigen::VectorXd& sigma = Sigma();
   const Eigen::VectorXd& d1 = SigmaDerivative();
@@ -126,7 +119,7 @@ Eigen::MatrixXd GaussianLinearPolicy::ScoreHessian(const Eigen::VectorXd& x,
 }
 
 Eigen::MatrixXd GaussianLinearPolicy::PointFisher(const Eigen::VectorXd& x) const {
-  RequireDimension("x", x.size(), state_dim());
+  RequireLength("x", x.size(), state_dim());
   return StateMomentFisher(x * x.transpose(), 1.0);
 }
 

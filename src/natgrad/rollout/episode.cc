@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "natgrad/math/matrix_checks.h"
+
 namespace natgrad {
 
 double Episode::DiscountedCost(double gamma) const {
@@ -34,11 +36,7 @@ Episode EpisodeSampler::SampleFrom(const Eigen::VectorXd& x0, int horizon,
   if (horizon < 0) {
     throw std::invalid_argument("horizon N must be >= 0, got " + std::to_string(horizon));
   }
-  if (x0.size() != system_.state_dim()) {
-    throw std::invalid_argument("start state x0 must have length " +
-                                std::to_string(system_.state_dim()) + ", got " +
-                                std::to_string(x0.size()));
-  }
+  RequireLength("start state x0", x0.size(), system_.state_dim());
   Episode episode;
   episode.states.reserve(horizon + 2);
   episode.actions.reserve(horizon + 1);

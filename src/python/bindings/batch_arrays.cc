@@ -1,9 +1,9 @@
 #include "batch_arrays.h"
 
 #include <cstdint>
-#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "natgrad/model/gaussian_linear_policy.h"
@@ -35,9 +35,10 @@ T* CopyRows(const std::vector<Eigen::VectorXd>& v, std::size_t first, std::size_
   return out;
 }
 
-// The raw episodes: the LQ vectors as float64, the MDP indices (1-vectors) as int64.
+// The raw episodes: the LQ vectors as float64 (T = double), the MDP indices (1-vectors) as int64.
 template <typename T>
-void SetPaths(const std::vector<Episode>& episodes, bool indices, BatchArrays& arrays) {
+void SetPaths(const std::vector<Episode>& episodes, BatchArrays& arrays) {
+  constexpr bool indices = std::is_integral_v<T>;
   const auto M = static_cast<py::ssize_t>(episodes.size());
   const std::size_t steps = episodes[0].actions.size();
   const Eigen::Index n = episodes[0].states[0].size(), m = episodes[0].actions[0].size();
@@ -95,9 +96,9 @@ BatchArrays ToArrays(const verify::EpisodeBatch& batch) {
   if (batch.episodes.empty()) {
     arrays.states = arrays.final_states = arrays.actions = arrays.costs = py::none();
   } else if (batch.policy) {
-    SetPaths<double>(batch.episodes, false, arrays);
+    SetPaths<double>(batch.episodes, arrays);
   } else {
-    SetPaths<std::int64_t>(batch.episodes, true, arrays);
+    SetPaths<std::int64_t>(batch.episodes, arrays);
   }
   return arrays;
 }

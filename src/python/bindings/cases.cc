@@ -24,6 +24,21 @@ std::string Printed(const Case& c) {
   return out.str();
 }
 
+// What LqCase and MdpCase have alike: the horizon, kind and seed, the problem, the exact cost, the
+// reference command and the printing.
+template <class Case>
+void BindCaseMembers(py::class_<Case>& c) {
+  c.def_readonly("horizon", &Case::horizon)
+      .def_readonly("kind", &Case::kind)
+      .def_readonly("seed", &Case::seed)
+      .def("problem", &Case::ToProblem)
+      .def("cost", &Case::Cost, py::arg("theta"),
+           "The exact cost the targets differentiate: J_N, or J for DISCOUNTED.")
+      .def("reference_command", &Case::ReferenceCommand, py::arg("path"))
+      .def("__str__", &Printed<Case>)
+      .def("__repr__", &Printed<Case>);
+}
+
 }  // namespace
 
 void BindCases(py::module_& m) {
@@ -35,47 +50,32 @@ void BindCases(py::module_& m) {
       .value("DISCOUNTED", HorizonKind::kDiscounted,
              "the same episodes judged against the infinite horizon J");
 
-  py::class_<LqCase>(m, "LqCase",
-                     "An LQ problem as data: system, policy, horizon N, kind and Monte Carlo "
-                     "seed.\nstr() gives the family and sizes, the reference command and the "
-                     "system file after a line 'case.json:'.")
-      .def(py::init([](LinearQuadraticSystem system, GaussianLinearPolicy policy, int horizon,
-                       HorizonKind kind, std::uint64_t seed) {
-             return LqCase{std::move(system), std::move(policy), horizon, kind, seed};
-           }),
-           py::arg("system"), py::arg("policy"), py::arg("horizon"),
-           py::arg("kind") = HorizonKind::kFinite, py::arg("seed") = 1)
+  py::class_<LqCase> lq(m, "LqCase",
+                        "An LQ problem as data: system, policy, horizon N, kind and Monte Carlo "
+                        "seed.\nstr() gives the family and sizes, the reference command and the "
+                        "system file after a line 'case.json:'.");
+  lq.def(py::init([](LinearQuadraticSystem system, GaussianLinearPolicy policy, int horizon,
+                     HorizonKind kind, std::uint64_t seed) {
+           return LqCase{std::move(system), std::move(policy), horizon, kind, seed};
+         }),
+         py::arg("system"), py::arg("policy"), py::arg("horizon"),
+         py::arg("kind") = HorizonKind::kFinite, py::arg("seed") = 1)
       .def_readonly("system", &LqCase::system)
       .def_readonly("policy", &LqCase::policy)
-      .def_readonly("horizon", &LqCase::horizon)
-      .def_readonly("kind", &LqCase::kind)
-      .def_readonly("seed", &LqCase::seed)
-      .def("problem", &LqCase::ToProblem)
-      .def("cost", &LqCase::Cost, py::arg("theta"),
-           "The exact cost the targets differentiate: J_N, or J for DISCOUNTED.")
-      .def("file_text", &LqCase::SystemFile)
-      .def("reference_command", &LqCase::ReferenceCommand, py::arg("path"))
-      .def("__str__", &Printed<LqCase>)
-      .def("__repr__", &Printed<LqCase>);
+      .def("file_text", &LqCase::SystemFile);
+  BindCaseMembers(lq);
 
-  py::class_<MdpCase>(m, "MdpCase", "A finite-MDP problem as data, printed as LqCase is.")
-      .def(py::init([](FiniteMdp mdp, GibbsPolicy policy, int horizon, HorizonKind kind,
-                       std::uint64_t seed) {
-             return MdpCase{std::move(mdp), std::move(policy), horizon, kind, seed};
-           }),
-           py::arg("mdp"), py::arg("policy"), py::arg("horizon"),
-           py::arg("kind") = HorizonKind::kFinite, py::arg("seed") = 1)
+  py::class_<MdpCase> mdp(m, "MdpCase", "A finite-MDP problem as data, printed as LqCase is.");
+  mdp.def(py::init([](FiniteMdp mdp, GibbsPolicy policy, int horizon, HorizonKind kind,
+                      std::uint64_t seed) {
+            return MdpCase{std::move(mdp), std::move(policy), horizon, kind, seed};
+          }),
+          py::arg("mdp"), py::arg("policy"), py::arg("horizon"),
+          py::arg("kind") = HorizonKind::kFinite, py::arg("seed") = 1)
       .def_readonly("mdp", &MdpCase::mdp)
       .def_readonly("policy", &MdpCase::policy)
-      .def_readonly("horizon", &MdpCase::horizon)
-      .def_readonly("kind", &MdpCase::kind)
-      .def_readonly("seed", &MdpCase::seed)
-      .def("problem", &MdpCase::ToProblem)
-      .def("cost", &MdpCase::Cost, py::arg("theta"))
-      .def("file_text", &MdpCase::ModelFile)
-      .def("reference_command", &MdpCase::ReferenceCommand, py::arg("path"))
-      .def("__str__", &Printed<MdpCase>)
-      .def("__repr__", &Printed<MdpCase>);
+      .def("file_text", &MdpCase::ModelFile);
+  BindCaseMembers(mdp);
 }
 
 }  // namespace natgrad::python

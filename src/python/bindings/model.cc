@@ -4,7 +4,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -14,6 +13,7 @@
 #include "bindings.h"
 #include "natgrad/io/mdp_file.h"
 #include "natgrad/io/system_file.h"
+#include "natgrad/math/matrix_checks.h"
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/model/finite_mdp.h"
 #include "natgrad/model/gaussian_linear_policy.h"
@@ -59,16 +59,9 @@ void RequireIndex(const char* name, Eigen::Index value, Eigen::Index count) {
   }
 }
 
-void RequireLength(const char* name, const Vector& v, Eigen::Index length) {
-  if (v.size() != length) {
-    throw std::invalid_argument(std::string(name) + " must have length " + std::to_string(length) +
-                                ", got " + std::to_string(v.size()));
-  }
-}
-
 double SystemCost(const LinearQuadraticSystem& system, const Vector& x, const Vector& u) {
-  RequireLength("x", x, system.state_dim());
-  RequireLength("u", u, system.action_dim());
+  RequireLength("x", x.size(), system.state_dim());
+  RequireLength("u", u.size(), system.action_dim());
   return system.Cost(x, u);
 }
 
