@@ -15,7 +15,7 @@ add_test(NAME python_install
                  "${Python3_EXECUTABLE}")
 set_tests_properties(python_install PROPERTIES LABELS fast)
 
-# The bindings' memory under valgrind's memcheck (30 s): what the sanitizer run cannot cover
+# The bindings' memory under valgrind's memcheck (45 s): what the sanitizer run cannot cover
 # (an instrumented extension does not load into the uninstrumented interpreter). The batch
 # arrays' copies, a whole verdict's calls and conversions (the Fisher check), the refusals; not
 # the tests that import PyTorch, whose kernels use instructions valgrind does not emulate, nor

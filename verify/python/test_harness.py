@@ -59,13 +59,16 @@ def test_enac_is_consistent_and_an_undiscounted_score_is_not(problem):
 
 
 def test_fisher_of_the_trajectory(problem):
-    """E[(sum_t grad log pi_t)(sum_t grad log pi_t)'] = F_N (section 3.1: G = F)."""
-    def outer(batch):
-        psi = batch.scores.sum(axis=1)
+    """E[(sum_t grad log pi_t)(sum_t grad log pi_t)'] = F_N (section 3.1: G = F); the same outer
+    product of the discounted score sum estimates sum_t gamma^2t F_t instead, and fails."""
+    def outer(batch, discount=1.0):
+        psi = np.einsum("t,etk->ek", discount ** np.arange(batch.scores.shape[1]), batch.scores)
         return psi.T @ psi / len(psi)
-    report = natgrad.verify_fisher(outer, problem, natgrad.VerdictOptions(relative_tolerance=0.1,
-                                                                           seed=4))
+    options = natgrad.VerdictOptions(relative_tolerance=0.1, seed=4)
+    report = natgrad.verify_fisher(outer, problem, options)
     assert report.verdict == natgrad.Verdict.PASS, str(report)
+    broken = natgrad.verify_fisher(lambda b: outer(b, discount=b.gamma), problem, options)
+    assert broken.verdict == natgrad.Verdict.FAIL, str(broken)
 
 
 def test_report_fields_and_replay(problem):
