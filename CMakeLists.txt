@@ -19,6 +19,8 @@ option(NATGRAD_BUILD_APPLICATIONS
        "Build the natgrad program and its convergence report (they need the dmp and arm components)"
        ON)
 option(NATGRAD_BUILD_PYTHON "Build the Python module natgrad (it needs pybind11 and NumPy)" ON)
+option(NATGRAD_WITH_MPI
+       "Build natgrad::verify_mpi and spread natgrad check over MPI ranks, when MPI is found" ON)
 include(natgradDependencies)
 
 # Compiler warnings for natgrad's own targets only.

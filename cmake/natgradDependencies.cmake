@@ -37,6 +37,10 @@ if(NATGRAD_BUILD_PYTHON)
     find_package(pybind11 2.10 CONFIG ${NATGRAD_COMPONENT_DEPENDENCY})
   endif()
 endif()
+# MPI (optional, never required): natgrad::verify_mpi, the distributed checks.
+if(NATGRAD_WITH_MPI)
+  find_package(MPI 3.0 COMPONENTS CXX QUIET)
+endif()
 if(NATGRAD_BUILD_APPLICATIONS)
   find_package(pugixml 1.11 REQUIRED)     # CTest JUnit files for the report
 endif()

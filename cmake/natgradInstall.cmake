@@ -1,7 +1,8 @@
 # Installs natgrad's libraries, headers and an exported CMake package (natgradConfig.cmake)
 # with optional components: the library's layers and the harness (natgradTargets), dmp and
 # verify_reaching (natgradDmpTargets: need Ceres), arm (natgradArmTargets: needs MuJoCo),
-# verify_rapidcheck (natgradRapidcheckTargets: needs RapidCheck). The
+# verify_rapidcheck (natgradRapidcheckTargets: needs RapidCheck), verify_mpi (natgradMpiTargets:
+# needs MPI). The
 # experiments and the report are applications of the library and are not installed; the
 # natgrad program is.
 include(CMakePackageConfigHelpers)
@@ -31,6 +32,11 @@ if(TARGET natgrad_verify_rapidcheck)
   install(TARGETS natgrad_selftest RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 else()
   list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/verify/rapidcheck($|/)" EXCLUDE)
+endif()
+if(TARGET natgrad_verify_mpi)
+  natgrad_install_targets(natgradMpiTargets natgrad_verify_mpi)
+else()
+  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/verify/mpi($|/)" EXCLUDE)
 endif()
 if(TARGET natgrad_arm)
   natgrad_install_targets(natgradArmTargets natgrad_arm)

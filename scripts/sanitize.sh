@@ -10,7 +10,8 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # A Debug build at -O1 -g1: quick to build on 2 cores, line numbers in reports, asserts kept.
 # Left out too: the Python module (an instrumented extension cannot load into the
-# uninstrumented interpreter).
+# uninstrumented interpreter) and MPI (Open MPI's own allocations at MPI_Init are reported as
+# leaks; the build without MPI runs the natgrad program's single-process job instead).
 # Under AddressSanitizer Eigen switches to its own aligned allocator (it stores the malloc
 # pointer before each block); Ceres's prebuilt library exports Eigen functions that use plain
 # malloc and free, and a block allocated by one and freed by the other is a heap overflow.
@@ -19,7 +20,8 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fr
 flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 cmake -S "$repo" -B "$repo/build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DNATGRAD_BUILD_BENCHMARKS=OFF -DNATGRAD_BUILD_PYTHON=OFF >&2
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DNATGRAD_BUILD_BENCHMARKS=OFF -DNATGRAD_BUILD_PYTHON=OFF \
+  -DNATGRAD_WITH_MPI=OFF >&2
 cmake --build "$repo/build-sanitize" --parallel "$(nproc)" >&2
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"

@@ -9,9 +9,8 @@
 
 #include "arguments.h"
 #include "fields_output.h"
-#include "natgrad/io/system_file.h"
+#include "lq_problem_arguments.h"
 #include "natgrad/math/stein_equation.h"
-#include "natgrad/model/cart_pole.h"
 #include "natgrad/model/gaussian_linear_policy.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
@@ -32,25 +31,6 @@ const char kReferenceLqUsage[] =
     "See docs/cli.md for every output key.\n";
 
 namespace {
-
-struct Problem {
-  std::string name;
-  LinearQuadraticSystem system;
-  double sigma_min;
-  Eigen::VectorXd default_theta;
-};
-
-Problem LoadProblem(const Arguments& arguments) {
-  const std::optional<double> gamma = arguments.Number("--gamma");
-  if (const auto path = arguments.Text("--system")) {
-    SystemFile file = ReadSystemFile(*path);
-    const Eigen::Index n = file.system.state_dim(), m = file.system.action_dim();
-    return {*path, gamma ? file.system.WithGamma(*gamma) : file.system, file.sigma_min,
-            Eigen::VectorXd::Zero(m * n + m)};
-  }
-  return {"cartpole", CartPole(gamma.value_or(kCartPoleDefaultGamma)), kPaperSigmaMin,
-          CartPoleCentrePolicy().Theta()};
-}
 
 void AddOptimalGain(const LinearQuadraticSystem& system, double sigma_min, Fields& fields) {
   if (!(system.gamma() < 1.0)) {
@@ -100,11 +80,10 @@ void AddFiniteHorizon(const LinearQuadraticSystem& system, const GaussianLinearP
 void RunReferenceLq(const std::vector<std::string>& args, std::ostream& out) {
   const Arguments arguments(args, {"--system", "--theta", "--gamma", "--horizon", "--fields"},
                             {"--json"});
-  const Problem problem = LoadProblem(arguments);
+  const LqProblemArguments problem = ReadLqProblemArguments(arguments);
   const LinearQuadraticSystem& system = problem.system;
-  const Eigen::VectorXd theta = arguments.NumberList("--theta").value_or(problem.default_theta);
-  const GaussianLinearPolicy policy = GaussianLinearPolicy::FromTheta(
-      theta, system.state_dim(), system.action_dim(), problem.sigma_min);
+  const Eigen::VectorXd& theta = problem.theta;
+  const GaussianLinearPolicy policy = problem.Policy();
   const std::optional<long long> horizon = arguments.Integer("--horizon");
 
   const double rho = SpectralRadius(system.A() + system.B() * policy.K());

@@ -79,19 +79,25 @@ struct Sample {
 class Run {
  public:
   Run(const BatchDraw& draw, const Eigen::VectorXd& target, const std::vector<std::string>& labels,
-      std::uint64_t seed, int streams)
-      : draw_(draw), target_(target), labels_(labels), seed_(seed), streams_(streams) {}
+      std::uint64_t seed, int streams, const BatchRunner& runner)
+      : draw_(draw),
+        target_(target),
+        labels_(labels),
+        seed_(seed),
+        streams_(streams),
+        runner_(runner) {}
 
   Sample Draw(std::size_t size_index, int phase, long long batches, int episodes) {
-    Eigen::MatrixXd estimates(batches, target_.size());
-    for (long long b = 0; b < batches; ++b) {
-      const Eigen::VectorXd g =
-          draw_({seed_, FirstStream(size_index, phase, b, streams_ * episodes)}, episodes);
-      RequireEstimate(
-          g, target_.size(),
-          "batch " + std::to_string(b) + " of " + std::to_string(episodes) + " episodes", labels_);
-      estimates.row(b) = g.transpose();
-    }
+    Eigen::MatrixXd estimates =
+        runner_.Rows(batches, target_.size(), [&](long long b) -> Eigen::VectorXd {
+          Eigen::VectorXd g =
+              draw_({seed_, FirstStream(size_index, phase, b, streams_ * episodes)}, episodes);
+          RequireEstimate(
+              g, target_.size(),
+              "batch " + std::to_string(b) + " of " + std::to_string(episodes) + " episodes",
+              labels_);
+          return g;
+        });
     episodes_ += batches * episodes * streams_;
     Sample s;
     s.mean = estimates.colwise().mean().transpose();
@@ -109,6 +115,7 @@ class Run {
   const std::vector<std::string>& labels_;
   const std::uint64_t seed_;
   const int streams_;
+  const BatchRunner& runner_;
   long long episodes_ = 0;
 };
 
@@ -352,7 +359,9 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
   report.tolerance = plan.tolerance;
   report.seed = o.seed;
   report.statistic = std::move(statistic);
-  Run run(draw, target, report.labels, o.seed, streams);
+  const SerialBatchRunner serial;
+  Run run(draw, target, report.labels, o.seed, streams,
+          o.batch_runner ? *o.batch_runner : static_cast<const BatchRunner&>(serial));
   for (std::size_t s = 0; s < o.batch_sizes.size(); ++s) {
     report.sizes.push_back(TestSize(run, s, o.batch_sizes[s], target, report.labels, plan));
   }

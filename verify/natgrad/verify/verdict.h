@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 
 #include "natgrad/rollout/random_stream.h"
+#include "natgrad/verify/batch_runner.h"
 
 namespace natgrad::verify {
 
@@ -44,6 +45,10 @@ struct VerdictOptions {
   int pilot_batches = 200;                 // per batch size (at least dimension + 2 are used)
   long long max_episodes = 4'000'000;      // the budget, over all sizes, pilots included
   std::uint64_t seed = 1;  // replay: the same seed gives the same verdict, bit for bit
+  // Where the batch estimates are computed (not owned; it must outlive the check): null, this
+  // process, in order; an MpiBatchRunner spreads them over an MPI job's ranks. The verdict
+  // and every number of its report are the same bits for any runner.
+  const BatchRunner* batch_runner = nullptr;
 
   // @throws std::invalid_argument naming the option and the rule it breaks.
   void Validate(Eigen::Index dimension) const;

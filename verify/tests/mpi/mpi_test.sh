@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# The distributed paths end to end, under `mpirun --oversubscribe -n K` (label `mpi`):
+#   * natgrad check prints the same report, byte for byte (JSON: shortest round-trip numbers),
+#     without MPI and on 1, 2 and 3 ranks, for passes (GPOMDP; eNAC's consistency) and an
+#     inconclusive verdict (REINFORCE on an MDP, too small a budget), with the verdict's exit
+#     code (a failing verdict's bits: mpi_batch_runner_test);
+#   * bad input is refused once, with exit code 2, and commands that are not distributed refuse
+#     more than one rank;
+#   * a rank that throws, aborts or segfaults in a batch ends the job on every rank with a
+#     message naming the rank and the batch, and leaves no output file behind.
+#   mpi_test.sh NATGRAD MPI_FAULT_PROBE MPIEXEC
+set -uo pipefail
+natgrad=$1 probe=$2 mpiexec=$3
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# check NAME EXPECTED_CODE ARGS…: the same stdout without MPI and on 1, 2, 3 ranks.
+check() {
+  local name=$1 expected=$2
+  shift 2
+  "$natgrad" check "$@" --json > "$work/$name.alone" 2> "$work/$name.err"
+  local code=$?
+  [[ $code == "$expected" ]] || fail "$name: exit code $code without MPI, expected $expected: $(cat "$work/$name.err")"
+  for ranks in 1 2 3; do
+    "$mpiexec" --oversubscribe -n "$ranks" "$natgrad" check "$@" --json > "$work/$name.$ranks" 2> "$work/$name.err"
+    code=$?
+    [[ $code == "$expected" ]] || fail "$name: exit code $code on $ranks ranks, expected $expected"
+    cmp -s "$work/$name.alone" "$work/$name.$ranks" ||
+      fail "$name: the report on $ranks ranks differs from one process's: $(diff "$work/$name.alone" "$work/$name.$ranks" | head -5)"
+  done
+  grep -q '"verdict"' "$work/$name.alone" || fail "$name: no report"
+}
+check gpomdp_pass 0 --estimator gpomdp --horizon 5 --system "$repo/verify/tests/mpi/double_integrator.json" \
+  --theta -1,-0.5,-2 --tolerance 0.2 --seed 4 --max-episodes 400000
+check enac_consistent 0 --estimator enac --horizon 5 --system "$repo/verify/tests/mpi/double_integrator.json" \
+  --theta -1,-0.5,-2 --tolerance 0.2 --batch-sizes 10,20 --seed 5 --max-episodes 1000000
+check reinforce_mdp_inconclusive 4 --estimator reinforce --horizon 4 --model "$repo/docs/examples/two_state_mdp.json" \
+  --tolerance 0.01 --seed 6 --max-episodes 100000
+
+# Bad input: one message, exit code 2; a command that is not distributed refuses 2 ranks.
+"$mpiexec" --oversubscribe -n 2 "$natgrad" check --estimator nac --horizon 5 > "$work/out" 2> "$work/err"
+code=$?
+[[ $code == 2 ]] || fail "a bad --estimator: exit code $code, expected 2"
+[[ $(grep -c "^natgrad: --estimator: must be reinforce, gpomdp or enac, got 'nac'" "$work/err") == 1 ]] ||
+  fail "a bad --estimator: not refused exactly once: $(cat "$work/err")"
+[[ ! -s "$work/out" ]] || fail "a bad --estimator printed output"
+"$mpiexec" --oversubscribe -n 2 "$natgrad" reference lq > "$work/out" 2> "$work/err"
+code=$?
+[[ $code == 2 ]] && grep -q "reference lq: runs in one process, not on 2 MPI ranks" "$work/err" ||
+  fail "reference lq on 2 ranks: exit code $code, $(cat "$work/err")"
+
+# Faults: the probe's rank 1 meets one in batch 13 (the second round of 8 rows).
+for mode in throw abort segv; do
+  rm -f "$work/sample"
+  "$mpiexec" --oversubscribe -n 3 "$probe" "$mode" 1 13 "$work/sample" > "$work/out" 2> "$work/err"
+  code=$?
+  [[ $code != 0 ]] || fail "$mode: the job exited 0"
+  case $mode in
+    throw) grep -q "mpi_fault_probe: batch 13 (rank 1 of 3): planted fault" "$work/err" ;;
+    abort) grep -q "natgrad: rank 1 of 3 died of signal 6 in batch 13" "$work/err" ;;
+    segv) grep -q "natgrad: rank 1 of 3 died of signal 11 in batch 13" "$work/err" ;;
+  esac || fail "$mode: no message naming rank 1 and batch 13: $(head -c 600 "$work/err")"
+  [[ ! -e "$work/sample" && ! -e "$work/sample.partial" ]] || fail "$mode: an output file was left"
+done
+# The control: without a fault the probe completes and writes its sample.
+"$mpiexec" --oversubscribe -n 3 "$probe" throw 1 99 "$work/sample" > /dev/null 2>&1 && [[ -s "$work/sample" ]] ||
+  fail "the probe without a fault did not write its sample"
+
+((failures == 0)) && echo "mpi_test: all passed" || { echo "mpi_test: $failures failure(s)"; exit 1; }
