@@ -21,6 +21,8 @@ option(NATGRAD_BUILD_APPLICATIONS
 option(NATGRAD_BUILD_PYTHON "Build the Python module natgrad (it needs pybind11 and NumPy)" ON)
 option(NATGRAD_WITH_MPI
        "Build natgrad::verify_mpi and spread natgrad check over MPI ranks, when MPI is found" ON)
+option(NATGRAD_WITH_PETSC
+       "Build natgrad::petsc, the MDP references' PETSc solver, when PETSc and MPI are found" ON)
 include(natgradDependencies)
 
 # Compiler warnings for natgrad's own targets only.

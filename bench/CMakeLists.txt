@@ -11,3 +11,9 @@ if(TARGET natgrad::experiments)  # the arm at the experiment's rest posture
   target_link_libraries(arm_benchmark PRIVATE natgrad::experiments benchmark::benchmark_main
                                               natgrad_warnings)
 endif()
+# The distributed paths, under mpirun (docs/distributed.md).
+if(TARGET natgrad_petsc)
+  add_executable(mpi_benchmark mpi_benchmark.cc)
+  target_link_libraries(mpi_benchmark PRIVATE natgrad::petsc natgrad::reference benchmark::benchmark
+                                              natgrad_warnings)
+endif()

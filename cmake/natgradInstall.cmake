@@ -2,7 +2,7 @@
 # with optional components: the library's layers and the harness (natgradTargets), dmp and
 # verify_reaching (natgradDmpTargets: need Ceres), arm (natgradArmTargets: needs MuJoCo),
 # verify_rapidcheck (natgradRapidcheckTargets: needs RapidCheck), verify_mpi (natgradMpiTargets:
-# needs MPI). The
+# needs MPI), petsc (natgradPetscTargets: needs PETSc and MPI). The
 # experiments and the report are applications of the library and are not installed; the
 # natgrad program is.
 include(CMakePackageConfigHelpers)
@@ -37,6 +37,11 @@ if(TARGET natgrad_verify_mpi)
   natgrad_install_targets(natgradMpiTargets natgrad_verify_mpi)
 else()
   list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/verify/mpi($|/)" EXCLUDE)
+endif()
+if(TARGET natgrad_petsc)
+  natgrad_install_targets(natgradPetscTargets natgrad_petsc)
+else()
+  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/petsc($|/)" EXCLUDE)
 endif()
 if(TARGET natgrad_arm)
   natgrad_install_targets(natgradArmTargets natgrad_arm)

@@ -9,6 +9,7 @@ root=${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}
 # layer | its folder | the layers it may include (besides itself)
 layers=(
   "math|src/natgrad/math|"
+  "petsc|src/natgrad/petsc|math"
   "model|src/natgrad/model|math"
   "rollout|src/natgrad/rollout|math model"
   "reference|reference/natgrad/reference|math model"

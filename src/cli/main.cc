@@ -3,7 +3,8 @@
 // check's fail and inconclusive verdicts,
 // 128 + N when ended by signal N (SIGINT, SIGTERM, SIGHUP), with nothing written.
 // Started by an MPI launcher (mpirun -n K natgrad check …), every rank runs the command and
-// rank 0 alone prints (job.h); only `check` may run on more than one rank.
+// rank 0 alone prints (job.h); only `check` and `reference mdp --solver petsc` may run on
+// more than one rank.
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -60,8 +61,12 @@ int Run(const std::vector<std::string>& args, const natgrad::cli::Job& job) {
   };
   const Entry commands[] = {
       {"reference", "lq", Succeeds<natgrad::cli::RunReferenceLq>, natgrad::cli::kReferenceLqUsage},
-      {"reference", "mdp", Succeeds<natgrad::cli::RunReferenceMdp>,
-       natgrad::cli::kReferenceMdpUsage},
+      {"reference", "mdp",
+       [&job](const std::vector<std::string>& rest, std::ostream& out) {
+         natgrad::cli::RunReferenceMdp(rest, job, out);
+         return 0;
+       },
+       natgrad::cli::kReferenceMdpUsage, true},
       {"check", nullptr,
        [&job](const std::vector<std::string>& rest, std::ostream& out) {
          return natgrad::cli::RunCheck(rest, job, out);
@@ -82,7 +87,7 @@ int Run(const std::vector<std::string>& args, const natgrad::cli::Job& job) {
     if (job.size() > 1 && !c.distributed) {
       throw std::invalid_argument(std::string(c.group) + (c.name ? std::string(" ") + c.name : "") +
                                   ": runs in one process, not on " + std::to_string(job.size()) +
-                                  " MPI ranks (only natgrad check is distributed)");
+                                  " MPI ranks (natgrad check and reference mdp are distributed)");
     }
     // Buffer the output so that an error leaves nothing half-written on stdout.
     std::ostringstream out;

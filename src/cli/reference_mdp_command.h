@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "job.h"
+
 namespace natgrad::cli {
 
 // @throws std::invalid_argument for bad arguments or input (main() exits with code 2).
-void RunReferenceMdp(const std::vector<std::string>& args, std::ostream& out);
+void RunReferenceMdp(const std::vector<std::string>& args, const Job& job, std::ostream& out);
 
 extern const char kReferenceMdpUsage[];
 

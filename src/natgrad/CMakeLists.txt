@@ -7,6 +7,9 @@ add_subdirectory(rollout)
 add_subdirectory(estimators)
 add_subdirectory(learners)
 add_subdirectory(io)
+if(NATGRAD_HAVE_PETSC)
+  add_subdirectory(petsc)  # the optional PETSc solvers, beside math
+endif()
 
 # natgrad::core: the layers above together, for a consumer who wants them all.
 add_library(natgrad_core INTERFACE)

@@ -117,7 +117,22 @@ if(TARGET natgrad_verify_mpi)
   endforeach()
   add_test(NAME mpi_program
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_test.sh" $<TARGET_FILE:natgrad>
-                   $<TARGET_FILE:mpi_fault_probe> ${MPIEXEC_EXECUTABLE})
+                   $<TARGET_FILE:mpi_fault_probe> ${MPIEXEC_EXECUTABLE}
+                   $<$<BOOL:${NATGRAD_HAVE_PETSC}>:${Python3_EXECUTABLE}>)
   set_tests_properties(mpi_batch_runner_1 mpi_batch_runner_2 mpi_batch_runner_3 mpi_program
                        PROPERTIES LABELS "fast;mpi" ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
+endif()
+
+# The MDP references' PETSc solver against UMFPACK, on 1, 2 and 3 ranks (label `mpi`).
+if(TARGET natgrad_petsc)
+  add_executable(petsc_reference_test petsc/petsc_reference_test.cc)
+  target_link_libraries(petsc_reference_test PRIVATE natgrad::petsc natgrad::reference
+                        GTest::gtest natgrad_warnings)
+  foreach(ranks 1 2 3)
+    add_test(NAME petsc_reference_${ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+                     $<TARGET_FILE:petsc_reference_test>)
+    set_tests_properties(petsc_reference_${ranks} PROPERTIES LABELS "fast;mpi"
+                         ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
+  endforeach()
 endif()

@@ -4,12 +4,12 @@
 #include <string>
 
 #include "natgrad/math/fisher_solve.h"
-#include "natgrad/math/sparse_lu.h"
 #include "natgrad/reference/policy_chain.h"
 
 namespace natgrad::reference {
 
-FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy)
+FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy,
+                                       const SparseSystemFactory& solver)
     : gamma_(mdp.gamma()) {
   const Eigen::Index S = mdp.state_count(), A = mdp.action_count(), k = policy.ParameterCount();
   const PolicyChain chain = MakePolicyChain(mdp, policy);
@@ -17,9 +17,10 @@ FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& 
 
   Eigen::SparseMatrix<double> identity(S, S);
   identity.setIdentity();
-  const SparseLu lu(identity - gamma_ * chain.P, "finite MDP's I − γP_π");
-  V_ = lu.Solve(chain.c);
-  const Eigen::VectorXd occupancy = lu.SolveTransposed(mdp.start());
+  const std::unique_ptr<SparseSystem> system =
+      solver(identity - gamma_ * chain.P, "finite MDP's I − γP_π");
+  V_ = system->Solve(chain.c);
+  const Eigen::VectorXd occupancy = system->SolveTransposed(mdp.start());
   d_ = (1.0 - gamma_) * occupancy;
   J_ = mdp.start().dot(V_);
 

@@ -1,5 +1,7 @@
 // Exact ground truth of a Gibbs policy on a finite MDP (docs/derivations.md, "Finite MDPs"),
-// by sparse LU (SuiteSparse UMFPACK through Eigen), never densely:
+// by one sparse solver of I − γP_π and its transpose (UMFPACK's LU by default, or any
+// SparseSystemFactory: PETSc's Krylov solves with algebraic multigrid in natgrad::petsc),
+// never densely:
 //
 //   P_π = Σ_a diag(π(a|·)) P_a,  c_π(s) = Σ_a π(a|s) c(s, a),
 //   V = (I − γP_π)⁻¹ c_π,  Q(s, a) = c(s, a) + γ (P_a V)(s),  J = p₀ᵀV   (total discounted cost)
@@ -12,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "natgrad/math/sparse_system.h"
 #include "natgrad/model/finite_mdp.h"
 
 namespace natgrad::reference {
@@ -19,8 +22,10 @@ namespace natgrad::reference {
 class FiniteMdpReference {
  public:
   // @throws std::invalid_argument if the policy's state or action count differs, or a sparse
-  //   factorisation fails (I − γP_π is always invertible for γ < 1, so this means bad input).
-  FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy);
+  //   factorisation fails (I − γP_π is always invertible for γ < 1, so this means bad input);
+  //   what `solver` throws.
+  FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy,
+                     const SparseSystemFactory& solver = FactoriseByUmfpack);
 
   double J() const { return J_; }
   const Eigen::VectorXd& V() const { return V_; }

@@ -104,4 +104,8 @@ Eigen::VectorXd SparseLu::SolveTransposed(const Eigen::VectorXd& b) const {
   return SolveSystem(UMFPACK_At, b);
 }
 
+std::unique_ptr<SparseSystem> FactoriseByUmfpack(Eigen::SparseMatrix<double> M, std::string what) {
+  return std::make_unique<SparseLu>(std::move(M), std::move(what));
+}
+
 }  // namespace natgrad

@@ -12,17 +12,19 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "natgrad/math/sparse_system.h"
+
 namespace natgrad {
 
-class SparseLu {
+class SparseLu final : public SparseSystem {
  public:
   // Factorises M (copied: UMFPACK's solves read M again for iterative refinement).
   // @throws std::invalid_argument naming `what` and UMFPACK's status if M is not square or is
   //   numerically singular, std::bad_alloc if UMFPACK runs out of memory.
   SparseLu(Eigen::SparseMatrix<double> M, std::string what);
 
-  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;            // M⁻¹ b
-  Eigen::VectorXd SolveTransposed(const Eigen::VectorXd& b) const;  // M⁻ᵀ b
+  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const override;            // M⁻¹ b
+  Eigen::VectorXd SolveTransposed(const Eigen::VectorXd& b) const override;  // M⁻ᵀ b
 
  private:
   struct NumericDeleter {

@@ -7,10 +7,12 @@
 #   * bad input is refused once, with exit code 2, and commands that are not distributed refuse
 #     more than one rank;
 #   * a rank that throws, aborts or segfaults in a batch ends the job on every rank with a
-#     message naming the rank and the batch, and leaves no output file behind.
-#   mpi_test.sh NATGRAD MPI_FAULT_PROBE MPIEXEC
+#     message naming the rank and the batch, and leaves no output file behind;
+#   * with PETSc, natgrad reference mdp --solver petsc on 1, 2, 3 ranks agrees with UMFPACK's
+#     references to 1e-10 relative (an iterative solve: not bit for bit across rank counts).
+#   mpi_test.sh NATGRAD MPI_FAULT_PROBE MPIEXEC [PYTHON]
 set -uo pipefail
-natgrad=$1 probe=$2 mpiexec=$3
+natgrad=$1 probe=$2 mpiexec=$3 python=${4:-}
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -69,5 +71,28 @@ done
 # The control: without a fault the probe completes and writes its sample.
 "$mpiexec" --oversubscribe -n 3 "$probe" throw 1 99 "$work/sample" > /dev/null 2>&1 && [[ -s "$work/sample" ]] ||
   fail "the probe without a fault did not write its sample"
+
+# The PETSc solver from the command line, against UMFPACK's references of the same MDP.
+if [[ -n "$python" ]] && "$natgrad" reference mdp --help | grep -q -- "--solver"; then
+  model="$repo/docs/examples/two_state_mdp.json"
+  "$natgrad" reference mdp --model "$model" --json > "$work/umfpack.json" || fail "reference mdp (umfpack)"
+  for ranks in 1 2 3; do
+    "$mpiexec" --oversubscribe -n "$ranks" "$natgrad" reference mdp --model "$model" --solver petsc \
+      --json > "$work/petsc.json" 2> "$work/err" || fail "reference mdp --solver petsc on $ranks ranks: $(cat "$work/err")"
+    "$python" - "$work/umfpack.json" "$work/petsc.json" <<'PY' || fail "PETSc on $ranks ranks differs from UMFPACK"
+import json, sys
+import numpy as np
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+for key in ("J", "grad", "fisher", "V", "state_distribution", "natural_gradient"):
+    x, y = np.asarray(a[key], float), np.asarray(b[key], float)
+    gap = np.linalg.norm(x - y) / np.linalg.norm(x)
+    if not gap <= 1e-10:
+        sys.exit(f"{key}: relative gap {gap:.3g} > 1e-10")
+PY
+  done
+  "$mpiexec" --oversubscribe -n 2 "$natgrad" reference mdp --model "$model" > /dev/null 2> "$work/err"
+  grep -q -- "--solver umfpack: runs in one process, not on 2 MPI ranks" "$work/err" ||
+    fail "umfpack on 2 ranks was not refused: $(cat "$work/err")"
+fi
 
 ((failures == 0)) && echo "mpi_test: all passed" || { echo "mpi_test: $failures failure(s)"; exit 1; }
