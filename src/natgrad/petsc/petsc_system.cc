@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "natgrad/math/matrix_checks.h"
 
@@ -27,6 +28,22 @@ class KrylovSolve {
  public:
   // `csr`: the whole matrix row by row (every rank has it); rows [first, first + local) are ours.
   KrylovSolve(const Eigen::SparseMatrix<double, Eigen::RowMajor>& csr, PetscInt first,
+              PetscInt local, MPI_Comm comm, const PetscSolverOptions& o, const char* prefix) {
+    try {
+      Create(csr, first, local, comm, o, prefix);
+    } catch (...) {
+      Destroy();  // what was created before the failure (PETSc's destroys take null handles)
+      throw;
+    }
+  }
+  ~KrylovSolve() { Destroy(); }
+  KrylovSolve(const KrylovSolve&) = delete;
+  KrylovSolve& operator=(const KrylovSolve&) = delete;
+
+  Eigen::VectorXd Solve(const Eigen::VectorXd& b, PetscInt first, const std::string& what) const;
+
+ private:
+  void Create(const Eigen::SparseMatrix<double, Eigen::RowMajor>& csr, PetscInt first,
               PetscInt local, MPI_Comm comm, const PetscSolverOptions& o, const char* prefix) {
     const PetscInt n = static_cast<PetscInt>(csr.rows());
     const int* outer = csr.outerIndexPtr();
@@ -54,7 +71,7 @@ class KrylovSolve {
     Check(MatCreateVecs(matrix_, &x_, &b_), "MatCreateVecs");
     Check(VecScatterCreateToAll(x_, &to_all_, &all_), "VecScatterCreateToAll");
   }
-  ~KrylovSolve() {
+  void Destroy() {
     VecScatterDestroy(&to_all_);
     VecDestroy(&all_);
     VecDestroy(&x_);
@@ -62,44 +79,42 @@ class KrylovSolve {
     KSPDestroy(&ksp_);
     MatDestroy(&matrix_);
   }
-  KrylovSolve(const KrylovSolve&) = delete;
-  KrylovSolve& operator=(const KrylovSolve&) = delete;
 
-  Eigen::VectorXd Solve(const Eigen::VectorXd& b, PetscInt first, const std::string& what) const {
-    PetscScalar* mine = nullptr;
-    PetscInt local = 0;
-    Check(VecGetLocalSize(b_, &local), "VecGetLocalSize");
-    Check(VecGetArray(b_, &mine), "VecGetArray");
-    for (PetscInt k = 0; k < local; ++k) mine[k] = b(first + k);
-    Check(VecRestoreArray(b_, &mine), "VecRestoreArray");
-    Check(KSPSolve(ksp_, b_, x_), "KSPSolve");
-    KSPConvergedReason reason;
-    Check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
-    if (reason < 0) {
-      PetscInt iterations = 0;
-      PetscReal residual = 0.0;
-      KSPGetIterationNumber(ksp_, &iterations);
-      KSPGetResidualNorm(ksp_, &residual);
-      throw std::runtime_error("PETSc solve of " + what + " did not converge (" +
-                               KSPConvergedReasons[reason] + " after " +
-                               std::to_string(iterations) + " iterations, residual " +
-                               FormatNumber(residual / b.norm()) + " of ‖b‖)");
-    }
-    Check(VecScatterBegin(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
-    Check(VecScatterEnd(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
-    const PetscScalar* whole = nullptr;
-    Check(VecGetArrayRead(all_, &whole), "VecGetArrayRead");
-    Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(whole, b.size());
-    Check(VecRestoreArrayRead(all_, &whole), "VecRestoreArrayRead");
-    return x;
-  }
-
- private:
   Mat matrix_ = nullptr;
   KSP ksp_ = nullptr;
   Vec x_ = nullptr, b_ = nullptr, all_ = nullptr;
   VecScatter to_all_ = nullptr;
 };
+
+Eigen::VectorXd KrylovSolve::Solve(const Eigen::VectorXd& b, PetscInt first,
+                                   const std::string& what) const {
+  PetscScalar* mine = nullptr;
+  PetscInt local = 0;
+  Check(VecGetLocalSize(b_, &local), "VecGetLocalSize");
+  Check(VecGetArray(b_, &mine), "VecGetArray");
+  for (PetscInt k = 0; k < local; ++k) mine[k] = b(first + k);
+  Check(VecRestoreArray(b_, &mine), "VecRestoreArray");
+  Check(KSPSolve(ksp_, b_, x_), "KSPSolve");
+  KSPConvergedReason reason;
+  Check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
+  if (reason < 0) {
+    PetscInt iterations = 0;
+    PetscReal residual = 0.0;
+    KSPGetIterationNumber(ksp_, &iterations);
+    KSPGetResidualNorm(ksp_, &residual);
+    throw std::runtime_error("PETSc solve of " + what + " did not converge (" +
+                             KSPConvergedReasons[reason] + " after " + std::to_string(iterations) +
+                             " iterations, residual " + FormatNumber(residual / b.norm()) +
+                             " of ‖b‖)");
+  }
+  Check(VecScatterBegin(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+  Check(VecScatterEnd(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
+  const PetscScalar* whole = nullptr;
+  Check(VecGetArrayRead(all_, &whole), "VecGetArrayRead");
+  Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(whole, b.size());
+  Check(VecRestoreArrayRead(all_, &whole), "VecRestoreArrayRead");
+  return x;
+}
 
 class PetscKrylovSystem final : public SparseSystem {
  public:

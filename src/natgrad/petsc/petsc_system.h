@@ -1,6 +1,6 @@
 // Sparse solves by PETSc (the optional component natgrad::petsc, built when PETSc and MPI are
-// found): GMRES, right-preconditioned by hypre's BoomerAMG algebraic multigrid, distributed over
-// the ranks of an MPI communicator. Where UMFPACK's LU of a 2-D grid needs n^{3/2} flops and
+// found): M x = b by GMRES and Mᵀ y = b by BiCGStab (on Mᵀ assembled), each right-preconditioned
+// by hypre's BoomerAMG algebraic multigrid, distributed over the ranks of an MPI communicator. Where UMFPACK's LU of a 2-D grid needs n^{3/2} flops and
 // memory to match, multigrid needs O(n) per iteration and a number of iterations that hardly
 // grows with n (docs/distributed.md measures both on the gridworld).
 //
