@@ -1,8 +1,9 @@
 // Sparse solves by PETSc (the optional component natgrad::petsc, built when PETSc and MPI are
 // found): M x = b by GMRES and Mᵀ y = b by BiCGStab (on Mᵀ assembled), each right-preconditioned
-// by hypre's BoomerAMG algebraic multigrid, distributed over the ranks of an MPI communicator. Where UMFPACK's LU of a 2-D grid needs n^{3/2} flops and
-// memory to match, multigrid needs O(n) per iteration and a number of iterations that hardly
-// grows with n (docs/distributed.md measures both on the gridworld).
+// by hypre's BoomerAMG algebraic multigrid, distributed over the ranks of an MPI communicator.
+// Where UMFPACK's LU of a 2-D grid needs n^{3/2} flops and memory to match, multigrid needs O(n)
+// per iteration and a number of iterations that hardly grows with n (docs/distributed.md measures
+// both on the gridworld).
 //
 // Every rank passes the same M and b and receives the whole solution; each owns a contiguous
 // block of rows (PETSc's default split) and the solves exchange only the blocks' borders.
