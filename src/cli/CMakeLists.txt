@@ -1,6 +1,7 @@
 # The natgrad program; built with MPI when natgrad::verify_mpi is (job.h, verify/CMakeLists.txt).
 add_executable(natgrad main.cc arguments.cc atomic_file.cc interrupt_watcher.cc fields_output.cc
-  lq_problem_arguments.cc reference_lq_command.cc reference_mdp_command.cc check_command.cc
+  lq_problem_arguments.cc reference_lq_command.cc reference_mdp_command.cc mdp_solver.cc
+  check_command.cc
   learn_command.cc learn_arm_command.cc report_command.cc)
 if(NATGRAD_HAVE_PETSC)
   target_sources(natgrad PRIVATE mdp_solver_petsc.cc)

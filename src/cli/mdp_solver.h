@@ -6,6 +6,7 @@
 #define NATGRAD_CLI_MDP_SOLVER_H_
 
 #include <memory>
+#include <string>
 
 #include "arguments.h"
 #include "job.h"
@@ -18,7 +19,6 @@ class MdpSolver {
   // @throws std::invalid_argument for an unknown --solver, petsc in a build without PETSc,
   //   --petsc-options without petsc, or umfpack on more than one rank.
   MdpSolver(const Arguments& arguments, const Job& job);
-  ~MdpSolver();
   MdpSolver(const MdpSolver&) = delete;
   MdpSolver& operator=(const MdpSolver&) = delete;
 
@@ -26,7 +26,14 @@ class MdpSolver {
 
  private:
   struct Session;
-  std::unique_ptr<Session> session_;
+  struct EndSession {  // defined beside Session, in the build's file
+    void operator()(Session* session) const;
+  };
+  // Initialises PETSc and sets factory_ (mdp_solver_petsc.cc), or refuses in a build without
+  // PETSc (mdp_solver_umfpack.cc).
+  void StartPetsc(const std::string& petsc_options);
+
+  std::unique_ptr<Session, EndSession> session_;
   SparseSystemFactory factory_ = FactoriseByUmfpack;
 };
 

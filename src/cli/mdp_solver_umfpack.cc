@@ -1,4 +1,4 @@
-// MdpSolver in a natgrad built without PETSc: UMFPACK alone.
+// MdpSolver's PETSc start in a natgrad built without PETSc: refused.
 #include <stdexcept>
 
 #include "mdp_solver.h"
@@ -7,23 +7,10 @@ namespace natgrad::cli {
 
 struct MdpSolver::Session {};
 
-MdpSolver::MdpSolver(const Arguments& arguments, const Job& job) {
-  const std::string name = arguments.Text("--solver").value_or("umfpack");
-  if (name == "petsc") {
-    throw std::invalid_argument("--solver petsc: this natgrad was built without PETSc");
-  }
-  if (name != "umfpack") {
-    throw std::invalid_argument("--solver: must be umfpack, got '" + name + "'");
-  }
-  if (arguments.Has("--petsc-options")) {
-    throw std::invalid_argument("--petsc-options: applies to --solver petsc only");
-  }
-  if (job.size() > 1) {
-    throw std::invalid_argument("--solver umfpack: runs in one process, not on " +
-                                std::to_string(job.size()) + " MPI ranks");
-  }
-}
+void MdpSolver::EndSession::operator()(Session* session) const { delete session; }
 
-MdpSolver::~MdpSolver() = default;
+void MdpSolver::StartPetsc(const std::string&) {
+  throw std::invalid_argument("--solver petsc: this natgrad was built without PETSc");
+}
 
 }  // namespace natgrad::cli

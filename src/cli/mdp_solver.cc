@@ -1,0 +1,23 @@
+#include "mdp_solver.h"
+
+#include <stdexcept>
+
+namespace natgrad::cli {
+
+MdpSolver::MdpSolver(const Arguments& arguments, const Job& job) {
+  const std::string name = arguments.Text("--solver").value_or("umfpack");
+  if (name != "umfpack" && name != "petsc") {
+    throw std::invalid_argument("--solver: must be umfpack or petsc, got '" + name + "'");
+  }
+  if (name != "petsc" && arguments.Has("--petsc-options")) {
+    throw std::invalid_argument("--petsc-options: applies to --solver petsc only");
+  }
+  if (name == "petsc") {
+    StartPetsc(arguments.Text("--petsc-options").value_or(""));
+  } else if (job.size() > 1) {
+    throw std::invalid_argument("--solver umfpack: runs in one process, not on " +
+                                std::to_string(job.size()) + " MPI ranks (use --solver petsc)");
+  }
+}
+
+}  // namespace natgrad::cli
