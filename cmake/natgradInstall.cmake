@@ -1,8 +1,8 @@
 # Installs natgrad's libraries, headers and an exported CMake package (natgradConfig.cmake)
 # with optional components: the library's layers and the harness (natgradTargets), dmp and
 # verify_reaching (natgradDmpTargets: need Ceres), arm (natgradArmTargets: needs MuJoCo),
-# verify_rapidcheck (natgradRapidcheckTargets: needs RapidCheck), verify_mpi (natgradMpiTargets:
-# needs MPI), petsc (natgradPetscTargets: needs PETSc and MPI). The
+# verify_rapidcheck (natgradRapidcheckTargets: needs RapidCheck), mpi and verify_mpi
+# (natgradMpiTargets: need MPI), petsc (natgradPetscTargets: needs PETSc and MPI). The
 # experiments and the report are applications of the library and are not installed; the
 # natgrad program is.
 include(CMakePackageConfigHelpers)
@@ -34,9 +34,9 @@ else()
   list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/verify/rapidcheck($|/)" EXCLUDE)
 endif()
 if(TARGET natgrad_verify_mpi)
-  natgrad_install_targets(natgradMpiTargets natgrad_verify_mpi)
+  natgrad_install_targets(natgradMpiTargets natgrad_mpi natgrad_verify_mpi)
 else()
-  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/verify/mpi($|/)" EXCLUDE)
+  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/mpi($|/)" EXCLUDE)
 endif()
 if(TARGET natgrad_petsc)
   natgrad_install_targets(natgradPetscTargets natgrad_petsc)

@@ -9,6 +9,7 @@ root=${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}
 # layer | its folder | the layers it may include (besides itself)
 layers=(
   "math|src/natgrad/math|"
+  "mpi|src/natgrad/mpi|math"
   "petsc|src/natgrad/petsc|math"
   "model|src/natgrad/model|math"
   "rollout|src/natgrad/rollout|math model"
@@ -18,7 +19,7 @@ layers=(
   "io|src/natgrad/io|math model"
   "dmp|src/natgrad/dmp|math model rollout estimators reference"
   "arm|src/natgrad/arm|math model rollout estimators reference dmp"
-  "verify|verify/natgrad/verify|math model rollout estimators reference io dmp"
+  "verify|verify/natgrad/verify|math mpi model rollout estimators reference io dmp"
   "experiments|src/natgrad/experiments|math model rollout estimators reference learners io dmp arm"
   "report|src/natgrad/report|math model rollout estimators reference learners io dmp arm experiments verify"
 )

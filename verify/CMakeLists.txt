@@ -33,7 +33,7 @@ endif()
 if(MPI_CXX_FOUND)
   natgrad_library(verify_mpi ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
     SOURCES natgrad/verify/mpi/mpi_batch_runner.cc
-    PUBLIC natgrad::verify MPI::MPI_CXX)
+    PUBLIC natgrad::verify natgrad::mpi)
 endif()
 
 # The GoogleTest suites of the whole library.

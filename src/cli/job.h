@@ -1,14 +1,16 @@
 // The processes a command runs on: this one alone, or, when natgrad was built with MPI and
 // started by an MPI launcher (mpirun, mpiexec, srun: detected from the variables they set), the
 // ranks of that MPI job. Every rank runs the same command on the same input; `natgrad check`
-// spreads its batches over the ranks (natgrad/verify/mpi/mpi_batch_runner.h), other commands
-// compute the same result on each. Rank 0 alone writes output and errors (docs/distributed.md).
+// spreads its batches over the ranks (natgrad/verify/mpi/mpi_batch_runner.h), `learn cartpole`
+// and `report` their policies' runs (natgrad/mpi/mpi_work_sharing.h), `reference mdp` its
+// PETSc solves. Rank 0 alone writes output, files and errors (docs/distributed.md).
 #ifndef NATGRAD_CLI_JOB_H_
 #define NATGRAD_CLI_JOB_H_
 
 #include <memory>
 #include <string>
 
+#include "natgrad/math/work_sharing.h"
 #include "natgrad/verify/batch_runner.h"
 
 namespace natgrad::cli {
@@ -27,6 +29,8 @@ class Job {
   bool writes_output() const { return rank_ == 0; }
   // Where a check's batches are computed: null in a job of one process.
   const verify::BatchRunner* batch_runner() const { return runner_.get(); }
+  // Where an experiment's runs are computed: null in a job of one process.
+  const WorkSharing* work_sharing() const { return sharing_.get(); }
 
   // Ends every rank of the job at once with `code` (for an error this rank alone may have met:
   // the others might wait for it forever); in a job of one process, returns.
@@ -35,6 +39,7 @@ class Job {
  private:
   int rank_ = 0, size_ = 1;
   std::unique_ptr<verify::BatchRunner> runner_;
+  std::unique_ptr<WorkSharing> sharing_;
 };
 
 }  // namespace natgrad::cli

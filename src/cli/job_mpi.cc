@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "job.h"
+#include "natgrad/mpi/mpi_work_sharing.h"
 #include "natgrad/verify/mpi/mpi_batch_runner.h"
 
 namespace natgrad::cli {
@@ -28,11 +29,13 @@ Job::Job() {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   runner_ = std::make_unique<verify::MpiBatchRunner>(MPI_COMM_WORLD);
+  sharing_ = std::make_unique<mpi::MpiWorkSharing>(MPI_COMM_WORLD);
 }
 
 Job::~Job() {
   if (!runner_) return;
   runner_.reset();
+  sharing_.reset();
   MPI_Finalize();
 }
 

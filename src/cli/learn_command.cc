@@ -158,7 +158,7 @@ std::string Describe(const ConvergenceSummary& s) {
 
 }  // namespace
 
-void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
+void RunLearnCartPole(const std::vector<std::string>& args, const Job& job, std::ostream& out) {
   const Arguments arguments(args,
                             {"--method", "--seed", "--policies", "--gamma", "--minutes",
                              "--noise-scale", "--episodes", "--out"},
@@ -221,8 +221,9 @@ void RunLearnCartPole(const std::vector<std::string>& args, std::ostream& out) {
   }
   ValidateAsFlags([&] { options.Validate(); },
                   {{"gamma", "--gamma"}, {"noise_scale", "--noise-scale"}});
+  options.work_sharing = job.work_sharing();
   const CartPoleExperiment experiment = RunCartPoleExperiment(options);
-  if (const auto path = arguments.Text("--out")) {
+  if (const auto path = arguments.Text("--out"); path && job.writes_output()) {
     WriteFileAtomically(*path, Csv(experiment, *method));
   }
   if (arguments.Has("--json")) {

@@ -3,8 +3,8 @@
 // check's fail and inconclusive verdicts,
 // 128 + N when ended by signal N (SIGINT, SIGTERM, SIGHUP), with nothing written.
 // Started by an MPI launcher (mpirun -n K natgrad check …), every rank runs the command and
-// rank 0 alone prints (job.h); only `check` and `reference mdp --solver petsc` may run on
-// more than one rank.
+// rank 0 alone prints (job.h); only `check`, `learn cartpole`, `report` and `reference mdp
+// --solver petsc` may run on more than one rank.
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -72,9 +72,19 @@ int Run(const std::vector<std::string>& args, const natgrad::cli::Job& job) {
          return natgrad::cli::RunCheck(rest, job, out);
        },
        natgrad::cli::kCheckUsage, true},
-      {"learn", "cartpole", Succeeds<natgrad::cli::RunLearnCartPole>, natgrad::cli::kLearnUsage},
+      {"learn", "cartpole",
+       [&job](const std::vector<std::string>& rest, std::ostream& out) {
+         natgrad::cli::RunLearnCartPole(rest, job, out);
+         return 0;
+       },
+       natgrad::cli::kLearnUsage, true},
       {"learn", "arm", Succeeds<natgrad::cli::RunLearnArm>, natgrad::cli::kLearnArmUsage},
-      {"report", nullptr, Succeeds<natgrad::cli::RunReport>, natgrad::cli::kReportUsage}};
+      {"report", nullptr,
+       [&job](const std::vector<std::string>& rest, std::ostream& out) {
+         natgrad::cli::RunReport(rest, job, out);
+         return 0;
+       },
+       natgrad::cli::kReportUsage, true}};
   for (const Entry& c : commands) {
     // A command is one word (name == nullptr) or two.
     const std::size_t words = c.name ? 2 : 1;
@@ -85,9 +95,10 @@ int Run(const std::vector<std::string>& args, const natgrad::cli::Job& job) {
       return 0;
     }
     if (job.size() > 1 && !c.distributed) {
-      throw std::invalid_argument(std::string(c.group) + (c.name ? std::string(" ") + c.name : "") +
-                                  ": runs in one process, not on " + std::to_string(job.size()) +
-                                  " MPI ranks (natgrad check and reference mdp are distributed)");
+      throw std::invalid_argument(
+          std::string(c.group) + (c.name ? std::string(" ") + c.name : "") +
+          ": runs in one process, not on " + std::to_string(job.size()) +
+          " MPI ranks (natgrad check, learn cartpole, report and reference mdp are distributed)");
     }
     // Buffer the output so that an error leaves nothing half-written on stdout.
     std::ostringstream out;

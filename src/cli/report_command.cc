@@ -20,7 +20,7 @@ const char kReportUsage[] =
     "files (ctest --output-junit FILE), as scripts/main.sh does. Progress goes to stderr.\n"
     "See docs/report.md.\n";
 
-void RunReport(const std::vector<std::string>& args, std::ostream& out) {
+void RunReport(const std::vector<std::string>& args, const Job& job, std::ostream& out) {
   const Arguments arguments(args, {"--out", "--seed", "--tests", "--statistical-tests"},
                             {"--quick"});
   report::ReportOptions options;
@@ -32,7 +32,24 @@ void RunReport(const std::vector<std::string>& args, std::ostream& out) {
   options.quick = arguments.Has("--quick");
   if (const auto tests = arguments.Text("--tests")) options.tests_junit = *tests;
   if (const auto tests = arguments.Text("--statistical-tests")) options.statistical_junit = *tests;
-  const report::ReportResult r = report::WriteReport(options, std::cerr, isatty(STDERR_FILENO));
+  options.work_sharing = job.work_sharing();
+  if (!job.writes_output()) {
+    report::ComputeReport(options);
+    return;
+  }
+  const report::ReportResult r = [&] {
+    try {
+      return report::WriteReport(options, std::cerr, isatty(STDERR_FILENO));
+    } catch (const std::exception& e) {
+      // The directory and the JUnit files are this rank's alone to read and write: the others
+      // would wait for it in the experiments forever.
+      if (job.size() > 1) {
+        std::cerr << "natgrad: " << e.what() << "\n";
+        job.AbortOthers(2);
+      }
+      throw;
+    }
+  }();
   char line[512];
   std::snprintf(line, sizeof line,
                 "report written to %s/index.html: %d figures%s, %d CSV files, "

@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "job.h"
+
 namespace natgrad::cli {
 
 // @throws std::invalid_argument for bad arguments (main() exits with code 2).
-void RunReport(const std::vector<std::string>& args, std::ostream& out);
+void RunReport(const std::vector<std::string>& args, const Job& job, std::ostream& out);
 
 extern const char kReportUsage[];
 

@@ -7,6 +7,9 @@ add_subdirectory(rollout)
 add_subdirectory(estimators)
 add_subdirectory(learners)
 add_subdirectory(io)
+if(MPI_CXX_FOUND)
+  add_subdirectory(mpi)  # the optional sharing of work over MPI ranks, beside math
+endif()
 if(NATGRAD_HAVE_PETSC)
   add_subdirectory(petsc)  # the optional PETSc solvers, beside math
 endif()

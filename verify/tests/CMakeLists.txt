@@ -11,7 +11,7 @@ set(NATGRAD_UNIT_TESTS_math matrix_checks regularised_solve fisher_solve sample_
 set(NATGRAD_UNIT_TESTS_model cart_pole linear_quadratic_system)
 set(NATGRAD_UNIT_TESTS_rollout episode random_stream sparse_lu sparse_solve transition_stream)
 set(NATGRAD_UNIT_TESTS_io json_writer mdp_file system_file)
-set(NATGRAD_UNIT_TESTS_learners angle_window lstdq_critic nac_diagnostics step_rule
+set(NATGRAD_UNIT_TESTS_learners angle_window lstdq_critic nac_diagnostics step_rule summary_bytes
   critic_covariance)
 set(NATGRAD_UNIT_TESTS_learners_verify policy_improvement)
 set(NATGRAD_UNIT_TESTS_dmp dmp_fit movement_primitive)
@@ -99,28 +99,36 @@ add_test(NAME report_in_browser
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh" "$<TARGET_FILE:natgrad>")
 set_tests_properties(report_in_browser PROPERTIES LABELS "fast;browser")
 
-# The distributed checks (label `mpi`, in the default run when MPI is found): the batch runner's
-# suite on 1, 2 and 3 ranks, and the program's reports and fault paths (mpi/mpi_test.sh).
+# The distributed checks and experiments (label `mpi`, in the default run when MPI is found):
+# the batch runner's and the work sharing's suites on 1, 2 and 3 ranks, and the program's
+# reports, CSV files and fault paths (mpi/mpi_test.sh).
 if(TARGET natgrad_verify_mpi)
   add_executable(mpi_batch_runner_test mpi/mpi_batch_runner_test.cc)
   target_link_libraries(mpi_batch_runner_test PRIVATE natgrad::verify_mpi natgrad::estimators
                         GTest::gtest natgrad_warnings)
   target_include_directories(mpi_batch_runner_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  add_executable(mpi_work_sharing_test mpi/mpi_work_sharing_test.cc)
+  target_link_libraries(mpi_work_sharing_test PRIVATE natgrad::mpi natgrad::experiments
+                        GTest::gtest natgrad_warnings)
+  target_include_directories(mpi_work_sharing_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   add_executable(mpi_fault_probe mpi/mpi_fault_probe.cc)
   target_link_libraries(mpi_fault_probe PRIVATE natgrad::verify_mpi natgrad_warnings)
   set(NATGRAD_MPI_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
   foreach(ranks 1 2 3)
-    add_test(NAME mpi_batch_runner_${ranks}
-             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
-                     $<TARGET_FILE:mpi_batch_runner_test>
-             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    foreach(suite batch_runner work_sharing)
+      add_test(NAME mpi_${suite}_${ranks}
+               COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+                       $<TARGET_FILE:mpi_${suite}_test>
+               WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+      set_tests_properties(mpi_${suite}_${ranks} PROPERTIES LABELS "fast;mpi"
+                           ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
+    endforeach()
   endforeach()
   add_test(NAME mpi_program
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_test.sh" $<TARGET_FILE:natgrad>
                    $<TARGET_FILE:mpi_fault_probe> ${MPIEXEC_EXECUTABLE}
                    $<$<BOOL:${NATGRAD_HAVE_PETSC}>:${Python3_EXECUTABLE}>)
-  set_tests_properties(mpi_batch_runner_1 mpi_batch_runner_2 mpi_batch_runner_3 mpi_program
-                       PROPERTIES LABELS "fast;mpi" ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
+  set_tests_properties(mpi_program PROPERTIES LABELS "fast;mpi" ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
 endif()
 
 # The MDP references' PETSc solver against UMFPACK, on 1, 2 and 3 ranks (label `mpi`).

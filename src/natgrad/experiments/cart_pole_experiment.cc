@@ -8,6 +8,7 @@
 #include <boost/random/uniform_real_distribution.hpp>
 
 #include "natgrad/experiments/parallel_for.h"
+#include "natgrad/learners/summary_bytes.h"
 #include "natgrad/learners/true_gradient_learner.h"
 #include "natgrad/math/option_checks.h"
 #include "natgrad/math/quantiles.h"
@@ -59,11 +60,18 @@ std::vector<long long> Schedule(long long interval, double minutes) {
   return samples;
 }
 
-// run(i) for every policy i, in parallel.
+// run(i) for every policy i: in parallel on this process's threads, or shared out by
+// `sharing` and brought back bit for bit.
 template <typename Run>
-std::vector<LearnerSummary> ForEachPolicy(int count, const Run& run) {
+std::vector<LearnerSummary> ForEachPolicy(int count, const WorkSharing* sharing, const Run& run) {
   std::vector<LearnerSummary> runs(count);
-  ParallelFor(count, [&](int i) { runs[i] = run(i); });
+  if (sharing == nullptr) {
+    ParallelFor(count, [&](int i) { runs[i] = run(i); });
+    return runs;
+  }
+  const std::vector<std::string> bytes = sharing->All(
+      count, "policy", [&](long long i) { return SummaryBytes(run(static_cast<int>(i))); });
+  for (int i = 0; i < count; ++i) runs[i] = SummaryFromBytes(bytes[i]);
   return runs;
 }
 
@@ -206,14 +214,14 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
       NacOptions nac = o.nac;
       nac.max_transitions = transitions;
       nac.seconds_per_transition = kSecondsPerStep;
-      result.runs = ForEachPolicy(o.policies, [&](int i) {
+      result.runs = ForEachPolicy(o.policies, o.work_sharing, [&](int i) {
         return RunNac(system, initial[i], CartPoleAcceptableRegion{}, nac,
                       RandomSeed{o.seed, static_cast<std::uint64_t>(i)});
       });
       if (o.paired_baselines) {
         const StepRule vanilla{StepRule::Kind::kFixed, o.paired_vanilla_step, 1.0, 0.0};
         const auto paired = [&](TrueGradient kind, const StepRule& step) {
-          return ForEachPolicy(o.policies, [&](int i) {
+          return ForEachPolicy(o.policies, o.work_sharing, [&](int i) {
             return RunTrueGradient(system, initial[i], kind, step,
                                    UpdateSamples(result.runs[i].trace), kSecondsPerStep);
           });
@@ -226,7 +234,7 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
       break;
     }
     case CartPoleMethod::kNatural:
-      result.runs = ForEachPolicy(o.policies, [&](int i) {
+      result.runs = ForEachPolicy(o.policies, o.work_sharing, [&](int i) {
         return RunTrueGradient(system, initial[i], TrueGradient::kNatural, o.natural_step,
                                update_samples, kSecondsPerStep);
       });
@@ -236,7 +244,7 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
       double best_final = best_minutes;
       for (double alpha : o.vanilla_grid) {
         const StepRule step{StepRule::Kind::kFixed, alpha, 1.0};
-        std::vector<LearnerSummary> runs = ForEachPolicy(o.policies, [&](int i) {
+        std::vector<LearnerSummary> runs = ForEachPolicy(o.policies, o.work_sharing, [&](int i) {
           return RunTrueGradient(system, initial[i], TrueGradient::kVanilla, step, update_samples,
                                  kSecondsPerStep);
         });
@@ -268,7 +276,7 @@ CartPoleExperiment RunCartPoleExperiment(const CartPoleExperimentOptions& o) {
                                     : o.method == CartPoleMethod::kReinforce
                                         ? EpisodicMethod::kReinforce
                                         : EpisodicMethod::kGpomdp;
-      result.runs = ForEachPolicy(o.policies, [&](int i) {
+      result.runs = ForEachPolicy(o.policies, o.work_sharing, [&](int i) {
         return RunEpisodic(system, initial[i], method, episodic,
                            RandomSeed{o.seed, static_cast<std::uint64_t>(i)});
       });

@@ -2,8 +2,9 @@
 // K ∈ [10 ± 400, 15 ± 400, −90 ± 400, −25 ± 400], σ ∈ 0.5 ± 0.4 (η = log(1/(σ − σ_min) − 1)),
 // rejecting those whose J does not exist (√γ·ρ(A+BK) ≥ 1, the correct condition); each is
 // then improved by one method, and the summary says how fast they get within 1 % of
-// J* = J(K*, σ_min). Runs are independent and parallel (OpenMP); policy i draws from
-// RandomStream(seed, i) alone, so the result does not depend on the number of threads.
+// J* = J(K*, σ_min). Runs are independent and parallel (OpenMP, or the ranks of an MPI job
+// through `work_sharing`); policy i draws from RandomStream(seed, i) alone, so the result does
+// not depend on the number of threads or ranks.
 #ifndef NATGRAD_EXPERIMENTS_CART_POLE_EXPERIMENT_H_
 #define NATGRAD_EXPERIMENTS_CART_POLE_EXPERIMENT_H_
 
@@ -15,6 +16,7 @@
 #include "natgrad/learners/episodic_learner.h"
 #include "natgrad/learners/nac_learner.h"
 #include "natgrad/learners/trace.h"
+#include "natgrad/math/work_sharing.h"
 
 namespace natgrad {
 
@@ -51,6 +53,10 @@ struct CartPoleExperimentOptions {
   // 3, 10, 30 reach 1 % for 0, 97, 100, 0, 0 % of the policies (docs/learners.md).
   double paired_vanilla_step = 3.0;
   static constexpr char kPairedVanillaGrid[] = "{0.3, 1, 3, 10, 30}";
+  // Where the policies' runs are computed: null, on this process's threads; else shared out
+  // by it (every rank of an MPI job runs the experiment with the same options and its own
+  // natgrad::mpi::MpiWorkSharing, and every rank gets the whole result).
+  const WorkSharing* work_sharing = nullptr;
 
   // Far above any useful noise, and far below the scale at which the costs overflow (at
   // 1e308 every policy's J is infinite).

@@ -105,6 +105,7 @@ ReportSection CartPoleSection(const ReportOptions& options) {
   o.minutes = options.quick ? 1.0 : 10.0;
   o.seed = options.seed;
   o.paired_baselines = true;
+  o.work_sharing = options.work_sharing;
   const CartPoleExperiment e = RunCartPoleExperiment(o);
   CartPoleExperimentOptions noisy = o;
   noisy.noise_scale = 1.0;

@@ -121,6 +121,7 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     o.policies = options.quick ? 4 : 100;
     o.minutes = options.quick ? 1.0 : 10.0;
     o.seed = options.seed;
+    o.work_sharing = options.work_sharing;
     const CartPoleExperiment e = RunCartPoleExperiment(o);
     const LinearQuadraticSystem system = CartPoleWithNoiseScale(kGamma, noise.scale);
     std::vector<std::vector<NaturalStepComparison>> comparisons(e.runs.size());

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -78,28 +77,39 @@ std::string SummaryJson(const ReportOptions& o, const std::vector<ReportSection>
   return out.str();
 }
 
+// The sections computed from the experiments, in the page's order, with their phases' names.
+struct SectionBuilder {
+  const char* phase;
+  ReportSection (*build)(const ReportOptions&);
+};
+constexpr SectionBuilder kBuilders[] = {
+    {"figure 1: cost landscape", LandscapeSection},
+    {"figure 2: cart-pole, the paper's initial policies", CartPoleSection},
+    {"figure 3: motor primitives on the arm", ArmSection},
+    {"estimator quality", EstimatorQualitySection},
+    {"NAC on the noisy cart-pole", NacDiagnosticsSection},
+    {"NAC's information limit", CriticInformationSection},
+    {"footnote 2: a three-state MDP", FootnoteTwoSection}};
+
+std::vector<ReportSection> ExperimentSections(const ReportOptions& o, Progress* bar) {
+  std::vector<ReportSection> sections;
+  for (const auto& [phase, build] : kBuilders) {
+    if (bar) bar->Next(phase);
+    sections.push_back(build(o));
+  }
+  return sections;
+}
+
 // Every file of the report, into `staging`.
 ReportResult WriteInto(const fs::path& staging, const ReportOptions& o,
                        const std::optional<SuiteResults>& suite,
                        const std::optional<SuiteResults>& statistical, std::ostream& progress,
                        bool terminal) {
   const bool plots = GnuplotAvailable();
-  const std::vector<std::pair<const char*, std::function<ReportSection(const ReportOptions&)>>>
-      builders{{"figure 1: cost landscape", LandscapeSection},
-               {"figure 2: cart-pole, the paper's initial policies", CartPoleSection},
-               {"figure 3: motor primitives on the arm", ArmSection},
-               {"estimator quality", EstimatorQualitySection},
-               {"NAC on the noisy cart-pole", NacDiagnosticsSection},
-               {"NAC's information limit", CriticInformationSection},
-               {"footnote 2: a three-state MDP", FootnoteTwoSection}};
-  Progress bar(progress, terminal, static_cast<int>(builders.size()) + 1);
-  std::vector<ReportSection> sections;
+  Progress bar(progress, terminal, static_cast<int>(std::size(kBuilders)) + 1);
+  std::vector<ReportSection> sections = ExperimentSections(o, &bar);
   std::map<std::string, std::map<std::string, double>> headlines;
-  for (const auto& [phase, build] : builders) {
-    bar.Next(phase);
-    sections.push_back(build(o));
-    headlines[sections.back().id] = sections.back().headline;
-  }
+  for (const ReportSection& s : sections) headlines[s.id] = s.headline;
   sections.push_back(PaperSection(headlines, suite, statistical));
 
   bar.Next(plots ? "drawing the figures with gnuplot" : "gnuplot not found: plots skipped");
@@ -138,5 +148,7 @@ ReportResult WriteReport(const ReportOptions& o, std::ostream& progress, bool te
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
+
+void ComputeReport(const ReportOptions& options) { ExperimentSections(options, nullptr); }
 
 }  // namespace natgrad::report

@@ -28,6 +28,12 @@ struct ReportResult {
 //   std::runtime_error if gnuplot fails on a figure.
 ReportResult WriteReport(const ReportOptions& options, std::ostream& progress, bool terminal);
 
+// The experiments of WriteReport, computed and dropped: the part of an MPI job's other ranks,
+// whose options.work_sharing needs every rank to take part (the rank that writes calls
+// WriteReport).
+// @throws std::invalid_argument, std::runtime_error as the experiments do.
+void ComputeReport(const ReportOptions& options);
+
 }  // namespace natgrad::report
 
 #endif  // NATGRAD_REPORT_REPORT_H_

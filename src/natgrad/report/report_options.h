@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "natgrad/math/work_sharing.h"
+
 namespace natgrad::report {
 
 struct ReportOptions {
@@ -13,6 +15,9 @@ struct ReportOptions {
   bool quick = false;  // smaller runs for smoke tests (docs/report.md lists the sizes)
   // CTest JUnit files (ctest --output-junit) of the suite's other and statistical tests, or empty.
   std::string tests_junit, statistical_junit;
+  // Where the cart-pole experiments run their policies (figure 2 and the noise sweep; see
+  // CartPoleExperimentOptions::work_sharing): null, on this process's threads.
+  const WorkSharing* work_sharing = nullptr;
 };
 
 }  // namespace natgrad::report

@@ -17,21 +17,13 @@
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/verify_unbiased.h"
 #include "support/double_integrator.h"
+#include "support/mpi_world.h"
 
 namespace natgrad::verify {
 namespace {
 
-int Rank() {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank;
-}
-
-int Size() {
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  return size;
-}
+using testing::Rank;
+using testing::Size;
 
 // A row that depends on b alone, with bits a reordering or a copy through text would change.
 Eigen::VectorXd Row(long long b) {

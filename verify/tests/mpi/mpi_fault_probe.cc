@@ -1,11 +1,12 @@
-// The fault path of the MPI batch runner, for mpi_faults_test.sh:
+// The fault paths of the MPI batch runner and of the MPI work sharing, for mpi_test.sh:
 //
-//   mpirun -n K mpi_fault_probe throw|abort|segv RANK BATCH OUTPUT
+//   mpirun -n K mpi_fault_probe batches|policies throw|abort|segv RANK INDEX OUTPUT
 //
-// computes a 40-row sample on the job's ranks, in rounds of 8 rows, where RANK meets a planted
-// fault in BATCH (an exception, abort(), a null-pointer write); only if the sample completes
-// does rank 0 write it to OUTPUT (through a temporary file and a rename). Exit 0 done, 1 the
-// agreed error (printed by rank 0), 2 bad arguments.
+// computes 40 batches (a verdict's sample, in rounds of 8 rows) or 40 policies' results (an
+// experiment's runs) on the job's ranks, where RANK meets a planted fault in batch or policy
+// INDEX (an exception, abort(), a null-pointer write); only if the work completes does rank 0
+// write it to OUTPUT (through a temporary file and a rename). Exit 0 done, 1 the agreed error
+// (printed by rank 0), 2 bad arguments.
 #include <mpi.h>
 
 #include <csignal>
@@ -14,43 +15,69 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "natgrad/mpi/mpi_work_sharing.h"
 #include "natgrad/verify/mpi/mpi_batch_runner.h"
 
+namespace {
+
+void MaybeFault(const std::string& mode, bool here) {
+  if (!here) return;
+  if (mode == "throw") throw std::runtime_error("planted fault");
+  if (mode == "abort") std::abort();
+  if (mode == "segv") std::raise(SIGSEGV);
+}
+
+// The work of `kind`, as text.
+std::string Compute(const std::string& kind, const std::string& mode, int rank, int faulty_rank,
+                    long long faulty_index) {
+  std::ostringstream text;
+  if (kind == "batches") {
+    const natgrad::verify::MpiBatchRunner runner(MPI_COMM_WORLD, 8);
+    text << runner.Rows(40, 2, [&](long long b) -> Eigen::VectorXd {
+      MaybeFault(mode, rank == faulty_rank && b == faulty_index);
+      return Eigen::Vector2d(static_cast<double>(b), 2.0 * static_cast<double>(b));
+    });
+  } else {
+    const natgrad::mpi::MpiWorkSharing sharing(MPI_COMM_WORLD);
+    for (const std::string& result : sharing.All(40, "policy", [&](long long i) {
+           MaybeFault(mode, rank == faulty_rank && i == faulty_index);
+           return std::to_string(i * i);
+         })) {
+      text << result << "\n";
+    }
+  }
+  return text.str();
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  if (argc != 5) {
-    std::cerr << "usage: mpi_fault_probe throw|abort|segv RANK BATCH OUTPUT\n";
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  const std::string kind = argc == 6 ? argv[1] : "";
+  if (kind != "batches" && kind != "policies") {
+    std::cerr << "usage: mpi_fault_probe batches|policies throw|abort|segv RANK INDEX OUTPUT\n";
     MPI_Finalize();
     return 2;
   }
-  const std::string mode = argv[1];
-  const int faulty_rank = std::atoi(argv[2]);
-  const long long faulty_batch = std::atoll(argv[3]);
-  const std::filesystem::path output = argv[4];
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const std::filesystem::path output = argv[5];
   int code = 0;
-  {
-    const natgrad::verify::MpiBatchRunner runner(MPI_COMM_WORLD, 8);
-    try {
-      const Eigen::MatrixXd sample = runner.Rows(40, 2, [&](long long b) -> Eigen::VectorXd {
-        if (runner.rank() == faulty_rank && b == faulty_batch) {
-          if (mode == "throw") throw std::runtime_error("planted fault");
-          if (mode == "abort") std::abort();
-          if (mode == "segv") std::raise(SIGSEGV);
-        }
-        return Eigen::Vector2d(static_cast<double>(b), 2.0 * static_cast<double>(b));
-      });
-      if (runner.rank() == 0) {
-        const std::filesystem::path temporary = output.string() + ".partial";
-        std::ofstream(temporary) << sample << "\n";
-        std::filesystem::rename(temporary, output);
-      }
-    } catch (const std::exception& e) {
-      if (runner.rank() == 0) std::cerr << "mpi_fault_probe: " << e.what() << "\n";
-      code = 1;
+  try {
+    const std::string text = Compute(kind, argv[2], rank, std::atoi(argv[3]), std::atoll(argv[4]));
+    if (rank == 0) {
+      const std::filesystem::path temporary = output.string() + ".partial";
+      std::ofstream(temporary) << text;
+      std::filesystem::rename(temporary, output);
     }
+  } catch (const std::exception& e) {
+    if (rank == 0) std::cerr << "mpi_fault_probe: " << e.what() << "\n";
+    code = 1;
   }
   MPI_Finalize();
   return code;

@@ -4,10 +4,14 @@
 #     without MPI and on 1, 2 and 3 ranks, for passes (GPOMDP; eNAC's consistency) and an
 #     inconclusive verdict (REINFORCE on an MDP, too small a budget), with the verdict's exit
 #     code (a failing verdict's bits: mpi_batch_runner_test);
+#   * natgrad learn cartpole writes the same CSV and JSON, and natgrad report --quick the same
+#     CSV files, summary.json and page, without MPI and on 1, 2, 3 ranks; a report directory
+#     only rank 0 can refuse ends the job once, with exit code 2;
 #   * bad input is refused once, with exit code 2, and commands that are not distributed refuse
 #     more than one rank;
-#   * a rank that throws, aborts or segfaults in a batch ends the job on every rank with a
-#     message naming the rank and the batch, and leaves no output file behind;
+#   * a rank that throws, aborts or segfaults in a batch of a check or a policy of an experiment
+#     ends the job on every rank with a message naming the rank and the batch or policy, and
+#     leaves no output file behind;
 #   * with PETSc, natgrad reference mdp --solver petsc on 1, 2, 3 ranks agrees with UMFPACK's
 #     references to 1e-10 relative (an iterative solve: not bit for bit across rank counts).
 #   mpi_test.sh NATGRAD MPI_FAULT_PROBE MPIEXEC [PYTHON]
@@ -43,6 +47,46 @@ check enac_consistent 0 --estimator enac --horizon 5 --system "$repo/verify/test
 check reinforce_mdp_inconclusive 4 --estimator reinforce --horizon 4 --model "$repo/docs/examples/two_state_mdp.json" \
   --tolerance 0.01 --seed 6 --max-episodes 100000
 
+# learn NAME ARGS…: natgrad learn cartpole writes the same CSV and JSON without MPI and on 1, 2,
+# 3 ranks (the policies' runs shared over the ranks).
+learn() {
+  local name=$1
+  shift
+  "$natgrad" learn cartpole "$@" --json --out "$work/$name.alone.csv" > "$work/$name.alone.json" 2> "$work/$name.err" ||
+    fail "$name without MPI: $(cat "$work/$name.err")"
+  for ranks in 1 2 3; do
+    "$mpiexec" --oversubscribe -n "$ranks" "$natgrad" learn cartpole "$@" --json --out "$work/$name.$ranks.csv" \
+      > "$work/$name.$ranks.json" 2> "$work/$name.err" || fail "$name on $ranks ranks: $(cat "$work/$name.err")"
+    for ext in csv json; do
+      cmp -s "$work/$name.alone.$ext" "$work/$name.$ranks.$ext" ||
+        fail "$name: the $ext on $ranks ranks differs from one process's: $(diff "$work/$name.alone.$ext" "$work/$name.$ranks.$ext" | head -5)"
+    done
+  done
+  grep -q '"termination"' "$work/$name.alone.json" && [[ $(wc -l < "$work/$name.alone.csv") -gt 5 ]] ||
+    fail "$name: no traces"
+}
+learn nac_paired --method nac --policies 7 --minutes 1 --paired --seed 2
+learn vanilla_grid --method vanilla --policies 5 --minutes 1
+learn enac --method enac --policies 5 --minutes 1 --seed 3 --noise-scale 0.5
+
+# natgrad report --quick: the same CSV files, summary.json, index.html and gnuplot scripts on
+# 2 and 3 ranks as in one process (figure 2 and the noise sweep shared over the ranks).
+"$natgrad" report --quick --out "$work/report.alone" > /dev/null 2> "$work/err" || fail "report: $(tail -3 "$work/err")"
+for ranks in 2 3; do
+  "$mpiexec" --oversubscribe -n "$ranks" "$natgrad" report --quick --out "$work/report.$ranks" > "$work/out" 2> "$work/err" ||
+    fail "report on $ranks ranks: $(tail -3 "$work/err")"
+  [[ $(grep -c "^report written to" "$work/out") == 1 ]] || fail "report on $ranks ranks: not one summary line"
+  diff -r -q -x '*.png' -x '*.svg' "$work/report.alone" "$work/report.$ranks" > "$work/diff" ||
+    fail "report on $ranks ranks differs: $(head -5 "$work/diff")"
+done
+ls "$work/report.alone"/*.csv > /dev/null 2>&1 || fail "report: no CSV files"
+# A directory only rank 0 can refuse (a file in its place) ends the whole job, once, with 2.
+touch "$work/not_a_directory"
+timeout 120 "$mpiexec" --oversubscribe -n 2 "$natgrad" report --quick --out "$work/not_a_directory" > "$work/out" 2> "$work/err"
+code=$?
+[[ $code == 2 && $(grep -c "^natgrad: .*not_a_directory" "$work/err") == 1 ]] ||
+  fail "report into a file on 2 ranks: exit code $code, $(head -c 600 "$work/err")"
+
 # Bad input: one message, exit code 2; a command that is not distributed refuses 2 ranks.
 "$mpiexec" --oversubscribe -n 2 "$natgrad" check --estimator nac --horizon 5 > "$work/out" 2> "$work/err"
 code=$?
@@ -55,22 +99,26 @@ code=$?
 [[ $code == 2 ]] && grep -q "reference lq: runs in one process, not on 2 MPI ranks" "$work/err" ||
   fail "reference lq on 2 ranks: exit code $code, $(cat "$work/err")"
 
-# Faults: the probe's rank 1 meets one in batch 13 (the second round of 8 rows).
-for mode in throw abort segv; do
-  rm -f "$work/sample"
-  "$mpiexec" --oversubscribe -n 3 "$probe" "$mode" 1 13 "$work/sample" > "$work/out" 2> "$work/err"
-  code=$?
-  [[ $code != 0 ]] || fail "$mode: the job exited 0"
-  case $mode in
-    throw) grep -q "mpi_fault_probe: batch 13 (rank 1 of 3): planted fault" "$work/err" ;;
-    abort) grep -q "natgrad: rank 1 of 3 died of signal 6 in batch 13" "$work/err" ;;
-    segv) grep -q "natgrad: rank 1 of 3 died of signal 11 in batch 13" "$work/err" ;;
-  esac || fail "$mode: no message naming rank 1 and batch 13: $(head -c 600 "$work/err")"
-  [[ ! -e "$work/sample" && ! -e "$work/sample.partial" ]] || fail "$mode: an output file was left"
+# Faults: the probe's rank 1 meets one in batch 13 (the second round of 8 rows) or policy 13.
+for kind in batches policies; do
+  noun=batch
+  [[ $kind == policies ]] && noun=policy
+  for mode in throw abort segv; do
+    rm -f "$work/sample"
+    "$mpiexec" --oversubscribe -n 3 "$probe" "$kind" "$mode" 1 13 "$work/sample" > "$work/out" 2> "$work/err"
+    code=$?
+    [[ $code != 0 ]] || fail "$kind $mode: the job exited 0"
+    case $mode in
+      throw) grep -q "mpi_fault_probe: $noun 13 (rank 1 of 3): planted fault" "$work/err" ;;
+      abort) grep -q "natgrad: rank 1 of 3 died of signal 6 in $noun 13" "$work/err" ;;
+      segv) grep -q "natgrad: rank 1 of 3 died of signal 11 in $noun 13" "$work/err" ;;
+    esac || fail "$kind $mode: no message naming rank 1 and $noun 13: $(head -c 600 "$work/err")"
+    [[ ! -e "$work/sample" && ! -e "$work/sample.partial" ]] || fail "$kind $mode: an output file was left"
+  done
+  # The control: without a fault the probe completes and writes its work.
+  "$mpiexec" --oversubscribe -n 3 "$probe" "$kind" throw 1 99 "$work/sample" > /dev/null 2>&1 &&
+    [[ -s "$work/sample" ]] || fail "the $kind probe without a fault did not write its work"
 done
-# The control: without a fault the probe completes and writes its sample.
-"$mpiexec" --oversubscribe -n 3 "$probe" throw 1 99 "$work/sample" > /dev/null 2>&1 && [[ -s "$work/sample" ]] ||
-  fail "the probe without a fault did not write its sample"
 
 # The PETSc solver from the command line, against UMFPACK's references of the same MDP.
 if [[ -n "$python" ]] && "$natgrad" reference mdp --help | grep -q -- "--solver"; then

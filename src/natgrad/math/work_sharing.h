@@ -1,0 +1,35 @@
+// Where independent pieces of work, indexed 0 … count − 1, are computed: the seam through which
+// an experiment's runs (one per initial policy) go to the ranks of an MPI job
+// (natgrad/mpi/mpi_work_sharing.h). A piece's result is a string of bytes, its serialisation,
+// and a pure function of its index (its random streams are fixed by the index and the seed).
+// Whoever computes the pieces must hand every caller all results exactly as the pieces returned
+// them, in index order, so that whatever the caller computes from them is the same bits wherever
+// they were computed.
+#ifndef NATGRAD_MATH_WORK_SHARING_H_
+#define NATGRAD_MATH_WORK_SHARING_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace natgrad {
+
+class WorkSharing {
+ public:
+  // The result of piece `index`; it may run on several threads at once, so it must be safe to
+  // call so (each call writing only its own result).
+  using Piece = std::function<std::string(long long index)>;
+
+  virtual ~WorkSharing() = default;
+
+  // results[i] = piece(i) for i = 0 … count − 1, on every caller. `noun` names a piece in
+  // errors ("policy 7 …").
+  // @throws what piece throws for the lowest index that throws (a distributed implementation
+  //   names where it was computed).
+  [[nodiscard]] virtual std::vector<std::string> All(long long count, const std::string& noun,
+                                                     const Piece& piece) const = 0;
+};
+
+}  // namespace natgrad
+
+#endif  // NATGRAD_MATH_WORK_SHARING_H_

@@ -1,0 +1,127 @@
+// The MPI work sharing, run under mpirun with 1, 2 and 3 ranks (label `mpi`): every rank gets
+// every piece's bytes in index order, each piece computed once, so the cart-pole experiment
+// shared over the ranks is the single process's, bit for bit; an error on one rank reaches
+// every rank as the same exception, naming the lowest failing piece and its rank.
+#include "natgrad/mpi/mpi_work_sharing.h"
+
+#include <mpi.h>
+
+#include <atomic>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "natgrad/experiments/cart_pole_experiment.h"
+#include "natgrad/learners/summary_bytes.h"
+#include "support/mpi_world.h"
+
+namespace natgrad::mpi {
+namespace {
+
+using testing::Rank;
+using testing::Size;
+
+// Bytes that depend on i alone, of lengths 0 … 12 (NULs included).
+std::string Piece(long long i) {
+  std::string bytes;
+  for (long long k = 0; k < i % 13; ++k) bytes += static_cast<char>((i * 31 + k * 7) % 256);
+  return bytes;
+}
+
+TEST(MpiWorkSharing, EveryRankGetsEveryPieceInIndexOrder) {
+  const MpiWorkSharing sharing(MPI_COMM_WORLD);
+  EXPECT_EQ(sharing.size(), Size());
+  for (const long long count : {0LL, 1LL, 2LL, 5LL, 17LL, 300LL}) {
+    const std::vector<std::string> results = sharing.All(count, "piece", Piece);
+    ASSERT_EQ(results.size(), static_cast<std::size_t>(count));
+    for (long long i = 0; i < count; ++i) EXPECT_EQ(results[i], Piece(i)) << i << " of " << count;
+  }
+}
+
+TEST(MpiWorkSharing, EachPieceIsComputedOnceOnRankIModK) {
+  const MpiWorkSharing sharing(MPI_COMM_WORLD);
+  std::atomic<long long> mine{0};
+  const std::vector<std::string> owners = sharing.All(23, "piece", [&](long long) {
+    ++mine;
+    return std::to_string(Rank());
+  });
+  long long computed = mine, total = 0;
+  MPI_Allreduce(&computed, &total, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(total, 23);
+  for (long long i = 0; i < 23; ++i) EXPECT_EQ(owners[i], std::to_string(i % Size())) << i;
+}
+
+void ExpectSameRuns(const std::vector<LearnerSummary>& a, const std::vector<LearnerSummary>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(SummaryBytes(a[i]), SummaryBytes(b[i])) << "policy " << i;
+  }
+}
+
+TEST(MpiWorkSharing, TheCartPoleExperimentIsTheSingleProcessOneBitForBit) {
+  const MpiWorkSharing sharing(MPI_COMM_WORLD);
+  for (const CartPoleMethod method : {CartPoleMethod::kNac, CartPoleMethod::kVanilla}) {
+    CartPoleExperimentOptions o;
+    o.method = method;
+    o.policies = 5;
+    o.minutes = 0.5;
+    o.paired_baselines = method == CartPoleMethod::kNac;
+    o.vanilla_grid = {0.1, 1.0};
+    const CartPoleExperiment alone = RunCartPoleExperiment(o);
+    o.work_sharing = &sharing;
+    const CartPoleExperiment shared = RunCartPoleExperiment(o);
+    ExpectSameRuns(alone.runs, shared.runs);
+    ExpectSameRuns(alone.paired_vanilla, shared.paired_vanilla);
+    ExpectSameRuns(alone.paired_natural, shared.paired_natural);
+    EXPECT_EQ(alone.summary.median_minutes_to_1pct, shared.summary.median_minutes_to_1pct);
+    EXPECT_EQ(alone.summary.fraction_within_1pct_10min, shared.summary.fraction_within_1pct_10min);
+    EXPECT_EQ(alone.summary.vanilla_step, shared.summary.vanilla_step);
+  }
+}
+
+// The message every rank must see for a fault in piece i.
+std::string FaultMessage(long long i, const std::string& what) {
+  return "policy " + std::to_string(i) + " (rank " + std::to_string(i % Size()) + " of " +
+         std::to_string(Size()) + "): " + what;
+}
+
+TEST(MpiWorkSharing, AThrowingPieceEndsTheStepOnEveryRankWithTheLowestPiecesError) {
+  const MpiWorkSharing sharing(MPI_COMM_WORLD);
+  const auto faulty = [](long long i) {
+    if (i == 9 || i == 4) throw std::invalid_argument("refused " + std::to_string(i));
+    if (i == 7) throw std::runtime_error("broke");
+    return Piece(i);
+  };
+  try {
+    (void)sharing.All(12, "policy", faulty);
+    ADD_FAILURE() << "no exception on rank " << Rank();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), FaultMessage(4, "refused 4"));
+  }
+  // A runtime error stays one; the sharing is usable after a fault.
+  try {
+    (void)sharing.All(12, "policy", [&](long long i) { return i >= 5 ? faulty(i + 2) : Piece(i); });
+    ADD_FAILURE() << "no exception on rank " << Rank();
+  } catch (const std::invalid_argument&) {
+    ADD_FAILURE() << "a runtime error became an invalid argument";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), FaultMessage(5, "broke"));
+  }
+  EXPECT_EQ(sharing.All(3, "policy", Piece),
+            (std::vector<std::string>{Piece(0), Piece(1), Piece(2)}));
+  EXPECT_THROW((void)sharing.All(-1, "policy", Piece), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace natgrad::mpi
+
+int main(int argc, char** argv) {
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int failed = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return failed;
+}
