@@ -5,7 +5,7 @@ natgrad_library(verify ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
           natgrad/verify/verdict.cc natgrad/verify/problem.cc
           natgrad/verify/dependent_entries.cc natgrad/verify/matrix_entries.cc
           natgrad/verify/verify_unbiased.cc natgrad/verify/problem_case.cc
-          natgrad/verify/batch_runner.cc
+          natgrad/verify/batch_runner.cc natgrad/verify/repeated_verdicts.cc
   PUBLIC natgrad::estimators natgrad::reference Boost::headers
   PRIVATE natgrad::io)
 

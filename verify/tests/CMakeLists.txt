@@ -19,7 +19,7 @@ set(NATGRAD_UNIT_TESTS_arm humanoid_arm inverse_kinematics)
 set(NATGRAD_UNIT_TESTS_verify
   discounted_lq_reference finite_horizon_lq_reference riccati_equation gaussian_linear_policy
   stein_equation richardson_gradient mean_tests sample_size verdict fisher_verdict consistency
-  episodic_nac finite_difference average_cost_mdp_reference gpomdp_stream)
+  episodic_nac finite_difference average_cost_mdp_reference gpomdp_stream repeated_verdicts)
 set(NATGRAD_UNIT_TESTS_experiments angle_sweep arm_reaching learners reaching_learner
   critic_information)
 set(NATGRAD_UNIT_TESTS_report report)
@@ -109,7 +109,7 @@ if(TARGET natgrad_verify_mpi)
   target_include_directories(mpi_batch_runner_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   add_executable(mpi_work_sharing_test mpi/mpi_work_sharing_test.cc)
   target_link_libraries(mpi_work_sharing_test PRIVATE natgrad::mpi natgrad::experiments
-                        GTest::gtest natgrad_warnings)
+                        natgrad::verify GTest::gtest natgrad_warnings)
   target_include_directories(mpi_work_sharing_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   add_executable(mpi_fault_probe mpi/mpi_fault_probe.cc)
   target_link_libraries(mpi_fault_probe PRIVATE natgrad::verify_mpi natgrad_warnings)

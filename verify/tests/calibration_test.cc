@@ -15,6 +15,7 @@
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/random_lq_problem.h"
+#include "natgrad/verify/repeated_verdicts.h"
 #include "natgrad/verify/verify_unbiased.h"
 #include "support/double_integrator.h"
 
@@ -90,15 +91,19 @@ VerdictOptions CalibrationOptions(std::uint64_t seed) {
   return o;
 }
 
-// Counts of pass, fail and inconclusive over kVerdicts seeds of `verdict`.
+// Counts of pass, fail and inconclusive over kVerdicts seeds of `verdict` (RepeatVerdict, the
+// calibration run of natgrad check --repetitions).
 std::array<int, 3> VerdictCounts(const std::function<VerdictReport(const VerdictOptions&)>& verdict,
                                  std::vector<int> batch_sizes = {2, 20}) {
-  std::array<int, 3> counts{};  // pass, fail, inconclusive
-  for (int r = 0; r < kVerdicts; ++r) {
-    VerdictOptions o = CalibrationOptions(5000 + static_cast<std::uint64_t>(r));
-    o.batch_sizes = batch_sizes;
-    ++counts[static_cast<std::size_t>(verdict(o).verdict)];
-  }
+  const RepeatedVerdicts repeated = RepeatVerdict(
+      [&](std::uint64_t seed) {
+        VerdictOptions o = CalibrationOptions(seed);
+        o.batch_sizes = batch_sizes;
+        return verdict(o).verdict;
+      },
+      5000, kVerdicts);
+  const std::array<int, 3> counts = {repeated.Count(Verdict::kPass), repeated.Count(Verdict::kFail),
+                                     repeated.Count(Verdict::kInconclusive)};
   std::cout << "verdicts: " << counts[0] << " pass, " << counts[1] << " fail, " << counts[2]
             << " inconclusive\n";
   return counts;

@@ -4,6 +4,8 @@
 #     without MPI and on 1, 2 and 3 ranks, for passes (GPOMDP; eNAC's consistency) and an
 #     inconclusive verdict (REINFORCE on an MDP, too small a budget), with the verdict's exit
 #     code (a failing verdict's bits: mpi_batch_runner_test);
+#   * a calibration run (check --repetitions) counts the same verdicts for any rank count, and
+#     its planted bias fails every repetition;
 #   * natgrad learn cartpole writes the same CSV and JSON, and natgrad report --quick the same
 #     CSV files, summary.json and page, without MPI and on 1, 2, 3 ranks; a report directory
 #     only rank 0 can refuse ends the job once, with exit code 2;
@@ -38,7 +40,7 @@ check() {
     cmp -s "$work/$name.alone" "$work/$name.$ranks" ||
       fail "$name: the report on $ranks ranks differs from one process's: $(diff "$work/$name.alone" "$work/$name.$ranks" | head -5)"
   done
-  grep -q '"verdict"' "$work/$name.alone" || fail "$name: no report"
+  grep -q '"estimator"' "$work/$name.alone" || fail "$name: no report"
 }
 check gpomdp_pass 0 --estimator gpomdp --horizon 5 --system "$repo/verify/tests/mpi/double_integrator.json" \
   --theta -1,-0.5,-2 --tolerance 0.2 --seed 4 --max-episodes 400000
@@ -46,6 +48,16 @@ check enac_consistent 0 --estimator enac --horizon 5 --system "$repo/verify/test
   --theta -1,-0.5,-2 --tolerance 0.2 --batch-sizes 10,20 --seed 5 --max-episodes 1000000
 check reinforce_mdp_inconclusive 4 --estimator reinforce --horizon 4 --model "$repo/docs/examples/two_state_mdp.json" \
   --tolerance 0.01 --seed 6 --max-episodes 100000
+
+# A calibration run: the same counts and seeds without MPI and on 1, 2, 3 ranks; the planted
+# bias (estimates scaled by 1 + δ) fails every time.
+check calibration 0 --estimator gpomdp --horizon 5 --system "$repo/verify/tests/mpi/double_integrator.json" \
+  --theta -1,-0.5,-2 --tolerance 0.3 --false-failure-rate 0.1 --false-pass-rate 0.1 --seed 100 --repetitions 24
+grep -q '"fail_seeds"' "$work/calibration.alone" || fail "calibration: no counts"
+check calibration_biased 0 --estimator gpomdp --horizon 5 --system "$repo/verify/tests/mpi/double_integrator.json" \
+  --theta -1,-0.5,-2 --tolerance 0.3 --false-failure-rate 0.1 --false-pass-rate 0.1 --seed 100 --repetitions 24 \
+  --scale-estimate 1.3
+grep -q '"fail": 24,' "$work/calibration_biased.alone" || fail "calibration with a planted bias: not 24 fails: $(head -8 "$work/calibration_biased.alone")"
 
 # learn NAME ARGS…: natgrad learn cartpole writes the same CSV and JSON without MPI and on 1, 2,
 # 3 ranks (the policies' runs shared over the ranks).

@@ -13,8 +13,12 @@
 
 #include <gtest/gtest.h>
 
+#include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/experiments/cart_pole_experiment.h"
 #include "natgrad/learners/summary_bytes.h"
+#include "natgrad/verify/repeated_verdicts.h"
+#include "natgrad/verify/verify_unbiased.h"
+#include "support/double_integrator.h"
 #include "support/mpi_world.h"
 
 namespace natgrad::mpi {
@@ -78,6 +82,33 @@ TEST(MpiWorkSharing, TheCartPoleExperimentIsTheSingleProcessOneBitForBit) {
     EXPECT_EQ(alone.summary.median_minutes_to_1pct, shared.summary.median_minutes_to_1pct);
     EXPECT_EQ(alone.summary.fraction_within_1pct_10min, shared.summary.fraction_within_1pct_10min);
     EXPECT_EQ(alone.summary.vanilla_step, shared.summary.vanilla_step);
+  }
+}
+
+TEST(MpiWorkSharing, ACalibrationRunIsTheSingleProcessOne) {
+  // Whole verdicts at 16 seeds, each on one rank's thread: GPOMDP at α = β = 0.1, δ = 30 %, and
+  // the same scaled by 1 + δ (biased by exactly δ), whose verdicts differ from the first's.
+  const MpiWorkSharing sharing(MPI_COMM_WORLD);
+  const verify::Problem problem = testing::DoubleIntegrator();
+  for (const double scale : {1.0, 1.3}) {
+    const auto verdict = [&](std::uint64_t seed) {
+      verify::VerdictOptions o;
+      o.relative_tolerance = 0.3;
+      o.false_failure_rate = 0.1;
+      o.false_pass_rate = 0.1;
+      o.seed = seed;
+      return verify::VerifyUnbiased(
+                 [scale](const verify::EpisodeBatch& b) -> Eigen::VectorXd {
+                   return scale * EstimateGpomdp(b.scored, Baseline::kOptimal).gradient;
+                 },
+                 problem, o)
+          .verdict;
+    };
+    const verify::RepeatedVerdicts alone = verify::RepeatVerdict(verdict, 70, 16);
+    const verify::RepeatedVerdicts shared = verify::RepeatVerdict(verdict, 70, 16, &sharing);
+    EXPECT_EQ(shared.verdicts, alone.verdicts) << "scale " << scale;
+    EXPECT_GE(alone.Count(scale == 1.0 ? verify::Verdict::kPass : verify::Verdict::kFail), 12)
+        << "scale " << scale;
   }
 }
 
