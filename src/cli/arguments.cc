@@ -22,6 +22,32 @@ double ParseNumber(const std::string& flag, const std::string& text) {
   return v;
 }
 
+long long ParseInteger(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
+    throw std::invalid_argument(flag + ": must be an integer, got '" + text + "'");
+  }
+  return v;
+}
+
+// The items of "v1,v2,...", each parsed by `parse`; `kind` names them in the refusal of an
+// empty list or an empty last item.
+template <typename Parse>
+auto ParseList(const std::string& flag, const std::string& text, const char* kind,
+               const Parse& parse) {
+  std::vector<decltype(parse(flag, text))> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) values.push_back(parse(flag, item));
+  if (values.empty() || text.back() == ',') {
+    throw std::invalid_argument(flag + ": must be a comma-separated list of " + kind + ", got '" +
+                                text + "'");
+  }
+  return values;
+}
+
 }  // namespace
 
 Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::string>& valued,
@@ -62,27 +88,20 @@ std::optional<std::uint64_t> Arguments::Seed() const {
 std::optional<long long> Arguments::Integer(const std::string& flag) const {
   const auto text = Text(flag);
   if (!text) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(text->c_str(), &end, 10);
-  if (text->empty() || end != text->c_str() + text->size() || errno == ERANGE) {
-    throw std::invalid_argument(flag + ": must be an integer, got '" + *text + "'");
-  }
-  return v;
+  return ParseInteger(flag, *text);
 }
 
 std::optional<Eigen::VectorXd> Arguments::NumberList(const std::string& flag) const {
   const auto text = Text(flag);
   if (!text) return std::nullopt;
-  std::vector<double> values;
-  std::stringstream stream(*text);
-  std::string item;
-  while (std::getline(stream, item, ',')) values.push_back(ParseNumber(flag, item));
-  if (values.empty() || text->back() == ',') {
-    throw std::invalid_argument(flag + ": must be a comma-separated list of numbers, got '" +
-                                *text + "'");
-  }
+  const std::vector<double> values = ParseList(flag, *text, "numbers", ParseNumber);
   return Eigen::Map<const Eigen::VectorXd>(values.data(), values.size());
+}
+
+std::optional<std::vector<long long>> Arguments::IntegerList(const std::string& flag) const {
+  const auto text = Text(flag);
+  if (!text) return std::nullopt;
+  return ParseList(flag, *text, "integers", ParseInteger);
 }
 
 void ValidateAsFlags(const std::function<void()>& validate,

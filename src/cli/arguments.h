@@ -32,6 +32,8 @@ class Arguments {
   std::optional<std::uint64_t> Seed() const;
   // A comma-separated list of numbers, "v1,v2,...".
   std::optional<Eigen::VectorXd> NumberList(const std::string& flag) const;
+  // A comma-separated list of integers, "n1,n2,...".
+  std::optional<std::vector<long long>> IntegerList(const std::string& flag) const;
 
  private:
   std::map<std::string, std::string> values_;

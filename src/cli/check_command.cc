@@ -80,13 +80,12 @@ verify::VerdictOptions ReadOptions(const Arguments& arguments, const Job& job) {
   o.false_pass_rate = arguments.Number("--false-pass-rate").value_or(o.false_pass_rate);
   o.max_episodes = arguments.Integer("--max-episodes").value_or(o.max_episodes);
   o.seed = arguments.Seed().value_or(o.seed);
-  if (const auto sizes = arguments.NumberList("--batch-sizes")) {
+  if (const auto sizes = arguments.IntegerList("--batch-sizes")) {
     o.batch_sizes.clear();
-    for (const double m : *sizes) {
-      if (!(m == std::floor(m) && m >= 1.0 && m <= 1e6)) {
-        throw std::invalid_argument(
-            "--batch-sizes: every size must be a whole number in [1, 1000000], got " +
-            FormatNumber(m));
+    for (const long long m : *sizes) {
+      if (m < 1 || m > 1'000'000) {
+        throw std::invalid_argument("--batch-sizes: every size must lie in [1, 1000000], got " +
+                                    std::to_string(m));
       }
       o.batch_sizes.push_back(static_cast<int>(m));
     }

@@ -8,6 +8,7 @@
 #define NATGRAD_CLI_JOB_H_
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "natgrad/math/work_sharing.h"
@@ -31,6 +32,15 @@ class Job {
   const verify::BatchRunner* batch_runner() const { return runner_.get(); }
   // Where an experiment's runs are computed: null in a job of one process.
   const WorkSharing* work_sharing() const { return sharing_.get(); }
+
+  // @throws std::invalid_argument "<what>: runs in one process, not on K MPI ranks (<hint>)"
+  //   in a job of more than one process.
+  void RequireOneProcess(const std::string& what, const std::string& hint) const {
+    if (size_ > 1) {
+      throw std::invalid_argument(what + ": runs in one process, not on " + std::to_string(size_) +
+                                  " MPI ranks (" + hint + ")");
+    }
+  }
 
   // Ends every rank of the job at once with `code` (for an error this rank alone may have met:
   // the others might wait for it forever); in a job of one process, returns.

@@ -94,11 +94,10 @@ int Run(const std::vector<std::string>& args, const natgrad::cli::Job& job) {
       if (job.writes_output()) std::cout << c.usage;
       return 0;
     }
-    if (job.size() > 1 && !c.distributed) {
-      throw std::invalid_argument(
-          std::string(c.group) + (c.name ? std::string(" ") + c.name : "") +
-          ": runs in one process, not on " + std::to_string(job.size()) +
-          " MPI ranks (natgrad check, learn cartpole, report and reference mdp are distributed)");
+    if (!c.distributed) {
+      job.RequireOneProcess(std::string(c.group) + (c.name ? std::string(" ") + c.name : ""),
+                            "natgrad check, learn cartpole, report and reference mdp are "
+                            "distributed");
     }
     // Buffer the output so that an error leaves nothing half-written on stdout.
     std::ostringstream out;

@@ -14,9 +14,8 @@ MdpSolver::MdpSolver(const Arguments& arguments, const Job& job) {
   }
   if (name == "petsc") {
     StartPetsc(arguments.Text("--petsc-options").value_or(""));
-  } else if (job.size() > 1) {
-    throw std::invalid_argument("--solver umfpack: runs in one process, not on " +
-                                std::to_string(job.size()) + " MPI ranks (use --solver petsc)");
+  } else {
+    job.RequireOneProcess("--solver umfpack", "use --solver petsc");
   }
 }
 
