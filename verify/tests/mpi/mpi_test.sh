@@ -13,7 +13,8 @@
 #     more than one rank;
 #   * a rank that throws, aborts or segfaults in a batch of a check or a policy of an experiment
 #     ends the job on every rank with a message naming the rank and the batch or policy, and
-#     leaves no output file behind;
+#     leaves no output file behind; so does a rank of learn cartpole or report killed by a
+#     signal mid-run (no CSV, no report, no staging directory);
 #   * with PETSc, natgrad reference mdp --solver petsc on 1, 2, 3 ranks agrees with UMFPACK's
 #     references to 1e-10 relative (an iterative solve: not bit for bit across rank counts).
 #   mpi_test.sh NATGRAD MPI_FAULT_PROBE MPIEXEC [PYTHON]
@@ -98,6 +99,38 @@ timeout 120 "$mpiexec" --oversubscribe -n 2 "$natgrad" report --quick --out "$wo
 code=$?
 [[ $code == 2 && $(grep -c "^natgrad: .*not_a_directory" "$work/err") == 1 ]] ||
   fail "report into a file on 2 ranks: exit code $code, $(head -c 600 "$work/err")"
+
+# A rank killed by a signal in the middle of the program's run ends the job, and leaves neither
+# the CSV (learn cartpole: rank 1 dies inside a policy's run, and says so) nor the report or its
+# staging directory (report: rank 0 is stopped by the launcher and cleans up).
+rank1_of() {  # the pid of rank 1 among the processes running "$natgrad $1"
+  local pid
+  for pid in $(pgrep -f "^$natgrad $1"); do
+    tr '\0' '\n' < "/proc/$pid/environ" 2> /dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && echo "$pid"
+  done
+}
+kill_rank1_after() {  # SECONDS COMMAND: SIGSEGV to rank 1 of the running COMMAND
+  sleep "$1"
+  local pid
+  pid=$(rank1_of "$2")
+  [[ -n $pid ]] && kill -SEGV "$pid"
+}
+kill_rank1_after 3 "learn cartpole" &
+"$mpiexec" --oversubscribe -n 2 "$natgrad" learn cartpole --method nac --paired --policies 2000 \
+  --out "$work/killed.csv" > /dev/null 2> "$work/err"
+code=$?
+wait
+[[ $code != 0 ]] || fail "learn cartpole with rank 1 killed exited 0"
+grep -q "natgrad: rank 1 of 2 died of signal 11 in policy [0-9]" "$work/err" ||
+  fail "learn cartpole with rank 1 killed: no message naming rank 1 and its policy: $(head -c 600 "$work/err")"
+compgen -G "$work/killed.csv*" > /dev/null && fail "learn cartpole with rank 1 killed left $(ls "$work"/killed.csv*)"
+kill_rank1_after 4 "report" &
+"$mpiexec" --oversubscribe -n 2 "$natgrad" report --out "$work/killed_report" > /dev/null 2> "$work/err"
+code=$?
+wait
+[[ $code != 0 ]] || fail "report with rank 1 killed exited 0"
+compgen -G "$work/*killed_report*" > /dev/null && fail "report with rank 1 killed left $(ls -d "$work"/*killed_report*)"
+compgen -G "$work/.killed_report*" > /dev/null && fail "report with rank 1 killed left $(ls -d "$work"/.killed_report*)"
 
 # Bad input: one message, exit code 2; a command that is not distributed refuses 2 ranks.
 "$mpiexec" --oversubscribe -n 2 "$natgrad" check --estimator nac --horizon 5 > "$work/out" 2> "$work/err"
