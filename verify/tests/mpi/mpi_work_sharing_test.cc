@@ -87,7 +87,8 @@ TEST(MpiWorkSharing, TheCartPoleExperimentIsTheSingleProcessOneBitForBit) {
 
 TEST(MpiWorkSharing, ACalibrationRunIsTheSingleProcessOne) {
   // Whole verdicts at 16 seeds, each on one rank's thread: GPOMDP at α = β = 0.1, δ = 30 %, and
-  // the same scaled by 1 + δ (biased by exactly δ), whose verdicts differ from the first's.
+  // the same scaled by 1 + δ (biased by exactly δ), whose verdicts differ from the first's. At
+  // least 10 of 16 must pass (fail): 7 misses at a rate of 0.1 have P = 5.0e-4.
   const MpiWorkSharing sharing(MPI_COMM_WORLD);
   const verify::Problem problem = testing::DoubleIntegrator();
   for (const double scale : {1.0, 1.3}) {
@@ -107,7 +108,7 @@ TEST(MpiWorkSharing, ACalibrationRunIsTheSingleProcessOne) {
     const verify::RepeatedVerdicts alone = verify::RepeatVerdict(verdict, 70, 16);
     const verify::RepeatedVerdicts shared = verify::RepeatVerdict(verdict, 70, 16, &sharing);
     EXPECT_EQ(shared.verdicts, alone.verdicts) << "scale " << scale;
-    EXPECT_GE(alone.Count(scale == 1.0 ? verify::Verdict::kPass : verify::Verdict::kFail), 12)
+    EXPECT_GE(alone.Count(scale == 1.0 ? verify::Verdict::kPass : verify::Verdict::kFail), 10)
         << "scale " << scale;
   }
 }
