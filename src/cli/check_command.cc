@@ -237,13 +237,11 @@ int RunCheck(const std::vector<std::string>& args, const Job& job, std::ostream&
                      problem, o);
   };
   if (repetitions) {
-    // Whole verdicts on the ranks: each computes its own batches.
-    verify::VerdictOptions one = options;
-    one.batch_runner = nullptr;
     const verify::RepeatedVerdicts repeated = verify::RepeatVerdict(
         [&](std::uint64_t seed) {
-          verify::VerdictOptions o = one;
+          verify::VerdictOptions o = options;
           o.seed = seed;
+          o.batch_runner = nullptr;  // whole verdicts on the ranks: each computes its own batches
           return check(o).verdict;
         },
         options.seed, static_cast<int>(*repetitions), job.work_sharing());

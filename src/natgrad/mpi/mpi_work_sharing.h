@@ -15,6 +15,7 @@
 #include <mpi.h>
 
 #include "natgrad/math/work_sharing.h"
+#include "natgrad/mpi/private_communicator.h"
 
 namespace natgrad::mpi {
 
@@ -24,12 +25,9 @@ class MpiWorkSharing final : public WorkSharing {
   // never mix with these). Collective: every rank constructs it together.
   // @throws std::invalid_argument if MPI is not initialised.
   explicit MpiWorkSharing(MPI_Comm communicator);
-  ~MpiWorkSharing() override;
-  MpiWorkSharing(const MpiWorkSharing&) = delete;
-  MpiWorkSharing& operator=(const MpiWorkSharing&) = delete;
 
-  int rank() const { return rank_; }
-  int size() const { return size_; }
+  int rank() const { return communicator_.rank(); }
+  int size() const { return communicator_.size(); }
 
   // Collective: every rank calls it with the same count and noun.
   // @throws std::invalid_argument if count ∉ [0, 2³¹ − 1]; std::runtime_error if a rank's
@@ -39,8 +37,7 @@ class MpiWorkSharing final : public WorkSharing {
                                              const Piece& piece) const override;
 
  private:
-  MPI_Comm communicator_ = MPI_COMM_NULL;
-  int rank_ = 0, size_ = 1;
+  PrivateCommunicator communicator_;
 };
 
 }  // namespace natgrad::mpi

@@ -18,6 +18,7 @@
 
 #include <mpi.h>
 
+#include "natgrad/mpi/private_communicator.h"
 #include "natgrad/verify/batch_runner.h"
 
 namespace natgrad::verify {
@@ -30,20 +31,16 @@ class MpiBatchRunner final : public BatchRunner {
   // rounded up to a multiple of the rank count.
   // @throws std::invalid_argument if rows_per_round < 1 or MPI is not initialised.
   explicit MpiBatchRunner(MPI_Comm communicator, long long rows_per_round = 4096);
-  ~MpiBatchRunner() override;
-  MpiBatchRunner(const MpiBatchRunner&) = delete;
-  MpiBatchRunner& operator=(const MpiBatchRunner&) = delete;
 
-  int rank() const { return rank_; }
-  int size() const { return size_; }
+  int rank() const { return communicator_.rank(); }
+  int size() const { return communicator_.size(); }
 
   // Collective: every rank calls it with the same rows and columns.
   [[nodiscard]] Eigen::MatrixXd Rows(long long rows, Eigen::Index columns,
                                      const RowEstimate& estimate) const override;
 
  private:
-  MPI_Comm communicator_ = MPI_COMM_NULL;
-  int rank_ = 0, size_ = 1;
+  mpi::PrivateCommunicator communicator_;
   long long rows_per_round_;
 };
 
