@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.22)
+cmake_minimum_required(VERSION 3.23)
 project(natgrad VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Verified policy-gradient estimators (Peters, Vijayakumar & Schaal)")
 
@@ -23,6 +23,10 @@ option(NATGRAD_WITH_MPI
        "Build natgrad::verify_mpi and spread natgrad check over MPI ranks, when MPI is found" ON)
 option(NATGRAD_WITH_PETSC
        "Build natgrad::petsc, the MDP references' PETSc solver, when PETSc and MPI are found" ON)
+option(NATGRAD_SANITIZED
+       "The build is instrumented by sanitizers (scripts/sanitize.sh): its large-sample statistical tests are labelled nightly, not fast"
+       OFF)
+set(NATGRAD_PROPERTY_CASES 200 CACHE STRING "RapidCheck cases a property program runs")
 include(natgradDependencies)
 
 # Compiler warnings for natgrad's own targets only.
@@ -58,6 +62,14 @@ if(NATGRAD_BUILD_TESTS)
   if(TARGET natgrad_python AND TARGET natgrad)
     add_subdirectory(verify/python)
   endif()
+endif()
+if(NATGRAD_BUILD_TESTS AND TARGET natgrad)
+  # The main job's build (scripts/main.sh): the natgrad program and the verification suite's
+  # programs (label `verification`), without the benchmarks, the Python module, the MPI suites
+  # and the examples.
+  get_property(programs GLOBAL PROPERTY NATGRAD_VERIFICATION_PROGRAMS)
+  add_custom_target(natgrad_verification)
+  add_dependencies(natgrad_verification natgrad ${programs})
 endif()
 if(NATGRAD_BUILD_BENCHMARKS)
   add_subdirectory(bench)

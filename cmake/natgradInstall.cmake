@@ -1,59 +1,51 @@
-# Installs natgrad's libraries, headers and an exported CMake package (natgradConfig.cmake)
-# with optional components: the library's layers and the harness (natgradTargets), dmp and
-# verify_reaching (natgradDmpTargets: need Ceres), arm (natgradArmTargets: needs MuJoCo),
-# verify_rapidcheck (natgradRapidcheckTargets: needs RapidCheck), mpi and verify_mpi
-# (natgradMpiTargets: need MPI), petsc (natgradPetscTargets: needs PETSc and MPI). The
-# experiments and the report are applications of the library and are not installed; the
+# Installs natgrad's libraries with their public headers (each target's file set HEADERS) and
+# an exported CMake package (natgradConfig.cmake), one install component per export set, so
+# that `cmake --install BUILD --component C` installs that part alone:
+#   core        the library's layers and the harness (natgradTargets) and the package files;
+#   dmp         dmp and verify_reaching (natgradDmpTargets: need Ceres);
+#   arm         arm (natgradArmTargets: needs MuJoCo);
+#   rapidcheck  verify_rapidcheck (natgradRapidcheckTargets: needs RapidCheck);
+#   mpi         mpi and verify_mpi (natgradMpiTargets: need MPI);
+#   petsc       petsc (natgradPetscTargets: needs PETSc and MPI);
+#   programs    the natgrad program and natgrad-selftest;
+#   python      the Python package (src/python/).
+# The experiments and the report are applications of the library and are not installed; the
 # natgrad program is.
 include(CMakePackageConfigHelpers)
 set(NATGRAD_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/natgrad")
 
-function(natgrad_install_targets export)
+function(natgrad_install_targets export component)
   install(TARGETS ${ARGN} EXPORT ${export}
-          ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-          LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+          ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT ${component}
+          LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT ${component}
+          FILE_SET HEADERS COMPONENT ${component}
           INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
-  install(EXPORT ${export} NAMESPACE natgrad:: DESTINATION "${NATGRAD_CMAKE_DIR}")
+  install(EXPORT ${export} NAMESPACE natgrad:: DESTINATION "${NATGRAD_CMAKE_DIR}"
+          COMPONENT ${component})
 endfunction()
 
-natgrad_install_targets(natgradTargets natgrad_math natgrad_model natgrad_rollout
+natgrad_install_targets(natgradTargets core natgrad_math natgrad_model natgrad_rollout
   natgrad_reference natgrad_estimators natgrad_learners natgrad_io natgrad_core natgrad_verify
   natgrad_warnings)
-set(NATGRAD_HEADER_EXCLUDES REGEX "io/json_reader\\.h$" EXCLUDE  # the readers' simdjson helpers
-                            REGEX "/(report|experiments)($|/)" EXCLUDE)
 if(TARGET natgrad_dmp)
-  natgrad_install_targets(natgradDmpTargets natgrad_dmp natgrad_verify_reaching)
-else()
-  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/dmp($|/)" EXCLUDE REGEX "reaching_problem\\.h$" EXCLUDE
-                                     REGEX "reaching_generators\\.h$" EXCLUDE)
+  natgrad_install_targets(natgradDmpTargets dmp natgrad_dmp natgrad_verify_reaching)
 endif()
 if(TARGET natgrad_verify_rapidcheck)
-  natgrad_install_targets(natgradRapidcheckTargets natgrad_verify_rapidcheck)
-  install(TARGETS natgrad_selftest RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
-else()
-  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/verify/rapidcheck($|/)" EXCLUDE)
+  natgrad_install_targets(natgradRapidcheckTargets rapidcheck natgrad_verify_rapidcheck)
+  install(TARGETS natgrad_selftest RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT programs)
 endif()
 if(TARGET natgrad_verify_mpi)
-  natgrad_install_targets(natgradMpiTargets natgrad_mpi natgrad_verify_mpi)
-else()
-  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/mpi($|/)" EXCLUDE)
+  natgrad_install_targets(natgradMpiTargets mpi natgrad_mpi natgrad_verify_mpi)
 endif()
 if(TARGET natgrad_petsc)
-  natgrad_install_targets(natgradPetscTargets natgrad_petsc)
-else()
-  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/petsc($|/)" EXCLUDE)
+  natgrad_install_targets(natgradPetscTargets petsc natgrad_petsc)
 endif()
 if(TARGET natgrad_arm)
-  natgrad_install_targets(natgradArmTargets natgrad_arm)
-else()
-  list(APPEND NATGRAD_HEADER_EXCLUDES REGEX "/arm($|/)" EXCLUDE)
+  natgrad_install_targets(natgradArmTargets arm natgrad_arm)
 endif()
 if(TARGET natgrad)
-  install(TARGETS natgrad RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+  install(TARGETS natgrad RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT programs)
 endif()
-install(DIRECTORY src/natgrad/ reference/natgrad/ verify/natgrad/
-        DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/natgrad"
-        FILES_MATCHING PATTERN "*.h" ${NATGRAD_HEADER_EXCLUDES})
 
 configure_package_config_file(cmake/natgradConfig.cmake.in
   "${PROJECT_BINARY_DIR}/natgradConfig.cmake" INSTALL_DESTINATION "${NATGRAD_CMAKE_DIR}")
@@ -65,4 +57,4 @@ install(FILES "${PROJECT_BINARY_DIR}/natgradConfig.cmake"
               "${PROJECT_SOURCE_DIR}/cmake/FindUMFPACK.cmake"
               "${PROJECT_SOURCE_DIR}/cmake/natgradSuiteSparseComponent.cmake"
               "${PROJECT_SOURCE_DIR}/cmake/natgradCeresBlas.cmake"
-        DESTINATION "${NATGRAD_CMAKE_DIR}")
+        DESTINATION "${NATGRAD_CMAKE_DIR}" COMPONENT core)

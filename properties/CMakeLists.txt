@@ -1,25 +1,48 @@
-# RapidCheck's seed and case count are fixed here so that CI replays the same cases;
-# override with RC_PARAMS in the environment of a direct run.
-set(NATGRAD_RC_PARAMS "seed=20261214 max_success=200")
+# The RapidCheck properties: one program per property file, each linked with the layers it
+# includes, all sharing one main (support/main.cc: NATGRAD_SEED into RC_PARAMS) compiled once.
+# RapidCheck's seed and case count (NATGRAD_PROPERTY_CASES, 200; scripts/sanitize.sh runs
+# fewer) are fixed here so that CI replays the same cases; override with RC_PARAMS in the
+# environment of a direct run.
 
-foreach(property closed_form_gradient stein_equation fisher compatibility estimator consistency
-                 cost_scaling dmp enac_statistics mdp mdp_statistics reader_fuzz generators)
-  add_executable(${property}_property ${property}_property.cc support/main.cc)
-  target_link_libraries(${property}_property
-    PRIVATE natgrad::verify natgrad::verify_rapidcheck natgrad::dmp rapidcheck_gtest rapidcheck GTest::gtest natgrad_warnings)
-  target_include_directories(${property}_property PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  # One CTest test per property program (gtest_discover_tests cannot give two labels).
-  add_test(NAME ${property}_property COMMAND ${property}_property)
-  set_tests_properties(${property}_property PROPERTIES
-    LABELS "fast;property" ENVIRONMENT "RC_PARAMS=${NATGRAD_RC_PARAMS}")
-endforeach()
+add_library(natgrad_property_main OBJECT support/main.cc)
+target_link_libraries(natgrad_property_main PUBLIC GTest::gtest PRIVATE natgrad_warnings)
+
+# natgrad_property(<name> [CASES_FACTOR <k>] [STATISTICAL] LINK <library>…): <name>_property.cc
+# as the CTest test <name>_property running k · NATGRAD_PROPERTY_CASES cases (labels
+# `fast;property;verification`, and `statistical` for a property that tests means with a stated
+# false-failure rate, docs/verification.md).
+function(natgrad_property name)
+  cmake_parse_arguments(ARG "STATISTICAL" "CASES_FACTOR" "LINK" ${ARGN})
+  add_executable(${name}_property ${name}_property.cc)
+  set_property(GLOBAL APPEND PROPERTY NATGRAD_VERIFICATION_PROGRAMS ${name}_property)
+  target_link_libraries(${name}_property PRIVATE natgrad_property_main ${ARG_LINK} rapidcheck_gtest
+                        rapidcheck natgrad_warnings)
+  target_include_directories(${name}_property PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  add_test(NAME ${name}_property COMMAND ${name}_property)
+  set(cases ${NATGRAD_PROPERTY_CASES})
+  if(ARG_CASES_FACTOR)
+    math(EXPR cases "${cases} * ${ARG_CASES_FACTOR}")
+  endif()
+  set(labels fast property verification)
+  if(ARG_STATISTICAL)
+    list(APPEND labels statistical)
+  endif()
+  set_tests_properties(${name}_property PROPERTIES LABELS "${labels}"
+                       ENVIRONMENT "RC_PARAMS=seed=20261214 max_success=${cases}")
+endfunction()
+
+natgrad_property(closed_form_gradient LINK natgrad::verify_rapidcheck)
+natgrad_property(stein_equation LINK natgrad::verify)
+natgrad_property(compatibility LINK natgrad::verify_rapidcheck)
+natgrad_property(consistency LINK natgrad::verify_rapidcheck)
+natgrad_property(cost_scaling LINK natgrad::verify_rapidcheck)
+natgrad_property(mdp LINK natgrad::verify_rapidcheck)
+natgrad_property(dmp LINK natgrad::dmp)
+natgrad_property(fisher STATISTICAL LINK natgrad::verify_rapidcheck)
+natgrad_property(enac_statistics STATISTICAL LINK natgrad::verify_rapidcheck)
+natgrad_property(mdp_statistics STATISTICAL LINK natgrad::verify_rapidcheck)
+natgrad_property(estimator STATISTICAL LINK natgrad::verify_rapidcheck natgrad::verify_reaching)
 # The generators' test reads back the files its cases print.
-target_link_libraries(generators_property PRIVATE natgrad::io natgrad::verify_reaching)
-target_link_libraries(estimator_property PRIVATE natgrad::verify_reaching)
-# The readers' fuzz test: 3 000 mutated documents for each of the three readers.
-target_link_libraries(reader_fuzz_property PRIVATE natgrad::report)
-set_tests_properties(reader_fuzz_property PROPERTIES
-  ENVIRONMENT "RC_PARAMS=seed=20261214 max_success=3000")
-# These two test means with a stated false-failure rate (docs/verification.md).
-set_tests_properties(fisher_property estimator_property enac_statistics_property
-                     mdp_statistics_property PROPERTIES LABELS "fast;property;statistical")
+natgrad_property(generators LINK natgrad::verify_rapidcheck natgrad::verify_reaching natgrad::io)
+# The readers' fuzz test: 15 × 200 = 3 000 mutated documents for each of the three readers.
+natgrad_property(reader_fuzz CASES_FACTOR 15 LINK natgrad::io natgrad::report)

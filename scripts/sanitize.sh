@@ -1,12 +1,25 @@
 #!/usr/bin/env bash
-# The default test run (ctest label `fast`) on an AddressSanitizer + UndefinedBehaviorSanitizer
-# build of natgrad and its tests, in build-sanitize/: any memory error, leak or undefined
-# behaviour report fails the run (UBSan does not recover). Left out: the installed
-# examples, which check packaging (their outside projects are built without the sanitizers),
-# and the Google Benchmarks. CI runs this after the README's test command.
+# The tests on an AddressSanitizer + UndefinedBehaviorSanitizer build of natgrad, in
+# build-sanitize/: any memory error, leak or undefined behaviour report fails the run (UBSan does
+# not recover). CI runs the default after the README's test command (docs/verification.md,
+# "The sanitizer stage"):
+#   scripts/sanitize.sh            label `fast` at small sample sizes: every unit and shell test,
+#                                  the properties at 20 cases, the large-sample statistical
+#                                  programs left out (label `nightly` in this tree)
+#   scripts/sanitize.sh --nightly  labels `fast` and `nightly` at the full sizes: 200 cases
+#                                  a property and the statistical programs
+# Left out in both: the installed examples, which check packaging (their outside projects are
+# built without the sanitizers), and the Google Benchmarks.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cases=20 labels=fast
+case ${1:-} in
+  "") ;;
+  --nightly) cases=200 labels="fast|nightly" ;;
+  *) echo "sanitize.sh: unknown argument '$1' (the one option is --nightly)" >&2; exit 2 ;;
+esac
 "$repo/scripts/install_packages.sh"
+source "$repo/scripts/compiler_cache.sh"
 
 # A Debug build at -O1 -g1: quick to build on 2 cores, line numbers in reports, asserts kept.
 # Left out too: the Python module (an instrumented extension cannot load into the
@@ -20,11 +33,12 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fr
 flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 cmake -S "$repo" -B "$repo/build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DNATGRAD_BUILD_BENCHMARKS=OFF -DNATGRAD_BUILD_PYTHON=OFF \
-  -DNATGRAD_WITH_MPI=OFF >&2
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DNATGRAD_BUILD_BENCHMARKS=OFF \
+  -DNATGRAD_BUILD_PYTHON=OFF -DNATGRAD_WITH_MPI=OFF -DNATGRAD_SANITIZED=ON \
+  -DNATGRAD_PROPERTY_CASES="$cases" >&2
 cmake --build "$repo/build-sanitize" --parallel "$(nproc)" >&2
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir "$repo/build-sanitize" --label-regex fast --exclude-regex installed_examples \
+ctest --test-dir "$repo/build-sanitize" --label-regex "$labels" --exclude-regex installed_examples \
   --output-on-failure --parallel "$(nproc)"

@@ -6,6 +6,7 @@ natgrad_library(verify ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
           natgrad/verify/dependent_entries.cc natgrad/verify/matrix_entries.cc
           natgrad/verify/verify_unbiased.cc natgrad/verify/problem_case.cc
           natgrad/verify/batch_runner.cc natgrad/verify/repeated_verdicts.cc
+  EXCEPT natgrad/verify/reaching_problem.h  # natgrad::verify_reaching's
   PUBLIC natgrad::estimators natgrad::reference Boost::headers
   PRIVATE natgrad::io)
 
@@ -15,17 +16,24 @@ if(rapidcheck_FOUND)
   natgrad_library(verify_rapidcheck ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
     SOURCES natgrad/verify/rapidcheck/generators.cc natgrad/verify/rapidcheck/verdict_property.cc
             natgrad/verify/rapidcheck/self_checks.cc
+    HEADERS natgrad/verify/rapidcheck/*.h
+    EXCEPT natgrad/verify/rapidcheck/reaching_generators.h  # natgrad::verify_reaching's
     PUBLIC natgrad::verify rapidcheck)
-  # natgrad-selftest: the checks of natgrad against the library it links, installed.
-  add_executable(natgrad_selftest selftest/main.cc)
+  # natgrad-selftest: the checks of natgrad against the library it links, installed. Its main
+  # is an object of its own, which the test `selftest` links again with a planted defect.
+  add_library(natgrad_selftest_main OBJECT selftest/main.cc)
+  target_link_libraries(natgrad_selftest_main PUBLIC natgrad::verify_rapidcheck
+                        PRIVATE natgrad_warnings)
+  add_executable(natgrad_selftest)
   set_target_properties(natgrad_selftest PROPERTIES OUTPUT_NAME natgrad-selftest)
-  target_link_libraries(natgrad_selftest PRIVATE natgrad::verify_rapidcheck natgrad_warnings)
+  target_link_libraries(natgrad_selftest PRIVATE natgrad_selftest_main)
 endif()
 
 # The reaching task as a harness Problem: apart, so that the harness itself needs no dmp.
 if(TARGET natgrad_dmp)
   natgrad_library(verify_reaching ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
     SOURCES natgrad/verify/reaching_problem.cc
+    HEADERS natgrad/verify/reaching_problem.h natgrad/verify/rapidcheck/reaching_generators.h
     PUBLIC natgrad::verify natgrad::dmp)
 endif()
 
@@ -33,6 +41,7 @@ endif()
 if(MPI_CXX_FOUND)
   natgrad_library(verify_mpi ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
     SOURCES natgrad/verify/mpi/mpi_batch_runner.cc
+    HEADERS natgrad/verify/mpi/*.h
     PUBLIC natgrad::verify natgrad::mpi)
 endif()
 

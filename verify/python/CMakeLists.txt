@@ -1,17 +1,27 @@
-# The Python module's tests (pytest, Hypothesis), run on the build tree's package: one ctest
-# test, label fast. NATGRAD_CLI names the natgrad program the references are compared with,
-# NATGRAD_CUSTOM_ESTIMATOR the C++ custom-estimator example, whose reports the NumPy example
-# must print too (the same episodes, the same verdicts).
+# The Python module's tests (pytest, Hypothesis), run on the build tree's package, label fast:
+# one CTest test a file (python_<file>), and the harness's worked examples apart
+# (python_examples), so that CTest spreads them over the cores. NATGRAD_CLI names the natgrad
+# program the references are compared with, NATGRAD_CUSTOM_ESTIMATOR the C++ custom-estimator
+# example, whose reports the NumPy example must print too (the same episodes, the same verdicts).
 add_executable(custom_estimator_example "${PROJECT_SOURCE_DIR}/docs/examples/custom_estimator/main.cc")
 target_link_libraries(custom_estimator_example PRIVATE natgrad::verify)
-add_test(NAME python COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
-                             "${CMAKE_CURRENT_SOURCE_DIR}")
-set_tests_properties(python PROPERTIES LABELS fast ENVIRONMENT
+set(NATGRAD_PYTHON_TEST_ENVIRONMENT
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NATGRAD_CLI=$<TARGET_FILE:natgrad>;PYTHONDONTWRITEBYTECODE=1;NATGRAD_CUSTOM_ESTIMATOR=$<TARGET_FILE:custom_estimator_example>")
+function(natgrad_python_test name)
+  add_test(NAME python_${name} COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                                       ${ARGN})
+  set_tests_properties(python_${name} PROPERTIES LABELS fast
+                       ENVIRONMENT "${NATGRAD_PYTHON_TEST_ENVIRONMENT}")
+endfunction()
+foreach(file references samplers strategies stubs)
+  natgrad_python_test(${file} "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py")
+endforeach()
+natgrad_python_test(harness "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "not example")
+natgrad_python_test(examples "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "example")
 
 # The component `python` installed under a fresh prefix and imported from there.
 add_test(NAME python_install
-         COMMAND "${PROJECT_SOURCE_DIR}/verify/tests/python_install_test.sh" "${PROJECT_BINARY_DIR}"
+         COMMAND "${PROJECT_SOURCE_DIR}/verify/tests/install/python_install_test.sh" "${PROJECT_BINARY_DIR}"
                  "${Python3_EXECUTABLE}")
 set_tests_properties(python_install PROPERTIES LABELS fast)
 

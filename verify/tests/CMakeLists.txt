@@ -1,146 +1,127 @@
-# natgrad_test_program(<unit> <libraries>…): <unit>_test.cc linked with the highest layers it
-# includes (each brings the layers below it) and nothing more.
-function(natgrad_test_program unit)
-  add_executable(${unit}_test ${unit}_test.cc)
-  target_link_libraries(${unit}_test PRIVATE ${ARGN} GTest::gtest_main natgrad_warnings)
-  target_include_directories(${unit}_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-endfunction()
+# The GoogleTest suites, one folder and one program per layer they test (<layer>/, the program
+# <layer>_tests), each linked with what its tests include and nothing more, and the shell tests
+# of the natgrad program (cli/), of the installed package (install/) and of the tree.
+# CTest runs each GoogleTest case as a test of its own (labels `fast;verification`), but a
+# statistical file's cases (a stated false-failure rate on a large sample) as one test named
+# after the file (labels `fast;statistical;verification`; `nightly` for `fast` in a sanitized
+# build), and the calibration file's as the test `calibration`. The programs are the target
+# natgrad_verification's (the main job's suite, scripts/main.sh).
 
-# Unit suites, by the layer they need: one CTest test per GoogleTest case, label `fast`.
-set(NATGRAD_UNIT_TESTS_math matrix_checks regularised_solve fisher_solve sample_intervals)
-set(NATGRAD_UNIT_TESTS_model cart_pole linear_quadratic_system)
-set(NATGRAD_UNIT_TESTS_rollout episode random_stream sparse_lu sparse_solve transition_stream)
-set(NATGRAD_UNIT_TESTS_io json_writer mdp_file system_file)
-set(NATGRAD_UNIT_TESTS_learners angle_window lstdq_critic nac_diagnostics step_rule summary_bytes
-  critic_covariance)
-set(NATGRAD_UNIT_TESTS_learners_verify policy_improvement)
-set(NATGRAD_UNIT_TESTS_dmp dmp_fit movement_primitive)
-set(NATGRAD_UNIT_TESTS_arm humanoid_arm inverse_kinematics)
-set(NATGRAD_UNIT_TESTS_verify
-  discounted_lq_reference finite_horizon_lq_reference riccati_equation gaussian_linear_policy
-  stein_equation richardson_gradient mean_tests sample_size verdict fisher_verdict consistency
-  episodic_nac finite_difference average_cost_mdp_reference gpomdp_stream repeated_verdicts)
-set(NATGRAD_UNIT_TESTS_experiments angle_sweep arm_reaching learners reaching_learner
-  critic_information)
-set(NATGRAD_UNIT_TESTS_report report)
-foreach(layer math model rollout io learners dmp arm verify experiments report)
-  foreach(unit IN LISTS NATGRAD_UNIT_TESTS_${layer})
-    natgrad_test_program(${unit} natgrad::${layer})
-  endforeach()
-endforeach()
-natgrad_test_program(all_action natgrad::estimators natgrad::reference)
-natgrad_test_program(reaching_task natgrad::dmp natgrad::verify)
-natgrad_test_program(problem natgrad::verify_reaching)
-natgrad_test_program(options natgrad::experiments natgrad::verify)
-foreach(unit IN LISTS NATGRAD_UNIT_TESTS_learners_verify)
-  natgrad_test_program(${unit} natgrad::learners natgrad::verify)
-endforeach()
-foreach(unit IN LISTS NATGRAD_UNIT_TESTS_math NATGRAD_UNIT_TESTS_model NATGRAD_UNIT_TESTS_rollout
-        NATGRAD_UNIT_TESTS_io NATGRAD_UNIT_TESTS_learners NATGRAD_UNIT_TESTS_dmp
-        NATGRAD_UNIT_TESTS_arm NATGRAD_UNIT_TESTS_verify NATGRAD_UNIT_TESTS_experiments
-        NATGRAD_UNIT_TESTS_report NATGRAD_UNIT_TESTS_learners_verify ITEMS all_action reaching_task problem options)
-  gtest_discover_tests(${unit}_test PROPERTIES LABELS fast
-                       WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-endforeach()
-# The tests that set OpenMP's thread count to show it does not change a result.
-foreach(unit angle_sweep learners reaching_learner report)
-  target_link_libraries(${unit}_test PRIVATE OpenMP::OpenMP_CXX)
-endforeach()
-# The file readers' tests read JSON themselves.
-target_link_libraries(system_file_test PRIVATE simdjson::simdjson)
-target_link_libraries(report_test PRIVATE simdjson::simdjson)
-
-# Statistical suites: one CTest test per program, labelled `fast` and `statistical`;
-# calibration repeats tests over many seeds and is kept out of the default run.
-foreach(unit monte_carlo_cost likelihood_ratio check_unbiased finite_mdp_reference mdp_estimators
-             calibration)
-  natgrad_test_program(${unit} natgrad::verify)
-endforeach()
-natgrad_test_program(reaching_estimators natgrad::dmp natgrad::verify)
-foreach(unit monte_carlo_cost likelihood_ratio check_unbiased finite_mdp_reference
-             reaching_estimators mdp_estimators calibration)
-  add_test(NAME ${unit} COMMAND ${unit}_test WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-endforeach()
-set_tests_properties(monte_carlo_cost likelihood_ratio check_unbiased finite_mdp_reference
-                     reaching_estimators mdp_estimators PROPERTIES LABELS "fast;statistical")
-set_tests_properties(calibration PROPERTIES LABELS "calibration")
-
-add_test(NAME cli_exit_codes
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" "$<TARGET_FILE:natgrad>"
-                 "${PROJECT_SOURCE_DIR}")
-# Every example under docs/examples, built and run against an installed natgrad.
-add_test(NAME installed_examples
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install_examples_test.sh"
-                 "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/docs/examples")
-# The property-test example: 200 cases pass, planted bugs shrink to the smallest problem.
-add_test(NAME property_example
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/property_example_test.sh"
-                 "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/docs/examples/property_test")
-# natgrad-selftest installed passes; built from sources with a planted defect, it fails.
-add_test(NAME selftest
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/selftest_test.sh" "${PROJECT_BINARY_DIR}"
-                 "${PROJECT_SOURCE_DIR}")
-# The layering of docs/architecture.md, on the tree and against planted violations.
-add_test(NAME layering
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh" "${PROJECT_SOURCE_DIR}")
-# Every C++ file formatted by .clang-format.
-add_test(NAME format COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check_format.sh" "${PROJECT_SOURCE_DIR}")
-# The library without its optional components (no Ceres, no MuJoCo), installed and used.
-add_test(NAME minimal_install
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/minimal_install_test.sh" "${PROJECT_SOURCE_DIR}")
-add_test(NAME interrupted_runs
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh" "$<TARGET_FILE:natgrad>")
-set_tests_properties(cli_exit_codes installed_examples interrupted_runs layering format
-                     PROPERTIES LABELS fast)
-# A build of its own, or minutes of properties (on 2 cores): label `install`, run by CI after the
-# test command.
-set_tests_properties(minimal_install property_example selftest PROPERTIES LABELS install)
-add_test(NAME report_in_browser
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh" "$<TARGET_FILE:natgrad>")
-set_tests_properties(report_in_browser PROPERTIES LABELS "fast;browser")
-
-# The distributed checks and experiments (label `mpi`, in the default run when MPI is found):
-# the batch runner's and the work sharing's suites on 1, 2 and 3 ranks, and the program's
-# reports, CSV files and fault paths (mpi/mpi_test.sh).
-if(TARGET natgrad_verify_mpi)
-  add_executable(mpi_batch_runner_test mpi/mpi_batch_runner_test.cc)
-  target_link_libraries(mpi_batch_runner_test PRIVATE natgrad::verify_mpi natgrad::estimators
-                        GTest::gtest natgrad_warnings)
-  target_include_directories(mpi_batch_runner_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  add_executable(mpi_work_sharing_test mpi/mpi_work_sharing_test.cc)
-  target_link_libraries(mpi_work_sharing_test PRIVATE natgrad::mpi natgrad::experiments
-                        natgrad::verify GTest::gtest natgrad_warnings)
-  target_include_directories(mpi_work_sharing_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  add_executable(mpi_fault_probe mpi/mpi_fault_probe.cc)
-  target_link_libraries(mpi_fault_probe PRIVATE natgrad::verify_mpi natgrad_warnings)
-  set(NATGRAD_MPI_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
-  foreach(ranks 1 2 3)
-    foreach(suite batch_runner work_sharing)
-      add_test(NAME mpi_${suite}_${ranks}
-               COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
-                       $<TARGET_FILE:mpi_${suite}_test>
-               WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-      set_tests_properties(mpi_${suite}_${ranks} PROPERTIES LABELS "fast;mpi"
-                           ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
-    endforeach()
-  endforeach()
-  add_test(NAME mpi_program
-           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_test.sh" $<TARGET_FILE:natgrad>
-                   $<TARGET_FILE:mpi_fault_probe> ${MPIEXEC_EXECUTABLE}
-                   $<$<BOOL:${NATGRAD_HAVE_PETSC}>:${Python3_EXECUTABLE}>)
-  set_tests_properties(mpi_program PROPERTIES LABELS "fast;mpi" ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
+# CTest starts the costliest tests first when it knows their costs, which a fresh build tree
+# takes from test_costs.txt (CTest's own cost file; refresh it with a copy of
+# build/Testing/Temporary/CTestCostData.txt after a full run of every label).
+set(NATGRAD_COST_FILE "${PROJECT_BINARY_DIR}/Testing/Temporary/CTestCostData.txt")
+if(NOT EXISTS "${NATGRAD_COST_FILE}")
+  file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/Testing/Temporary")
+  file(COPY_FILE "${CMAKE_CURRENT_SOURCE_DIR}/test_costs.txt" "${NATGRAD_COST_FILE}")
 endif()
 
-# The MDP references' PETSc solver against UMFPACK, on 1, 2 and 3 ranks (label `mpi`).
-if(TARGET natgrad_petsc)
-  add_executable(petsc_reference_test petsc/petsc_reference_test.cc)
-  target_link_libraries(petsc_reference_test PRIVATE natgrad::petsc natgrad::reference
-                        GTest::gtest natgrad_warnings)
-  foreach(ranks 1 2 3)
-    add_test(NAME petsc_reference_${ranks}
-             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
-                     $<TARGET_FILE:petsc_reference_test>)
-    set_tests_properties(petsc_reference_${ranks} PROPERTIES LABELS "fast;mpi"
-                         ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
+# A sanitized build runs its large-sample statistical tests in label `nightly` (every suite's
+# sampling loops are exercised at small sizes by the unit tests and properties of `fast`).
+set(NATGRAD_LARGE_SAMPLE_LABEL fast)
+if(NATGRAD_SANITIZED)
+  set(NATGRAD_LARGE_SAMPLE_LABEL nightly)
+endif()
+
+# natgrad_test_suites(<variable> <file>): the GoogleTest filter of the suites defined in <file>
+# (TEST, TEST_F and TEST_P suites, the last under any instantiation prefix).
+function(natgrad_test_suites variable file)
+  file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${file}" lines REGEX "^TEST(_F|_P)?\\([A-Za-z0-9_]+,")
+  set(filter)
+  foreach(line IN LISTS lines)
+    string(REGEX REPLACE "^TEST(_F|_P)?\\(([A-Za-z0-9_]+),.*" "\\2" suite "${line}")
+    list(APPEND filter "${suite}.*" "*/${suite}.*")
   endforeach()
+  list(REMOVE_DUPLICATES filter)
+  list(JOIN filter ":" filter)
+  set(${variable} "${filter}" PARENT_SCOPE)
+endfunction()
+
+# natgrad_test_program(<layer> UNITS <unit>… [STATISTICAL <unit>…] [CALIBRATION <unit>]
+#                      LINK <library>…): the program <layer>_tests of <layer>/<unit>_test.cc.
+function(natgrad_test_program layer)
+  cmake_parse_arguments(ARG "" "CALIBRATION" "UNITS;STATISTICAL;LINK" ${ARGN})
+  set(program ${layer}_tests)
+  set(sources)
+  foreach(unit IN LISTS ARG_UNITS ARG_STATISTICAL ARG_CALIBRATION)
+    list(APPEND sources ${layer}/${unit}_test.cc)
+  endforeach()
+  add_executable(${program} ${sources})
+  set_property(GLOBAL APPEND PROPERTY NATGRAD_VERIFICATION_PROGRAMS ${program})
+  target_link_libraries(${program} PRIVATE ${ARG_LINK} GTest::gtest_main natgrad_warnings)
+  target_include_directories(${program} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  set(whole_files)
+  foreach(unit IN LISTS ARG_STATISTICAL ARG_CALIBRATION)
+    natgrad_test_suites(filter ${layer}/${unit}_test.cc)
+    add_test(NAME ${unit} COMMAND ${program} "--gtest_filter=${filter}"
+             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    list(APPEND whole_files "${filter}")
+  endforeach()
+  if(ARG_STATISTICAL)
+    set_tests_properties(${ARG_STATISTICAL} PROPERTIES
+                         LABELS "${NATGRAD_LARGE_SAMPLE_LABEL};statistical;verification")
+  endif()
+  if(ARG_CALIBRATION)
+    set_tests_properties(${ARG_CALIBRATION} PROPERTIES LABELS calibration)
+  endif()
+  set(discovered)
+  if(whole_files)
+    list(JOIN whole_files ":" excluded)
+    set(discovered TEST_FILTER "-${excluded}")
+  endif()
+  gtest_discover_tests(${program} ${discovered} PROPERTIES LABELS "fast;verification"
+                       WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+natgrad_test_program(math
+  UNITS matrix_checks regularised_solve fisher_solve sample_intervals sparse_lu sparse_solve
+        stein_equation
+  LINK natgrad::rollout natgrad::verify)
+natgrad_test_program(model
+  UNITS cart_pole linear_quadratic_system gaussian_linear_policy
+  LINK natgrad::verify)
+natgrad_test_program(rollout UNITS episode random_stream transition_stream LINK natgrad::rollout)
+natgrad_test_program(reference
+  UNITS discounted_lq_reference finite_horizon_lq_reference riccati_equation
+        average_cost_mdp_reference
+  STATISTICAL finite_mdp_reference monte_carlo_cost
+  LINK natgrad::verify)
+natgrad_test_program(estimators
+  UNITS all_action episodic_nac finite_difference gpomdp_stream lstdq_critic
+  STATISTICAL likelihood_ratio mdp_estimators
+  LINK natgrad::learners natgrad::verify)
+natgrad_test_program(learners
+  UNITS angle_window nac_diagnostics step_rule summary_bytes critic_covariance policy_improvement
+  LINK natgrad::learners natgrad::verify)
+natgrad_test_program(io UNITS json_writer mdp_file system_file LINK natgrad::io simdjson::simdjson)
+natgrad_test_program(dmp
+  UNITS dmp_fit movement_primitive reaching_task
+  STATISTICAL reaching_estimators
+  LINK natgrad::dmp natgrad::verify)
+natgrad_test_program(arm UNITS humanoid_arm inverse_kinematics LINK natgrad::arm)
+natgrad_test_program(verify
+  UNITS richardson_gradient mean_tests sample_size verdict fisher_verdict consistency
+        repeated_verdicts problem
+  STATISTICAL check_unbiased
+  CALIBRATION calibration
+  LINK natgrad::verify_reaching)
+natgrad_test_program(experiments
+  UNITS angle_sweep arm_reaching learners reaching_learner critic_information options
+  LINK natgrad::experiments natgrad::verify OpenMP::OpenMP_CXX)
+natgrad_test_program(report UNITS report LINK natgrad::report simdjson::simdjson OpenMP::OpenMP_CXX)
+
+# The tree: the layering of docs/architecture.md, on the tree and against planted violations;
+# every C++ file formatted by .clang-format.
+add_test(NAME layering
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh" "${PROJECT_SOURCE_DIR}")
+add_test(NAME format COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check_format.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(layering format PROPERTIES LABELS fast)
+
+add_subdirectory(cli)
+add_subdirectory(install)
+if(TARGET natgrad_verify_mpi)
+  add_subdirectory(mpi)
+endif()
+if(TARGET natgrad_petsc)
+  add_subdirectory(petsc)
 endif()

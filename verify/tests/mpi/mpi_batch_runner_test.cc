@@ -174,11 +174,3 @@ TEST(MpiBatchRunner, RefusesABadRoundSize) {
 
 }  // namespace
 }  // namespace natgrad::verify
-
-int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  const int failed = RUN_ALL_TESTS();
-  MPI_Finalize();
-  return failed;
-}
