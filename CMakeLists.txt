@@ -34,19 +34,8 @@ add_library(natgrad_warnings INTERFACE)
 target_compile_options(natgrad_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 include(natgradLibrary)
-add_subdirectory(src/natgrad)
+add_subdirectory(src)  # the library's layers under src/, and the applications (src/app/)
 add_subdirectory(reference)
-if(Ceres_FOUND)
-  add_subdirectory(src/natgrad/dmp)  # the dmp component
-endif()
-if(Ceres_FOUND AND mujoco_FOUND)
-  add_subdirectory(src/natgrad/arm)  # the arm component
-endif()
-if(NATGRAD_BUILD_APPLICATIONS)
-  add_subdirectory(src/natgrad/experiments)
-  add_subdirectory(src/natgrad/report)
-  add_subdirectory(src/cli)
-endif()
 
 if(NATGRAD_BUILD_TESTS)
   enable_testing()
@@ -64,9 +53,9 @@ if(NATGRAD_BUILD_TESTS)
   endif()
 endif()
 if(NATGRAD_BUILD_TESTS AND TARGET natgrad)
-  # The main job's build (scripts/main.sh): the natgrad program and the verification suite's
-  # programs (label `verification`), without the benchmarks, the Python module, the MPI suites
-  # and the examples.
+  # The main job's build (scripts/main.sh): the natgrad program and the test programs of the
+  # GoogleTest suites and properties, for label `fast` less the tests that need more (labels
+  # python, mpi, examples); not the benchmarks, the Python module, the MPI suites.
   get_property(programs GLOBAL PROPERTY NATGRAD_VERIFICATION_PROGRAMS)
   add_custom_target(natgrad_verification)
   add_dependencies(natgrad_verification natgrad ${programs})

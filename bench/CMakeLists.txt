@@ -6,9 +6,9 @@ foreach(program reference_benchmark sampling_benchmark mdp_benchmark io_benchmar
 endforeach()
 target_link_libraries(mdp_benchmark PRIVATE SuiteSparse::UMFPACK)  # the sparse-vs-dense solve
 target_link_libraries(io_benchmark PRIVATE natgrad::io)
-if(TARGET natgrad::experiments)  # the arm at the experiment's rest posture
+if(TARGET natgrad_app_experiments)  # the arm at the experiment's rest posture
   add_executable(arm_benchmark arm_benchmark.cc)
-  target_link_libraries(arm_benchmark PRIVATE natgrad::experiments benchmark::benchmark_main
+  target_link_libraries(arm_benchmark PRIVATE natgrad_app_experiments benchmark::benchmark_main
                                               natgrad_warnings)
 endif()
 # The distributed paths, under mpirun (docs/distributed.md).

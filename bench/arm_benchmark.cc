@@ -3,11 +3,11 @@
 // evaluation a kinematics and Jacobian call) and computed-torque tracking of a 0.5 s reach.
 #include <benchmark/benchmark.h>
 
+#include "app/experiments/arm_reaching.h"
 #include "natgrad/arm/humanoid_arm.h"
 #include "natgrad/arm/inverse_kinematics.h"
-#include "natgrad/experiments/arm_reaching.h"
 
-namespace natgrad {
+namespace natgrad::app {
 namespace {
 
 void BM_HandPosition(benchmark::State& state) {
@@ -64,4 +64,4 @@ void BM_TrackReach(benchmark::State& state) {
 BENCHMARK(BM_TrackReach)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-}  // namespace natgrad
+}  // namespace natgrad::app

@@ -9,7 +9,7 @@ target_link_libraries(natgrad_property_main PUBLIC GTest::gtest PRIVATE natgrad_
 
 # natgrad_property(<name> [CASES_FACTOR <k>] [STATISTICAL] LINK <library>…): <name>_property.cc
 # as the CTest test <name>_property running k · NATGRAD_PROPERTY_CASES cases (labels
-# `fast;property;verification`, and `statistical` for a property that tests means with a stated
+# `fast;property`, and `statistical` for a property that tests means with a stated
 # false-failure rate, docs/verification.md).
 function(natgrad_property name)
   cmake_parse_arguments(ARG "STATISTICAL" "CASES_FACTOR" "LINK" ${ARGN})
@@ -23,7 +23,7 @@ function(natgrad_property name)
   if(ARG_CASES_FACTOR)
     math(EXPR cases "${cases} * ${ARG_CASES_FACTOR}")
   endif()
-  set(labels fast property verification)
+  set(labels fast property)
   if(ARG_STATISTICAL)
     list(APPEND labels statistical)
   endif()
@@ -45,4 +45,4 @@ natgrad_property(estimator STATISTICAL LINK natgrad::verify_rapidcheck natgrad::
 # The generators' test reads back the files its cases print.
 natgrad_property(generators LINK natgrad::verify_rapidcheck natgrad::verify_reaching natgrad::io)
 # The readers' fuzz test: 15 × 200 = 3 000 mutated documents for each of the three readers.
-natgrad_property(reader_fuzz CASES_FACTOR 15 LINK natgrad::io natgrad::report)
+natgrad_property(reader_fuzz CASES_FACTOR 15 LINK natgrad::io natgrad_app_report)

@@ -17,13 +17,13 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include "app/report/paper_section.h"
 #include "natgrad/io/mdp_file.h"
 #include "natgrad/io/system_file.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/reference/finite_mdp_reference.h"
 #include "natgrad/reference/riccati_equation.h"
-#include "natgrad/report/paper_section.h"
 
 namespace natgrad::properties {
 namespace {
@@ -181,7 +181,7 @@ RC_GTEST_PROP(ReaderFuzz, JunitFileReadsOrRefuses, ()) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
                                      ("natgrad_fuzz_" + std::to_string(getpid()) + ".xml");
   std::ofstream(path, std::ios::binary) << document;
-  RequireSuccessOrRefusal(document, [&] { report::ReadCtestJunit(path.string()); });
+  RequireSuccessOrRefusal(document, [&] { app::report::ReadCtestJunit(path.string()); });
   std::filesystem::remove(path);
 }
 

@@ -1,61 +1,55 @@
 #!/usr/bin/env bash
-# The library's layering, enforced: each include path natgrad/<layer>/ lives in one folder, and
-# a layer may include only the layers below it (docs/architecture.md). Prints every include
-# that runs up or sideways, as file:line, and exits 1 if there is one.
+# natgrad's layering, enforced on the sources: each include path of cmake/layers.txt lives in
+# one folder, and a layer's files include only the layers its row allows (the build checks the
+# same rows against the link lines: cmake/natgradLibrary.cmake). Prints every include that runs
+# up or sideways, as file:line, and exits 1 if there is one.
 #   scripts/check_layering.sh [ROOT]    (ROOT: the repository, by default this script's)
 set -euo pipefail
 root=${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}
+table="$root/cmake/layers.txt"
+[[ -f $table ]] || { echo "check_layering: no layer table $table" >&2; exit 2; }
 
-# layer | its folder | the layers it may include (besides itself)
-layers=(
-  "math|src/natgrad/math|"
-  "mpi|src/natgrad/mpi|math"
-  "petsc|src/natgrad/petsc|math"
-  "model|src/natgrad/model|math"
-  "rollout|src/natgrad/rollout|math model"
-  "reference|reference/natgrad/reference|math model"
-  "estimators|src/natgrad/estimators|math model rollout"
-  "learners|src/natgrad/learners|math model rollout estimators reference"
-  "io|src/natgrad/io|math model"
-  "dmp|src/natgrad/dmp|math model rollout estimators reference"
-  "arm|src/natgrad/arm|math model rollout estimators reference dmp"
-  "verify|verify/natgrad/verify|math mpi model rollout estimators reference io dmp"
-  "experiments|src/natgrad/experiments|math model rollout estimators reference learners io dmp arm"
-  "report|src/natgrad/report|math model rollout estimators reference learners io dmp arm experiments verify"
-)
+# include path | folder | the layers it may include (besides itself), one entry a row
+layers=()
+while read -r path folder allowed; do
+  [[ -z $path || $path == \#* ]] && continue
+  [[ $allowed == - ]] && allowed=""
+  layers+=("$path|$folder|$allowed")
+done <"$table"
 
 violations=0
 known=" "
 for entry in "${layers[@]}"; do known+="${entry%%|*} "; done
 for entry in "${layers[@]}"; do
-  IFS='|' read -r layer folder allowed <<<"$entry"
-  [[ -d "$root/$folder" ]] || { echo "check_layering: no folder $folder for layer $layer" >&2; exit 2; }
+  IFS='|' read -r path folder allowed <<<"$entry"
+  layer=${path##*/}
+  [[ -d "$root/$folder" ]] || { echo "check_layering: no folder $folder for $path/" >&2; exit 2; }
   while IFS=: read -r file line text; do
-    included=${text#*\"natgrad/}
-    included=${included%%/*}
-    [[ "$included" == "$layer" ]] && continue
+    IFS=/ read -r top layer_name _ <<<"${text#*\"}"
+    included=$top/$layer_name
+    [[ "$included" == "$path" ]] && continue
     if [[ "$known" != *" $included "* ]]; then
-      echo "$file:$line: natgrad/$included/ is no layer of the library" >&2
+      echo "$file:$line: $included/ is no layer of natgrad ($table)" >&2
       violations=$((violations + 1))
-    elif [[ " $allowed " != *" $included "* ]]; then
-      echo "$file:$line: layer '$layer' may not include natgrad/$included/ (it may include:" \
+    elif [[ " $allowed " != *" ${included##*/} "* ]]; then
+      echo "$file:$line: layer '$layer' may not include $included/ (it may include:" \
            "${allowed:-nothing but itself})" >&2
       violations=$((violations + 1))
     fi
-  done < <(cd "$root" && grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*"natgrad/' \
+  done < <(cd "$root" && grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*"(natgrad|app)/' \
                            --include='*.h' --include='*.cc' --include='*.in' "$folder" || true)
 done
-# Each include path in exactly one folder: no natgrad/<layer>/ folder outside its own.
+# Each include path in exactly one folder: no natgrad/<layer>/ or app/<layer>/ folder but its own.
 while read -r dir; do
-  name=${dir##*/}
+  name=${dir#"${dir%/*/*}/"}
   for entry in "${layers[@]}"; do
-    IFS='|' read -r layer folder _ <<<"$entry"
-    if [[ "$name" == "$layer" && "$dir" != "$folder" ]]; then
-      echo "$dir: a second folder for natgrad/$layer/ (its folder is $folder)" >&2
+    IFS='|' read -r path folder _ <<<"$entry"
+    if [[ "$name" == "$path" && "$dir" != "$folder" ]]; then
+      echo "$dir: a second folder for $path/ (its folder is $folder)" >&2
       violations=$((violations + 1))
     fi
   done
-done < <(cd "$root" && find src reference verify -type d -regex '.*/natgrad/[a-z_]*' | sort)
+done < <(cd "$root" && find src reference verify -type d -regex '.*/\(natgrad\|app\)/[a-z_]*' | sort)
 if ((violations > 0)); then
   echo "check_layering: $violations violation(s) of the layering" >&2
   exit 1

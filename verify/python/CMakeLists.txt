@@ -10,7 +10,7 @@ set(NATGRAD_PYTHON_TEST_ENVIRONMENT
 function(natgrad_python_test name)
   add_test(NAME python_${name} COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                                        ${ARGN})
-  set_tests_properties(python_${name} PROPERTIES LABELS fast
+  set_tests_properties(python_${name} PROPERTIES LABELS "fast;python"
                        ENVIRONMENT "${NATGRAD_PYTHON_TEST_ENVIRONMENT}")
 endfunction()
 foreach(file references samplers strategies stubs)
@@ -23,7 +23,7 @@ natgrad_python_test(examples "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "e
 add_test(NAME python_install
          COMMAND "${PROJECT_SOURCE_DIR}/verify/tests/install/python_install_test.sh" "${PROJECT_BINARY_DIR}"
                  "${Python3_EXECUTABLE}")
-set_tests_properties(python_install PROPERTIES LABELS fast)
+set_tests_properties(python_install PROPERTIES LABELS "fast;python")
 
 # The bindings' memory under valgrind's memcheck (45 s): what the sanitizer run cannot cover
 # (an instrumented extension does not load into the uninstrumented interpreter). The batch
@@ -38,5 +38,5 @@ add_test(NAME python_memcheck
                  "${CMAKE_CURRENT_SOURCE_DIR}/test_samplers.py"
                  "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py"
                  -k "not example and not torch and not consistent and not replay")
-set_tests_properties(python_memcheck PROPERTIES LABELS fast ENVIRONMENT
+set_tests_properties(python_memcheck PROPERTIES LABELS "fast;python" ENVIRONMENT
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONMALLOC=malloc;PYTHONDONTWRITEBYTECODE=1")

@@ -1,11 +1,11 @@
 # The GoogleTest suites, one folder and one program per layer they test (<layer>/, the program
 # <layer>_tests), each linked with what its tests include and nothing more, and the shell tests
 # of the natgrad program (cli/), of the installed package (install/) and of the tree.
-# CTest runs each GoogleTest case as a test of its own (labels `fast;verification`), but a
-# statistical file's cases (a stated false-failure rate on a large sample) as one test named
-# after the file (labels `fast;statistical;verification`; `nightly` for `fast` in a sanitized
-# build), and the calibration file's as the test `calibration`. The programs are the target
-# natgrad_verification's (the main job's suite, scripts/main.sh).
+# CTest runs each GoogleTest case as a test of its own (label `fast`), but a statistical file's
+# cases (a stated false-failure rate on a large sample) as one test named after the file
+# (labels `fast;statistical`; `nightly;statistical` in a sanitized build), and the calibration
+# file's as the test `calibration`. The programs are among the target natgrad_verification's
+# (the main job's build, scripts/main.sh).
 
 # CTest starts the costliest tests first when it knows their costs, which a fresh build tree
 # takes from test_costs.txt (CTest's own cost file; refresh it with a copy of
@@ -59,7 +59,7 @@ function(natgrad_test_program layer)
   endforeach()
   if(ARG_STATISTICAL)
     set_tests_properties(${ARG_STATISTICAL} PROPERTIES
-                         LABELS "${NATGRAD_LARGE_SAMPLE_LABEL};statistical;verification")
+                         LABELS "${NATGRAD_LARGE_SAMPLE_LABEL};statistical")
   endif()
   if(ARG_CALIBRATION)
     set_tests_properties(${ARG_CALIBRATION} PROPERTIES LABELS calibration)
@@ -69,7 +69,7 @@ function(natgrad_test_program layer)
     list(JOIN whole_files ":" excluded)
     set(discovered TEST_FILTER "-${excluded}")
   endif()
-  gtest_discover_tests(${program} ${discovered} PROPERTIES LABELS "fast;verification"
+  gtest_discover_tests(${program} ${discovered} PROPERTIES LABELS fast
                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -107,8 +107,8 @@ natgrad_test_program(verify
   LINK natgrad::verify_reaching)
 natgrad_test_program(experiments
   UNITS angle_sweep arm_reaching learners reaching_learner critic_information options
-  LINK natgrad::experiments natgrad::verify OpenMP::OpenMP_CXX)
-natgrad_test_program(report UNITS report LINK natgrad::report simdjson::simdjson OpenMP::OpenMP_CXX)
+  LINK natgrad_app_experiments natgrad::verify OpenMP::OpenMP_CXX)
+natgrad_test_program(report UNITS report LINK natgrad_app_report simdjson::simdjson OpenMP::OpenMP_CXX)
 
 # The tree: the layering of docs/architecture.md, on the tree and against planted violations;
 # every C++ file formatted by .clang-format.

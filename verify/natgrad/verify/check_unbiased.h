@@ -45,7 +45,7 @@ using EpisodicFisherEstimator =
 
 // The core of the checks below, for any problem whose estimates the caller draws: the mean of
 // estimate_batch(0 … batches − 1) against `target` by Hotelling's T² at the given rate (the
-// movement-primitive task of src/natgrad/dmp/ uses it directly).
+// movement-primitive task of natgrad/dmp/ uses it directly).
 // @throws std::invalid_argument if batches < 2 or an estimate has the wrong size or is not
 //   finite.
 using BatchEstimate = std::function<Eigen::VectorXd(int batch)>;

@@ -1,4 +1,4 @@
-// The movement-primitive reaching task (section 4.2, src/natgrad/dmp/reaching_task.h) as a
+// The movement-primitive reaching task (section 4.2, natgrad/dmp/reaching_task.h) as a
 // Problem of the harness: episodes of the exploring policy around weights w, scored; targets
 // from its open-loop LQ closed form, ∇J(w), F = ΦᵀΦ/σ² and F⁻¹∇J(w), which is also eNAC's
 // limit (γ = 1). Part of the verify_reaching component, which needs the dmp component.

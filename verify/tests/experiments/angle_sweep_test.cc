@@ -1,7 +1,7 @@
 // The experiments' one "angle against sample size" loop: which stream each repetition gets,
 // that the medians are the medians of the repetitions' angles in degrees, that the thread
 // count does not change them, and its refusals.
-#include "natgrad/experiments/angle_sweep.h"
+#include "app/experiments/angle_sweep.h"
 
 #include <numbers>
 #include <stdexcept>
@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "natgrad/experiments/footnote_two.h"
+#include "app/experiments/footnote_two.h"
 #include "support/refusal.h"
 
-namespace natgrad {
+namespace natgrad::app {
 namespace {
 
 // Angles that encode what the repetition was given: estimator 0 gets stream/1000 rad, 1 gets
@@ -77,4 +77,4 @@ TEST(AngleSweep, AnErrorInsideTheParallelLoopReachesTheCallerFromTheLowestSize) 
 }
 
 }  // namespace
-}  // namespace natgrad
+}  // namespace natgrad::app

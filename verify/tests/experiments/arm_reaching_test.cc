@@ -1,11 +1,11 @@
 // Experiment 4.2 on the MuJoCo arm: IK goals, learning, and execution of the learned movement.
-#include "natgrad/experiments/arm_reaching.h"
+#include "app/experiments/arm_reaching.h"
 
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
-namespace natgrad {
+namespace natgrad::app {
 namespace {
 
 const Eigen::Vector3d kTarget(0.4, -0.1, -0.2);
@@ -50,4 +50,4 @@ TEST(ArmReaching, RefusesATargetOutOfReach) {
 }
 
 }  // namespace
-}  // namespace natgrad
+}  // namespace natgrad::app

@@ -1,10 +1,10 @@
-#include "natgrad/experiments/critic_information.h"
+#include "app/experiments/critic_information.h"
 
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
-namespace natgrad {
+namespace natgrad::app {
 namespace {
 
 CriticInformationOptions NoiseFree() {
@@ -67,4 +67,4 @@ TEST(CriticInformation, RefusesOptionsNamingTheField) {
 }
 
 }  // namespace
-}  // namespace natgrad
+}  // namespace natgrad::app

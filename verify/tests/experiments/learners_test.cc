@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "natgrad/experiments/cart_pole_experiment.h"
+#include "app/experiments/cart_pole_experiment.h"
 #include "natgrad/learners/true_gradient_learner.h"
 #include "natgrad/math/stein_equation.h"
 #include "natgrad/model/cart_pole.h"
@@ -13,7 +13,7 @@
 #include "natgrad/reference/riccati_equation.h"
 #include "support/refusal.h"
 
-namespace natgrad {
+namespace natgrad::app {
 namespace {
 
 TEST(CartPoleExperiment, InitialPoliciesFollowThePapersDrawAndAreStable) {
@@ -140,4 +140,4 @@ TEST(CartPoleExperiment, OptionsNameTheFieldTheyBreakAndKeepNestedOptionsTheirOw
 }
 
 }  // namespace
-}  // namespace natgrad
+}  // namespace natgrad::app

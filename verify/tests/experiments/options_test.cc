@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include "app/experiments/arm_reaching.h"
+#include "app/experiments/cart_pole_experiment.h"
 #include "natgrad/dmp/dmp_fit.h"
 #include "natgrad/estimators/finite_difference.h"
 #include "natgrad/estimators/lstdq_critic.h"
-#include "natgrad/experiments/arm_reaching.h"
-#include "natgrad/experiments/cart_pole_experiment.h"
 #include "natgrad/learners/episodic_learner.h"
 #include "natgrad/learners/nac_learner.h"
 #include "natgrad/verify/check_unbiased.h"
@@ -18,7 +18,7 @@
 #include "natgrad/verify/richardson_gradient.h"
 #include "support/refusal.h"
 
-namespace natgrad {
+namespace natgrad::app {
 namespace {
 
 template <typename Options>
@@ -93,4 +93,4 @@ TEST(Options, TheirUsersRefuseThemBeforeAnyWork) {
 }
 
 }  // namespace
-}  // namespace natgrad
+}  // namespace natgrad::app

@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "natgrad/experiments/reaching_experiment.h"
+#include "app/experiments/reaching_experiment.h"
 #include "support/refusal.h"
 
-namespace natgrad {
+namespace natgrad::app {
 namespace {
 
 constexpr std::uint64_t kSeed = 7;
@@ -96,4 +96,4 @@ TEST(ReachingLearner, RejectsBadOptionsWithTheRuleTheyBroke) {
 }
 
 }  // namespace
-}  // namespace natgrad
+}  // namespace natgrad::app

@@ -1,5 +1,6 @@
 # natgrad as an outside project meets it, from what this build tree made: the package installed
-# under a temporary prefix (never natgrad built again). `installed_examples` (label `fast`)
+# under a temporary prefix (never natgrad built again). `installed_examples` (labels
+# `fast;examples`)
 # builds and runs every example under docs/examples against it; label `install` (CI runs it
 # after the test command): `minimal_install` installs only the components without Ceres and
 # MuJoCo and uses them, `property_example` plants bugs in the property-test example, `selftest`
@@ -7,7 +8,7 @@
 add_test(NAME installed_examples
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install_examples_test.sh"
                  "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/docs/examples")
-set_tests_properties(installed_examples PROPERTIES LABELS fast)
+set_tests_properties(installed_examples PROPERTIES LABELS "fast;examples")
 add_test(NAME minimal_install
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/minimal_install_test.sh" "${PROJECT_BINARY_DIR}"
                  "${PROJECT_SOURCE_DIR}")
@@ -20,7 +21,7 @@ set_tests_properties(minimal_install property_example PROPERTIES LABELS install)
 # episodes every LQ estimator reads), an object of its own ahead of natgrad::estimators, whose
 # archive member it displaces; every other object is the build's.
 if(TARGET natgrad_selftest)
-  set(original "${PROJECT_SOURCE_DIR}/src/natgrad/estimators/score_sums.cc")
+  set(original "${PROJECT_SOURCE_DIR}/src/estimators/natgrad/estimators/score_sums.cc")
   set(planted "${CMAKE_CURRENT_BINARY_DIR}/planted/score_sums.cc")
   add_custom_command(OUTPUT "${planted}"
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/planted"

@@ -3,7 +3,7 @@
 # program's reports, CSV files and fault paths (mpi_test.sh). PROCESSORS: a test on K ranks
 # holds K of CTest's slots.
 add_executable(mpi_tests main.cc mpi_batch_runner_test.cc mpi_work_sharing_test.cc)
-target_link_libraries(mpi_tests PRIVATE natgrad::verify_mpi natgrad::experiments GTest::gtest
+target_link_libraries(mpi_tests PRIVATE natgrad::verify_mpi natgrad_app_experiments GTest::gtest
                       natgrad_warnings)
 target_include_directories(mpi_tests PRIVATE "${PROJECT_SOURCE_DIR}/verify/tests")
 add_executable(mpi_fault_probe mpi_fault_probe.cc)

@@ -13,8 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "app/experiments/cart_pole_experiment.h"
 #include "natgrad/estimators/likelihood_ratio.h"
-#include "natgrad/experiments/cart_pole_experiment.h"
 #include "natgrad/learners/summary_bytes.h"
 #include "natgrad/verify/repeated_verdicts.h"
 #include "natgrad/verify/verify_unbiased.h"
@@ -66,16 +66,17 @@ void ExpectSameRuns(const std::vector<LearnerSummary>& a, const std::vector<Lear
 
 TEST(MpiWorkSharing, TheCartPoleExperimentIsTheSingleProcessOneBitForBit) {
   const MpiWorkSharing sharing(MPI_COMM_WORLD);
-  for (const CartPoleMethod method : {CartPoleMethod::kNac, CartPoleMethod::kVanilla}) {
-    CartPoleExperimentOptions o;
+  for (const app::CartPoleMethod method :
+       {app::CartPoleMethod::kNac, app::CartPoleMethod::kVanilla}) {
+    app::CartPoleExperimentOptions o;
     o.method = method;
     o.policies = 5;
     o.minutes = 0.5;
-    o.paired_baselines = method == CartPoleMethod::kNac;
+    o.paired_baselines = method == app::CartPoleMethod::kNac;
     o.vanilla_grid = {0.1, 1.0};
-    const CartPoleExperiment alone = RunCartPoleExperiment(o);
+    const app::CartPoleExperiment alone = app::RunCartPoleExperiment(o);
     o.work_sharing = &sharing;
-    const CartPoleExperiment shared = RunCartPoleExperiment(o);
+    const app::CartPoleExperiment shared = app::RunCartPoleExperiment(o);
     ExpectSameRuns(alone.runs, shared.runs);
     ExpectSameRuns(alone.paired_vanilla, shared.paired_vanilla);
     ExpectSameRuns(alone.paired_natural, shared.paired_natural);

@@ -1,7 +1,7 @@
 // natgrad report in quick mode: every file the page refers to is written, summary.json parses
 // with the headline numbers, a re-run replaces the report cleanly, a run without gnuplot
 // still writes CSV and JSON, and the JUnit reader counts a CTest file.
-#include "natgrad/report/report.h"
+#include "app/report/report.h"
 
 #include <unistd.h>
 
@@ -16,10 +16,10 @@
 #include <omp.h>
 #include <simdjson.h>
 
-#include "natgrad/report/paper_section.h"
-#include "natgrad/report/report_directory.h"
+#include "app/report/paper_section.h"
+#include "app/report/report_directory.h"
 
-namespace natgrad::report {
+namespace natgrad::app::report {
 namespace {
 
 namespace fs = std::filesystem;
@@ -197,4 +197,4 @@ TEST(ReadCtestJunit, CountsTestsAndFailures) {
 }
 
 }  // namespace
-}  // namespace natgrad::report
+}  // namespace natgrad::app::report

@@ -1,0 +1,86 @@
+#include "fields_output.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <set>
+#include <stdexcept>
+#include <type_traits>
+
+#include "natgrad/io/json_writer.h"
+
+namespace natgrad::app::cli {
+namespace {
+
+void WriteJson(const Fields& fields, std::ostream& out) {
+  JsonWriter json(out);
+  json.BeginObject();
+  for (const auto& [key, field] : fields) {
+    json.Key(key);
+    std::visit(
+        [&json](const auto& v) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::nullptr_t>) {
+            json.Null();
+          } else {
+            json.Value(v);
+          }
+        },
+        field);
+  }
+  json.EndObject();
+}
+
+void WriteText(const Fields& fields, std::ostream& out) {
+  const Eigen::IOFormat matrix(Eigen::StreamPrecision, 0, "  ", "\n", "    ", "", "", "");
+  out << std::setprecision(10);
+  for (const auto& [key, field] : fields) {
+    out << key << ":";
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, std::nullptr_t>) {
+            out << " null\n";
+          } else if constexpr (std::is_same_v<T, Eigen::VectorXd>) {
+            out << " " << v.transpose().format(Eigen::IOFormat(10, 0, "  ")) << "\n";
+          } else if constexpr (std::is_same_v<T, Eigen::MatrixXd>) {
+            out << "\n" << v.format(matrix) << "\n";
+          } else {
+            out << " " << v << "\n";
+          }
+        },
+        field);
+  }
+}
+
+}  // namespace
+
+void WriteFields(const Fields& fields, bool json, std::ostream& out) {
+  if (json) {
+    WriteJson(fields, out);
+  } else {
+    WriteText(fields, out);
+  }
+}
+
+Fields SelectFields(Fields fields, const std::optional<std::string>& names) {
+  if (!names) return fields;
+  std::set<std::string> wanted;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = names->find(',', start);
+    wanted.insert(names->substr(start, comma == std::string::npos ? comma : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  std::string known;
+  for (const auto& [key, field] : fields) known += (known.empty() ? "" : ", ") + key;
+  for (const std::string& name : wanted) {
+    const bool found =
+        std::any_of(fields.begin(), fields.end(), [&](const auto& f) { return f.first == name; });
+    if (!found) {
+      throw std::invalid_argument("--fields: unknown field '" + name + "'; known: " + known);
+    }
+  }
+  std::erase_if(fields, [&](const auto& f) { return !wanted.contains(f.first); });
+  return fields;
+}
+
+}  // namespace natgrad::app::cli

@@ -1,0 +1,132 @@
+// The natgrad command-line program: parses, calls the library, prints (docs/cli.md).
+// Exit codes: 0 success, 2 bad arguments or input, 1 an unexpected internal error, 3 and 4 a
+// check's fail and inconclusive verdicts,
+// 128 + N when ended by signal N (SIGINT, SIGTERM, SIGHUP), with nothing written.
+// Started by an MPI launcher (mpirun -n K natgrad check …), every rank runs the command and
+// rank 0 alone prints (job.h); only `check`, `learn cartpole`, `report` and `reference mdp
+// --solver petsc` may run on more than one rank.
+#include <exception>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "check_command.h"
+#include "interrupt_watcher.h"
+#include "job.h"
+#include "learn_arm_command.h"
+#include "learn_command.h"
+#include "reference_lq_command.h"
+#include "reference_mdp_command.h"
+#include "report_command.h"
+
+namespace {
+
+// A command whose only outcome short of an error is success.
+template <void (*command)(const std::vector<std::string>&, std::ostream&)>
+int Succeeds(const std::vector<std::string>& args, std::ostream& out) {
+  command(args, out);
+  return 0;
+}
+
+constexpr char kUsage[] =
+    "usage: natgrad <command> [options]\n"
+    "commands:\n"
+    "  reference lq     closed-form references of an LQ system and a Gaussian policy\n"
+    "  reference mdp    exact references of a finite MDP and a Gibbs policy\n"
+    "  check            a verdict on one of natgrad's estimators (on MPI ranks under mpirun)\n"
+    "  learn cartpole   the paper's cart-pole experiment with one learning method\n"
+    "  learn arm        eNAC or episodic REINFORCE on motor primitives of the humanoid arm\n"
+    "  report           the convergence report: the paper's figures as an HTML page\n"
+    "Run 'natgrad <command> --help' for the options.\n";
+
+int Run(const std::vector<std::string>& args, const natgrad::app::cli::Job& job) {
+  if (args.empty()) {  // a usage error: the usage goes to stderr
+    std::cerr << kUsage;
+    return 2;
+  }
+  if (args[0] == "--help" || args[0] == "-h") {
+    if (job.writes_output()) std::cout << kUsage;
+    return 0;
+  }
+  using Command = std::function<int(const std::vector<std::string>&, std::ostream&)>;
+  struct Entry {
+    const char* group;
+    const char* name;
+    Command run;
+    const char* usage;
+    bool distributed = false;  // may run on the ranks of an MPI job
+  };
+  const Entry commands[] = {
+      {"reference", "lq", Succeeds<natgrad::app::cli::RunReferenceLq>,
+       natgrad::app::cli::kReferenceLqUsage},
+      {"reference", "mdp",
+       [&job](const std::vector<std::string>& rest, std::ostream& out) {
+         natgrad::app::cli::RunReferenceMdp(rest, job, out);
+         return 0;
+       },
+       natgrad::app::cli::kReferenceMdpUsage, true},
+      {"check", nullptr,
+       [&job](const std::vector<std::string>& rest, std::ostream& out) {
+         return natgrad::app::cli::RunCheck(rest, job, out);
+       },
+       natgrad::app::cli::kCheckUsage, true},
+      {"learn", "cartpole",
+       [&job](const std::vector<std::string>& rest, std::ostream& out) {
+         natgrad::app::cli::RunLearnCartPole(rest, job, out);
+         return 0;
+       },
+       natgrad::app::cli::kLearnUsage, true},
+      {"learn", "arm", Succeeds<natgrad::app::cli::RunLearnArm>, natgrad::app::cli::kLearnArmUsage},
+      {"report", nullptr,
+       [&job](const std::vector<std::string>& rest, std::ostream& out) {
+         natgrad::app::cli::RunReport(rest, job, out);
+         return 0;
+       },
+       natgrad::app::cli::kReportUsage, true}};
+  for (const Entry& c : commands) {
+    // A command is one word (name == nullptr) or two.
+    const std::size_t words = c.name ? 2 : 1;
+    if (args.size() < words || args[0] != c.group || (c.name && args[1] != c.name)) continue;
+    const std::vector<std::string> rest(args.begin() + words, args.end());
+    if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
+      if (job.writes_output()) std::cout << c.usage;
+      return 0;
+    }
+    if (!c.distributed) {
+      job.RequireOneProcess(std::string(c.group) + (c.name ? std::string(" ") + c.name : ""),
+                            "natgrad check, learn cartpole, report and reference mdp are "
+                            "distributed");
+    }
+    // Buffer the output so that an error leaves nothing half-written on stdout.
+    std::ostringstream out;
+    const int code = c.run(rest, out);
+    if (job.writes_output()) std::cout << out.str();
+    return code;
+  }
+  throw std::invalid_argument("unknown command '" + args[0] +
+                              (args.size() > 1 ? " " + args[1] : "") + "' (see natgrad --help)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  natgrad::app::cli::WatchForInterrupts();
+  const natgrad::app::cli::Job job;
+  try {
+    return Run(std::vector<std::string>(argv + 1, argv + argc), job);
+  } catch (const std::invalid_argument& e) {
+    // Bad input: every rank read the same input, or had the batch runner's agreed error.
+    if (job.writes_output()) std::cerr << "natgrad: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    // Possibly this rank's alone: it ends the job rather than leave the others waiting.
+    std::cerr << "natgrad: "
+              << (job.size() > 1 ? "rank " + std::to_string(job.rank()) + ": " : std::string())
+              << "internal error: " << e.what() << "\n";
+    job.AbortOthers(1);
+    return 1;
+  }
+}
