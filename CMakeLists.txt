@@ -20,7 +20,7 @@ option(NATGRAD_BUILD_APPLICATIONS
        ON)
 option(NATGRAD_BUILD_PYTHON "Build the Python module natgrad (it needs pybind11 and NumPy)" ON)
 option(NATGRAD_WITH_MPI
-       "Build natgrad::verify_mpi and spread natgrad check over MPI ranks, when MPI is found" ON)
+       "Build natgrad::mpi and spread natgrad check, learn and report over MPI ranks, when MPI is found" ON)
 option(NATGRAD_WITH_PETSC
        "Build natgrad::petsc, the MDP references' PETSc solver, when PETSc and MPI are found" ON)
 option(NATGRAD_SANITIZED

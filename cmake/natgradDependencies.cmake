@@ -37,7 +37,7 @@ if(NATGRAD_BUILD_PYTHON)
     find_package(pybind11 2.10 CONFIG ${NATGRAD_COMPONENT_DEPENDENCY})
   endif()
 endif()
-# MPI (optional, never required): natgrad::verify_mpi, the distributed checks.
+# MPI (optional, never required): natgrad::mpi, the distributed checks and experiments.
 if(NATGRAD_WITH_MPI)
   find_package(MPI 3.0 COMPONENTS CXX QUIET)
 endif()

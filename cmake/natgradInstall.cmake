@@ -5,7 +5,7 @@
 #   dmp         dmp and verify_reaching (natgradDmpTargets: need Ceres);
 #   arm         arm (natgradArmTargets: needs MuJoCo);
 #   rapidcheck  verify_rapidcheck (natgradRapidcheckTargets: needs RapidCheck);
-#   mpi         mpi and verify_mpi (natgradMpiTargets: need MPI);
+#   mpi         mpi (natgradMpiTargets: needs MPI);
 #   petsc       petsc (natgradPetscTargets: needs PETSc and MPI);
 #   programs    the natgrad program and natgrad-selftest;
 #   python      the Python package (src/python/).
@@ -34,8 +34,8 @@ if(TARGET natgrad_verify_rapidcheck)
   natgrad_install_targets(natgradRapidcheckTargets rapidcheck natgrad_verify_rapidcheck)
   install(TARGETS natgrad_selftest RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT programs)
 endif()
-if(TARGET natgrad_verify_mpi)
-  natgrad_install_targets(natgradMpiTargets mpi natgrad_mpi natgrad_verify_mpi)
+if(TARGET natgrad_mpi)
+  natgrad_install_targets(natgradMpiTargets mpi natgrad_mpi)
 endif()
 if(TARGET natgrad_petsc)
   natgrad_install_targets(natgradPetscTargets petsc natgrad_petsc)

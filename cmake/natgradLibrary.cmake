@@ -37,7 +37,7 @@ endfunction()
 # "natgrad/<layer>/…" from ROOT. Its public headers, the file set HEADERS that is installed, are
 # those matching HEADERS (globs relative to ROOT; by default natgrad/<name>/*.h) less EXCEPT
 # (relative to ROOT): the private ones, or a sibling target's. The target belongs to the layer
-# named before any "_" of <name> (verify_mpi: verify), and may link only the layers its row of
+# named before any "_" of <name> (verify_reaching: verify), and may link only the layers its row of
 # cmake/layers.txt allows; as each layer has an include root of its own, a layer's code can
 # include only the headers of the layers it links.
 function(natgrad_library name)

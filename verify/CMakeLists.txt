@@ -5,7 +5,7 @@ natgrad_library(verify ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
           natgrad/verify/verdict.cc natgrad/verify/problem.cc
           natgrad/verify/dependent_entries.cc natgrad/verify/matrix_entries.cc
           natgrad/verify/verify_unbiased.cc natgrad/verify/problem_case.cc
-          natgrad/verify/batch_runner.cc natgrad/verify/repeated_verdicts.cc
+          natgrad/verify/repeated_verdicts.cc
   EXCEPT natgrad/verify/reaching_problem.h  # natgrad::verify_reaching's
   PUBLIC natgrad::estimators natgrad::reference Boost::headers
   PRIVATE natgrad::io)
@@ -35,14 +35,6 @@ if(TARGET natgrad_dmp)
     SOURCES natgrad/verify/reaching_problem.cc
     HEADERS natgrad/verify/reaching_problem.h natgrad/verify/rapidcheck/reaching_generators.h
     PUBLIC natgrad::verify natgrad::dmp)
-endif()
-
-# The checks spread over the ranks of an MPI job: apart, so that only its consumers need MPI.
-if(MPI_CXX_FOUND)
-  natgrad_library(verify_mpi ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
-    SOURCES natgrad/verify/mpi/mpi_batch_runner.cc
-    HEADERS natgrad/verify/mpi/*.h
-    PUBLIC natgrad::verify natgrad::mpi)
 endif()
 
 # The GoogleTest suites of the whole library.

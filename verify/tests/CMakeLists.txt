@@ -119,7 +119,7 @@ set_tests_properties(layering format PROPERTIES LABELS fast)
 
 add_subdirectory(cli)
 add_subdirectory(install)
-if(TARGET natgrad_verify_mpi)
+if(TARGET natgrad_mpi)
   add_subdirectory(mpi)
 endif()
 if(TARGET natgrad_petsc)

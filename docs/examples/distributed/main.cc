@@ -1,6 +1,6 @@
 // natgrad on the ranks of an MPI job, from a project of one's own: a verdict whose batches are
-// spread over the ranks (MpiBatchRunner), a calibration run whose repetitions are
-// (MpiWorkSharing), and a gridworld's exact references solved by PETSc across the ranks. Run it
+// spread over the ranks and a calibration run whose repetitions are (both by MpiWorkSharing),
+// and a gridworld's exact references solved by PETSc across the ranks. Run it
 // with mpirun -n K. Every rank exits 0 if each distributed result is the one computed in one
 // process: bit for bit for the verdicts, to 1e-10 relative for PETSc's iterative solve.
 #include <mpi.h>
@@ -14,7 +14,6 @@
 #include "natgrad/mpi/mpi_work_sharing.h"
 #include "natgrad/petsc/petsc_system.h"
 #include "natgrad/reference/finite_mdp_reference.h"
-#include "natgrad/verify/mpi/mpi_batch_runner.h"
 #include "natgrad/verify/repeated_verdicts.h"
 #include "natgrad/verify/verify_unbiased.h"
 
@@ -52,7 +51,6 @@ int main(int argc, char** argv) {
   bool ok = true;
   {
     const natgrad::PetscSession petsc;  // MPI was initialised first: it stays ours to finalise
-    const natgrad::verify::MpiBatchRunner runner(MPI_COMM_WORLD);
     const natgrad::mpi::MpiWorkSharing sharing(MPI_COMM_WORLD);
     const natgrad::verify::Problem problem = DoubleIntegrator();
 
@@ -62,7 +60,7 @@ int main(int argc, char** argv) {
     options.seed = 7;
     const natgrad::verify::VerdictReport alone =
         natgrad::verify::VerifyUnbiased(&Gpomdp, problem, options);
-    options.batch_runner = &runner;
+    options.work_sharing = &sharing;
     const natgrad::verify::VerdictReport spread =
         natgrad::verify::VerifyUnbiased(&Gpomdp, problem, options);
     ok = ok && spread.passed() && spread.Describe() == alone.Describe();

@@ -1,4 +1,4 @@
-# The natgrad program; built with MPI when natgrad::verify_mpi is (job.h, verify/CMakeLists.txt).
+# The natgrad program; built with MPI when natgrad::mpi is (job.h, src/CMakeLists.txt).
 add_executable(natgrad main.cc arguments.cc atomic_file.cc interrupt_watcher.cc fields_output.cc
   lq_problem_arguments.cc reference_lq_command.cc reference_mdp_command.cc mdp_solver.cc
   check_command.cc
@@ -9,9 +9,9 @@ if(NATGRAD_HAVE_PETSC)
 else()
   target_sources(natgrad PRIVATE mdp_solver_umfpack.cc)
 endif()
-if(MPI_CXX_FOUND)
+if(TARGET natgrad_mpi)
   target_sources(natgrad PRIVATE job_mpi.cc)
-  target_link_libraries(natgrad PRIVATE natgrad::verify_mpi)
+  target_link_libraries(natgrad PRIVATE natgrad::mpi)
 else()
   target_sources(natgrad PRIVATE job_single_process.cc)
 endif()

@@ -90,7 +90,7 @@ verify::VerdictOptions ReadOptions(const Arguments& arguments, const Job& job) {
       o.batch_sizes.push_back(static_cast<int>(m));
     }
   }
-  o.batch_runner = job.batch_runner();
+  o.work_sharing = job.work_sharing();
   return o;
 }
 
@@ -241,7 +241,7 @@ int RunCheck(const std::vector<std::string>& args, const Job& job, std::ostream&
         [&](std::uint64_t seed) {
           verify::VerdictOptions o = options;
           o.seed = seed;
-          o.batch_runner = nullptr;  // whole verdicts on the ranks: each computes its own batches
+          o.work_sharing = nullptr;  // whole verdicts on the ranks: each computes its own batches
           return check(o).verdict;
         },
         options.seed, static_cast<int>(*repetitions), job.work_sharing());

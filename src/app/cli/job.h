@@ -1,9 +1,9 @@
 // The processes a command runs on: this one alone, or, when natgrad was built with MPI and
 // started by an MPI launcher (mpirun, mpiexec, srun: detected from the variables they set), the
 // ranks of that MPI job. Every rank runs the same command on the same input; `natgrad check`
-// spreads its batches over the ranks (natgrad/verify/mpi/mpi_batch_runner.h), `learn cartpole`
-// and `report` their policies' runs (natgrad/mpi/mpi_work_sharing.h), `reference mdp` its
-// PETSc solves. Rank 0 alone writes output, files and errors (docs/distributed.md).
+// spreads its batches over the ranks, `learn cartpole` and `report` their policies' runs (both
+// through natgrad/mpi/mpi_work_sharing.h), `reference mdp` its PETSc solves. Rank 0 alone writes
+// output, files and errors (docs/distributed.md).
 #ifndef NATGRAD_APP_CLI_JOB_H_
 #define NATGRAD_APP_CLI_JOB_H_
 
@@ -12,7 +12,6 @@
 #include <string>
 
 #include "natgrad/math/work_sharing.h"
-#include "natgrad/verify/batch_runner.h"
 
 namespace natgrad::app::cli {
 
@@ -28,9 +27,8 @@ class Job {
   int rank() const { return rank_; }
   int size() const { return size_; }
   bool writes_output() const { return rank_ == 0; }
-  // Where a check's batches are computed: null in a job of one process.
-  const verify::BatchRunner* batch_runner() const { return runner_.get(); }
-  // Where an experiment's runs are computed: null in a job of one process.
+  // Where a check's batches and an experiment's runs are computed: null in a job of one
+  // process.
   const WorkSharing* work_sharing() const { return sharing_.get(); }
 
   // @throws std::invalid_argument "<what>: runs in one process, not on K MPI ranks (<hint>)"
@@ -48,7 +46,6 @@ class Job {
 
  private:
   int rank_ = 0, size_ = 1;
-  std::unique_ptr<verify::BatchRunner> runner_;
   std::unique_ptr<WorkSharing> sharing_;
 };
 

@@ -5,7 +5,6 @@
 
 #include "job.h"
 #include "natgrad/mpi/mpi_work_sharing.h"
-#include "natgrad/verify/mpi/mpi_batch_runner.h"
 
 namespace natgrad::app::cli {
 namespace {
@@ -28,19 +27,17 @@ Job::Job() {
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
-  runner_ = std::make_unique<verify::MpiBatchRunner>(MPI_COMM_WORLD);
   sharing_ = std::make_unique<mpi::MpiWorkSharing>(MPI_COMM_WORLD);
 }
 
 Job::~Job() {
-  if (!runner_) return;
-  runner_.reset();
+  if (!sharing_) return;
   sharing_.reset();
   MPI_Finalize();
 }
 
 void Job::AbortOthers(int code) const {
-  if (runner_ && size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
+  if (sharing_ && size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
 }
 
 }  // namespace natgrad::app::cli

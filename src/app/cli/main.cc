@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   try {
     return Run(std::vector<std::string>(argv + 1, argv + argc), job);
   } catch (const std::invalid_argument& e) {
-    // Bad input: every rank read the same input, or had the batch runner's agreed error.
+    // Bad input: every rank read the same input, or had the work sharing's agreed error.
     if (job.writes_output()) std::cerr << "natgrad: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

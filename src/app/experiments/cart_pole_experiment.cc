@@ -70,7 +70,8 @@ std::vector<LearnerSummary> ForEachPolicy(int count, const WorkSharing* sharing,
     return runs;
   }
   const std::vector<std::string> bytes = sharing->All(
-      count, "policy", [&](long long i) { return SummaryBytes(run(static_cast<int>(i))); });
+      0, count, "policy", [&](long long i) { return SummaryBytes(run(static_cast<int>(i))); },
+      WorkSharing::Threads::kThreads);
   for (int i = 0; i < count; ++i) runs[i] = SummaryFromBytes(bytes[i]);
   return runs;
 }

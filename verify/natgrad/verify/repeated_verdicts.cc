@@ -50,9 +50,10 @@ RepeatedVerdicts RepeatVerdict(const std::function<Verdict(std::uint64_t seed)>&
     for (int r = 0; r < repetitions; ++r) result.verdicts[r] = verdict(first_seed + r);
     return result;
   }
-  const std::vector<std::string> bytes = sharing->All(repetitions, "repetition", [&](long long r) {
-    return std::string(1, static_cast<char>(verdict(first_seed + r)));
-  });
+  const std::vector<std::string> bytes = sharing->All(
+      0, repetitions, "repetition",
+      [&](long long r) { return std::string(1, static_cast<char>(verdict(first_seed + r))); },
+      WorkSharing::Threads::kThreads);
   for (int r = 0; r < repetitions; ++r) {
     result.verdicts[r] = static_cast<Verdict>(bytes[r].at(0));
   }

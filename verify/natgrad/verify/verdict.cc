@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -76,20 +80,55 @@ struct Sample {
   Eigen::MatrixXd covariance;  // of one batch estimate
 };
 
+// The rows × columns matrix whose row b is estimate(b): in this process in batch order, or shared
+// out by `sharing` in rounds of at most kRowsPerRound rows (a fault is noticed within a round, and
+// a round's exchange stays below 2²⁷ numbers), each row's doubles as its bytes.
+constexpr long long kRowsPerRound = 4096;
+Eigen::MatrixXd Rows(const WorkSharing* sharing, long long rows, Eigen::Index columns,
+                     const std::function<Eigen::VectorXd(long long)>& estimate) {
+  Eigen::MatrixXd sample(rows, columns);
+  if (sharing == nullptr) {
+    for (long long b = 0; b < rows; ++b) sample.row(b) = estimate(b).transpose();
+    return sample;
+  }
+  const long long round = std::min(
+      kRowsPerRound, std::max<long long>(1, (1LL << 27) / std::max<Eigen::Index>(columns, 1)));
+  const auto bytes_per_row = static_cast<std::size_t>(columns) * sizeof(double);
+  Eigen::VectorXd row(columns);
+  for (long long start = 0; start < rows; start += round) {
+    const std::vector<std::string> bytes = sharing->All(
+        start, std::min(round, rows - start), "batch",
+        [&](long long b) {
+          const Eigen::VectorXd estimated = estimate(b);
+          if (estimated.size() != columns) {
+            throw std::logic_error("the row has " + std::to_string(estimated.size()) +
+                                   " entries, not " + std::to_string(columns));
+          }
+          return std::string(reinterpret_cast<const char*>(estimated.data()), bytes_per_row);
+        },
+        WorkSharing::Threads::kInOrder);
+    for (std::size_t i = 0; i < bytes.size(); ++i) {
+      std::memcpy(row.data(), bytes[i].data(), bytes_per_row);
+      sample.row(start + static_cast<long long>(i)) = row.transpose();
+    }
+  }
+  return sample;
+}
+
 class Run {
  public:
   Run(const BatchDraw& draw, const Eigen::VectorXd& target, const std::vector<std::string>& labels,
-      std::uint64_t seed, int streams, const BatchRunner& runner)
+      std::uint64_t seed, int streams, const WorkSharing* sharing)
       : draw_(draw),
         target_(target),
         labels_(labels),
         seed_(seed),
         streams_(streams),
-        runner_(runner) {}
+        sharing_(sharing) {}
 
   Sample Draw(std::size_t size_index, int phase, long long batches, int episodes) {
     Eigen::MatrixXd estimates =
-        runner_.Rows(batches, target_.size(), [&](long long b) -> Eigen::VectorXd {
+        Rows(sharing_, batches, target_.size(), [&](long long b) -> Eigen::VectorXd {
           Eigen::VectorXd g =
               draw_({seed_, FirstStream(size_index, phase, b, streams_ * episodes)}, episodes);
           RequireEstimate(
@@ -115,7 +154,7 @@ class Run {
   const std::vector<std::string>& labels_;
   const std::uint64_t seed_;
   const int streams_;
-  const BatchRunner& runner_;
+  const WorkSharing* sharing_;
   long long episodes_ = 0;
 };
 
@@ -359,9 +398,7 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
   report.tolerance = plan.tolerance;
   report.seed = o.seed;
   report.statistic = std::move(statistic);
-  const SerialBatchRunner serial;
-  Run run(draw, target, report.labels, o.seed, streams,
-          o.batch_runner ? *o.batch_runner : static_cast<const BatchRunner&>(serial));
+  Run run(draw, target, report.labels, o.seed, streams, o.work_sharing);
   for (std::size_t s = 0; s < o.batch_sizes.size(); ++s) {
     report.sizes.push_back(TestSize(run, s, o.batch_sizes[s], target, report.labels, plan));
   }

@@ -26,8 +26,8 @@
 
 #include <Eigen/Core>
 
+#include "natgrad/math/work_sharing.h"
 #include "natgrad/rollout/random_stream.h"
-#include "natgrad/verify/batch_runner.h"
 
 namespace natgrad::verify {
 
@@ -46,9 +46,10 @@ struct VerdictOptions {
   long long max_episodes = 4'000'000;      // the budget, over all sizes, pilots included
   std::uint64_t seed = 1;  // replay: the same seed gives the same verdict, bit for bit
   // Where the batch estimates are computed (not owned; it must outlive the check): null, this
-  // process, in order; an MpiBatchRunner spreads them over an MPI job's ranks. The verdict
-  // and every number of its report are the same bits for any runner.
-  const BatchRunner* batch_runner = nullptr;
+  // process, in order; an mpi::MpiWorkSharing spreads them over an MPI job's ranks, each rank
+  // calling the estimator in batch order (never on two threads at once). The verdict and every
+  // number of its report are the same bits wherever the batches were computed.
+  const WorkSharing* work_sharing = nullptr;
 
   // @throws std::invalid_argument naming the option and the rule it breaks.
   void Validate(Eigen::Index dimension) const;

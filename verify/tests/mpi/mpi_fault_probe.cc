@@ -1,4 +1,4 @@
-// The fault paths of the MPI batch runner and of the MPI work sharing, for mpi_test.sh:
+// The fault paths of the MPI work sharing, as a check and as an experiment use it, for mpi_test.sh:
 //
 //   mpirun -n K mpi_fault_probe batches|policies throw|abort|segv RANK INDEX OUTPUT
 //
@@ -20,7 +20,6 @@
 #include <string>
 
 #include "natgrad/mpi/mpi_work_sharing.h"
-#include "natgrad/verify/mpi/mpi_batch_runner.h"
 
 namespace {
 
@@ -34,19 +33,20 @@ void MaybeFault(const std::string& mode, bool here) {
 // The work of `kind`, as text.
 std::string Compute(const std::string& kind, const std::string& mode, int rank, int faulty_rank,
                     long long faulty_index) {
+  // A check's batches, in rounds of 8 and in order on each rank (as a verdict computes them),
+  // or an experiment's policies on the ranks' threads.
+  const bool batches = kind == "batches";
+  const natgrad::mpi::MpiWorkSharing sharing(MPI_COMM_WORLD);
   std::ostringstream text;
-  if (kind == "batches") {
-    const natgrad::verify::MpiBatchRunner runner(MPI_COMM_WORLD, 8);
-    text << runner.Rows(40, 2, [&](long long b) -> Eigen::VectorXd {
-      MaybeFault(mode, rank == faulty_rank && b == faulty_index);
-      return Eigen::Vector2d(static_cast<double>(b), 2.0 * static_cast<double>(b));
-    });
-  } else {
-    const natgrad::mpi::MpiWorkSharing sharing(MPI_COMM_WORLD);
-    for (const std::string& result : sharing.All(40, "policy", [&](long long i) {
-           MaybeFault(mode, rank == faulty_rank && i == faulty_index);
-           return std::to_string(i * i);
-         })) {
+  for (long long first = 0; first < 40; first += batches ? 8 : 40) {
+    for (const std::string& result : sharing.All(
+             first, batches ? 8 : 40, batches ? "batch" : "policy",
+             [&](long long i) {
+               MaybeFault(mode, rank == faulty_rank && i == faulty_index);
+               return std::to_string(i * i);
+             },
+             batches ? natgrad::WorkSharing::Threads::kInOrder
+                     : natgrad::WorkSharing::Threads::kThreads)) {
       text << result << "\n";
     }
   }

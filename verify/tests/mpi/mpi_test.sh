@@ -3,7 +3,7 @@
 #   * natgrad check prints the same report, byte for byte (JSON: shortest round-trip numbers),
 #     without MPI and on 1, 2 and 3 ranks, for passes (GPOMDP; eNAC's consistency) and an
 #     inconclusive verdict (REINFORCE on an MDP, too small a budget), with the verdict's exit
-#     code (a failing verdict's bits: mpi_batch_runner_test);
+#     code (a failing verdict's bits: mpi_verdicts_test);
 #   * a calibration run (check --repetitions) counts the same verdicts for any rank count, and
 #     its planted bias fails every repetition;
 #   * natgrad learn cartpole writes the same CSV and JSON, and natgrad report --quick the same

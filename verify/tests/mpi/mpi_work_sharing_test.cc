@@ -6,6 +6,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
 #include <string>
@@ -34,27 +35,61 @@ std::string Piece(long long i) {
   return bytes;
 }
 
+constexpr WorkSharing::Threads kBoth[] = {WorkSharing::Threads::kThreads,
+                                          WorkSharing::Threads::kInOrder};
+
 TEST(MpiWorkSharing, EveryRankGetsEveryPieceInIndexOrder) {
+  // Fewer pieces than ranks, a few, many; from index 0 and from a later one (a verdict's
+  // rounds of batches); on the rank's threads and in order.
   const MpiWorkSharing sharing(MPI_COMM_WORLD);
   EXPECT_EQ(sharing.size(), Size());
-  for (const long long count : {0LL, 1LL, 2LL, 5LL, 17LL, 300LL}) {
-    const std::vector<std::string> results = sharing.All(count, "piece", Piece);
-    ASSERT_EQ(results.size(), static_cast<std::size_t>(count));
-    for (long long i = 0; i < count; ++i) EXPECT_EQ(results[i], Piece(i)) << i << " of " << count;
+  for (const WorkSharing::Threads threads : kBoth) {
+    for (const long long first : {0LL, 7LL}) {
+      for (const long long count : {0LL, 1LL, 2LL, 5LL, 17LL, 300LL}) {
+        const std::vector<std::string> results = sharing.All(first, count, "piece", Piece, threads);
+        ASSERT_EQ(results.size(), static_cast<std::size_t>(count));
+        for (long long i = 0; i < count; ++i) {
+          EXPECT_EQ(results[i], Piece(first + i)) << first << " + " << i << " of " << count;
+        }
+      }
+    }
   }
 }
 
 TEST(MpiWorkSharing, EachPieceIsComputedOnceOnRankIModK) {
   const MpiWorkSharing sharing(MPI_COMM_WORLD);
-  std::atomic<long long> mine{0};
-  const std::vector<std::string> owners = sharing.All(23, "piece", [&](long long) {
-    ++mine;
-    return std::to_string(Rank());
-  });
-  long long computed = mine, total = 0;
-  MPI_Allreduce(&computed, &total, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
-  EXPECT_EQ(total, 23);
-  for (long long i = 0; i < 23; ++i) EXPECT_EQ(owners[i], std::to_string(i % Size())) << i;
+  for (const WorkSharing::Threads threads : kBoth) {
+    std::atomic<long long> mine{0};
+    const std::vector<std::string> owners = sharing.All(
+        5, 23, "piece",
+        [&](long long) {
+          ++mine;
+          return std::to_string(Rank());
+        },
+        threads);
+    long long computed = mine, total = 0;
+    MPI_Allreduce(&computed, &total, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+    EXPECT_EQ(total, 23);
+    for (long long i = 0; i < 23; ++i) EXPECT_EQ(owners[i], std::to_string((5 + i) % Size())) << i;
+  }
+}
+
+TEST(MpiWorkSharing, InOrderCallsARanksPiecesOneAfterAnotherInIndexOrder) {
+  // What a verdict's estimator, the caller's code, may rely on: never two calls at once.
+  const MpiWorkSharing sharing(MPI_COMM_WORLD);
+  std::atomic<int> running{0}, most{0};
+  std::vector<long long> called;
+  (void)sharing.All(
+      3, 40, "batch",
+      [&](long long i) {
+        most = std::max(most.load(), ++running);
+        called.push_back(i);
+        --running;
+        return Piece(i);
+      },
+      WorkSharing::Threads::kInOrder);
+  EXPECT_EQ(most.load(), 1);
+  EXPECT_TRUE(std::is_sorted(called.begin(), called.end()));
 }
 
 void ExpectSameRuns(const std::vector<LearnerSummary>& a, const std::vector<LearnerSummary>& b) {
@@ -128,23 +163,28 @@ TEST(MpiWorkSharing, AThrowingPieceEndsTheStepOnEveryRankWithTheLowestPiecesErro
     return Piece(i);
   };
   try {
-    (void)sharing.All(12, "policy", faulty);
+    (void)sharing.All(0, 12, "policy", faulty, WorkSharing::Threads::kThreads);
     ADD_FAILURE() << "no exception on rank " << Rank();
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()), FaultMessage(4, "refused 4"));
   }
   // A runtime error stays one; the sharing is usable after a fault.
   try {
-    (void)sharing.All(12, "policy", [&](long long i) { return i >= 5 ? faulty(i + 2) : Piece(i); });
+    (void)sharing.All(
+        0, 12, "policy", [&](long long i) { return i >= 5 ? faulty(i + 2) : Piece(i); },
+        WorkSharing::Threads::kInOrder);
     ADD_FAILURE() << "no exception on rank " << Rank();
   } catch (const std::invalid_argument&) {
     ADD_FAILURE() << "a runtime error became an invalid argument";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), FaultMessage(5, "broke"));
   }
-  EXPECT_EQ(sharing.All(3, "policy", Piece),
+  EXPECT_EQ(sharing.All(0, 3, "policy", Piece, WorkSharing::Threads::kThreads),
             (std::vector<std::string>{Piece(0), Piece(1), Piece(2)}));
-  EXPECT_THROW((void)sharing.All(-1, "policy", Piece), std::invalid_argument);
+  EXPECT_THROW((void)sharing.All(0, -1, "policy", Piece, WorkSharing::Threads::kThreads),
+               std::invalid_argument);
+  EXPECT_THROW((void)sharing.All(-1, 3, "policy", Piece, WorkSharing::Threads::kThreads),
+               std::invalid_argument);
 }
 
 }  // namespace

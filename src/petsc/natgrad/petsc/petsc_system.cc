@@ -208,7 +208,7 @@ PetscSession::PetscSession() {
   PetscBool initialised = PETSC_FALSE;
   Check(PetscInitialized(&initialised), "PetscInitialized");
   if (initialised) return;
-  // natgrad reports its own faults (natgrad/verify/mpi/mpi_batch_runner.h); PETSc's handler
+  // natgrad reports its own faults (natgrad/mpi/mpi_work_sharing.h); PETSc's handler
   // would take SIGSEGV and friends first.
   Check(PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr), "PetscOptionsSetValue");
   Check(PetscInitializeNoArguments(), "PetscInitialize");
