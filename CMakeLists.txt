@@ -24,7 +24,7 @@ option(NATGRAD_WITH_MPI
 option(NATGRAD_WITH_PETSC
        "Build natgrad::petsc, the MDP references' PETSc solver, when PETSc and MPI are found" ON)
 option(NATGRAD_SANITIZED
-       "The build is instrumented by sanitizers (scripts/sanitize.sh): its large-sample statistical tests are labelled nightly, not fast"
+       "The build is instrumented by sanitizers (scripts/sanitize.sh): its large-sample statistical tests and verdicts are labelled nightly, not fast"
        OFF)
 set(NATGRAD_PROPERTY_CASES 200 CACHE STRING "RapidCheck cases a property program runs")
 include(natgradDependencies)

@@ -5,9 +5,9 @@
 # "The sanitizer stage"):
 #   scripts/sanitize.sh            label `fast` at small sample sizes: every unit and shell test,
 #                                  the properties at 20 cases, the large-sample statistical
-#                                  programs left out (label `nightly` in this tree)
+#                                  programs and verdicts left out (label `nightly` in this tree)
 #   scripts/sanitize.sh --nightly  labels `fast` and `nightly` at the full sizes: 200 cases
-#                                  a property and the statistical programs
+#                                  a property, the statistical programs and verdicts
 # Left out in both: the installed examples, which check packaging (their outside projects are
 # built without the sanitizers), and the Google Benchmarks.
 set -euo pipefail

@@ -38,9 +38,12 @@ function(natgrad_test_suites variable file)
 endfunction()
 
 # natgrad_test_program(<layer> UNITS <unit>… [STATISTICAL <unit>…] [CALIBRATION <unit>]
-#                      LINK <library>…): the program <layer>_tests of <layer>/<unit>_test.cc.
+#                      [LARGE_SAMPLE <Suite.Case>…] LINK <library>…): the program <layer>_tests
+# of <layer>/<unit>_test.cc. LARGE_SAMPLE names cases that draw whole verdicts' millions of
+# episodes: a sanitized build runs them together as the test <layer>_large_sample_cases, label
+# `nightly` (smaller cases of the same code stay in `fast`).
 function(natgrad_test_program layer)
-  cmake_parse_arguments(ARG "" "CALIBRATION" "UNITS;STATISTICAL;LINK" ${ARGN})
+  cmake_parse_arguments(ARG "" "CALIBRATION" "UNITS;STATISTICAL;LARGE_SAMPLE;LINK" ${ARGN})
   set(program ${layer}_tests)
   set(sources)
   foreach(unit IN LISTS ARG_UNITS ARG_STATISTICAL ARG_CALIBRATION)
@@ -63,6 +66,13 @@ function(natgrad_test_program layer)
   endif()
   if(ARG_CALIBRATION)
     set_tests_properties(${ARG_CALIBRATION} PROPERTIES LABELS calibration)
+  endif()
+  if(NATGRAD_SANITIZED AND ARG_LARGE_SAMPLE)
+    list(JOIN ARG_LARGE_SAMPLE ":" filter)
+    add_test(NAME ${layer}_large_sample_cases COMMAND ${program} "--gtest_filter=${filter}"
+             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(${layer}_large_sample_cases PROPERTIES LABELS nightly)
+    list(APPEND whole_files "${filter}")
   endif()
   set(discovered)
   if(whole_files)
@@ -92,6 +102,8 @@ natgrad_test_program(estimators
   LINK natgrad::learners natgrad::verify)
 natgrad_test_program(learners
   UNITS angle_window nac_diagnostics step_rule summary_bytes critic_covariance policy_improvement
+  LARGE_SAMPLE CriticCovariance.PredictsTheCriticsMeanSquaredError
+               CriticResampler.PredictsTheMedianAngleOfIndependentStreams
   LINK natgrad::learners natgrad::verify)
 natgrad_test_program(io UNITS json_writer mdp_file system_file LINK natgrad::io simdjson::simdjson)
 natgrad_test_program(dmp
@@ -104,6 +116,10 @@ natgrad_test_program(verify
         repeated_verdicts problem
   STATISTICAL check_unbiased
   CALIBRATION calibration
+  LARGE_SAMPLE Consistency.EnacConvergesToItsLimitAndNotToTheNaturalGradient
+               Verdict.OnAFiniteMdpReinforceIsRightAndALongGradientIsNot Verdict.RealisticBugsFail
+               Verdict.CorrectEstimatorsPass Problem.EpisodicMdpVerdicts
+               Problem.DiscountedMdpVerdicts Problem.TheReachingTaskGivesVerdictsAgainstItsClosedForm
   LINK natgrad::verify_reaching)
 natgrad_test_program(experiments
   UNITS angle_sweep arm_reaching learners reaching_learner critic_information options
