@@ -10,11 +10,13 @@ foreach(natgrad_row IN LISTS natgrad_layer_rows)
 endforeach()
 
 # natgrad_check_links(<target> <layer> <library>…): a fatal error, naming the row, for a natgrad
-# layer among <library>… that <layer> may not include (natgrad::core stands for its members).
+# layer among <library>… that <layer> may not include (natgrad::core is checked as its members).
 function(natgrad_check_links target layer)
   foreach(library IN LISTS ARGN)
     if(library STREQUAL "natgrad::core")
-      set(linked rollout estimators learners io)
+      get_target_property(members natgrad_core INTERFACE_LINK_LIBRARIES)
+      natgrad_check_links(${target} ${layer} ${members})
+      continue()
     elseif(library MATCHES "^natgrad::([a-z]+)")
       set(linked ${CMAKE_MATCH_1})
     elseif(library MATCHES "^natgrad_app_([a-z]+)$")

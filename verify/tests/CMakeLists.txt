@@ -135,6 +135,21 @@ set_tests_properties(layering format PROPERTIES LABELS fast)
 
 add_subdirectory(cli)
 add_subdirectory(install)
+
+# The tests under mpirun (mpi/, petsc/): their environment (root may start mpirun here), and
+# natgrad_rank_tests(<name> <program>), <program> on 1, 2 and 3 ranks as the tests <name>_1 …
+# <name>_3 (labels `fast;mpi`; PROCESSORS: a test on K ranks holds K of CTest's slots).
+set(NATGRAD_MPI_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
+function(natgrad_rank_tests name program)
+  foreach(ranks 1 2 3)
+    add_test(NAME ${name}_${ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+                     $<TARGET_FILE:${program}>
+             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(${name}_${ranks} PROPERTIES LABELS "fast;mpi" PROCESSORS ${ranks}
+                         ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
+  endforeach()
+endfunction()
 if(TARGET natgrad_mpi)
   add_subdirectory(mpi)
 endif()
