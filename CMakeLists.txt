@@ -53,10 +53,14 @@ if(NATGRAD_BUILD_TESTS)
   endif()
 endif()
 if(NATGRAD_BUILD_TESTS AND TARGET natgrad)
-  # The main job's build (scripts/main.sh): the natgrad program and the test programs of the
-  # GoogleTest suites and properties, for label `fast` less the tests that need more (labels
-  # python, mpi, examples); not the benchmarks, the Python module, the MPI suites.
+  # The main job's build (scripts/main.sh): the natgrad program, natgrad-selftest (whose output
+  # the CLI tests check) and the test programs of the GoogleTest suites and properties, for
+  # label `fast` less the tests that need more (labels python, mpi); not the benchmarks, the
+  # Python module, the MPI suites.
   get_property(programs GLOBAL PROPERTY NATGRAD_VERIFICATION_PROGRAMS)
+  if(TARGET natgrad_selftest)
+    list(APPEND programs natgrad_selftest)
+  endif()
   add_custom_target(natgrad_verification)
   add_dependencies(natgrad_verification natgrad ${programs})
 endif()

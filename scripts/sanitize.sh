@@ -8,8 +8,8 @@
 #                                  programs and verdicts left out (label `nightly` in this tree)
 #   scripts/sanitize.sh --nightly  labels `fast` and `nightly` at the full sizes: 200 cases
 #                                  a property, the statistical programs and verdicts
-# Left out in both: the installed examples, which check packaging (their outside projects are
-# built without the sanitizers), and the Google Benchmarks.
+# Left out in both: the install tests (label `install`: packaging, their outside projects built
+# without the sanitizers), valgrind's (label `memcheck`) and the Google Benchmarks.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cases=20 labels=fast
@@ -22,9 +22,10 @@ esac
 source "$repo/scripts/compiler_cache.sh"
 
 # A Debug build at -O1 -g1: quick to build on 2 cores, line numbers in reports, asserts kept.
-# Left out too: the Python module (an instrumented extension cannot load into the
-# uninstrumented interpreter) and MPI (Open MPI's own allocations at MPI_Init are reported as
-# leaks; the build without MPI runs the natgrad program's single-process job instead).
+# The Python module is built too, and its tests run in Debian's interpreter with the sanitizers'
+# runtimes preloaded (verify/python/CMakeLists.txt). Left out: MPI (Open MPI's own allocations
+# at MPI_Init are reported as leaks; the build without MPI runs the natgrad program's
+# single-process job instead).
 # Under AddressSanitizer Eigen switches to its own aligned allocator (it stores the malloc
 # pointer before each block); Ceres's prebuilt library exports Eigen functions that use plain
 # malloc and free, and a block allocated by one and freed by the other is a heap overflow.
@@ -34,11 +35,11 @@ flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 cmake -S "$repo" -B "$repo/build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DNATGRAD_BUILD_BENCHMARKS=OFF \
-  -DNATGRAD_BUILD_PYTHON=OFF -DNATGRAD_WITH_MPI=OFF -DNATGRAD_SANITIZED=ON \
+  -DPython3_EXECUTABLE=/usr/bin/python3 -DNATGRAD_WITH_MPI=OFF -DNATGRAD_SANITIZED=ON \
   -DNATGRAD_PROPERTY_CASES="$cases" >&2
 cmake --build "$repo/build-sanitize" --parallel "$(nproc)" >&2
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir "$repo/build-sanitize" --label-regex "$labels" --exclude-regex installed_examples \
-  --output-on-failure --parallel "$(nproc)"
+ctest --test-dir "$repo/build-sanitize" --label-regex "$labels" --output-on-failure \
+  --parallel "$(nproc)"

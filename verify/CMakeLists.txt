@@ -22,7 +22,7 @@ if(rapidcheck_FOUND)
   # natgrad-selftest: the checks of natgrad against the library it links, installed. Its main
   # is an object of its own, which the test `selftest` links again with a planted defect.
   add_library(natgrad_selftest_main OBJECT selftest/main.cc)
-  target_link_libraries(natgrad_selftest_main PUBLIC natgrad::verify_rapidcheck
+  target_link_libraries(natgrad_selftest_main PUBLIC natgrad::verify_rapidcheck natgrad::io
                         PRIVATE natgrad_warnings)
   add_executable(natgrad_selftest)
   set_target_properties(natgrad_selftest PROPERTIES OUTPUT_NAME natgrad-selftest)

@@ -7,36 +7,61 @@ add_executable(custom_estimator_example "${PROJECT_SOURCE_DIR}/docs/examples/cus
 target_link_libraries(custom_estimator_example PRIVATE natgrad::verify)
 set(NATGRAD_PYTHON_TEST_ENVIRONMENT
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NATGRAD_CLI=$<TARGET_FILE:natgrad>;PYTHONDONTWRITEBYTECODE=1;NATGRAD_CUSTOM_ESTIMATOR=$<TARGET_FILE:custom_estimator_example>")
-function(natgrad_python_test name)
+# The sanitized tree runs the same tests on its instrumented extension: the interpreter (not
+# instrumented) is started with the sanitizers' runtimes preloaded, and Python's objects taken
+# from malloc so that AddressSanitizer sees them. Leak checking is off there: CPython frees
+# neither its interned objects nor the modules' at exit (natgrad's own leaks are the C++ tests'
+# to find). The worked examples, whole verdicts at their default sizes, go to `nightly` there.
+set(NATGRAD_PYTHON_EXAMPLES_LABEL fast)
+if(NATGRAD_SANITIZED)
+  set(runtimes)
+  foreach(runtime libasan.so libubsan.so)
+    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=${runtime}
+                    OUTPUT_VARIABLE path OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+    list(APPEND runtimes "${path}")
+  endforeach()
+  list(JOIN runtimes ":" runtimes)
+  set(NATGRAD_SANITIZER_RUNTIME_ENVIRONMENT "LD_PRELOAD=${runtimes}" "PYTHONMALLOC=malloc"
+      "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  list(APPEND NATGRAD_PYTHON_TEST_ENVIRONMENT ${NATGRAD_SANITIZER_RUNTIME_ENVIRONMENT})
+  set(NATGRAD_PYTHON_EXAMPLES_LABEL nightly)
+endif()
+function(natgrad_python_test name label)
   add_test(NAME python_${name} COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                                        ${ARGN})
-  set_tests_properties(python_${name} PROPERTIES LABELS "fast;python"
+  set_tests_properties(python_${name} PROPERTIES LABELS "${label};python"
                        ENVIRONMENT "${NATGRAD_PYTHON_TEST_ENVIRONMENT}")
 endfunction()
-foreach(file references samplers strategies stubs)
-  natgrad_python_test(${file} "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py")
+foreach(file misuse references samplers strategies stubs)
+  natgrad_python_test(${file} fast "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py")
 endforeach()
-natgrad_python_test(harness "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "not example")
-natgrad_python_test(examples "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "example")
+natgrad_python_test(harness fast "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "not example")
+natgrad_python_test(examples ${NATGRAD_PYTHON_EXAMPLES_LABEL}
+                    "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "example")
 
 # The component `python` installed under a fresh prefix and imported from there.
 add_test(NAME python_install
          COMMAND "${PROJECT_SOURCE_DIR}/verify/tests/install/python_install_test.sh" "${PROJECT_BINARY_DIR}"
                  "${Python3_EXECUTABLE}")
-set_tests_properties(python_install PROPERTIES LABELS "fast;python")
+set_tests_properties(python_install PROPERTIES LABELS "fast;python"
+                     ENVIRONMENT "${NATGRAD_SANITIZER_RUNTIME_ENVIRONMENT}")
 
-# The bindings' memory under valgrind's memcheck (45 s): what the sanitizer run cannot cover
-# (an instrumented extension does not load into the uninstrumented interpreter). The batch
-# arrays' copies, a whole verdict's calls and conversions (the Fisher check), the refusals; not
-# the tests that import PyTorch, whose kernels use instructions valgrind does not emulate, nor
-# the long verdicts (8 minutes under memcheck).
-find_program(NATGRAD_VALGRIND valgrind REQUIRED)
-add_test(NAME python_memcheck
-         COMMAND "${NATGRAD_VALGRIND}" -q --error-exitcode=1 --leak-check=no
-                 "--suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp"
-                 "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
-                 "${CMAKE_CURRENT_SOURCE_DIR}/test_samplers.py"
-                 "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py"
-                 -k "not example and not torch and not consistent and not replay")
-set_tests_properties(python_memcheck PROPERTIES LABELS "fast;python" ENVIRONMENT
-  "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONMALLOC=malloc;PYTHONDONTWRITEBYTECODE=1")
+# The bindings under valgrind's memcheck (45 s, label `memcheck`, which CI runs beside the
+# install tests): reads of uninitialised memory, which AddressSanitizer (the sanitized tree
+# runs every binding test above) does not see. The batch arrays' copies, a whole verdict's calls
+# and conversions (the Fisher check), the refusals; not the tests that import PyTorch, whose
+# kernels use instructions valgrind does not emulate, nor the long verdicts (8 minutes under
+# memcheck). Not in the sanitized tree: valgrind does not run code built with AddressSanitizer.
+if(NOT NATGRAD_SANITIZED)
+  find_program(NATGRAD_VALGRIND valgrind REQUIRED)
+  add_test(NAME python_memcheck
+           COMMAND "${NATGRAD_VALGRIND}" -q --error-exitcode=1 --leak-check=no
+                   "--suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp"
+                   "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                   "${CMAKE_CURRENT_SOURCE_DIR}/test_misuse.py"
+                   "${CMAKE_CURRENT_SOURCE_DIR}/test_samplers.py"
+                   "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py"
+                   -k "not example and not torch and not consistent and not replay")
+  set_tests_properties(python_memcheck PROPERTIES LABELS "memcheck;python" ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONMALLOC=malloc;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -5,17 +5,20 @@
 //
 // --seed: RapidCheck's seed (default NATGRAD_SEED, else 20261214: the suite's); --cases: cases
 // a check (default 200); --family: only that family's checks. Exit 0 if every check passed, 1
-// if one failed (its shrunk case and report follow its line), 2 for bad arguments.
+// if one failed (its shrunk case and report follow its line), 2 for bad arguments or an output
+// that cannot be written.
 #include <charconv>
 #include <cstdint>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "natgrad/io/standard_output.h"
 #include "natgrad/verify/rapidcheck/self_checks.h"
 #include "natgrad/verify/seed.h"
 
@@ -108,21 +111,28 @@ int main(int argc, char** argv) {
     }
   }
   int failed = 0;
+  std::ostringstream report;
   for (const std::string& name : order) {
     const Family& f = families[name];
-    std::cout << (f.failures.empty() ? "ok    " : "FAIL  ") << name << ": " << f.passed << " of "
-              << f.checks << " checks passed, " << f.cases << " cases";
+    report << (f.failures.empty() ? "ok    " : "FAIL  ") << name << ": " << f.passed << " of "
+           << f.checks << " checks passed, " << f.cases << " cases";
     if (!f.verdicts.empty()) {
-      std::cout << " (verdicts:";
-      for (const auto& [tag, count] : f.verdicts) std::cout << " " << count << " " << tag;
-      std::cout << ")";
+      report << " (verdicts:";
+      for (const auto& [tag, count] : f.verdicts) report << " " << count << " " << tag;
+      report << ")";
     }
-    std::cout << "\n";
-    for (const std::string& failure : f.failures) std::cout << "  failed: " << failure << "\n";
+    report << "\n";
+    for (const std::string& failure : f.failures) report << "  failed: " << failure << "\n";
     failed += static_cast<int>(f.failures.size());
   }
-  std::cout << "natgrad-selftest: " << (failed == 0 ? "passed" : "FAILED") << ", seed "
-            << options.seed << ", " << options.cases
-            << " cases a check; false-failure rate of the statistical checks 1e-4 in all\n";
+  report << "natgrad-selftest: " << (failed == 0 ? "passed" : "FAILED") << ", seed " << options.seed
+         << ", " << options.cases
+         << " cases a check; false-failure rate of the statistical checks 1e-4 in all\n";
+  try {
+    natgrad::WriteStandardOutput(report.str());
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "natgrad-selftest: " << e.what() << "\n";
+    return 2;
+  }
   return failed == 0 ? 0 : 1;
 }

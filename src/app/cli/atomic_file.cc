@@ -1,6 +1,7 @@
 #include "atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,6 +11,8 @@
 #include <optional>
 #include <random>
 #include <stdexcept>
+#include <system_error>
+#include <utility>
 
 #include "natgrad/io/interrupt_cleanup.h"
 
@@ -59,13 +62,34 @@ void WriteAll(int fd, const std::string& contents, const std::string& path) {
     if (n < 0) Fail(path, std::strerror(errno));
     written += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) Fail(path, std::strerror(errno));
+}
+
+// A FIFO, a terminal, a device (/dev/null, /dev/stdout): written in place, as a shell's `>`
+// would; replacing it would leave its reader with nothing and, as root, a device node lost.
+void WriteInPlace(const std::string& path, const std::string& contents) {
+  Descriptor file;
+  file.fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+  if (file.fd < 0) Fail(path, std::strerror(errno));
+  WriteAll(file.fd, contents, path);
+  const int fd = std::exchange(file.fd, -1);
+  if (::close(fd) != 0) Fail(path, std::strerror(errno));
 }
 
 }  // namespace
 
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
-  const std::filesystem::path target = std::filesystem::absolute(path);
+  struct stat entry {
+  }, named{};
+  const bool exists = ::lstat(path.c_str(), &entry) == 0;
+  if (exists && ::stat(path.c_str(), &named) == 0 && !S_ISREG(named.st_mode)) {
+    if (S_ISDIR(named.st_mode)) Fail(path, "is a directory");
+    if (S_ISBLK(named.st_mode)) Fail(path, "is a block device, not a file for a CSV");
+    return WriteInPlace(path, contents);  // a FIFO, terminal, device, or a link to one
+  }
+  const bool regular = exists && S_ISREG(entry.st_mode);  // not a symlink
+  std::error_code error;
+  const std::filesystem::path target = std::filesystem::absolute(path, error);
+  if (error) Fail(path, error.message());
   const std::string directory = target.parent_path().string();
   constexpr mode_t kMode = 0666;  // open() applies the umask
 
@@ -86,6 +110,11 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   }
   try {
     WriteAll(file.fd, contents, path);
+    // The replaced file's permissions (a 0600 file stays 0600), else the umask's.
+    if (regular && ::fchmod(file.fd, entry.st_mode & 07777) != 0) {
+      Fail(path, std::strerror(errno));
+    }
+    if (::fsync(file.fd) != 0) Fail(path, std::strerror(errno));
     if (unnamed) {
       const std::string self = "/proc/self/fd/" + std::to_string(file.fd);
       temporary = UnderFreshName(target, path, [&self](const std::string& name) {

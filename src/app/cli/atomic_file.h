@@ -4,6 +4,10 @@
 // or killed run therefore leaves FILE as it was, and no planted symlink can redirect the
 // write. On file systems without O_TMPFILE the temporary is created with O_EXCL|O_NOFOLLOW
 // under a random name and removed on interrupt (natgrad/io/interrupt_cleanup.h).
+// A FILE that exists keeps what it is: a regular file its permissions; a FIFO, a terminal or a
+// character device (or a link to one: /dev/stdout, /proc/self/fd/1) is written in place. A
+// symlink to a regular file is replaced, never written through (a link planted at the path
+// cannot redirect the CSV into another file); a block device is refused.
 #ifndef NATGRAD_APP_CLI_ATOMIC_FILE_H_
 #define NATGRAD_APP_CLI_ATOMIC_FILE_H_
 
@@ -11,7 +15,8 @@
 
 namespace natgrad::app::cli {
 
-// @throws std::invalid_argument "<path>: cannot write the output file: <reason>".
+// @throws std::invalid_argument "<path>: cannot write the output file: <reason>" (a directory
+//   among them).
 void WriteFileAtomically(const std::string& path, const std::string& contents);
 
 }  // namespace natgrad::app::cli

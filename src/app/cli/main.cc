@@ -1,6 +1,7 @@
 // The natgrad command-line program: parses, calls the library, prints (docs/cli.md).
-// Exit codes: 0 success, 2 bad arguments or input, 1 an unexpected internal error, 3 and 4 a
-// check's fail and inconclusive verdicts,
+// Exit codes: 0 success, 2 bad arguments or input or an output that cannot be written (a full
+// disk, /dev/full), 1 an unexpected internal error, 3 and 4 a check's fail and inconclusive
+// verdicts,
 // 128 + N when ended by signal N (SIGINT, SIGTERM, SIGHUP), with nothing written.
 // Started by an MPI launcher (mpirun -n K natgrad check …), every rank runs the command and
 // rank 0 alone prints (job.h); only `check`, `learn cartpole`, `report` and `reference mdp
@@ -18,6 +19,7 @@
 #include "job.h"
 #include "learn_arm_command.h"
 #include "learn_command.h"
+#include "natgrad/io/standard_output.h"
 #include "reference_lq_command.h"
 #include "reference_mdp_command.h"
 #include "report_command.h"
@@ -48,7 +50,7 @@ int Run(const std::vector<std::string>& args, const natgrad::app::cli::Job& job)
     return 2;
   }
   if (args[0] == "--help" || args[0] == "-h") {
-    if (job.writes_output()) std::cout << kUsage;
+    if (job.writes_output()) natgrad::WriteStandardOutput(kUsage);
     return 0;
   }
   using Command = std::function<int(const std::vector<std::string>&, std::ostream&)>;
@@ -92,7 +94,7 @@ int Run(const std::vector<std::string>& args, const natgrad::app::cli::Job& job)
     if (args.size() < words || args[0] != c.group || (c.name && args[1] != c.name)) continue;
     const std::vector<std::string> rest(args.begin() + words, args.end());
     if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
-      if (job.writes_output()) std::cout << c.usage;
+      if (job.writes_output()) natgrad::WriteStandardOutput(c.usage);
       return 0;
     }
     if (!c.distributed) {
@@ -103,7 +105,7 @@ int Run(const std::vector<std::string>& args, const natgrad::app::cli::Job& job)
     // Buffer the output so that an error leaves nothing half-written on stdout.
     std::ostringstream out;
     const int code = c.run(rest, out);
-    if (job.writes_output()) std::cout << out.str();
+    if (job.writes_output()) natgrad::WriteStandardOutput(out.str());
     return code;
   }
   throw std::invalid_argument("unknown command '" + args[0] +

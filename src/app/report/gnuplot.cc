@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/report/child_process.h"
+#include "app/report/report_directory.h"
 
 namespace natgrad::app::report {
 namespace {
@@ -36,7 +37,7 @@ void DrawFigure(const std::filesystem::path& directory, const Figure& figure) {
       "set terminal pngcairo size 820,520 enhanced font 'sans,10'\n"
       "set output '" +
       figure.name + ".png'\nreplot\nunset output\n";
-  std::ofstream(directory / (figure.name + ".gp")) << script;
+  WriteReportFile(directory / (figure.name + ".gp"), script);
   const std::filesystem::path log = directory / (figure.name + ".log");
   const ChildOutcome run =
       RunChild({Program(), figure.name + ".gp"}, directory, log, kFigureTimeLimit);

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -48,12 +47,6 @@ class Progress {
   bool terminal_;
   int phases_, done_ = 0;
 };
-
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream file(path);
-  file << text;
-  if (!file) throw std::invalid_argument("cannot write " + path.string());
-}
 
 std::string SummaryJson(const ReportOptions& o, const std::vector<ReportSection>& sections,
                         bool plots) {
@@ -116,7 +109,7 @@ ReportResult WriteInto(const fs::path& staging, const ReportOptions& o,
   ReportResult result{"", plots, 0, 0, 0.0};
   for (const ReportSection& s : sections) {
     for (const DataTable& d : s.data) {
-      WriteText(staging / (d.name + ".csv"), d.Csv());
+      WriteReportFile(staging / (d.name + ".csv"), d.Csv());
       ++result.data_files;
     }
     for (const Figure& f : s.figures) {
@@ -124,11 +117,12 @@ ReportResult WriteInto(const fs::path& staging, const ReportOptions& o,
       ++result.figures;
     }
   }
-  WriteText(staging / "summary.json", SummaryJson(o, sections, plots));
-  WriteText(staging / "index.html",
-            HtmlPage(sections, plots,
-                     "natgrad report, seed " + std::to_string(o.seed) +
-                         (o.quick ? ", quick mode (small runs: not the paper's sizes)" : "")));
+  WriteReportFile(staging / "summary.json", SummaryJson(o, sections, plots));
+  WriteReportFile(
+      staging / "index.html",
+      HtmlPage(sections, plots,
+               "natgrad report, seed " + std::to_string(o.seed) +
+                   (o.quick ? ", quick mode (small runs: not the paper's sizes)" : "")));
 
   bar.Finish();
   return result;

@@ -1,14 +1,13 @@
 # natgrad as an outside project meets it, from what this build tree made: the package installed
-# under a temporary prefix (never natgrad built again). `installed_examples` (labels
-# `fast;examples`)
-# builds and runs every example under docs/examples against it; label `install` (CI runs it
-# after the test command): `minimal_install` installs only the components without Ceres and
+# under a temporary prefix (never natgrad built again), label `install` (CI runs it after the
+# test command, in parallel): `installed_examples` builds and runs every example under
+# docs/examples against it; `minimal_install` installs only the components without Ceres and
 # MuJoCo and uses them, `property_example` plants bugs in the property-test example, `selftest`
 # runs the installed natgrad-selftest and the one linked with a planted defect.
 add_test(NAME installed_examples
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install_examples_test.sh"
                  "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/docs/examples")
-set_tests_properties(installed_examples PROPERTIES LABELS "fast;examples")
+set_tests_properties(installed_examples PROPERTIES LABELS "install;examples")
 add_test(NAME minimal_install
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/minimal_install_test.sh" "${PROJECT_BINARY_DIR}"
                  "${PROJECT_SOURCE_DIR}")

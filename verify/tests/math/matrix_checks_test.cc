@@ -1,5 +1,6 @@
 #include "natgrad/math/matrix_checks.h"
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -52,6 +53,23 @@ TEST(MatrixChecks, DefinitenessIsJudgedRelativeToTheMatrixsOwnScale) {
 TEST(MatrixChecks, ShapeMessageGivesBothShapes) {
   EXPECT_EQ(testing::RefusalOf([&] { RequireShape("B", Eigen::MatrixXd::Zero(3, 1), 4, 1); }),
             "B must be 4x1, got 3x1");
+}
+
+TEST(MatrixChecks, SizesThatWouldWrapRoundAreRefusedNotMatched) {
+  EXPECT_EQ(CheckedSize("rows S·A", 3, 4), 12);
+  EXPECT_EQ(CheckedSize("m·n + m", 2, 3, 2), 8);
+  // 2⁶²·4 is 0 modulo 2⁶⁴: unchecked, S = 2⁶² + 1 states of 4 actions would pass for 4 rows.
+  const Eigen::Index huge = (Eigen::Index{1} << 62) + 1;
+  EXPECT_EQ(testing::RefusalOf([&] { CheckedSize("rows S·A", huge, 4); }),
+            "rows S·A = 4611686018427387905·4 is not a size (negative, or past "
+            "9223372036854775807)");
+  const Eigen::Index largest = std::numeric_limits<Eigen::Index>::max();
+  EXPECT_NE(testing::RefusalOf([&] { CheckedSize("m·n + m", 1, largest, 1); }), "");
+  EXPECT_NE(testing::RefusalOf([&] { CheckedSize("rows S·A", -1, -4); }), "");
+  EXPECT_EQ(testing::RefusalOf([&] { RequireCount("states S", 0); }),
+            "states S must be >= 1, got 0");
+  EXPECT_EQ(testing::RefusalOf([&] { RequireCount("horizon", -1, 0); }),
+            "horizon must be >= 0, got -1");
 }
 
 }  // namespace

@@ -113,6 +113,15 @@ TEST(GaussianLinearPolicy, RefusesBadParameters) {
         [&] { GaussianLinearPolicy::FromTheta(Eigen::Vector3d(1, 2, 3), 4, 1, 0.1); });
     EXPECT_NE(refusal.find("must have length 5, got 3"), std::string::npos);
   }
+  // m·n + m = 4·2⁶² + 4 wraps round to 4: the four entries must not pass for 2⁶² gains a row.
+  const Eigen::Index wraps = Eigen::Index{1} << 62;
+  EXPECT_NE(testing::RefusalOf([&] {
+              GaussianLinearPolicy::FromTheta(Eigen::Vector4d::Zero(), wraps, 4, 0.1);
+            }).find("is not a size"),
+            std::string::npos);
+  EXPECT_EQ(testing::RefusalOf(
+                [&] { GaussianLinearPolicy::FromTheta(Eigen::VectorXd::Zero(0), -1, -1, 0.1); }),
+            "state_dim n must be >= 1, got -1");
 }
 
 }  // namespace

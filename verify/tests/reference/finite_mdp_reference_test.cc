@@ -119,6 +119,20 @@ TEST(FiniteMdp, RefusesInvalidModelsNamingTheRule) {
                std::invalid_argument);
 }
 
+TEST(GibbsPolicy, RefusesCountsThatAreNotSizes) {
+  const Eigen::MatrixXd features = Eigen::MatrixXd::Ones(4, 2);
+  // (2⁶² + 1)·4 wraps round to 4 rows: unchecked, state 1 reads past the features.
+  const Eigen::Index wraps = (Eigen::Index{1} << 62) + 1;
+  EXPECT_NE(testing::RefusalOf([&] {
+              GibbsPolicy(wraps, 4, features, Eigen::Vector2d::Zero());
+            }).find("features' rows S·A = 4611686018427387905·4 is not a size"),
+            std::string::npos);
+  EXPECT_EQ(testing::RefusalOf([&] { GibbsPolicy(-1, -4, features, Eigen::Vector2d::Zero()); }),
+            "states S must be >= 1, got -1");
+  EXPECT_EQ(testing::RefusalOf([&] { GibbsPolicy(2, 0, features, Eigen::Vector2d::Zero()); }),
+            "actions A must be >= 1, got 0");
+}
+
 TEST(GibbsPolicy, IsANormalisedSoftmaxWithZeroMeanScore) {
   const RandomMdp r = MakeRandomMdp(5, 3, 2, 0.9, 5);
   const GibbsPolicy extreme = r.policy.WithTheta(Eigen::Vector2d(800, -800));

@@ -18,6 +18,7 @@
 
 #include "app/report/paper_section.h"
 #include "app/report/report_directory.h"
+#include "support/refusal.h"
 
 namespace natgrad::app::report {
 namespace {
@@ -80,11 +81,37 @@ TEST(Report, WritesEveryFileThePageRefersTo) {
 TEST(Report, ARerunReplacesTheOldReportAndLeavesNothingBesideIt) {
   const fs::path dir = Scratch("rerun");
   Quick(dir);
-  std::ofstream(dir / "stale.txt") << "from an older report";
+  // A file the old report listed as its own and the new one does not write goes with it.
+  std::ofstream(dir / "fig0_retired.csv") << "from an older report";
+  std::ofstream(dir / kReportMarker, std::ios::app) << "fig0_retired.csv\n";
   Quick(dir);
-  EXPECT_FALSE(fs::exists(dir / "stale.txt"));
+  EXPECT_FALSE(fs::exists(dir / "fig0_retired.csv"));
+  EXPECT_NE(Read(dir / kReportMarker).find("\nindex.html\n"), std::string::npos);
   ExpectNothingBeside(dir);
   fs::remove_all(dir);
+}
+
+TEST(Report, NeverRemovesAFileItDidNotWrite) {
+  const fs::path dir = Scratch("foreign");
+  Quick(dir);
+  const std::string before = Read(dir / "index.html");
+  std::ofstream(dir / "thesis.txt") << "chapter 1";
+  EXPECT_NE(testing::RefusalOf([&] { Quick(dir); }).find("holds thesis.txt"), std::string::npos);
+  EXPECT_EQ(Read(dir / "thesis.txt"), "chapter 1");
+  EXPECT_EQ(Read(dir / "index.html"), before);
+  // The same beside an earlier natgrad's report (its three files, no marker): the files are
+  // judged against the new report's once it is written, and the old report stays.
+  const fs::path earlier = Scratch("earlier_foreign");
+  fs::create_directory(earlier);
+  for (const char* name : {"index.html", "summary.json", "fig1_cost.csv", "thesis.txt"}) {
+    std::ofstream(earlier / name) << "x";
+  }
+  EXPECT_NE(testing::RefusalOf([&] { Quick(earlier); }).find("holds thesis.txt"),
+            std::string::npos);
+  EXPECT_EQ(Read(earlier / "thesis.txt"), "x");
+  EXPECT_EQ(Read(earlier / "index.html"), "x");
+  for (const fs::path& p : {dir, earlier}) ExpectNothingBeside(p);
+  for (const fs::path& p : {dir, earlier}) fs::remove_all(p);
 }
 
 TEST(Report, AFailedRunKeepsTheOldReportAndLeavesNoStaging) {

@@ -62,6 +62,28 @@ void RequirePositive(const std::string& field, double value) {
   }
 }
 
+void RequireCount(const std::string& field, Eigen::Index value, Eigen::Index least) {
+  if (value < least) {
+    throw std::invalid_argument(field + " must be >= " + std::to_string(least) + ", got " +
+                                std::to_string(value));
+  }
+}
+
+Eigen::Index CheckedSize(const std::string& what, Eigen::Index a, Eigen::Index b, Eigen::Index c) {
+  Eigen::Index product = 0, sum = 0;
+  if (a < 0 || b < 0 || c < 0 || __builtin_mul_overflow(a, b, &product) ||
+      __builtin_add_overflow(product, c, &sum)) {
+    // Built by appending: GCC 12 warns falsely on " + " + string.
+    std::string message = what + " = " + std::to_string(a) + "·" + std::to_string(b);
+    if (c != 0) message.append(" + ").append(std::to_string(c));
+    message.append(" is not a size (negative, or past ")
+        .append(std::to_string(Eigen::NumTraits<Eigen::Index>::highest()))
+        .append(")");
+    throw std::invalid_argument(message);
+  }
+  return sum;
+}
+
 void RequireLength(const std::string& field, Eigen::Index length, Eigen::Index want) {
   if (length != want) {
     throw std::invalid_argument(field + " must have length " + std::to_string(want) + ", got " +

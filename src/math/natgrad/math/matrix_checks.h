@@ -18,6 +18,14 @@ std::string FormatMatrix(const Eigen::MatrixXd& M);
 void RequireInClosedInterval(const std::string& field, double value, double low, double high);
 // @throws std::invalid_argument "<field> must be finite and > 0, got <value>" otherwise.
 void RequirePositive(const std::string& field, double value);
+// A size the caller gives (states, actions, dimensions): @throws std::invalid_argument
+// "<field> must be >= <least>, got <value>" otherwise.
+void RequireCount(const std::string& field, Eigen::Index value, Eigen::Index least = 1);
+// a·b + c for sizes a, b, c ≥ 0 (the entries of S·A rows, of m·n + m parameters), or
+// @throws std::invalid_argument naming `what` and the factors when it exceeds Eigen::Index,
+// so that a product that would wrap round is refused instead of matching a small size.
+Eigen::Index CheckedSize(const std::string& what, Eigen::Index a, Eigen::Index b,
+                         Eigen::Index c = 0);
 // @throws std::invalid_argument "<field> must have length <want>, got <length>" otherwise.
 void RequireLength(const std::string& field, Eigen::Index length, Eigen::Index want);
 // @throws std::invalid_argument unless M is rows×cols.

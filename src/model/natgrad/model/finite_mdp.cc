@@ -65,8 +65,11 @@ FiniteMdp::FiniteMdp(std::vector<Transitions> transitions, Eigen::MatrixXd costs
 GibbsPolicy::GibbsPolicy(Eigen::Index states, Eigen::Index actions, Eigen::MatrixXd features,
                          Eigen::VectorXd theta)
     : states_(states), actions_(actions), features_(std::move(features)), theta_(std::move(theta)) {
-  if (features_.rows() != states * actions || features_.cols() < 1) {
-    throw std::invalid_argument("features must have S·A = " + std::to_string(states * actions) +
+  RequireCount("states S", states);
+  RequireCount("actions A", actions);
+  const Eigen::Index rows = CheckedSize("features' rows S·A", states, actions);
+  if (features_.rows() != rows || features_.cols() < 1) {
+    throw std::invalid_argument("features must have S·A = " + std::to_string(rows) +
                                 " rows (row s·A + a is phi(s, a)) and >= 1 column, got " +
                                 std::to_string(features_.rows()) + "x" +
                                 std::to_string(features_.cols()));

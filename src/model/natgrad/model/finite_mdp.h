@@ -40,8 +40,8 @@ class FiniteMdp {
 // s·A + a of `features` is φ(s, a)ᵀ. Score: ∇log π(a|s) = φ(s, a) − Σ_b π(b|s) φ(s, b).
 class GibbsPolicy {
  public:
-  // @throws std::invalid_argument if features is not (S·A)×k for θ of size k ≥ 1, or an entry
-  //   is not finite.
+  // @throws std::invalid_argument if S or A < 1, S·A overflows, features is not (S·A)×k for θ
+  //   of size k ≥ 1, or an entry is not finite.
   GibbsPolicy(Eigen::Index states, Eigen::Index actions, Eigen::MatrixXd features,
               Eigen::VectorXd theta);
 

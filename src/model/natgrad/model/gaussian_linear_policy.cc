@@ -36,8 +36,10 @@ GaussianLinearPolicy::GaussianLinearPolicy(Eigen::MatrixXd K, Eigen::VectorXd et
 GaussianLinearPolicy GaussianLinearPolicy::FromTheta(const Eigen::VectorXd& theta,
                                                      Eigen::Index state_dim,
                                                      Eigen::Index action_dim, double sigma_min) {
+  RequireCount("state_dim n", state_dim);
+  RequireCount("action_dim m", action_dim);
   RequireLength("theta (m·n gains then m log-scale parameters η)", theta.size(),
-                action_dim * state_dim + action_dim);
+                CheckedSize("the parameter count m·n + m", action_dim, state_dim, action_dim));
   Eigen::MatrixXd K(action_dim, state_dim);
   for (Eigen::Index i = 0; i < action_dim; ++i) {
     for (Eigen::Index j = 0; j < state_dim; ++j) K(i, j) = theta(GainIndex(i, j, state_dim));

@@ -19,7 +19,8 @@ class GaussianLinearPolicy {
   GaussianLinearPolicy(Eigen::MatrixXd K, Eigen::VectorXd eta, double sigma_min);
 
   // θ = [vec K (row-major); η] for an n-state, m-action policy.
-  // @throws std::invalid_argument if θ.size() ≠ m·n + m, or as the constructor.
+  // @throws std::invalid_argument if n or m < 1, m·n + m overflows, θ.size() ≠ m·n + m, or as
+  //   the constructor.
   static GaussianLinearPolicy FromTheta(const Eigen::VectorXd& theta, Eigen::Index state_dim,
                                         Eigen::Index action_dim, double sigma_min);
 
