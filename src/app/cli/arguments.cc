@@ -1,6 +1,7 @@
 #include "arguments.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -79,10 +80,16 @@ std::optional<double> Arguments::Number(const std::string& flag) const {
 }
 
 std::optional<std::uint64_t> Arguments::Seed() const {
-  const auto seed = Integer("--seed");
-  if (!seed) return std::nullopt;
-  if (*seed < 0) throw std::invalid_argument("--seed: must be >= 0, got " + std::to_string(*seed));
-  return static_cast<std::uint64_t>(*seed);
+  const auto text = Text("--seed");
+  if (!text) return std::nullopt;
+  std::uint64_t seed = 0;
+  const char* const last = text->data() + text->size();
+  const std::from_chars_result end = std::from_chars(text->data(), last, seed);
+  if (text->empty() || end.ec != std::errc() || end.ptr != last) {
+    throw std::invalid_argument("--seed: must be an integer in [0, 18446744073709551615], got '" +
+                                *text + "'");
+  }
+  return seed;
 }
 
 std::optional<long long> Arguments::Integer(const std::string& flag) const {

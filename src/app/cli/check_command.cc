@@ -109,7 +109,7 @@ void WriteJson(const verify::VerdictReport& r, const std::string& estimator, std
   json.Key("target").Value(r.target);
   json.Key("tolerance").Value(r.tolerance);
   json.Key("episodes").Value(r.episodes);
-  json.Key("seed").Value(static_cast<long long>(r.seed));
+  json.Key("seed").Value(r.seed);
   json.Key("sizes").BeginArray();
   for (const verify::SizeVerdict& v : r.sizes) {
     json.BeginObject();
@@ -160,7 +160,7 @@ void WriteRepeated(const verify::RepeatedVerdicts& r, const verify::VerdictOptio
   w.BeginObject();
   w.Key("estimator").Value(estimator);
   w.Key("repetitions").Value(n);
-  w.Key("first_seed").Value(static_cast<long long>(r.first_seed));
+  w.Key("first_seed").Value(r.first_seed);
   for (const Verdict v : {Verdict::kPass, Verdict::kFail, Verdict::kInconclusive}) {
     w.Key(verify::VerdictName(v)).Value(r.Count(v));
   }
@@ -170,7 +170,7 @@ void WriteRepeated(const verify::RepeatedVerdicts& r, const verify::VerdictOptio
   w.Key("pass_upper_tail").Value(pass_tail);
   for (const Verdict v : {Verdict::kFail, Verdict::kInconclusive}) {
     w.Key(std::string(verify::VerdictName(v)) + "_seeds").BeginArray();
-    for (const std::uint64_t seed : r.Seeds(v)) w.Value(static_cast<long long>(seed));
+    for (const std::uint64_t seed : r.Seeds(v)) w.Value(seed);
     w.EndArray();
   }
   w.EndObject();

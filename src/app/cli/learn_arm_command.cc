@@ -109,7 +109,7 @@ void Json(const ArmReachingResult& r, const ArmReachingOptions& o, const std::st
       .Key("method")
       .Value(method)
       .Key("seed")
-      .Value(static_cast<long long>(o.seed))
+      .Value(o.seed)
       .Key("runs")
       .Value(static_cast<long long>(o.runs))
       .Key("trials")

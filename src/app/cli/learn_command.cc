@@ -103,7 +103,7 @@ void Json(const CartPoleExperiment& e, const CartPoleExperimentOptions& o, std::
       .Key("gamma")
       .Value(o.gamma)
       .Key("seed")
-      .Value(static_cast<long long>(o.seed))
+      .Value(o.seed)
       .Key("policies")
       .Value(o.policies)
       .Key("minutes")

@@ -54,7 +54,7 @@ std::string SummaryJson(const ReportOptions& o, const std::vector<ReportSection>
   JsonWriter json(out);
   json.BeginObject()
       .Key("seed")
-      .Value(static_cast<long long>(o.seed))
+      .Value(o.seed)
       .Key("quick")
       .Value(o.quick)
       .Key("plots")

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -201,18 +202,20 @@ void VerdictOptions::Validate(Eigen::Index dimension) const {
     fail("absolute_tolerance: must have " + std::to_string(dimension) +
          " finite entries > 0 (one per component), got " + FormatMatrix(absolute_tolerance));
   }
-  if (!(false_failure_rate > 0.0 && false_failure_rate < 1.0)) {
-    fail("false_failure_rate: must lie in (0, 1), got " + FormatNumber(false_failure_rate));
-  }
-  if (!(false_pass_rate > 0.0 && false_pass_rate < 1.0)) {
-    fail("false_pass_rate: must lie in (0, 1), got " + FormatNumber(false_pass_rate));
+  for (const auto& [name, rate] : {std::pair{"false_failure_rate", false_failure_rate},
+                                   {"false_pass_rate", false_pass_rate}}) {
+    if (!(rate >= kSmallestErrorRate && rate < 1.0)) {
+      fail(std::string(name) + ": must lie in [1e-15, 1), got " + FormatNumber(rate));
+    }
   }
   if (batch_sizes.empty()) fail("batch_sizes: must name at least one batch size");
   for (const int m : batch_sizes) {
     if (m < 1) fail("batch_sizes: every size must be >= 1, got " + std::to_string(m));
   }
   if (pilot_batches < 2) fail("pilot_batches: must be >= 2, got " + std::to_string(pilot_batches));
-  if (max_episodes < 1) fail("max_episodes: must be >= 1, got " + std::to_string(max_episodes));
+  if (max_episodes < 1 || max_episodes > kMostEpisodes) {
+    fail("max_episodes: must lie in [1, 1e12], got " + std::to_string(max_episodes));
+  }
 }
 
 namespace {
@@ -275,7 +278,8 @@ SizeVerdict TestSize(Run& run, std::size_t size_index, int M, const Eigen::Vecto
   v.episodes_per_batch = M;
   v.false_failure_rate = plan.alpha;
   const Eigen::Index d = target.size();
-  const long long available = plan.budget / (static_cast<long long>(plan.streams) * M) - plan.pilot;
+  const long long available = std::min(
+      plan.budget / (static_cast<long long>(plan.streams) * M) - plan.pilot, kMostHeldEntries / d);
   if (available < d + 2) {
     v.planned_batches = -1;  // the budget does not even allow a test at this size
     return v;
@@ -312,8 +316,11 @@ SizeVerdict TestSize(Run& run, std::size_t size_index, int M, const Eigen::Vecto
           spread, UpperVariance(pilot_centred.col(k)) / (per_component(k) * per_component(k)));
     }
   }
-  v.planned_batches = std::max<long long>(
-      d + 2, static_cast<long long>(std::ceil(NeededNoncentrality(plan, r) * spread)));
+  // In double until it is known to fit: a plan past any budget must not wrap round.
+  const double needed = std::ceil(NeededNoncentrality(plan, r) * spread);
+  v.planned_batches = needed > static_cast<double>(kMostEpisodes)
+                          ? kMostEpisodes
+                          : std::max<long long>(d + 2, static_cast<long long>(needed));
   v.batches = std::min(v.planned_batches, available);
 
   const Sample t = run.Draw(size_index, 1, v.batches, M);

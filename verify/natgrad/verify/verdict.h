@@ -34,16 +34,26 @@ namespace natgrad::verify {
 enum class Verdict { kPass, kFail, kInconclusive };
 [[nodiscard]] const char* VerdictName(Verdict verdict);  // "pass", "fail", "inconclusive"
 
+inline constexpr double kSmallestErrorRate = 1e-15;
+// 10¹² episodes: 11.6 days at a microsecond an episode, natgrad's fastest sampler.
+inline constexpr long long kMostEpisodes = 1'000'000'000'000;
+inline constexpr long long kMostHeldEntries = 1LL << 27;
+
 struct VerdictOptions {
   // δ: the bias that must be detected, relative to ‖target‖; or, if `absolute_tolerance` has
   // one entry per component, |bias_k| ≤ absolute_tolerance_k.
   double relative_tolerance = 0.05;
   Eigen::VectorXd absolute_tolerance;
+  // α and β lie in [kSmallestErrorRate, 1): below 1e-15 the quantiles behind the plan are at
+  // the end of double precision (1 − β rounds to 1) and no budget could meet the plan.
   double false_failure_rate = 1e-4;        // α: P(fail) for an unbiased estimator
   double false_pass_rate = 0.05;           // β: P(pass) for a bias beyond δ
   std::vector<int> batch_sizes = {2, 20};  // episodes per batch, each tested on its own
   int pilot_batches = 200;                 // per batch size (at least dimension + 2 are used)
-  long long max_episodes = 4'000'000;      // the budget, over all sizes, pilots included
+  // The budget, over all sizes, pilots included: in [1, kMostEpisodes]. A size's tested batches
+  // are held in memory, at most kMostHeldEntries estimate entries (1 GiB); a plan past that is
+  // cut to it like one past the budget (the report says so).
+  long long max_episodes = 4'000'000;
   std::uint64_t seed = 1;  // replay: the same seed gives the same verdict, bit for bit
   // Where the batch estimates are computed (not owned; it must outlive the check): null, this
   // process, in order; an mpi::MpiWorkSharing spreads them over an MPI job's ranks, each rank

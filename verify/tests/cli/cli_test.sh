@@ -46,6 +46,17 @@ fields_out=$("$natgrad" reference lq --fields grad,J --json)
 expect 2 "--fields: unknown field 'Jx'; known: system, gamma" reference lq --fields J,Jx
 expect 2 '/nonexistent.json: cannot read the system file: No such file or directory' reference lq --system /nonexistent.json
 expect 2 '/tmp: cannot read the system file: it is a directory' reference lq --system /tmp
+# Reads are bounded: a device or pipe is read no further than its first character when that
+# cannot start an object, and never past the format's stated size.
+expect 2 '/dev/zero: malformed JSON at line 1, column 1' reference lq --system /dev/zero
+expect 2 '/dev/urandom: (malformed JSON|cannot read the system file: longer than)' reference lq --system /dev/urandom
+expect 2 '/dev/zero: malformed JSON at line 1, column 1' reference mdp --model /dev/zero
+expect 2 '/proc/self/mem: cannot read the system file: Input/output error' reference lq --system /proc/self/mem
+expect 2 'cannot read the system file: longer than the 256 MiB a system file may have' reference lq --system <(yes '{')
+# Keys are echoed with control characters escaped: no escape sequence reaches the terminal.
+printf '{"A\\u001b[31m\\u0000Z": 1}' >/tmp/natgrad_cli_keys.$$
+expect 2 'A\\x1B\[31m\\x00Z: unknown key' reference lq --system /tmp/natgrad_cli_keys.$$
+rm -f /tmp/natgrad_cli_keys.$$
 expect 2 'usage: natgrad <command>'  # bare natgrad: usage on stderr, exit 2
 expect 2 'learn arm +eNAC'
 expect 0 'report  ' --help
@@ -89,11 +100,18 @@ rm -rf "$arm_dir"
 expect 2 '/nonexistent.xml: cannot read a CTest JUnit file: File was not found' report --quick --out /nonexistent/r --tests /nonexistent.xml
 expect 2 '--out: must name a directory' report --out ''
 expect 0 'usage: natgrad report' report --help
-expect 2 '--seed: must be >= 0, got -1' report --seed -1
-expect 2 '--seed: must be >= 0, got -2' learn cartpole --method nac --seed -2
+expect 2 "--seed: must be an integer in \\[0, 18446744073709551615\\], got '-1'" report --seed -1
+expect 2 "--seed: must be an integer in \\[0, 18446744073709551615\\], got '-2'" learn cartpole --method nac --seed -2
+expect 2 "--seed: must be an integer in \\[0, 18446744073709551615\\], got '18446744073709551616'" report --seed 18446744073709551616
 
 mdp="$source_dir/docs/examples/two_state_mdp.json"
 expect 0 '"J": 13.662867' reference mdp --model "$mdp" --json
+# check: every option's range is stated and enforced; seeds past 2⁶³ are printed as they are.
+check=(check --estimator gpomdp --horizon 3 --model "$mdp")
+expect 2 '--false-failure-rate: must lie in \[1e-15, 1\), got 1e-200' "${check[@]}" --false-failure-rate 1e-200
+expect 2 '--false-pass-rate: must lie in \[1e-15, 1\), got 1e-20' "${check[@]}" --false-pass-rate 1e-20
+expect 2 '--max-episodes: must lie in \[1, 1e12\], got 9223372036854775807' "${check[@]}" --max-episodes 9223372036854775807
+expect 0 '^ +9223372036854775808$' "${check[@]}" --seed 9223372036854775807 --repetitions 2 --max-episodes 3000 --json
 expect 0 '^V: 13.66286704  13.13155323' reference mdp --model "$mdp"
 expect 2 '--model: required' reference mdp
 expect 2 'theta must have 2 entries, one per feature column, got 3' reference mdp --model "$mdp" --theta 1,2,3

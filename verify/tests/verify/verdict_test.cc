@@ -4,6 +4,7 @@
 // to all three bugs; here N = 5 and little start noise keep each verdict to about 10⁵
 // episodes per batch size, a second or two.)
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -126,12 +127,33 @@ TEST(Verdict, OneSeedReplaysTheSameReport) {
             VerifyUnbiased(HandReinforce{}, problem, o).Describe());
 }
 
+TEST(Verdict, APlanPastAnyBudgetIsCutNotWrappedRound) {
+  // δ = 1e-12 needs ~1e26 batches: as a long long that would wrap round to a small plan.
+  VerdictOptions o = Options();
+  o.relative_tolerance = 1e-12;
+  o.max_episodes = 20'000;
+  const VerdictReport r = VerifyUnbiased(HandReinforce{}, DoubleIntegrator(), o);
+  EXPECT_EQ(r.verdict, Verdict::kInconclusive) << r.Describe();
+  ASSERT_EQ(r.sizes.size(), 2u);
+  for (const SizeVerdict& v : r.sizes) EXPECT_EQ(v.planned_batches, kMostEpisodes) << r.Describe();
+}
+
 TEST(Verdict, MessagesNameTheOptionOrTheEntry) {
   const Problem problem = DoubleIntegrator();
   VerdictOptions o = Options();
   o.false_pass_rate = 1.5;
   EXPECT_EQ(testing::RefusalOf([&] { (void)VerifyUnbiased(HandReinforce{}, problem, o); }),
-            "false_pass_rate: must lie in (0, 1), got 1.5");
+            "false_pass_rate: must lie in [1e-15, 1), got 1.5");
+  // Past the stated ranges the quantiles overflow (1 − β rounds to 1) or the plan allocates
+  // beyond memory: refused by name, not an internal error.
+  o = Options();
+  o.false_failure_rate = 1e-200;
+  EXPECT_EQ(testing::RefusalOf([&] { (void)VerifyUnbiased(HandReinforce{}, problem, o); }),
+            "false_failure_rate: must lie in [1e-15, 1), got 1e-200");
+  o = Options();
+  o.max_episodes = std::numeric_limits<long long>::max();
+  EXPECT_EQ(testing::RefusalOf([&] { (void)VerifyUnbiased(HandReinforce{}, problem, o); }),
+            "max_episodes: must lie in [1, 1e12], got 9223372036854775807");
   const auto nan_in_eta = [](const EpisodeBatch& batch) {
     Eigen::VectorXd g = HandReinforce{}(batch);
     g(2) = std::nan("");

@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
-#include <iterator>
 #include <sstream>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -42,10 +44,42 @@ class SyntaxErrorLocator : public nlohmann::json_sax<nlohmann::json> {
   }
 };
 
+// The text safe to print on a terminal: control characters (C0, DEL and C1, which terminals
+// may take for escape sequences), NUL (which would end the message) and bytes that are not
+// UTF-8 as \xNN; everything else as it is.
+std::string Printable(std::string_view text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    const std::size_t length = byte < 0x80                   ? 1
+                               : byte >= 0xC2 && byte < 0xE0 ? 2
+                               : byte >= 0xE0 && byte < 0xF0 ? 3
+                               : byte >= 0xF0 && byte < 0xF5 ? 4
+                                                             : 0;
+    bool printable = length > 0 && i + length <= text.size();
+    for (std::size_t k = 1; printable && k < length; ++k) {
+      printable = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+    }
+    if (length == 1) printable = byte >= 0x20 && byte != 0x7F;
+    if (length == 2 && printable)
+      printable = byte != 0xC2 || static_cast<unsigned char>(text[i + 1]) >= 0xA0;
+    if (printable) {
+      out.append(text.substr(i, length));
+      i += length;
+      continue;
+    }
+    char escaped[5];
+    std::snprintf(escaped, sizeof escaped, "\\x%02X", byte);
+    out += escaped;
+    ++i;
+  }
+  return out;
+}
+
 std::string LocateSyntaxError(const simdjson::padded_string& text) {
   SyntaxErrorLocator locator;
   nlohmann::json::sax_parse(text.data(), text.data() + text.size(), &locator);
-  return locator.message;
+  return Printable(locator.message);
 }
 
 [[noreturn]] void FailToRead(const std::string& source, const std::string& what,
@@ -59,7 +93,7 @@ std::string JsonValue::Path() const {
   if (!parent_) return "the document";
   const std::string above = parent_->parent_ ? parent_->Path() : "";
   if (key_.empty()) return above + "[" + std::to_string(index_) + "]";
-  return above.empty() ? std::string(key_) : above + "." + std::string(key_);
+  return above.empty() ? Printable(key_) : above + "." + Printable(key_);
 }
 
 void JsonValue::Fail(const std::string& rule) const {
@@ -191,15 +225,51 @@ simdjson::dom::element ParseJsonRoot(simdjson::dom::parser& parser,
       (located.empty() ? std::string(": ") + simdjson::error_message(error) : located));
 }
 
-simdjson::padded_string ReadWholeStream(std::istream& in, const std::string& source) {
-  const std::string text(std::istreambuf_iterator<char>(in), {});
-  if (in.bad()) FailToRead(source, "input", "read error");
-  return simdjson::padded_string(text);
+namespace {
+
+[[noreturn]] void FailTooLong(const std::string& source, const JsonInput& input) {
+  FailToRead(source, input.what,
+             "longer than the " + std::to_string(input.max_bytes >> 20) + " MiB a " + input.what +
+                 " may have");
 }
 
-simdjson::padded_string ReadWholeFile(const std::string& path, const std::string& what) {
+// Whether a text that starts so can still be JSON: its first character after white space
+// starts a value (then the parser, given the whole text, says what is wrong with it).
+bool MayBeJson(const std::string& start) {
+  const std::size_t first = start.find_first_not_of(" \t\r\n");
+  return first == std::string::npos ||
+         std::string_view("{[\"-0123456789tfn").find(start[first]) != std::string_view::npos;
+}
+
+// Chunks from `read(into, size)` (0 at the end) until the end, max_bytes, or a first chunk that
+// cannot start a JSON value.
+template <typename Read>
+simdjson::padded_string ReadChunks(const std::string& source, const JsonInput& input, Read read) {
+  std::string grown;
+  char chunk[1 << 16];
+  while (const std::size_t got = read(chunk, sizeof chunk)) {
+    grown.append(chunk, got);
+    if (grown.size() > input.max_bytes) FailTooLong(source, input);
+    if (!MayBeJson(grown)) break;
+  }
+  return simdjson::padded_string(grown);
+}
+
+}  // namespace
+
+simdjson::padded_string ReadWholeStream(std::istream& in, const std::string& source,
+                                        const JsonInput& input) {
+  simdjson::padded_string text = ReadChunks(source, input, [&in](char* into, std::size_t size) {
+    in.read(into, static_cast<std::streamsize>(size));
+    return static_cast<std::size_t>(in.gcount());
+  });
+  if (in.bad()) FailToRead(source, input.what, "read error");
+  return text;
+}
+
+simdjson::padded_string ReadWholeFile(const std::string& path, const JsonInput& input) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) FailToRead(path, what, std::strerror(errno));
+  if (fd < 0) FailToRead(path, input.what, std::strerror(errno));
   struct Closer {
     int fd;
     ~Closer() { ::close(fd); }
@@ -211,25 +281,24 @@ simdjson::padded_string ReadWholeFile(const std::string& path, const std::string
       const ssize_t got = ::read(fd, into + filled, size - filled);
       if (got == 0) break;
       if (got < 0 && errno == EINTR) continue;
-      if (got < 0) FailToRead(path, what, std::strerror(errno));
+      if (got < 0) FailToRead(path, input.what, std::strerror(errno));
       filled += static_cast<std::size_t>(got);
     }
     return filled;
   };
   struct stat info {};
-  if (::fstat(fd, &info) != 0) FailToRead(path, what, std::strerror(errno));
-  if (S_ISDIR(info.st_mode)) FailToRead(path, what, "it is a directory");
-  if (S_ISREG(info.st_mode)) {  // straight into the parser's padded buffer
+  if (::fstat(fd, &info) != 0) FailToRead(path, input.what, std::strerror(errno));
+  if (S_ISDIR(info.st_mode)) FailToRead(path, input.what, "it is a directory");
+  // A regular file of size 0 may still have content: /proc's files give their size as 0.
+  if (S_ISREG(info.st_mode) && info.st_size > 0) {  // straight into the parser's padded buffer
+    if (static_cast<std::uintmax_t>(info.st_size) > input.max_bytes) FailTooLong(path, input);
     simdjson::padded_string text(static_cast<std::size_t>(info.st_size));
     if (read_into(text.data(), text.size()) != text.size()) {
-      FailToRead(path, what, "the file changed while it was read");
+      FailToRead(path, input.what, "the file changed while it was read");
     }
     return text;
   }
-  std::string grown;  // a pipe or device: its size is known only at its end
-  char chunk[1 << 16];
-  while (const std::size_t got = read_into(chunk, sizeof chunk)) grown.append(chunk, got);
-  return simdjson::padded_string(grown);
+  return ReadChunks(path, input, read_into);  // a pipe or device: its size is known at its end
 }
 
 }  // namespace natgrad

@@ -97,11 +97,22 @@ class JsonObject {
 template <typename Convert>
 auto ParseJson(const simdjson::padded_string& text, const std::string& source, Convert convert);
 
-// The text of a whole stream, or of a file, padded for the parser.
-// @throws std::invalid_argument "<source>: cannot read the <what>: <reason>" for a missing,
-//   unreadable or non-regular file, or a read error.
-simdjson::padded_string ReadWholeStream(std::istream& in, const std::string& source);
-simdjson::padded_string ReadWholeFile(const std::string& path, const std::string& what);
+// What is read, for messages ("system file"), and the most bytes a valid one may have: each
+// format states its bound (docs/system-file.md, docs/mdp-file.md), so that /dev/zero or an
+// endless pipe is refused by name instead of filling the memory.
+struct JsonInput {
+  const char* what;
+  std::size_t max_bytes;
+};
+
+// The text of a whole stream, or of a file, padded for the parser. A stream or a non-regular
+// file whose first character after white space cannot start a JSON value (/dev/zero's NUL) is
+// read no further: the parser then reports the syntax error where it is.
+// @throws std::invalid_argument "<source>: cannot read the <what>: <reason>" for a missing or
+//   unreadable file, a directory, a read error or more than max_bytes.
+simdjson::padded_string ReadWholeStream(std::istream& in, const std::string& source,
+                                        const JsonInput& input);
+simdjson::padded_string ReadWholeFile(const std::string& path, const JsonInput& input);
 
 // --- implementation ---
 

@@ -7,6 +7,13 @@
 namespace natgrad {
 namespace {
 
+template <typename Integer>
+void AppendInteger(std::string& buffer, Integer v) {
+  char digits[24];
+  const std::to_chars_result end = std::to_chars(digits, digits + sizeof digits, v);
+  buffer.append(digits, end.ptr);
+}
+
 constexpr std::size_t kBlock = 64 * 1024;
 
 }  // namespace
@@ -107,9 +114,13 @@ JsonWriter& JsonWriter::Value(double v) {
 
 JsonWriter& JsonWriter::Value(long long v) {
   BeforeValue();
-  char digits[24];
-  const std::to_chars_result end = std::to_chars(digits, digits + sizeof digits, v);
-  buffer_.append(digits, end.ptr);
+  AppendInteger(buffer_, v);
+  return *this;
+}
+
+JsonWriter& JsonWriter::Value(std::uint64_t v) {
+  BeforeValue();
+  AppendInteger(buffer_, v);
   return *this;
 }
 

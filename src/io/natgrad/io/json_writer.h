@@ -8,6 +8,7 @@
 #ifndef NATGRAD_IO_JSON_WRITER_H_
 #define NATGRAD_IO_JSON_WRITER_H_
 
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -32,6 +33,7 @@ class JsonWriter {
   JsonWriter& Null();
   JsonWriter& Value(double v);
   JsonWriter& Value(long long v);
+  JsonWriter& Value(std::uint64_t v);  // seeds: every one of 0 … 2⁶⁴ − 1 as it is
   JsonWriter& Value(int v) { return Value(static_cast<long long>(v)); }
   JsonWriter& Value(bool v);
   JsonWriter& Value(std::string_view v);

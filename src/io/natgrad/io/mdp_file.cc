@@ -85,11 +85,11 @@ MdpFile FromJson(const JsonValue& document) {
 }  // namespace
 
 MdpFile ParseMdpFile(std::istream& in, const std::string& source) {
-  return ParseJson(ReadWholeStream(in, source), source, FromJson);
+  return ParseJson(ReadWholeStream(in, source, {"MDP file", kMaxMdpFileBytes}), source, FromJson);
 }
 
 MdpFile ReadMdpFile(const std::string& path) {
-  return ParseJson(ReadWholeFile(path, "MDP file"), path, FromJson);
+  return ParseJson(ReadWholeFile(path, {"MDP file", kMaxMdpFileBytes}), path, FromJson);
 }
 
 void WriteMdpFile(std::ostream& out, const FiniteMdp& mdp, const GibbsPolicy& policy) {

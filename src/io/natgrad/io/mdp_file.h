@@ -5,6 +5,7 @@
 #ifndef NATGRAD_IO_MDP_FILE_H_
 #define NATGRAD_IO_MDP_FILE_H_
 
+#include <cstddef>
 #include <istream>
 #include <ostream>
 #include <string>
@@ -13,13 +14,19 @@
 
 namespace natgrad {
 
+// The largest MDP file read (/dev/zero or an endless pipe is refused at it): 8 GiB. natgrad's
+// gridworld files take ≈ 630 bytes a state (9·10⁴ states: 56.9 MB), so the 4·10⁶ states that
+// the exact references solve in 24 GB are ≈ 2.8 GB.
+inline constexpr std::size_t kMaxMdpFileBytes = std::size_t{8} << 30;
+
 struct MdpFile {
   FiniteMdp mdp;
   GibbsPolicy policy;
 };
 
 // @throws std::invalid_argument "<source>: <field>: <rule>" for malformed JSON, a missing or
-//   unknown key, an index out of range, or any rule of FiniteMdp and GibbsPolicy.
+//   unknown key, an index out of range, more than kMaxMdpFileBytes, or any rule of FiniteMdp
+//   and GibbsPolicy.
 MdpFile ParseMdpFile(std::istream& in, const std::string& source);
 MdpFile ReadMdpFile(const std::string& path);
 

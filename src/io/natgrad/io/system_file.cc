@@ -25,11 +25,12 @@ SystemFile FromJson(const JsonValue& document) {
 }  // namespace
 
 SystemFile ParseSystemFile(std::istream& in, const std::string& source) {
-  return ParseJson(ReadWholeStream(in, source), source, FromJson);
+  return ParseJson(ReadWholeStream(in, source, {"system file", kMaxSystemFileBytes}), source,
+                   FromJson);
 }
 
 SystemFile ReadSystemFile(const std::string& path) {
-  return ParseJson(ReadWholeFile(path, "system file"), path, FromJson);
+  return ParseJson(ReadWholeFile(path, {"system file", kMaxSystemFileBytes}), path, FromJson);
 }
 
 void WriteSystemFile(std::ostream& out, const LinearQuadraticSystem& system, double sigma_min) {
