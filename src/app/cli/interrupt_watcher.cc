@@ -53,10 +53,14 @@ void WatchForInterrupts() {
   action.sa_handler = ForwardSignal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESTART;
-  for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+  // Every signal whose default action ends the process and that a handler may take: SIGPIPE
+  // (a closed pipe's reader, `natgrad report | head`), SIGQUIT, the user and timer signals.
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGUSR1, SIGUSR2, SIGALRM, SIGVTALRM,
+                SIGPROF, SIGXCPU, SIGXFSZ}) {
     struct sigaction previous {};
     sigaction(s, nullptr, &previous);
-    // An inherited "ignore" (nohup, a background job of a script) is kept, as the shell meant.
+    // An inherited "ignore" (nohup, a background job of a script; SIGPIPE ignored, whose writes
+    // then fail with EPIPE and are reported) is kept, as the shell meant.
     if (previous.sa_handler == SIG_IGN && s != SIGTERM) continue;
     sigaction(s, &action, nullptr);
   }

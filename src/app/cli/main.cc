@@ -6,6 +6,7 @@
 // Started by an MPI launcher (mpirun -n K natgrad check …), every rank runs the command and
 // rank 0 alone prints (job.h); only `check`, `learn cartpole`, `report` and `reference mdp
 // --solver petsc` may run on more than one rank.
+#include <cstdlib>
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -44,7 +45,27 @@ constexpr char kUsage[] =
     "  report           the convergence report: the paper's figures as an HTML page\n"
     "Run 'natgrad <command> --help' for the options.\n";
 
+// libgomp starts as many threads as OMP_NUM_THREADS asks, and crashes when it cannot (100 000
+// segfaults in thread creation): natgrad refuses counts past 1 024 a level, beyond the hardware
+// threads of any machine it runs on, where its parallel loops gain nothing.
+void RequireThreadCounts() {
+  const char* value = std::getenv("OMP_NUM_THREADS");
+  if (value == nullptr) return;
+  std::stringstream levels(value);
+  for (std::string level; std::getline(levels, level, ',');) {
+    std::erase(level, ' ');
+    const bool count = !level.empty() && level.size() <= 4 &&
+                       level.find_first_not_of("0123456789") == std::string::npos &&
+                       std::stoi(level) <= 1024;
+    if (!count) {
+      throw std::invalid_argument(std::string("OMP_NUM_THREADS=") + value +
+                                  ": each level must be a thread count of at most 1024");
+    }
+  }
+}
+
 int Run(const std::vector<std::string>& args, const natgrad::app::cli::Job& job) {
+  RequireThreadCounts();
   if (args.empty()) {  // a usage error: the usage goes to stderr
     std::cerr << kUsage;
     return 2;

@@ -58,6 +58,8 @@ printf '{"A\\u001b[31m\\u0000Z": 1}' >/tmp/natgrad_cli_keys.$$
 expect 2 'A\\x1B\[31m\\x00Z: unknown key' reference lq --system /tmp/natgrad_cli_keys.$$
 rm -f /tmp/natgrad_cli_keys.$$
 expect 2 'usage: natgrad <command>'  # bare natgrad: usage on stderr, exit 2
+OMP_NUM_THREADS=100000 expect 2 'OMP_NUM_THREADS=100000: each level must be a thread count of at most 1024' \
+  learn cartpole --method natural --policies 2 --minutes 0.1
 expect 2 'learn arm +eNAC'
 expect 0 'report  ' --help
 expect 2 'unknown command' frobnicate

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Outputs are never lost: natgrad report replaces only a report (marker file) and does so in
-# one step; SIGINT or SIGTERM at any moment of a run ends it within a second with 128 + N,
-# the old report unchanged, no temporary left and no gnuplot still running (also when gnuplot
-# hangs); a run killed by SIGKILL leaves a staging directory that the next run removes;
+# one step; SIGINT, SIGTERM, SIGQUIT, SIGUSR1 or SIGPIPE at any moment of a run ends it within
+# a second with 128 + N, the old report unchanged, no temporary left and no gnuplot still
+# running (also when gnuplot hangs); a run killed by SIGKILL leaves a staging directory that the next run removes;
 # the CSV writer never follows a planted symlink.
 set -u
 set -m  # job control: background runs get SIGINT delivered, not ignored
@@ -60,9 +60,14 @@ interrupt() {  # interrupt SIGNAL DELAY|drawing: after DELAY seconds, or once gn
 interrupted=0
 for delay in 0.05 0.2 0.4 0.5 0.6 0.7 0.8 0.9; do interrupt INT "$delay"; done
 for delay in 0.3 0.75; do interrupt TERM "$delay"; done
+for signal in QUIT USR1 PIPE; do interrupt "$signal" 0.5; done
 NATGRAD_TEST_HANG=1 interrupt INT drawing
 [[ -s pids.drawing ]] || fail "the hanging gnuplot was never started"
-[[ $interrupted -ge 9 ]] || fail "only $interrupted of 11 runs were still running at their signal"
+[[ $interrupted -ge 12 ]] || fail "only $interrupted of 14 runs were still running at their signal"
+
+# A closed pipe's reader: the report's one line meets SIGPIPE, and nothing is left.
+"$natgrad" report --quick --out r 2>/dev/null | head -c 0
+[[ -z $(leftovers) ]] || fail "report | head -c 0 left $(leftovers)"
 
 # SIGKILL: the staging directory stays, and the next run removes it.
 "$natgrad" report --quick --out r >/dev/null 2>&1 &
