@@ -5,10 +5,7 @@
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
-#include <string_view>
 #include <tuple>
-
-#include <pugixml.hpp>
 
 #include "app/experiments/cart_pole_experiment.h"
 #include "app/experiments/footnote_two.h"
@@ -43,31 +40,6 @@ std::string VanillaToNac(const std::map<std::string, double>& cart) {
 }
 
 }  // namespace
-
-SuiteResults ReadCtestJunit(const std::string& path) {
-  // pugixml's parser is iterative: no nesting depth can exhaust the stack.
-  pugi::xml_document document;
-  const pugi::xml_parse_result parsed = document.load_file(path.c_str());
-  if (!parsed) {
-    throw std::invalid_argument(
-        path + ": cannot read a CTest JUnit file: " + parsed.description() +
-        (parsed.status == pugi::status_file_not_found || parsed.status == pugi::status_io_error
-             ? std::string()
-             : " at byte " + std::to_string(parsed.offset)));
-  }
-  const pugi::xml_node suite = document.child("testsuite");
-  if (!suite) throw std::invalid_argument(path + ": no <testsuite> element at the top");
-  SuiteResults r;
-  r.seconds = suite.attribute("time").as_double(0.0);
-  for (const pugi::xml_node test : suite.children("testcase")) {
-    ++r.tests;
-    const bool ok =
-        std::string_view(test.attribute("status").value()) == "run" && !test.child("failure");
-    r.passed += ok ? 1 : 0;
-    r.failed += ok ? 0 : 1;
-  }
-  return r;
-}
 
 ReportSection PaperSection(const std::map<std::string, std::map<std::string, double>>& headlines,
                            const std::optional<SuiteResults>& suite,
@@ -216,7 +188,7 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
                     gullapalli && *gullapalli < 20 ? "reproduced" : "not reproduced",
                     "the estimator read as GPOMDP with β = 0 †; θ = 0 †"});
   s.tables.push_back(std::move(t));
-  HtmlTable v{{"verification suite", "run", "passed", "failed", "seconds"}, {}};
+  HtmlTable v{{"verification suite", "run", "passed", "failed", "not run", "seconds"}, {}};
   for (const auto& [label, key, results, flag] :
        {std::tuple{"tests other than statistical", "tests", &suite, "--tests"},
         {"statistical tests (stated false-failure rates)", "statistical_tests", &statistical,
@@ -224,21 +196,22 @@ ReportSection PaperSection(const std::map<std::string, std::map<std::string, dou
     if (!*results) {
       v.rows.push_back({label,
                         std::string("not run: pass ") + flag + " FILE (ctest --output-junit FILE)",
-                        "-", "-", "-"});
+                        "-", "-", "-", "-"});
       continue;
     }
     const SuiteResults& r = **results;
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%.1f", r.seconds);
-    v.rows.push_back({label, std::to_string(r.tests), std::to_string(r.passed),
-                      std::to_string(r.failed), seconds});
-    s.headline[std::string(key) + "_run"] = r.tests;
+    const int run = r.passed + r.failed;
+    v.rows.push_back({label, std::to_string(run), std::to_string(r.passed),
+                      std::to_string(r.failed), std::to_string(r.not_run), seconds});
+    s.headline[std::string(key) + "_run"] = run;
     s.headline[std::string(key) + "_passed"] = r.passed;
   }
   char budget[32];
   std::snprintf(budget, sizeof budget, "%g", verify::kSuiteFalseFailureRate);
   v.rows.push_back({"false-failure budget of the statistical tests (docs/verification.md)", budget,
-                    "-", "-", "-"});
+                    "-", "-", "-", "-"});
   s.tables.push_back(std::move(v));
   s.text =
       "<p>The paper's column quotes its text; every measured cell is computed by this run "

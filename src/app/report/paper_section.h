@@ -9,17 +9,10 @@
 #include <optional>
 #include <string>
 
+#include "app/report/ctest_junit.h"
 #include "app/report/report_section.h"
 
 namespace natgrad::app::report {
-
-struct SuiteResults {
-  int tests = 0, passed = 0, failed = 0;
-  double seconds = 0.0;
-};
-
-// @throws std::invalid_argument naming the file if it cannot be read or is not CTest JUnit.
-SuiteResults ReadCtestJunit(const std::string& path);
 
 // `headlines` maps a section id to its headline numbers; a suite is empty when no JUnit file
 // was given for it.

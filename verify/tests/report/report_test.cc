@@ -223,5 +223,51 @@ TEST(ReadCtestJunit, CountsTestsAndFailures) {
   EXPECT_THROW(ReadCtestJunit("/nonexistent/junit.xml"), std::invalid_argument);
 }
 
+// What CTest writes for a test it did not run: neither passed nor failed.
+TEST(ReadCtestJunit, CountsTestsNotRunApart) {
+  const fs::path file = Scratch("junit_not_run.xml");
+  std::ofstream(file) << R"(<testsuite tests="3" time="1">
+  <testcase name="a" status="run"/><testcase name="b" status="notrun"/>
+  <testcase name="c" status="disabled"/></testsuite>)";
+  const SuiteResults r = ReadCtestJunit(file.string());
+  EXPECT_EQ(r.tests, 3);
+  EXPECT_EQ(r.passed, 1);
+  EXPECT_EQ(r.failed, 0);
+  EXPECT_EQ(r.not_run, 2);
+  fs::remove(file);
+}
+
+TEST(ReadCtestJunit, RefusesWhatCtestDoesNotWrite) {
+  const fs::path file = Scratch("junit_bad.xml");
+  const auto refusal = [&](const std::string& text) {
+    std::ofstream(file) << text;
+    return testing::RefusalOf([&] { ReadCtestJunit(file.string()); });
+  };
+  const std::string one = R"(<testcase name="a" status="run"/>)";
+  for (const char* time : {"nan", "inf", "-5", "1x"}) {
+    EXPECT_NE(refusal("<testsuite time=\"" + std::string(time) + "\">" + one + "</testsuite>")
+                  .find("must be a finite number of seconds >= 0"),
+              std::string::npos)
+        << time;
+  }
+  EXPECT_NE(refusal("<testsuite time=\"1\"></testsuite>").find("an empty suite"),
+            std::string::npos);
+  // GoogleTest's own XML: <testsuites> at the root, statuses CTest does not write.
+  EXPECT_NE(refusal(R"(<testsuites><testsuite><testcase status="run" result="completed"/>)"
+                    "</testsuite></testsuites>")
+                .find("no <testsuite> element at the top"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"(<testsuite><testcase status="passed"/></testsuite>)")
+                .find("status \"passed\", not one of CTest's"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal(R"(<testsuite tests="5">)" + one + "</testsuite>").find("a truncated or edited"),
+      std::string::npos);
+  EXPECT_NE(refusal("<testsuite>" + one + "</testsuite><testsuite>" + one + "</testsuite>")
+                .find("more than one root"),
+            std::string::npos);
+  fs::remove(file);
+}
+
 }  // namespace
 }  // namespace natgrad::app::report
