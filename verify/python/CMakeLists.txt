@@ -11,8 +11,10 @@ set(NATGRAD_PYTHON_TEST_ENVIRONMENT
 # instrumented) is started with the sanitizers' runtimes preloaded, and Python's objects taken
 # from malloc so that AddressSanitizer sees them. Leak checking is off there: CPython frees
 # neither its interned objects nor the modules' at exit (natgrad's own leaks are the C++ tests'
-# to find). The worked examples, whole verdicts at their default sizes, go to `nightly` there.
+# to find). The harness's whole verdicts at their default sizes (the worked examples, eNAC's
+# consistency, the replayed report) go with the examples to `nightly` there.
 set(NATGRAD_PYTHON_EXAMPLES_LABEL fast)
+set(NATGRAD_PYTHON_EXAMPLES "example")
 if(NATGRAD_SANITIZED)
   set(runtimes)
   foreach(runtime libasan.so libubsan.so)
@@ -25,6 +27,7 @@ if(NATGRAD_SANITIZED)
       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   list(APPEND NATGRAD_PYTHON_TEST_ENVIRONMENT ${NATGRAD_SANITIZER_RUNTIME_ENVIRONMENT})
   set(NATGRAD_PYTHON_EXAMPLES_LABEL nightly)
+  set(NATGRAD_PYTHON_EXAMPLES "example or consistent or replay")
 endif()
 function(natgrad_python_test name label)
   add_test(NAME python_${name} COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
@@ -35,9 +38,10 @@ endfunction()
 foreach(file misuse references samplers strategies stubs)
   natgrad_python_test(${file} fast "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py")
 endforeach()
-natgrad_python_test(harness fast "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "not example")
+natgrad_python_test(harness fast "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py"
+                    -k "not (${NATGRAD_PYTHON_EXAMPLES})")
 natgrad_python_test(examples ${NATGRAD_PYTHON_EXAMPLES_LABEL}
-                    "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "example")
+                    "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "${NATGRAD_PYTHON_EXAMPLES}")
 
 # The component `python` installed under a fresh prefix and imported from there.
 add_test(NAME python_install
@@ -51,7 +55,8 @@ set_tests_properties(python_install PROPERTIES LABELS "fast;python"
 # runs every binding test above) does not see. The batch arrays' copies, a whole verdict's calls
 # and conversions (the Fisher check), the refusals; not the tests that import PyTorch, whose
 # kernels use instructions valgrind does not emulate, nor the long verdicts (8 minutes under
-# memcheck). Not in the sanitized tree: valgrind does not run code built with AddressSanitizer.
+# memcheck), nor the timing of Ctrl-C. Not in the sanitized tree: valgrind does not run code
+# built with AddressSanitizer.
 if(NOT NATGRAD_SANITIZED)
   find_program(NATGRAD_VALGRIND valgrind REQUIRED)
   add_test(NAME python_memcheck
@@ -61,7 +66,7 @@ if(NOT NATGRAD_SANITIZED)
                    "${CMAKE_CURRENT_SOURCE_DIR}/test_misuse.py"
                    "${CMAKE_CURRENT_SOURCE_DIR}/test_samplers.py"
                    "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py"
-                   -k "not example and not torch and not consistent and not replay")
+                   -k "not example and not torch and not consistent and not replay and not ctrl_c")
   set_tests_properties(python_memcheck PROPERTIES LABELS "memcheck;python" ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONMALLOC=malloc;PYTHONDONTWRITEBYTECODE=1")
 endif()

@@ -2,10 +2,14 @@
 overflow-safe arithmetic, and refused with a ValueError naming the value and the rule, never read
 out of bounds. The cases are the hostile ones: counts whose product wraps round 2^64 to a small
 size that the arrays given would match, negative counts, indices past the end."""
+import pathlib
+
 import numpy as np
 import pytest
 
 import natgrad
+
+MDP_FILE = str(pathlib.Path(__file__).parents[2] / "docs" / "examples" / "two_state_mdp.json")
 
 # (2^62 + 1) * 4 = 4 modulo 2^64: unchecked, 4 feature rows pass for 2^62 + 1 states.
 WRAPPING_STATES = 2**62 + 1
@@ -67,3 +71,52 @@ def test_counts_past_the_index_type_are_refused_by_the_binding():
         natgrad.GibbsPolicy(2**64 + 1, 4, features(4), np.zeros(2))
     with pytest.raises(TypeError):
         natgrad.GibbsPolicy(2, 2, features(4), np.zeros(2)).probabilities(2**64)
+
+
+def cart_pole_problem(horizon=50):
+    return natgrad.Problem.finite_horizon_lq(
+        natgrad.cart_pole(), natgrad.cart_pole_centre_policy(), horizon
+    )
+
+
+def test_a_batch_past_its_memory_bound_is_refused_before_it_is_drawn():
+    with pytest.raises(ValueError, match=r"2147483647 episodes of .* GiB; a batch may take at most 8 GiB"):
+        cart_pole_problem().sample(2**31 - 1)
+
+
+def test_a_batch_drawn_in_chunks_is_the_batch_drawn_at_once():
+    # 2 500 episodes are three chunks; each episode is that of its own stream.
+    problem = cart_pole_problem(horizon=5)
+    whole = problem.sample(2500, seed=3)
+    for first in (0, 1023, 1024, 2048, 2499):
+        alone = problem.sample(1, seed=3, stream=first)
+        assert np.array_equal(whole.scores[first], alone.scores[0])
+        assert np.array_equal(whole.states[first], alone.states[0])
+
+
+def test_ctrl_c_ends_a_long_draw_within_a_chunk():
+    import signal
+    import threading
+    import time
+
+    problem = cart_pole_problem()
+    timer = threading.Timer(0.3, lambda: signal.raise_signal(signal.SIGINT))
+    started = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        problem.sample(400_000)  # 6.6 GB and 45 s if it ran: interrupted after 0.3 s
+    timer.join()
+    # A chunk of 1 024 cart-pole episodes of 51 steps takes about 0.1 s.
+    assert time.monotonic() - started < 2.0
+
+
+def test_horizons_past_the_references_bounds_are_refused_at_once():
+    system, policy = natgrad.cart_pole(), natgrad.cart_pole_centre_policy()
+    rule = r"horizon N must lie in \[0, 10000000\], got 1000000000"
+    with pytest.raises(ValueError, match=rule):
+        natgrad.FiniteHorizonLqReference(system, policy, 10**9)
+    with pytest.raises(ValueError, match=rule):
+        natgrad.Problem.finite_horizon_lq(system, policy, 10**9)
+    mdp, gibbs = natgrad.read_mdp_file(MDP_FILE)
+    with pytest.raises(ValueError, match=r"\(N \+ 1\)·S·A = 1000000000·2·2 numbers"):
+        natgrad.Problem.episodic_mdp(mdp, gibbs, 10**9 - 1)

@@ -16,6 +16,11 @@ EpisodicMdpReference::EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPoli
     throw std::invalid_argument("an episodic MDP reference needs N >= 0, got " +
                                 std::to_string(horizon));
   }
+  if ((horizon + 1.0) * static_cast<double>(S) * static_cast<double>(A) > kMostEntries) {
+    throw std::invalid_argument(
+        "an episodic MDP reference holds (N + 1)·S·A = " + std::to_string(horizon + 1) + "·" +
+        std::to_string(S) + "·" + std::to_string(A) + " numbers, more than its 2^30 (8 GiB)");
+  }
   const double gamma = mdp.gamma();
   const PolicyChain chain = MakePolicyChain(mdp, policy);
   const Eigen::MatrixXd& pi = chain.pi;

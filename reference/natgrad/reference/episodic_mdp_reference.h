@@ -19,8 +19,11 @@ namespace natgrad::reference {
 
 class EpisodicMdpReference {
  public:
-  // @throws std::invalid_argument if N < 0 or the policy does not fit the MDP.
+  // It holds Q_0 … Q_N, (N + 1)·S·A numbers, at most kMostEntries (8 GiB).
+  // @throws std::invalid_argument if N < 0, (N + 1)·S·A > kMostEntries (naming the sizes) or
+  //   the policy does not fit the MDP.
   EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon);
+  static constexpr double kMostEntries = 1024.0 * 1024 * 1024;
 
   double J() const { return J_; }
   const Eigen::VectorXd& Gradient() const { return gradient_; }

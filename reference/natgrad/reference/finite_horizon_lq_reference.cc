@@ -13,8 +13,9 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
                                                    const GaussianLinearPolicy& policy, int horizon,
                                                    double moment_memory)
     : policy_(policy), horizon_(horizon) {
-  if (horizon < 0) {
-    throw std::invalid_argument("horizon N must be >= 0, got " + std::to_string(horizon));
+  if (horizon < 0 || horizon > kMostHorizon) {
+    throw std::invalid_argument("horizon N must lie in [0, 10000000], got " +
+                                std::to_string(horizon));
   }
   const ClosedLoop loop(system, policy);
   const double g = system.gamma();

@@ -24,10 +24,14 @@ class FiniteHorizonLqReference {
   // The horizon N counts the last time step: costs c_0 … c_N are summed (N + 1 actions).
   // The moments X_0 … X_N are all kept if they fit in `moment_memory` bytes, else
   // recomputed from checkpoints (same results, bit for bit).
-  // @throws std::invalid_argument if N < 0 or the dimensions of policy and system differ.
+  // N ≤ kMostHorizon = 10⁷ (the CLI's bound): past it the O(N·n³) sweep runs for minutes
+  // without end in sight and the checkpoints' recomputation doubles it.
+  // @throws std::invalid_argument if N is outside [0, 10⁷] or the dimensions of policy and
+  //   system differ.
   FiniteHorizonLqReference(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
                            int horizon, double moment_memory = kDefaultMomentMemory);
   static constexpr double kDefaultMomentMemory = 64.0 * 1024 * 1024;
+  static constexpr int kMostHorizon = 10'000'000;
 
   int horizon() const { return horizon_; }
   // J_N(θ) = E[Σ_{t=0}^{N} γ^t c_t].

@@ -4,16 +4,76 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "batch_arrays.h"
 #include "bindings.h"
+#include "natgrad/math/matrix_checks.h"
 #include "natgrad/verify/problem.h"
 
 namespace py = pybind11;
 
 namespace natgrad::python {
+namespace {
+
+// A batch is drawn in chunks of episodes, between which the interpreter's signals are checked
+// (Ctrl-C ends a long draw within a chunk), and its memory is bounded up front: the first
+// chunk's bytes an episode, times the episodes asked for, at most kMostBatchBytes.
+constexpr int kEpisodesPerChunk = 1024;
+constexpr double kMostBatchBytes = 8.0 * (1 << 30);
+
+// What one episode of a batch holds, C++ side and NumPy side (a copy), vectors' headers too.
+double EpisodeBytes(const verify::EpisodeBatch& batch) {
+  constexpr double kVectorOverhead = 64.0;  // Eigen's pointer and size, malloc's header
+  const EpisodeScores& scored = batch.scored.front();
+  double numbers = static_cast<double>(scored.scores.size() + scored.discounted_costs.size() +
+                                       scored.start_features.size());
+  double vectors = 3.0;
+  if (!batch.episodes.empty()) {
+    const Episode& e = batch.episodes.front();
+    for (const auto* path : {&e.states, &e.actions}) {
+      for (const Eigen::VectorXd& v : *path) numbers += static_cast<double>(v.size());
+      vectors += static_cast<double>(path->size());
+    }
+    numbers += static_cast<double>(e.costs.size());
+  }
+  return 2.0 * numbers * sizeof(double) + vectors * kVectorOverhead;
+}
+
+verify::EpisodeBatch SampleInChunks(const verify::Problem& problem, int episodes,
+                                    std::uint64_t seed, std::uint64_t stream) {
+  verify::EpisodeBatch batch;
+  for (int first = 0; first == 0 || first < episodes; first += kEpisodesPerChunk) {
+    const int count = std::min(kEpisodesPerChunk, episodes - first);
+    verify::EpisodeBatch part;
+    {
+      py::gil_scoped_release release;
+      part =
+          problem.Sample(RandomSeed{seed, stream}.Offset(static_cast<std::uint64_t>(first)), count);
+    }
+    if (first == 0) {
+      const double bytes = EpisodeBytes(part) * episodes;
+      if (bytes > kMostBatchBytes) {
+        throw std::invalid_argument("episodes: " + std::to_string(episodes) + " episodes of " +
+                                    FormatNumber(EpisodeBytes(part)) + " bytes need " +
+                                    FormatNumber(bytes / (1 << 30)) +
+                                    " GiB; a batch may take at most 8 GiB (draw it in parts)");
+      }
+      batch = std::move(part);
+    } else {
+      for (auto& e : part.scored) batch.scored.push_back(std::move(e));
+      for (auto& e : part.episodes) batch.episodes.push_back(std::move(e));
+    }
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  }
+  return batch;
+}
+
+}  // namespace
 
 void BindProblems(py::module_& m) {
   py::class_<BatchArrays>(
@@ -75,16 +135,11 @@ void BindProblems(py::module_& m) {
           "sample",
           [](const verify::Problem& problem, int episodes, std::uint64_t seed,
              std::uint64_t stream) {
-            verify::EpisodeBatch batch;
-            {
-              py::gil_scoped_release release;
-              batch = problem.Sample({seed, stream}, episodes);
-            }
-            return ToArrays(batch);
+            return ToArrays(SampleInChunks(problem, episodes, seed, stream));
           },
           py::arg("episodes"), py::arg("seed") = 1, py::arg("stream") = 0,
           "The batch of `episodes` episodes drawn from streams (seed, stream), (seed, stream + "
-          "1), ...")
+          "1), ... Raises ValueError if it would take more than 8 GiB; Ctrl-C interrupts it.")
       .def("__repr__",
            [](const verify::Problem& p) { return "<natgrad.Problem: " + p.description() + ">"; });
 }
