@@ -1,6 +1,7 @@
 #include "fields_output.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <set>
 #include <stdexcept>
@@ -51,17 +52,29 @@ void WriteText(const Fields& fields, std::ostream& out) {
   }
 }
 
-}  // namespace
-
-void WriteFields(const Fields& fields, bool json, std::ostream& out) {
-  if (json) {
-    WriteJson(fields, out);
-  } else {
-    WriteText(fields, out);
+// A number that overflowed (costs of 1e307 give J = inf and ∇J = NaN) is never printed as if it
+// were a result: the run fails naming the field.
+void RequireFiniteNumbers(const Fields& fields) {
+  for (const auto& [key, field] : fields) {
+    const bool finite = std::visit(
+        [](const auto& value) {
+          using T = std::decay_t<decltype(value)>;
+          if constexpr (std::is_same_v<T, double>) return std::isfinite(value);
+          if constexpr (std::is_same_v<T, Eigen::VectorXd> || std::is_same_v<T, Eigen::MatrixXd>) {
+            return value.allFinite();
+          }
+          return true;
+        },
+        field);
+    if (!finite) {
+      throw std::invalid_argument(key +
+                                  ": not finite: it overflows double precision (scale the costs, "
+                                  "noise or horizon down)");
+    }
   }
 }
 
-Fields SelectFields(Fields fields, const std::optional<std::string>& names) {
+Fields Selected(Fields fields, const std::optional<std::string>& names) {
   if (!names) return fields;
   std::set<std::string> wanted;
   for (std::size_t start = 0;;) {
@@ -81,6 +94,22 @@ Fields SelectFields(Fields fields, const std::optional<std::string>& names) {
   }
   std::erase_if(fields, [&](const auto& f) { return !wanted.contains(f.first); });
   return fields;
+}
+
+}  // namespace
+
+void WriteFields(const Fields& fields, bool json, std::ostream& out) {
+  if (json) {
+    WriteJson(fields, out);
+  } else {
+    WriteText(fields, out);
+  }
+}
+
+Fields SelectFields(Fields fields, const std::optional<std::string>& names) {
+  Fields selected = Selected(std::move(fields), names);
+  RequireFiniteNumbers(selected);
+  return selected;
 }
 
 }  // namespace natgrad::app::cli

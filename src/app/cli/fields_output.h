@@ -22,7 +22,7 @@ using Fields = std::vector<std::pair<std::string, Field>>;
 // The fields named in `names` (comma-separated, "J,grad"), in the order computed; all fields
 // if `names` is empty, so that the output is only as large as what was asked.
 // @throws std::invalid_argument "--fields: unknown field 'x'; known: …" for a name not among
-//   them, or for an empty name.
+//   them, or for an empty name; "<key>: not finite: …" if a selected number is inf or NaN.
 Fields SelectFields(Fields fields, const std::optional<std::string>& names);
 
 void WriteFields(const Fields& fields, bool json, std::ostream& out);

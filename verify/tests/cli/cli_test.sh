@@ -108,6 +108,10 @@ expect 2 "--seed: must be an integer in \\[0, 18446744073709551615\\], got '1844
 
 mdp="$source_dir/docs/examples/two_state_mdp.json"
 expect 0 '"J": 13.662867' reference mdp --model "$mdp" --json
+# A result that overflows double precision is refused by name, never printed as inf or null.
+printf '{"states": 1, "actions": 2, "gamma": 0.9, "transitions": [[0, 0, 0, 1], [0, 1, 0, 1]], "costs": [[1e307, 2e307]], "start": [1], "features": [[1], [0]]}' >/tmp/natgrad_cli_big.$$
+expect 2 'grad: not finite: it overflows double precision' reference mdp --model /tmp/natgrad_cli_big.$$ --json
+rm -f /tmp/natgrad_cli_big.$$
 # check: every option's range is stated and enforced; seeds past 2⁶³ are printed as they are.
 check=(check --estimator gpomdp --horizon 3 --model "$mdp")
 expect 2 '--false-failure-rate: must lie in \[1e-15, 1\), got 1e-200' "${check[@]}" --false-failure-rate 1e-200
