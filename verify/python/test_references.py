@@ -79,10 +79,10 @@ def test_finite_mdp_equals_the_program(case, tmp_path_factory):
     ref = natgrad.FiniteMdpReference(case.mdp, case.policy)
     if result.returncode != 0:
         # A feature constant across some state's actions: F is singular, and both refuse the
-        # natural gradient with one message.
+        # natural gradient with one message (the program's names the field it could not compute).
         with pytest.raises(ValueError) as refusal:
             ref.natural_gradient
-        assert result.stderr == f"natgrad: {refusal.value}\n"
+        assert result.stderr == f"natgrad: natural_gradient: {refusal.value}\n"
         return
     cli = json.loads(result.stdout)
     assert_close(ref.natural_gradient, cli["natural_gradient"])

@@ -74,28 +74,6 @@ void RequireFiniteNumbers(const Fields& fields) {
   }
 }
 
-Fields Selected(Fields fields, const std::optional<std::string>& names) {
-  if (!names) return fields;
-  std::set<std::string> wanted;
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = names->find(',', start);
-    wanted.insert(names->substr(start, comma == std::string::npos ? comma : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  std::string known;
-  for (const auto& [key, field] : fields) known += (known.empty() ? "" : ", ") + key;
-  for (const std::string& name : wanted) {
-    const bool found =
-        std::any_of(fields.begin(), fields.end(), [&](const auto& f) { return f.first == name; });
-    if (!found) {
-      throw std::invalid_argument("--fields: unknown field '" + name + "'; known: " + known);
-    }
-  }
-  std::erase_if(fields, [&](const auto& f) { return !wanted.contains(f.first); });
-  return fields;
-}
-
 }  // namespace
 
 void WriteFields(const Fields& fields, bool json, std::ostream& out) {
@@ -106,10 +84,36 @@ void WriteFields(const Fields& fields, bool json, std::ostream& out) {
   }
 }
 
-Fields SelectFields(Fields fields, const std::optional<std::string>& names) {
-  Fields selected = Selected(std::move(fields), names);
-  RequireFiniteNumbers(selected);
-  return selected;
+Fields ComputeFields(const LazyFields& fields, const std::optional<std::string>& names) {
+  std::set<std::string> wanted;
+  if (names) {
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = names->find(',', start);
+      wanted.insert(names->substr(start, comma == std::string::npos ? comma : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    std::string known;
+    for (const auto& [key, field] : fields) known += (known.empty() ? "" : ", ") + key;
+    for (const std::string& name : wanted) {
+      const bool found =
+          std::any_of(fields.begin(), fields.end(), [&](const auto& f) { return f.first == name; });
+      if (!found) {
+        throw std::invalid_argument("--fields: unknown field '" + name + "'; known: " + known);
+      }
+    }
+  }
+  Fields computed;
+  for (const auto& [key, compute] : fields) {
+    if (names && !wanted.contains(key)) continue;
+    try {
+      computed.emplace_back(key, compute());
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(key + ": " + e.what());
+    }
+  }
+  RequireFiniteNumbers(computed);
+  return computed;
 }
 
 }  // namespace natgrad::app::cli

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -32,47 +33,61 @@ const char kReferenceLqUsage[] =
 
 namespace {
 
-void AddOptimalGain(const LinearQuadraticSystem& system, double sigma_min, Fields& fields) {
+using reference::DiscountedLqReference;
+using reference::FiniteHorizonLqReference;
+using reference::RiccatiSolution;
+
+void AddOptimalGain(const LinearQuadraticSystem& system, double sigma_min, LazyFields& fields) {
   if (!(system.gamma() < 1.0)) {
-    fields.emplace_back("K_opt", nullptr);
-    fields.emplace_back("J_opt", nullptr);
+    fields.emplace_back("K_opt", [] { return nullptr; });
+    fields.emplace_back("J_opt", [] { return nullptr; });
     return;
   }
-  const reference::RiccatiSolution riccati = reference::SolveDiscountedRiccati(system);
-  fields.emplace_back("K_opt", riccati.K);
+  const auto riccati = std::make_shared<Once<RiccatiSolution>>(
+      [&system] { return reference::SolveDiscountedRiccati(system); });
+  fields.emplace_back("K_opt", [riccati] { return (*riccati)->K; });
   // The cost of K* at the smallest exploration the policy allows, σ = σ_min (η → ∞).
-  fields.emplace_back(
-      "J_opt", reference::DiscountedCost(
-                   system, riccati.K, Eigen::VectorXd::Constant(system.action_dim(), sigma_min)));
-  fields.emplace_back("riccati_residual", riccati.relative_residual);
+  fields.emplace_back("J_opt", [riccati, &system, sigma_min] {
+    return reference::DiscountedCost(system, (*riccati)->K,
+                                     Eigen::VectorXd::Constant(system.action_dim(), sigma_min));
+  });
+  fields.emplace_back("riccati_residual", [riccati] { return (*riccati)->relative_residual; });
+}
+
+// J, ∇J, F and F⁻¹∇J of either horizon's reference, which is computed on first use.
+template <typename Reference>
+void AddGradientFields(const std::shared_ptr<Once<Reference>>& ref, LazyFields& fields) {
+  fields.emplace_back("J", [ref] { return (*ref)->J(); });
+  fields.emplace_back("grad", [ref] { return (*ref)->Gradient(); });
+  fields.emplace_back("fisher", [ref] { return (*ref)->Fisher(); });
+  fields.emplace_back("natural_gradient", [ref] { return (*ref)->NaturalGradient(); });
 }
 
 void AddInfiniteHorizon(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
-                        Fields& fields) {
-  const reference::DiscountedLqReference ref(system, policy);
-  fields.emplace_back("J", ref.J());
-  fields.emplace_back("grad", ref.Gradient());
-  fields.emplace_back("fisher", ref.Fisher());
-  fields.emplace_back("natural_gradient", ref.NaturalGradient());
-  fields.emplace_back("compatible_w", ref.CompatibleWeights());
-  fields.emplace_back("P", ref.P());
-  fields.emplace_back("value_constant", ref.value_constant());
-  fields.emplace_back("lyapunov_residual", std::max(ref.value_residual(), ref.moment_residual()));
+                        LazyFields& fields) {
+  const auto ref = std::make_shared<Once<DiscountedLqReference>>(
+      [&system, &policy] { return DiscountedLqReference(system, policy); });
+  AddGradientFields(ref, fields);
+  fields.emplace_back("compatible_w", [ref] { return (*ref)->CompatibleWeights(); });
+  fields.emplace_back("P", [ref] { return (*ref)->P(); });
+  fields.emplace_back("value_constant", [ref] { return (*ref)->value_constant(); });
+  fields.emplace_back("lyapunov_residual", [ref] {
+    return std::max((*ref)->value_residual(), (*ref)->moment_residual());
+  });
 }
 
 void AddFiniteHorizon(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
-                      long long horizon, Fields& fields) {
-  if (horizon < 0 || horizon > 10'000'000) {
+                      long long horizon, LazyFields& fields) {
+  if (horizon < 0 || horizon > FiniteHorizonLqReference::kMostHorizon) {
     throw std::invalid_argument("--horizon: must be an integer in [0, 10000000], got " +
                                 std::to_string(horizon));
   }
-  const reference::FiniteHorizonLqReference ref(system, policy, static_cast<int>(horizon));
-  fields.emplace_back("J", ref.J());
-  fields.emplace_back("grad", ref.Gradient());
-  fields.emplace_back("fisher", ref.Fisher());
-  fields.emplace_back("natural_gradient", ref.NaturalGradient());
-  fields.emplace_back("P", ref.P0());
-  fields.emplace_back("value_constant", ref.value_constant0());
+  const auto ref = std::make_shared<Once<FiniteHorizonLqReference>>([&system, &policy, horizon] {
+    return FiniteHorizonLqReference(system, policy, static_cast<int>(horizon));
+  });
+  AddGradientFields(ref, fields);
+  fields.emplace_back("P", [ref] { return (*ref)->P0(); });
+  fields.emplace_back("value_constant", [ref] { return (*ref)->value_constant0(); });
 }
 
 }  // namespace
@@ -87,15 +102,16 @@ void RunReferenceLq(const std::vector<std::string>& args, std::ostream& out) {
   const std::optional<long long> horizon = arguments.Integer("--horizon");
 
   const double rho = SpectralRadius(system.A() + system.B() * policy.K());
-  Fields fields = {{"system", problem.name},
-                   {"gamma", system.gamma()},
-                   {"sigma_min", problem.sigma_min},
-                   {"theta", theta},
-                   {"K", policy.K()},
-                   {"sigma", policy.Sigma()},
-                   {"horizon", horizon ? Field(*horizon) : Field(nullptr)},
-                   {"spectral_radius", rho},
-                   {"discounted_radius", std::sqrt(system.gamma()) * rho}};
+  const auto known = [](Field value) { return [value] { return value; }; };
+  LazyFields fields = {{"system", known(problem.name)},
+                       {"gamma", known(system.gamma())},
+                       {"sigma_min", known(problem.sigma_min)},
+                       {"theta", known(theta)},
+                       {"K", known(policy.K())},
+                       {"sigma", known(policy.Sigma())},
+                       {"horizon", known(horizon ? Field(*horizon) : Field(nullptr))},
+                       {"spectral_radius", known(rho)},
+                       {"discounted_radius", known(std::sqrt(system.gamma()) * rho)}};
   if (horizon) {
     AddFiniteHorizon(system, policy, *horizon, fields);
   } else {
@@ -103,8 +119,7 @@ void RunReferenceLq(const std::vector<std::string>& args, std::ostream& out) {
   }
   AddOptimalGain(system, problem.sigma_min, fields);
 
-  WriteFields(SelectFields(std::move(fields), arguments.Text("--fields")), arguments.Has("--json"),
-              out);
+  WriteFields(ComputeFields(fields, arguments.Text("--fields")), arguments.Has("--json"), out);
 }
 
 }  // namespace natgrad::app::cli

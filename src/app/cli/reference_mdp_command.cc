@@ -1,5 +1,6 @@
 #include "reference_mdp_command.h"
 
+#include <memory>
 #include <stdexcept>
 
 #include "arguments.h"
@@ -29,21 +30,22 @@ void RunReferenceMdp(const std::vector<std::string>& args, const Job& job, std::
   const GibbsPolicy policy = arguments.Has("--theta")
                                  ? file.policy.WithTheta(*arguments.NumberList("--theta"))
                                  : file.policy;
-  const reference::FiniteMdpReference ref(file.mdp, policy, solver.factory());
-  const Fields fields = {{"model", *path},
-                         {"states", static_cast<long long>(file.mdp.state_count())},
-                         {"actions", static_cast<long long>(file.mdp.action_count())},
-                         {"gamma", file.mdp.gamma()},
-                         {"theta", policy.theta()},
-                         {"J", ref.J()},
-                         {"grad", ref.Gradient()},
-                         {"fisher", ref.Fisher()},
-                         {"natural_gradient", ref.NaturalGradient()},
-                         {"compatible_w", ref.CompatibleWeights()},
-                         {"V", ref.V()},
-                         {"state_distribution", ref.StateDistribution()}};
-  WriteFields(SelectFields(std::move(fields), arguments.Text("--fields")), arguments.Has("--json"),
-              out);
+  const auto ref = std::make_shared<Once<reference::FiniteMdpReference>>(
+      [&] { return reference::FiniteMdpReference(file.mdp, policy, solver.factory()); });
+  const auto known = [](Field value) { return [value] { return value; }; };
+  const LazyFields fields = {{"model", known(*path)},
+                             {"states", known(static_cast<long long>(file.mdp.state_count()))},
+                             {"actions", known(static_cast<long long>(file.mdp.action_count()))},
+                             {"gamma", known(file.mdp.gamma())},
+                             {"theta", known(policy.theta())},
+                             {"J", [ref] { return (*ref)->J(); }},
+                             {"grad", [ref] { return (*ref)->Gradient(); }},
+                             {"fisher", [ref] { return (*ref)->Fisher(); }},
+                             {"natural_gradient", [ref] { return (*ref)->NaturalGradient(); }},
+                             {"compatible_w", [ref] { return (*ref)->CompatibleWeights(); }},
+                             {"V", [ref] { return (*ref)->V(); }},
+                             {"state_distribution", [ref] { return (*ref)->StateDistribution(); }}};
+  WriteFields(ComputeFields(fields, arguments.Text("--fields")), arguments.Has("--json"), out);
 }
 
 }  // namespace natgrad::app::cli

@@ -44,6 +44,8 @@ fields_out=$("$natgrad" reference lq --fields grad,J --json)
 [[ $(grep -oE '^  "[A-Za-z_]+"' <<<"$fields_out" | tr -d ' "' | paste -sd, -) == "J,grad" ]] ||
   { echo "FAIL: reference lq --fields grad,J printed: $fields_out"; failures=$((failures + 1)); }
 expect 2 "--fields: unknown field 'Jx'; known: system, gamma" reference lq --fields J,Jx
+# Only what is asked is computed: at gamma = 5e-324 the Riccati solve (K_opt) fails, J does not.
+expect 0 '^J: 10.5036' reference lq --gamma 5e-324 --fields J
 expect 2 '/nonexistent.json: cannot read the system file: No such file or directory' reference lq --system /nonexistent.json
 expect 2 '/tmp: cannot read the system file: it is a directory' reference lq --system /tmp
 # Reads are bounded: a device or pipe is read no further than its first character when that
