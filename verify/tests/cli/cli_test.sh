@@ -142,7 +142,13 @@ s['Q'] = [[1e6 * x for x in row] for row in s['Q']]; s['R'] = [[1e6 * s['R'][0][
 print(json.dumps(s))" >"$bad/costly.json"
 expect 0 'K_opt:$' reference lq --system "$bad/costly.json" --theta 10,15,-90,-25,0
 expect 0 '"K_opt": \[\[0.28994' reference lq --system "$bad/costly.json" --theta 10,15,-90,-25,0 --json
-expect 2 'Fisher matrix has underflowed .*deterministic to double precision at this theta' reference mdp --model "$mdp" --theta 1e300,-1e300
+expect 2 'Fisher matrix has underflowed .*the policy is deterministic at this theta or no feature varies' reference mdp --model "$mdp" --theta 1e300,-1e300
+# A feature constant across the actions: F = 0, yet J and grad J (not asked to divide by F) are
+# computed.
+printf '{"states": 1, "actions": 2, "gamma": 0.9, "transitions": [[0, 0, 0, 1], [0, 1, 0, 1]], "costs": [[1, 2]], "start": [1], "features": [[1], [1]]}' >/tmp/natgrad_cli_flat.$$
+expect 0 '^grad: 0$' reference mdp --model /tmp/natgrad_cli_flat.$$ --fields J,grad
+expect 2 'natural_gradient: finite MDP: the Fisher matrix has underflowed' reference mdp --model /tmp/natgrad_cli_flat.$$
+rm -f /tmp/natgrad_cli_flat.$$
 sed 's/"gamma"/"gama"/' "$mdp" >"$bad/key.json"
 expect 2 'key.json: gama: unknown key' reference mdp --model "$bad/key.json"
 out_dir=$(mktemp -d)

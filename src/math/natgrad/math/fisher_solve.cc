@@ -24,9 +24,9 @@ Eigen::VectorXd SolveFisherSystem(const Eigen::MatrixXd& F, const Eigen::VectorX
   if (!(largest >= kSmallestAccurate)) {
     throw std::invalid_argument(what + ": the Fisher matrix has underflowed (largest entry " +
                                 FormatNumber(largest) + " < " + FormatNumber(kSmallestAccurate) +
-                                "): the policy is deterministic to double precision at this theta, "
-                                "and the natural gradient "
-                                "cannot be computed");
+                                "): the score is zero to double precision, because the policy is "
+                                "deterministic at this theta or no feature varies across a "
+                                "state's actions, and the natural gradient cannot be computed");
   }
   const double scale = std::exp2(-std::round(std::log2(largest)));
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(scale * F);
