@@ -110,6 +110,19 @@ expect 2 "--seed: must be an integer in \\[0, 18446744073709551615\\], got '1844
 
 mdp="$source_dir/docs/examples/two_state_mdp.json"
 expect 0 '"J": 13.662867' reference mdp --model "$mdp" --json
+# Messages name the rule that is broken: a negative start probability (its sum is 1), a costs
+# row of the wrong width (not the transitions); a byte-order mark is read past.
+python3 - "$mdp" "/tmp/natgrad_cli_mdp.$$" <<'PY'
+import json, sys
+model = json.load(open(sys.argv[1]))
+json.dump(dict(model, start=[1.5, -0.5]), open(sys.argv[2] + ".start", "w"))
+json.dump(dict(model, costs=[[1, 2, 3], [0, 3, 4]]), open(sys.argv[2] + ".costs", "w"))
+open(sys.argv[2] + ".bom", "wb").write(b"\xef\xbb\xbf" + open(sys.argv[1], "rb").read())
+PY
+expect 2 'start\[1\] = -0.5 must be a probability, finite and >= 0' reference mdp --model "/tmp/natgrad_cli_mdp.$$.start"
+expect 2 'costs: rows must have A = 2 entries \(one per action\), got 3' reference mdp --model "/tmp/natgrad_cli_mdp.$$.costs"
+expect 0 '^J: 13.662867' reference mdp --model "/tmp/natgrad_cli_mdp.$$.bom" --fields J
+rm -f /tmp/natgrad_cli_mdp.$$.*
 # A result that overflows double precision is refused by name, never printed as inf or null.
 printf '{"states": 1, "actions": 2, "gamma": 0.9, "transitions": [[0, 0, 0, 1], [0, 1, 0, 1]], "costs": [[1e307, 2e307]], "start": [1], "features": [[1], [0]]}' >/tmp/natgrad_cli_big.$$
 expect 2 'grad: not finite: it overflows double precision' reference mdp --model /tmp/natgrad_cli_big.$$ --json

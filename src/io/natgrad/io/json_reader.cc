@@ -210,8 +210,15 @@ simdjson::dom::element ParseJsonRoot(simdjson::dom::parser& parser,
   if (parser.allocate(std::max<std::size_t>(text.size(), 64), kMaxJsonDepth) != simdjson::SUCCESS) {
     throw std::bad_alloc();
   }
+  // A UTF-8 byte-order mark, which editors on some systems write, is not JSON but not an error.
+  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+  const std::size_t skip = std::string_view(text.data(), text.size()).starts_with(kByteOrderMark)
+                               ? kByteOrderMark.size()
+                               : 0;
   simdjson::dom::element root;
-  const simdjson::error_code error = parser.parse(text).get(root);
+  // The text after the mark keeps the padded string's padding behind it.
+  const simdjson::error_code error =
+      parser.parse(text.data() + skip, text.size() - skip, false).get(root);
   if (error == simdjson::SUCCESS) return root;
   if (error == simdjson::DEPTH_ERROR) {
     throw std::invalid_argument("malformed JSON: nested deeper than " +

@@ -69,7 +69,12 @@ MdpFile FromJson(const JsonValue& document) {
 
   std::vector<FiniteMdp::Transitions> P = ParseTransitions(root.Require("transitions"), S, A);
   const std::vector<double> start = root.Require("start").Numbers();
-  FiniteMdp mdp(std::move(P), costs.Matrix(),
+  Eigen::MatrixXd cost_matrix = costs.Matrix();
+  if (cost_matrix.cols() != A) {
+    costs.Fail("rows must have A = " + std::to_string(A) + " entries (one per action), got " +
+               std::to_string(cost_matrix.cols()));
+  }
+  FiniteMdp mdp(std::move(P), std::move(cost_matrix),
                 Eigen::Map<const Eigen::VectorXd>(start.data(), start.size()),
                 root.Require("gamma").Number());
   Eigen::MatrixXd phi = features.Matrix();

@@ -52,8 +52,13 @@ FiniteMdp::FiniteMdp(std::vector<Transitions> transitions, Eigen::MatrixXd costs
     }
   }
   RequireShape("start", start_, S, 1);
-  if (!start_.allFinite() || start_.minCoeff() < 0.0 ||
-      std::abs(start_.sum() - 1.0) > kStochasticTolerance) {
+  for (Eigen::Index s = 0; s < S; ++s) {
+    if (!(std::isfinite(start_(s)) && start_(s) >= 0.0)) {
+      throw std::invalid_argument("start[" + std::to_string(s) + "] = " + FormatNumber(start_(s)) +
+                                  " must be a probability, finite and >= 0");
+    }
+  }
+  if (std::abs(start_.sum() - 1.0) > kStochasticTolerance) {
     throw std::invalid_argument("start must be a probability vector (>= 0, sum 1), sums to " +
                                 FormatNumber(start_.sum()));
   }
