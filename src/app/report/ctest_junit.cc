@@ -2,8 +2,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 #include <string_view>
+#include <system_error>
 
 #include <pugixml.hpp>
 
@@ -23,6 +25,11 @@ SuiteResults ReadCtestJunit(const std::string& path) {
   const auto refuse = [&path](const std::string& rule) {
     throw std::invalid_argument(path + ": not a CTest JUnit file: " + rule);
   };
+  // pugixml reads a directory as a file it cannot allocate ("Could not allocate memory").
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw std::invalid_argument(path + ": cannot read a CTest JUnit file: it is a directory");
+  }
   // pugixml's parser is iterative: no nesting depth can exhaust the stack.
   pugi::xml_document document;
   const pugi::xml_parse_result parsed = document.load_file(path.c_str());

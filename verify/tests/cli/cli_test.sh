@@ -190,6 +190,7 @@ printf '{"states": 2, "actions": 99999999, "gamma": 0.9, "transitions": [], "cos
 expect 2 'huge.json: features: must have 199999998 rows \(S·A, one per state-action pair\), got 1' reference mdp --model "$bad/huge.json"
 python3 -c "print('<a>' * 200000 + '</a>' * 200000)" >"$bad/deep.xml"
 expect 2 'deep.xml: not a CTest JUnit file: no <testsuite> element' report --quick --out "$bad/r" --tests "$bad/deep.xml"
+expect 2 "$bad: cannot read a CTest JUnit file: it is a directory" report --quick --out "$bad/r" --tests "$bad"
 printf '<testsuite><testcase' >"$bad/broken.xml"
 expect 2 'broken.xml: cannot read a CTest JUnit file' report --quick --out "$bad/r" --statistical-tests "$bad/broken.xml"
 rm -rf "$bad" /tmp/natgrad_cli_err.$$
