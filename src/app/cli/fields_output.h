@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -40,6 +41,20 @@ class Once {
   std::function<T()> make_;
   std::optional<T> value_;
 };
+
+// A field whose value is already known.
+inline std::function<Field()> Known(Field value) {
+  return [value = std::move(value)] { return value; };
+}
+
+// J, ∇J, F and F⁻¹∇J of a reference (LQ of either horizon, finite MDP), computed on first use.
+template <typename Reference>
+void AddGradientFields(const std::shared_ptr<Once<Reference>>& ref, LazyFields& fields) {
+  fields.emplace_back("J", [ref] { return (*ref)->J(); });
+  fields.emplace_back("grad", [ref] { return (*ref)->Gradient(); });
+  fields.emplace_back("fisher", [ref] { return (*ref)->Fisher(); });
+  fields.emplace_back("natural_gradient", [ref] { return (*ref)->NaturalGradient(); });
+}
 
 // The fields named in `names` (comma-separated, "J,grad") computed, in the order given; all
 // fields if `names` is empty, so that the output is only as large as what was asked.

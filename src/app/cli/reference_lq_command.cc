@@ -54,15 +54,6 @@ void AddOptimalGain(const LinearQuadraticSystem& system, double sigma_min, LazyF
   fields.emplace_back("riccati_residual", [riccati] { return (*riccati)->relative_residual; });
 }
 
-// J, ∇J, F and F⁻¹∇J of either horizon's reference, which is computed on first use.
-template <typename Reference>
-void AddGradientFields(const std::shared_ptr<Once<Reference>>& ref, LazyFields& fields) {
-  fields.emplace_back("J", [ref] { return (*ref)->J(); });
-  fields.emplace_back("grad", [ref] { return (*ref)->Gradient(); });
-  fields.emplace_back("fisher", [ref] { return (*ref)->Fisher(); });
-  fields.emplace_back("natural_gradient", [ref] { return (*ref)->NaturalGradient(); });
-}
-
 void AddInfiniteHorizon(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
                         LazyFields& fields) {
   const auto ref = std::make_shared<Once<DiscountedLqReference>>(
@@ -102,16 +93,15 @@ void RunReferenceLq(const std::vector<std::string>& args, std::ostream& out) {
   const std::optional<long long> horizon = arguments.Integer("--horizon");
 
   const double rho = SpectralRadius(system.A() + system.B() * policy.K());
-  const auto known = [](Field value) { return [value] { return value; }; };
-  LazyFields fields = {{"system", known(problem.name)},
-                       {"gamma", known(system.gamma())},
-                       {"sigma_min", known(problem.sigma_min)},
-                       {"theta", known(theta)},
-                       {"K", known(policy.K())},
-                       {"sigma", known(policy.Sigma())},
-                       {"horizon", known(horizon ? Field(*horizon) : Field(nullptr))},
-                       {"spectral_radius", known(rho)},
-                       {"discounted_radius", known(std::sqrt(system.gamma()) * rho)}};
+  LazyFields fields = {{"system", Known(problem.name)},
+                       {"gamma", Known(system.gamma())},
+                       {"sigma_min", Known(problem.sigma_min)},
+                       {"theta", Known(theta)},
+                       {"K", Known(policy.K())},
+                       {"sigma", Known(policy.Sigma())},
+                       {"horizon", Known(horizon ? Field(*horizon) : Field(nullptr))},
+                       {"spectral_radius", Known(rho)},
+                       {"discounted_radius", Known(std::sqrt(system.gamma()) * rho)}};
   if (horizon) {
     AddFiniteHorizon(system, policy, *horizon, fields);
   } else {

@@ -32,19 +32,15 @@ void RunReferenceMdp(const std::vector<std::string>& args, const Job& job, std::
                                  : file.policy;
   const auto ref = std::make_shared<Once<reference::FiniteMdpReference>>(
       [&] { return reference::FiniteMdpReference(file.mdp, policy, solver.factory()); });
-  const auto known = [](Field value) { return [value] { return value; }; };
-  const LazyFields fields = {{"model", known(*path)},
-                             {"states", known(static_cast<long long>(file.mdp.state_count()))},
-                             {"actions", known(static_cast<long long>(file.mdp.action_count()))},
-                             {"gamma", known(file.mdp.gamma())},
-                             {"theta", known(policy.theta())},
-                             {"J", [ref] { return (*ref)->J(); }},
-                             {"grad", [ref] { return (*ref)->Gradient(); }},
-                             {"fisher", [ref] { return (*ref)->Fisher(); }},
-                             {"natural_gradient", [ref] { return (*ref)->NaturalGradient(); }},
-                             {"compatible_w", [ref] { return (*ref)->CompatibleWeights(); }},
-                             {"V", [ref] { return (*ref)->V(); }},
-                             {"state_distribution", [ref] { return (*ref)->StateDistribution(); }}};
+  LazyFields fields = {{"model", Known(*path)},
+                       {"states", Known(static_cast<long long>(file.mdp.state_count()))},
+                       {"actions", Known(static_cast<long long>(file.mdp.action_count()))},
+                       {"gamma", Known(file.mdp.gamma())},
+                       {"theta", Known(policy.theta())}};
+  AddGradientFields(ref, fields);
+  fields.emplace_back("compatible_w", [ref] { return (*ref)->CompatibleWeights(); });
+  fields.emplace_back("V", [ref] { return (*ref)->V(); });
+  fields.emplace_back("state_distribution", [ref] { return (*ref)->StateDistribution(); });
   WriteFields(ComputeFields(fields, arguments.Text("--fields")), arguments.Has("--json"), out);
 }
 

@@ -56,10 +56,10 @@ verify::EpisodeBatch SampleInChunks(const verify::Problem& problem, int episodes
           problem.Sample(RandomSeed{seed, stream}.Offset(static_cast<std::uint64_t>(first)), count);
     }
     if (first == 0) {
-      const double bytes = EpisodeBytes(part) * episodes;
+      const double per_episode = EpisodeBytes(part), bytes = per_episode * episodes;
       if (bytes > kMostBatchBytes) {
         throw std::invalid_argument("episodes: " + std::to_string(episodes) + " episodes of " +
-                                    FormatNumber(EpisodeBytes(part)) + " bytes need " +
+                                    FormatNumber(per_episode) + " bytes need " +
                                     FormatNumber(bytes / (1 << 30)) +
                                     " GiB; a batch may take at most 8 GiB (draw it in parts)");
       }

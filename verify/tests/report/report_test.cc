@@ -206,6 +206,13 @@ TEST(Report, RefusesADirectoryItCannotCreate) {
   EXPECT_THROW(WriteReport(o, progress, false), std::invalid_argument);
 }
 
+void ExpectCounts(const SuiteResults& r, int tests, int passed, int failed, int not_run) {
+  EXPECT_EQ(r.tests, tests);
+  EXPECT_EQ(r.passed, passed);
+  EXPECT_EQ(r.failed, failed);
+  EXPECT_EQ(r.not_run, not_run);
+}
+
 TEST(ReadCtestJunit, CountsTestsAndFailures) {
   const fs::path file = Scratch("junit.xml");
   std::ofstream(file) << R"(<?xml version="1.0" encoding="UTF-8"?>
@@ -215,9 +222,7 @@ TEST(ReadCtestJunit, CountsTestsAndFailures) {
   <testcase name="c" status="fail" time="0.5"><properties><property name="labels" value="fast;statistical"/></properties><failure message="Failed"/></testcase>
 </testsuite>)";
   const SuiteResults r = ReadCtestJunit(file.string());
-  EXPECT_EQ(r.tests, 3);
-  EXPECT_EQ(r.passed, 2);
-  EXPECT_EQ(r.failed, 1);
+  ExpectCounts(r, 3, 2, 1, 0);
   EXPECT_DOUBLE_EQ(r.seconds, 2.5);
   fs::remove(file);
   EXPECT_THROW(ReadCtestJunit("/nonexistent/junit.xml"), std::invalid_argument);
@@ -229,11 +234,7 @@ TEST(ReadCtestJunit, CountsTestsNotRunApart) {
   std::ofstream(file) << R"(<testsuite tests="3" time="1">
   <testcase name="a" status="run"/><testcase name="b" status="notrun"/>
   <testcase name="c" status="disabled"/></testsuite>)";
-  const SuiteResults r = ReadCtestJunit(file.string());
-  EXPECT_EQ(r.tests, 3);
-  EXPECT_EQ(r.passed, 1);
-  EXPECT_EQ(r.failed, 0);
-  EXPECT_EQ(r.not_run, 2);
+  ExpectCounts(ReadCtestJunit(file.string()), 3, 1, 0, 2);
   fs::remove(file);
 }
 

@@ -11,10 +11,6 @@ namespace natgrad {
 void WriteStandardOutput(std::string_view text) {
   errno = 0;
   std::cout << text;
-  FlushStandardOutput();
-}
-
-void FlushStandardOutput() {
   std::cout.flush();
   if (!std::cout) {
     // The stream keeps no reason; the failed write(2) under it left errno.

@@ -11,9 +11,6 @@ namespace natgrad {
 // @throws std::invalid_argument "standard output: cannot write: <reason>" if either fails.
 void WriteStandardOutput(std::string_view text);
 
-// Flushes what was written to std::cout. @throws as WriteStandardOutput.
-void FlushStandardOutput();
-
 }  // namespace natgrad
 
 #endif  // NATGRAD_IO_STANDARD_OUTPUT_H_
