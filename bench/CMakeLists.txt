@@ -17,3 +17,7 @@ if(TARGET natgrad_petsc)
   target_link_libraries(mpi_benchmark PRIVATE natgrad::petsc natgrad::reference benchmark::benchmark
                                               natgrad_warnings)
 endif()
+# Episodes to a verdict in both stopping designs (docs/benchmarks.md): a table, not a timing loop.
+add_executable(verdict_stopping verdict_stopping.cc)
+target_link_libraries(verdict_stopping PRIVATE natgrad::verify natgrad_warnings)
+target_include_directories(verdict_stopping PRIVATE "${PROJECT_SOURCE_DIR}/verify/tests")

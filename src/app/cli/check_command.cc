@@ -21,7 +21,8 @@ const char kCheckUsage[] =
     "         [--system FILE.json | --model FILE.json] [--theta v1,...] [--gamma G]\n"
     "         [--baseline none|optimal] [--tolerance D] [--false-failure-rate A]\n"
     "         [--false-pass-rate B] [--batch-sizes M1,M2,...] [--max-episodes E]\n"
-    "         [--seed S] [--repetitions R [--scale-estimate C]] [--json]\n"
+    "         [--stopping sequential|fixed] [--seed S] [--repetitions R [--scale-estimate C]]\n"
+    "         [--json]\n"
     "A verdict (pass, fail or inconclusive, with power) on one of natgrad's estimators on\n"
     "episodes c_0 ... c_N: REINFORCE and GPOMDP (leave-one-out optimal baselines by default)\n"
     "against the exact grad J_N, eNAC's w (Table 2, constant baseline) converging to its exact\n"
@@ -29,7 +30,9 @@ const char kCheckUsage[] =
     "system-file.md) or a finite MDP (--model; docs/mdp-file.md). --tolerance is delta, the\n"
     "bias to detect relative to the target's norm (default 0.05). Exit code 0 pass, 3 fail,\n"
     "4 inconclusive. Under mpirun the batches are spread over the ranks; the report is the\n"
-    "same, bit for bit, for any number of ranks (docs/distributed.md).\n"
+    "same, bit for bit, for any number of ranks (docs/distributed.md). --stopping: sequential\n"
+    "(default) looks as the batches come and stops once decided, alpha and beta anytime-valid;\n"
+    "fixed draws a pilot's planned size and tests it once (docs/verification.md).\n"
     "--repetitions R: a calibration run, the verdict at seeds S ... S+R-1, counted, with how\n"
     "likely as many fails are at the stated alpha and as many passes at beta (exit 0; under\n"
     "mpirun the repetitions are spread over the ranks). --scale-estimate C multiplies every\n"
@@ -73,8 +76,16 @@ Baseline ReadBaseline(const Arguments& arguments) {
   throw std::invalid_argument("--baseline: must be none or optimal, got '" + name + "'");
 }
 
+verify::Stopping ReadStopping(const Arguments& arguments) {
+  const std::string name = arguments.Text("--stopping").value_or("sequential");
+  if (name == "sequential") return verify::Stopping::kSequential;
+  if (name == "fixed") return verify::Stopping::kFixedSize;
+  throw std::invalid_argument("--stopping: must be sequential or fixed, got '" + name + "'");
+}
+
 verify::VerdictOptions ReadOptions(const Arguments& arguments, const Job& job) {
   verify::VerdictOptions o;
+  o.stopping = ReadStopping(arguments);
   o.relative_tolerance = arguments.Number("--tolerance").value_or(o.relative_tolerance);
   o.false_failure_rate = arguments.Number("--false-failure-rate").value_or(o.false_failure_rate);
   o.false_pass_rate = arguments.Number("--false-pass-rate").value_or(o.false_pass_rate);
@@ -110,6 +121,7 @@ void WriteJson(const verify::VerdictReport& r, const std::string& estimator, std
   json.Key("tolerance").Value(r.tolerance);
   json.Key("episodes").Value(r.episodes);
   json.Key("seed").Value(r.seed);
+  json.Key("stopping").Value(r.stopping == verify::Stopping::kSequential ? "sequential" : "fixed");
   json.Key("sizes").BeginArray();
   for (const verify::SizeVerdict& v : r.sizes) {
     json.BeginObject();
@@ -184,7 +196,7 @@ int RunCheck(const std::vector<std::string>& args, const Job& job, std::ostream&
       args,
       {"--estimator", "--horizon", "--system", "--model", "--theta", "--gamma", "--baseline",
        "--tolerance", "--false-failure-rate", "--false-pass-rate", "--batch-sizes",
-       "--max-episodes", "--seed", "--repetitions", "--scale-estimate"},
+       "--max-episodes", "--seed", "--repetitions", "--scale-estimate", "--stopping"},
       {"--json"});
   const auto estimator = arguments.Text("--estimator");
   if (!estimator) throw std::invalid_argument("--estimator: required (see --help)");

@@ -80,21 +80,31 @@ VerdictReport WithoutGil(const Check& check) {
 }
 
 void BindOptions(py::module_& m) {
+  py::enum_<verify::Stopping>(m, "Stopping",
+                              "SEQUENTIAL: anytime-valid looks, stopping once decided (the "
+                              "default); FIXED_SIZE: a pilot's plan, tested once.")
+      .value("SEQUENTIAL", verify::Stopping::kSequential)
+      .value("FIXED_SIZE", verify::Stopping::kFixedSize);
   const VerdictOptions defaults;
   py::class_<VerdictOptions>(
       m, "VerdictOptions",
       "delta (relative_tolerance, or absolute_tolerance per component), alpha "
       "(false_failure_rate: P(fail) of an unbiased estimator),\nbeta (false_pass_rate: P(pass) "
       "of a bias beyond delta), the batch sizes tested each on its own, the pilot, the "
-      "episode budget and the seed.")
+      "episode budget, the seed and the stopping design.")
       .def(py::init([](double relative_tolerance, Eigen::VectorXd absolute_tolerance,
                        double false_failure_rate, double false_pass_rate,
                        std::vector<int> batch_sizes, int pilot_batches, long long max_episodes,
-                       std::uint64_t seed) {
-             return VerdictOptions{relative_tolerance,     std::move(absolute_tolerance),
-                                   false_failure_rate,     false_pass_rate,
-                                   std::move(batch_sizes), pilot_batches,
-                                   max_episodes,           seed};
+                       std::uint64_t seed, verify::Stopping stopping) {
+             return VerdictOptions{relative_tolerance,
+                                   std::move(absolute_tolerance),
+                                   false_failure_rate,
+                                   false_pass_rate,
+                                   std::move(batch_sizes),
+                                   pilot_batches,
+                                   max_episodes,
+                                   seed,
+                                   stopping};
            }),
            py::kw_only(), py::arg("relative_tolerance") = defaults.relative_tolerance,
            py::arg("absolute_tolerance") = Eigen::VectorXd(),
@@ -102,7 +112,8 @@ void BindOptions(py::module_& m) {
            py::arg("false_pass_rate") = defaults.false_pass_rate,
            py::arg("batch_sizes") = defaults.batch_sizes,
            py::arg("pilot_batches") = defaults.pilot_batches,
-           py::arg("max_episodes") = defaults.max_episodes, py::arg("seed") = defaults.seed)
+           py::arg("max_episodes") = defaults.max_episodes, py::arg("seed") = defaults.seed,
+           py::arg("stopping") = defaults.stopping)
       .def_readwrite("relative_tolerance", &VerdictOptions::relative_tolerance)
       .def_readwrite("absolute_tolerance", &VerdictOptions::absolute_tolerance)
       .def_readwrite("false_failure_rate", &VerdictOptions::false_failure_rate)
@@ -110,7 +121,8 @@ void BindOptions(py::module_& m) {
       .def_readwrite("batch_sizes", &VerdictOptions::batch_sizes)
       .def_readwrite("pilot_batches", &VerdictOptions::pilot_batches)
       .def_readwrite("max_episodes", &VerdictOptions::max_episodes)
-      .def_readwrite("seed", &VerdictOptions::seed);
+      .def_readwrite("seed", &VerdictOptions::seed)
+      .def_readwrite("stopping", &VerdictOptions::stopping);
 }
 
 void BindReport(py::module_& m) {
@@ -130,6 +142,8 @@ void BindReport(py::module_& m) {
       .def_readonly("planned_batches", &SizeVerdict::planned_batches)
       .def_readonly("p_value", &SizeVerdict::p_value)
       .def_readonly("broken_relation", &SizeVerdict::broken_relation)
+      .def_readonly("relation_gap", &SizeVerdict::relation_gap)
+      .def_readonly("rare_deviation_bound", &SizeVerdict::rare_deviation_bound)
       .def_readonly("pilot_missed", &SizeVerdict::pilot_missed)
       .def_readonly("constant_gap", &SizeVerdict::constant_gap)
       .def_readonly("false_failure_rate", &SizeVerdict::false_failure_rate)
@@ -150,6 +164,7 @@ void BindReport(py::module_& m) {
       .def_readonly("sizes", &VerdictReport::sizes)
       .def_readonly("episodes", &VerdictReport::episodes)
       .def_readonly("seed", &VerdictReport::seed)
+      .def_readonly("stopping", &VerdictReport::stopping)
       .def_property_readonly("passed", &VerdictReport::passed)
       .def("__str__", &VerdictReport::Describe)
       .def("__repr__", [](const VerdictReport& r) {

@@ -1,21 +1,33 @@
 // Verdicts with power: is the mean of an estimator's batch estimates the target, to within a
 // stated tolerance δ? The answer is one of
 //
-//   fail          Hotelling's T² rejects "bias = 0" at the false-failure rate α;
-//   pass          the (1 − β) confidence region of the bias (the T² ellipsoid) lies inside the
-//                 tolerance region {‖b‖ ≤ δ·‖target‖} (or {|b_k| ≤ δ_k}): an estimator whose
-//                 bias is beyond δ passes with probability at most β, whatever the sample;
-//   inconclusive  neither: the sample could not tell. A pass is never reported at a size that
-//                 could not have seen δ (that is what makes "inconclusive" the honest answer).
+//   fail          the data reject "bias = 0" at the false-failure rate α;
+//   pass          a (1 − β) confidence region of the bias lies inside the tolerance region
+//                 {‖b‖ ≤ δ·‖target‖} (or {|b_k| ≤ δ_k}): an estimator whose bias is beyond δ
+//                 passes with probability at most β, whatever the sample;
+//   inconclusive  neither: the sample could not tell. A pass is never reported from a region
+//                 wider than δ (that is what makes "inconclusive" the honest answer).
 //
 // Each batch size M is tested on its own (a same-sample baseline is biased by O(1/M): the
 // default tests M = 2, where such a bias is largest, and M = 20); α is split evenly across
 // the sizes, β needs no split (a pass needs every size to pass). For each size a pilot of
-// fresh batches estimates the covariance S of one batch estimate, the plan is the number n of
-// batches at which the region's radius √(c_β·λ_max(S)/n) plus the typical sampling error
-// leaves room inside δ and T² detects a bias of δ with probability 1 − β, and n fresh batches
-// (never the pilot's) are drawn and tested. If the plan exceeds the budget, the budget's
-// batches are tested and the report says how many would have been needed.
+// fresh batches finds the entries fixed by others (checked as relations) and the covariance S
+// of one batch estimate; then fresh batches (never the pilot's) are tested, in one of two
+// designs (docs/verification.md derives both):
+//
+//   Stopping::kSequential (the default)  anytime-valid confidence sequences for the mean
+//       (confidence_sequence.h), looked at after every 25 % more batches: "fail" as soon as
+//       the target leaves the α sequence, "pass" as soon as the β sequence fits inside δ,
+//       "inconclusive" when the budget ends first. α and β hold however early it stops, so a
+//       gross bias fails after a few hundred batches and a pass costs no plan's safety margin.
+//   Stopping::kFixedSize  the plan: the number n of batches at which the T² ellipsoid's
+//       radius √(c_β·λ_max(S)/n) plus the typical sampling error leaves room inside δ and
+//       Hotelling's T² detects a bias of δ with probability 1 − β; n batches are drawn and
+//       tested once. Its regions are narrower at the planned n (no sequence's width), but it
+//       always draws the whole plan.
+//
+// If a size needs more than the budget, the budget's batches are tested and the report says
+// how many would have been needed.
 #ifndef NATGRAD_VERIFY_VERDICT_H_
 #define NATGRAD_VERIFY_VERDICT_H_
 
@@ -32,6 +44,7 @@
 namespace natgrad::verify {
 
 enum class Verdict { kPass, kFail, kInconclusive };
+enum class Stopping { kSequential, kFixedSize };
 [[nodiscard]] const char* VerdictName(Verdict verdict);  // "pass", "fail", "inconclusive"
 
 inline constexpr double kSmallestErrorRate = 1e-15;
@@ -55,6 +68,7 @@ struct VerdictOptions {
   // cut to it like one past the budget (the report says so).
   long long max_episodes = 4'000'000;
   std::uint64_t seed = 1;  // replay: the same seed gives the same verdict, bit for bit
+  Stopping stopping = Stopping::kSequential;  // the design: see the top of this file
   // Where the batch estimates are computed (not owned; it must outlive the check): null, this
   // process, in order; an mpi::MpiWorkSharing spreads them over an MPI job's ranks, each rank
   // calling the estimator in batch order (never on two threads at once). The verdict and every
@@ -69,19 +83,27 @@ struct VerdictOptions {
 struct SizeVerdict {
   int episodes_per_batch = 0;
   Verdict verdict = Verdict::kInconclusive;
-  long long batches = 0;          // tested (after the pilot)
-  long long planned_batches = 0;  // what δ needs at this size, from the pilot; −1: untested
-  double p_value = 1.0;           // of T² against "bias = 0"; 0 if a relation is broken
-  // An entry that is an exact affine function of others in every batch (found from the pilot;
-  // the others are tested by T²) whose target breaks that relation: the size is inconclusive
-  // unless T² fails (no sample tells a biased entry from one that varies only after an event
-  // too rare to have been drawn).
+  long long batches = 0;  // tested (after the pilot)
+  // What δ needs at this size: fixed size, the pilot's plan; sequential, the batches it took to
+  // decide, or (inconclusive) what the last look's spread says a pass would need. −1: untested.
+  long long planned_batches = 0;
+  // Of "bias = 0": T²'s (fixed size), or the anytime-valid one of the α sequence, the least
+  // over its looks (sequential).
+  double p_value = 1.0;
+  // An entry that is an exact affine function of others (or a constant) in every pilot batch
+  // whose target breaks that relation by relation_gap: the size fails. An estimator with the
+  // target's mean would deviate from the relation in fewer than ln(1/α)/n of its batches (n
+  // pilot batches), each time by more than rare_deviation_bound = gap·n/ln(1/α); α holds for
+  // every estimator whose deviations stay below that bound.
   std::string broken_relation;
+  double relation_gap = 0.0;
+  double rare_deviation_bound = 0.0;
   // An entry the pilot saw as such a function of others but the tested batches did not (an
   // event too rare for the pilot): the size is inconclusive, untested.
   std::string pilot_missed;
   // ‖pilot mean − target‖/‖target‖ if every entry was the same in all pilot batches (the size
-  // is inconclusive, untested); −1 otherwise.
+  // fails as a broken relation if an entry is off its target, else is inconclusive, untested);
+  // −1 otherwise.
   double constant_gap = -1.0;
   double false_failure_rate = 0;  // α of this size
   Eigen::VectorXd mean;           // of the batch estimates
@@ -91,10 +113,11 @@ struct SizeVerdict {
   // The largest bias compatible with the data at confidence 1 − β, as a fraction of the
   // tolerance (in norm, or the worst component): a pass needs it ≤ 1.
   double bias_bound = 0.0;
-  // The bias (in the least favourable direction) that this size's T² detects with
+  // The bias (in the least favourable direction) that this size's test detects with
   // probability 1 − β, as a fraction of the tolerance: the detectable bias at the run's size.
-  // A pass needs it ≤ 1 too, so a pass always comes from a sample that would have failed a
-  // bias of δ with probability ≥ 1 − β.
+  // A fixed-size pass needs it ≤ 1 too, so it always comes from a sample that would have failed
+  // a bias of δ with probability ≥ 1 − β; a sequential pass needs no such check (its β
+  // sequence bounds the false-pass rate by itself).
   double detectable_bias = 0.0;
 };
 
@@ -104,10 +127,11 @@ struct VerdictReport {
   std::string statistic;            // what was tested against the target
   std::vector<std::string> labels;  // the components' names, in order
   Eigen::VectorXd target;
-  double tolerance = 0.0;  // δ·‖target‖ (relative), or 0 with absolute tolerances
-  std::vector<SizeVerdict> sizes;
-  long long episodes = 0;  // drawn in all, pilots included
+  double tolerance = 0.0;          // δ·‖target‖ (relative), or 0 with absolute tolerances
+  std::vector<SizeVerdict> sizes;  // in options.batch_sizes order; sequential: up to a fail
+  long long episodes = 0;          // drawn in all, pilots included
   std::uint64_t seed = 0;
+  Stopping stopping = Stopping::kSequential;
 
   [[nodiscard]] bool passed() const { return verdict == Verdict::kPass; }
   // The verdict, the reason, each size's batches, p-value, bias bound and detectable bias,

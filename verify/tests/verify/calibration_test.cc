@@ -73,17 +73,20 @@ TEST(Calibration, NegativeControlPValuesOfABiasedEstimatorAreNot) {
             1e-3);
 }
 
-// The verdicts' error rates: 300 verdicts at α = β = 0.1 and δ = 30 % (to keep each verdict
-// near 0.1 s) on the double integrator. A correct estimator must fail at most as often as
-// Binomial(300, α) allows at rate 1e-3 (≤ 47 fails) and be inconclusive at most 5 % of the
-// time (the plan aims at a decisive verdict in ≥ 99.9 %); one biased by exactly δ — its estimate
-// scaled by 1 + δ, a bias of δ·‖∇J_N‖ — must pass at most as often as Binomial(300, β) allows (≤ 47
-// passes).
+// The verdicts' error rates, in both designs (sequential and fixed size): 300 verdicts at
+// α = β = 0.1 and δ = 30 % (to keep each verdict near 0.1 s) on the double integrator. A correct
+// estimator must fail at most as often as Binomial(300, α) allows at rate 1e-3 (≤ 47 fails) and be
+// inconclusive at most 5 % of the time (the plan aims at a decisive verdict in ≥ 99.9 %); one
+// biased by exactly δ — its estimate scaled by 1 + δ, a bias of δ·‖∇J_N‖ — must pass at most as
+// often as Binomial(300, β) allows (≤ 47 passes).
 constexpr int kVerdicts = 300;
 constexpr int kMaxBinomialCount = 47;  // P(Binomial(300, 0.1) > 47) = 8.0e-4
 
-VerdictOptions CalibrationOptions(std::uint64_t seed) {
+class CalibratedVerdicts : public ::testing::TestWithParam<Stopping> {};
+
+VerdictOptions CalibrationOptions(std::uint64_t seed, Stopping stopping) {
   VerdictOptions o;
+  o.stopping = stopping;
   o.relative_tolerance = 0.3;
   o.false_failure_rate = 0.1;
   o.false_pass_rate = 0.1;
@@ -95,9 +98,10 @@ VerdictOptions CalibrationOptions(std::uint64_t seed) {
 // calibration run of natgrad check --repetitions).
 std::array<int, 3> VerdictCounts(const std::function<VerdictReport(const VerdictOptions&)>& verdict,
                                  std::vector<int> batch_sizes = {2, 20}) {
+  const Stopping stopping = CalibratedVerdicts::GetParam();
   const RepeatedVerdicts repeated = RepeatVerdict(
       [&](std::uint64_t seed) {
-        VerdictOptions o = CalibrationOptions(seed);
+        VerdictOptions o = CalibrationOptions(seed, stopping);
         o.batch_sizes = batch_sizes;
         return verdict(o).verdict;
       },
@@ -112,7 +116,7 @@ std::array<int, 3> VerdictCounts(const std::function<VerdictReport(const Verdict
 // δ = 30 %: the estimate scaled by 1.3 is biased by exactly δ·‖target‖.
 Eigen::VectorXd ScaledByOnePlusDelta(const Eigen::VectorXd& estimate) { return 1.3 * estimate; }
 
-TEST(Calibration, ACorrectEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {
+TEST_P(CalibratedVerdicts, ACorrectEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {
   const Problem problem = testing::DoubleIntegrator();
   const std::array<int, 3> counts = VerdictCounts([&](const VerdictOptions& o) {
     return VerifyUnbiased(testing::HandReinforce{}, problem, o);
@@ -121,7 +125,7 @@ TEST(Calibration, ACorrectEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {
   EXPECT_LE(counts[2], 0.05 * kVerdicts);
 }
 
-TEST(Calibration, AnEstimatorBiasedByExactlyDeltaPassesAtMostBeta) {
+TEST_P(CalibratedVerdicts, AnEstimatorBiasedByExactlyDeltaPassesAtMostBeta) {
   const Problem problem = testing::DoubleIntegrator();
   const std::array<int, 3> counts = VerdictCounts([&](const VerdictOptions& o) {
     return VerifyUnbiased(
@@ -137,7 +141,7 @@ Eigen::VectorXd Enac(const EpisodeBatch& batch) {
   return EstimateEpisodicNac(batch.scored, batch.gamma, EnacBaseline::kConstant).w;
 }
 
-TEST(Calibration, AConsistentEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {
+TEST_P(CalibratedVerdicts, AConsistentEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {
   const Problem problem = testing::DoubleIntegrator();
   const std::array<int, 3> counts = VerdictCounts(
       [&](const VerdictOptions& o) {
@@ -148,7 +152,7 @@ TEST(Calibration, AConsistentEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses)
   EXPECT_LE(counts[2], 0.05 * kVerdicts);
 }
 
-TEST(Calibration, AnEstimatorConvergingDeltaAwayPassesAtMostBeta) {
+TEST_P(CalibratedVerdicts, AnEstimatorConvergingDeltaAwayPassesAtMostBeta) {
   const Problem problem = testing::DoubleIntegrator();
   const std::array<int, 3> counts = VerdictCounts(
       [&](const VerdictOptions& o) {
@@ -158,6 +162,12 @@ TEST(Calibration, AnEstimatorConvergingDeltaAwayPassesAtMostBeta) {
       {20});
   EXPECT_LE(counts[0], kMaxBinomialCount);
 }
+
+INSTANTIATE_TEST_SUITE_P(BothDesigns, CalibratedVerdicts,
+                         ::testing::Values(Stopping::kSequential, Stopping::kFixedSize),
+                         [](const ::testing::TestParamInfo<Stopping>& info) {
+                           return info.param == Stopping::kSequential ? "Sequential" : "FixedSize";
+                         });
 
 }  // namespace
 }  // namespace natgrad::verify

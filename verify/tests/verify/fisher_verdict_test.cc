@@ -57,10 +57,10 @@ TEST(FisherVerdict, TheOuterProductOfStateSumsFails) {
   EXPECT_EQ(r.verdict, Verdict::kFail) << r.Describe();
 }
 
-TEST(FisherVerdict, AConstantEntryOffItsTargetIsNamedAndNeverPasses) {
+TEST(FisherVerdict, AConstantEntryOffItsTargetIsNamedAndFails) {
   // F_ηη of the summed point Fisher is 2(N + 1) in every batch: 1 % more breaks the relation
-  // that T² cannot see. No sample tells that from an entry that varies only after an event too
-  // rare to be drawn, so the verdict is inconclusive, naming the entry; never a pass.
+  // that T² cannot see. An estimator with F's mean would have to deviate rarely and hugely
+  // there: the verdict fails, naming the entry.
   const VerdictReport r =
       VerifyFisher(Averaged([](const Episode& e, const GaussianLinearPolicy& policy) {
                      Eigen::MatrixXd F = SummedPointFisher(e, policy);
@@ -68,10 +68,10 @@ TEST(FisherVerdict, AConstantEntryOffItsTargetIsNamedAndNeverPasses) {
                      return F;
                    }),
                    testing::DoubleIntegrator(), Options());
-  EXPECT_EQ(r.verdict, Verdict::kInconclusive) << r.Describe();
+  EXPECT_EQ(r.verdict, Verdict::kFail) << r.Describe();
   ASSERT_FALSE(r.sizes.empty());
   EXPECT_EQ(r.sizes.front().broken_relation, "(eta[0], eta[0])") << r.Describe();
-  EXPECT_NE(r.reason.find("the target breaks that relation"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("was fixed by the others in all"), std::string::npos) << r.reason;
 }
 
 }  // namespace

@@ -103,19 +103,31 @@ TEST(Verdict, ARelationOnlyThePilotSawIsInconclusiveNotAnError) {
       << r.reason;
 }
 
-TEST(Verdict, AnEstimateThatNeverVariesIsInconclusiveWithItsDistance) {
+TEST(Verdict, AnEstimateThatNeverVariesFailsOffItsTargetAndIsInconclusiveOnIt) {
+  // Off the target by 0.2 in [1]: an estimator with the target's mean would deviate in fewer
+  // than ln(1/α)/200 of its batches, by more than 0.2·200/ln(1/α) each time. α = 1e-4 over two
+  // sizes: ln(2e4) = 9.90, a bound of 4.04.
   const BatchDraw constant = [](RandomSeed, int) { return Eigen::Vector2d(1.0, 2.0).eval(); };
   const VerdictReport r = VerifyMean(constant, Eigen::Vector2d(1.0, 2.2), {}, VerdictOptions{});
-  EXPECT_EQ(r.verdict, Verdict::kInconclusive) << r.Describe();
+  EXPECT_EQ(r.verdict, Verdict::kFail) << r.Describe();
+  ASSERT_EQ(r.sizes.size(), 1u);  // the first size settles it
   EXPECT_NEAR(r.sizes[0].constant_gap, 0.2 / std::sqrt(5.84), 1e-12);
-  EXPECT_NE(r.reason.find("every entry was the same"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.sizes[0].broken_relation, "[1]");
+  EXPECT_NEAR(r.sizes[0].relation_gap, 0.2, 1e-12);
+  EXPECT_NEAR(r.sizes[0].rare_deviation_bound, 0.2 * 200 / std::log(2e4), 1e-9);
+  EXPECT_NE(r.reason.find("entry [1] was constant in all 200 pilot batches"), std::string::npos)
+      << r.reason;
+  // At its target, a constant is no evidence either way.
+  const VerdictReport at = VerifyMean(constant, Eigen::Vector2d(1.0, 2.0), {}, VerdictOptions{});
+  EXPECT_EQ(at.verdict, Verdict::kInconclusive) << at.Describe();
+  EXPECT_NE(at.reason.find("equal to its target"), std::string::npos) << at.reason;
   // The same constant with round-off spread, as a regression whose value is fixed returns it.
   const BatchDraw rounded = [](RandomSeed first, int) {
     RandomEngine engine = first.Engine();
     return Eigen::Vector2d(1.0 + 1e-15 * StandardNormalVector(1, engine)(0), 2.0).eval();
   };
   const VerdictReport r2 = VerifyMean(rounded, Eigen::Vector2d(1.0, 2.2), {}, VerdictOptions{});
-  EXPECT_EQ(r2.verdict, Verdict::kInconclusive) << r2.Describe();
+  EXPECT_EQ(r2.verdict, Verdict::kFail) << r2.Describe();
   EXPECT_NEAR(r2.sizes[0].constant_gap, 0.2 / std::sqrt(5.84), 1e-12);
 }
 

@@ -1,0 +1,105 @@
+// Episodes and seconds to a verdict in both designs (sequential and fixed size), for a correct
+// estimator and for realistic bugs, on the double integrator, the cart-pole and a random MDP:
+// the table of docs/benchmarks.md ("Sequential verdicts"). Each row is the median over seeds
+// 1, 2, 3 at the default options (δ = 5 %, α = 1e-4, β = 0.05, sizes 2 and 20, 4·10⁶ episodes).
+//   verdict_stopping [row-filter]   prints the table in Markdown; rows whose name contains
+//                                   row-filter only
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/model/cart_pole.h"
+#include "natgrad/verify/random_mdp.h"
+#include "natgrad/verify/verify_unbiased.h"
+#include "support/double_integrator.h"
+
+namespace natgrad::verify {
+namespace {
+
+struct Row {
+  std::string name;
+  const Problem* problem;
+  BatchEstimator estimator;
+};
+
+struct Outcome {
+  std::string verdicts;  // one letter a seed: p, f, i
+  double episodes = 0, seconds = 0;
+};
+
+double Median(std::vector<double> x) {
+  std::sort(x.begin(), x.end());
+  return x[x.size() / 2];
+}
+
+Outcome Measure(const Row& row, Stopping stopping) {
+  Outcome outcome;
+  std::vector<double> episodes, seconds;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    VerdictOptions o;
+    o.seed = seed;
+    o.stopping = stopping;
+    const auto start = std::chrono::steady_clock::now();
+    const VerdictReport r = VerifyUnbiased(row.estimator, *row.problem, o);
+    seconds.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    episodes.push_back(static_cast<double>(r.episodes));
+    outcome.verdicts += VerdictName(r.verdict)[0];
+  }
+  outcome.episodes = Median(episodes);
+  outcome.seconds = Median(seconds);
+  return outcome;
+}
+
+Eigen::VectorXd Reinforce(const EpisodeBatch& b) {
+  return EstimateReinforce(b.scored, Baseline::kOptimal).gradient;
+}
+
+int Main(int argc, char** argv) {
+  const std::string filter = argc > 1 ? argv[1] : "";
+  using testing::HandReinforce;
+  const Problem integrator = testing::DoubleIntegrator();
+  const Problem cart_pole = Problem::FiniteHorizonLq(CartPole(), CartPoleCentrePolicy(), 300);
+  RandomEngine engine = RandomStream(31, 0);
+  const RandomMdp random = DrawRandomMdp({.states = 10, .actions = 3, .features = 4}, engine);
+  const Problem mdp = Problem::EpisodicMdp(random.mdp, random.policy, 10);
+  const auto scaled = [](double c) {
+    return [c](const EpisodeBatch& b) { return Eigen::VectorXd(c * Reinforce(b)); };
+  };
+  const std::vector<Row> rows = {
+      {"double integrator: REINFORCE, correct", &integrator, HandReinforce{}},
+      {"double integrator: undiscounted return", &integrator, HandReinforce{.discount = false}},
+      {"double integrator: same-batch baseline", &integrator,
+       HandReinforce{.same_sample_mean = true}},
+      {"double integrator: score summed to N - 1", &integrator,
+       HandReinforce{.score_to_last = false}},
+      {"double integrator: 1.5 x the gradient", &integrator, scaled(1.5)},
+      {"cart-pole: REINFORCE, correct", &cart_pole, &Reinforce},
+      {"cart-pole: 1.5 x the gradient", &cart_pole, scaled(1.5)},
+      {"random MDP: REINFORCE, correct", &mdp, &Reinforce},
+      {"random MDP: 1.5 x the gradient", &mdp, scaled(1.5)},
+      {"random MDP: 1.03 x the gradient", &mdp, scaled(1.03)},
+  };
+  std::printf(
+      "| problem: estimator | fixed size: verdicts, episodes, s | sequential: verdicts, "
+      "episodes, s | episodes ratio |\n|---|---|---|---|\n");
+  for (const Row& row : rows) {
+    if (row.name.find(filter) == std::string::npos) continue;
+    const Outcome fixed = Measure(row, Stopping::kFixedSize);
+    const Outcome sequential = Measure(row, Stopping::kSequential);
+    std::printf("| %s | %s, %.3g, %.3g | %s, %.3g, %.3g | %.3g |\n", row.name.c_str(),
+                fixed.verdicts.c_str(), fixed.episodes, fixed.seconds, sequential.verdicts.c_str(),
+                sequential.episodes, sequential.seconds, sequential.episodes / fixed.episodes);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace natgrad::verify
+
+int main(int argc, char** argv) { return natgrad::verify::Main(argc, argv); }

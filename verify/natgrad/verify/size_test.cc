@@ -1,0 +1,203 @@
+#include "natgrad/verify/size_test.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+
+#include "natgrad/math/matrix_checks.h"
+#include "natgrad/verify/mean_tests.h"
+#include "natgrad/verify/sample_size.h"
+
+namespace natgrad::verify {
+namespace {
+
+// Streams of size index s and phase p (0 pilot, 1 test) start at ((2s + p) << 40): disjoint
+// for any budget below 2⁴⁰ episodes per phase.
+std::uint64_t FirstStream(std::size_t size_index, int phase, long long batch, int episodes) {
+  return ((2 * static_cast<std::uint64_t>(size_index) + phase) << 40) +
+         static_cast<std::uint64_t>(batch) * static_cast<std::uint64_t>(episodes);
+}
+
+// The rows × columns matrix whose row b is estimate(b): in this process in batch order, or shared
+// out by `sharing` in rounds of at most kRowsPerRound rows (a fault is noticed within a round, and
+// a round's exchange stays below 2²⁷ numbers), each row's doubles as its bytes.
+constexpr long long kRowsPerRound = 4096;
+Eigen::MatrixXd Rows(const WorkSharing* sharing, long long rows, Eigen::Index columns,
+                     const std::function<Eigen::VectorXd(long long)>& estimate) {
+  Eigen::MatrixXd sample(rows, columns);
+  if (sharing == nullptr) {
+    for (long long b = 0; b < rows; ++b) sample.row(b) = estimate(b).transpose();
+    return sample;
+  }
+  const long long round = std::min(
+      kRowsPerRound, std::max<long long>(1, (1LL << 27) / std::max<Eigen::Index>(columns, 1)));
+  const auto bytes_per_row = static_cast<std::size_t>(columns) * sizeof(double);
+  Eigen::VectorXd row(columns);
+  for (long long start = 0; start < rows; start += round) {
+    const std::vector<std::string> bytes = sharing->All(
+        start, std::min(round, rows - start), "batch",
+        [&](long long b) {
+          const Eigen::VectorXd estimated = estimate(b);
+          if (estimated.size() != columns) {
+            throw std::logic_error("the row has " + std::to_string(estimated.size()) +
+                                   " entries, not " + std::to_string(columns));
+          }
+          return std::string(reinterpret_cast<const char*>(estimated.data()), bytes_per_row);
+        },
+        WorkSharing::Threads::kInOrder);
+    for (std::size_t i = 0; i < bytes.size(); ++i) {
+      std::memcpy(row.data(), bytes[i].data(), bytes_per_row);
+      sample.row(start + static_cast<long long>(i)) = row.transpose();
+    }
+  }
+  return sample;
+}
+
+// The norm ‖L‖₂ of the map from the tested entries' bias to the whole bias: dependent entry j
+// moves by coefficients.row(j) times the tested ones. A bias of the tested entries within
+// tolerance/‖L‖ keeps the whole bias within the tolerance, and a whole bias of the tolerance
+// shows as at least tolerance/‖L‖ on the tested entries.
+double EmbeddingNorm(const EntryDependence& dependence) {
+  const auto r = static_cast<Eigen::Index>(dependence.independent.size());
+  Eigen::MatrixXd L(r + dependence.coefficients.rows(), r);
+  L << Eigen::MatrixXd::Identity(r, r), dependence.coefficients;
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(L).singularValues()(0);
+}
+
+}  // namespace
+
+Run::Run(const BatchDraw& draw, const Eigen::VectorXd& target,
+         const std::vector<std::string>& labels, std::uint64_t seed, int streams,
+         const WorkSharing* sharing)
+    : draw_(draw),
+      target_(target),
+      labels_(labels),
+      seed_(seed),
+      streams_(streams),
+      sharing_(sharing) {}
+
+Eigen::MatrixXd Run::Estimates(std::size_t size_index, int phase, long long first, long long count,
+                               int episodes) {
+  Eigen::MatrixXd estimates =
+      Rows(sharing_, count, target_.size(), [&](long long i) -> Eigen::VectorXd {
+        const long long b = first + i;
+        Eigen::VectorXd g =
+            draw_({seed_, FirstStream(size_index, phase, b, streams_ * episodes)}, episodes);
+        RequireEstimate(
+            g, target_.size(),
+            "batch " + std::to_string(b) + " of " + std::to_string(episodes) + " episodes",
+            labels_);
+        return g;
+      });
+  episodes_ += count * episodes * streams_;
+  return estimates;
+}
+
+Sample Run::Draw(std::size_t size_index, int phase, long long batches, int episodes) {
+  Sample s;
+  s.estimates = Estimates(size_index, phase, 0, batches, episodes);
+  s.mean = s.estimates.colwise().mean().transpose();
+  s.centred = s.estimates.rowwise() - s.mean.transpose();
+  s.covariance = s.centred.transpose() * s.centred / static_cast<double>(batches - 1);
+  return s;
+}
+
+Pilot RunPilot(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& target,
+               const std::vector<std::string>& labels, const Plan& plan, bool held,
+               SizeVerdict& v) {
+  Pilot pilot;
+  v.episodes_per_batch = M;
+  v.false_failure_rate = plan.alpha;
+  const Eigen::Index d = target.size();
+  pilot.available = plan.budget / (static_cast<long long>(plan.streams) * M) - plan.pilot;
+  if (held) pilot.available = std::min(pilot.available, kMostHeldEntries / d);
+  if (pilot.available < d + 2) {
+    v.planned_batches = -1;  // the budget does not even allow a test at this size
+    pilot.settled = true;
+    return pilot;
+  }
+  pilot.sample = run.Draw(size_index, 0, plan.pilot, M);
+  pilot.dependence = FindEntryDependence(pilot.sample.estimates);
+  const std::vector<Eigen::Index>& tested = pilot.dependence.independent;
+  if (!pilot.dependence.dependent.empty() && !plan.relative) {
+    throw std::invalid_argument(
+        "entry " + labels[static_cast<std::size_t>(pilot.dependence.dependent.front())] +
+        " is an exact function of the others: give relative_tolerance, not absolute_tolerance, "
+        "for an estimate with dependent entries");
+  }
+  if (tested.empty()) v.constant_gap = (pilot.sample.mean - target).norm() / target.norm();
+  // An entry fixed by the others in every pilot batch whose target breaks that relation (a
+  // constant entry off its target among them): an estimator with the target's mean would vary
+  // from the relation in fewer than ln(1/α)/n of its batches (else n batches would have shown it
+  // with probability ≥ 1 − α), each time by more than gap·n/ln(1/α). Fail: α holds for every
+  // estimator whose deviation stays below that bound, and one beyond it is too heavy-tailed for
+  // this budget to verify either way.
+  const Eigen::Index broken = pilot.dependence.FirstBrokenRelation(target);
+  if (broken >= 0) {
+    const auto j = static_cast<std::size_t>(
+        std::find(pilot.dependence.dependent.begin(), pilot.dependence.dependent.end(), broken) -
+        pilot.dependence.dependent.begin());
+    v.broken_relation = labels[static_cast<std::size_t>(broken)];
+    v.relation_gap = std::abs(target(broken) - pilot.dependence.Predict(j, target));
+    v.rare_deviation_bound =
+        v.relation_gap * static_cast<double>(plan.pilot) / -std::log(plan.alpha);
+    v.p_value = 0.0;
+    v.verdict = Verdict::kFail;
+    pilot.settled = true;
+    return pilot;
+  }
+  if (tested.empty()) {  // every entry constant at its target: no test applies, no pass earned
+    pilot.settled = true;
+    return pilot;
+  }
+  for (const Eigen::Index k : tested) {
+    pilot.tested_labels.push_back(labels[static_cast<std::size_t>(k)]);
+  }
+  pilot.tolerance = plan.tolerance / EmbeddingNorm(pilot.dependence);
+  pilot.per_component = SelectEntries(plan.per_component, tested);
+  return pilot;
+}
+
+Eigenpair LeadingEigenpair(const Eigen::MatrixXd& S, const std::vector<std::string>& labels) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
+  const Eigen::Index d = S.rows();
+  const double largest = eig.eigenvalues()(d - 1);  // ascending
+  if (!(eig.eigenvalues()(0) > 1e-12 * largest)) {
+    Eigen::Index k = 0;
+    S.diagonal().minCoeff(&k);
+    throw std::invalid_argument(
+        "the batch estimates' covariance is singular (smallest variance in " +
+        labels[static_cast<std::size_t>(k)] + " = " + FormatNumber(S(k, k)) +
+        "): an entry without variance, or one fixed by the others, cannot be tested by T²");
+  }
+  return {largest, eig.eigenvectors().col(d - 1)};
+}
+
+Eigen::VectorXd ZScores(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance, double n,
+                        const Eigen::VectorXd& target, const std::vector<Eigen::Index>& tested) {
+  Eigen::VectorXd z = Eigen::VectorXd::Constant(target.size(), std::nan(""));
+  for (const Eigen::Index k : tested) {
+    z(k) = (mean(k) - target(k)) / std::sqrt(covariance(k, k) / n);
+  }
+  return z;
+}
+
+double DetectableNoncentrality(Eigen::Index n, Eigen::Index d, double alpha, double power) {
+  double low = 0.0, high = 1.0;
+  while (HotellingPower(n, d, high, alpha) < power) high *= 2.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (low + high);
+    (HotellingPower(n, d, mid, alpha) < power ? low : high) = mid;
+  }
+  return high;
+}
+
+}  // namespace natgrad::verify

@@ -1,0 +1,106 @@
+// One batch size's test inside VerifyMean (verdict.h), in its two designs: a fixed size
+// planned from a pilot, or a sequence of looks that stops once the evidence suffices. Both
+// start the same way: a pilot finds the entries fixed by others (checked as relations) and
+// sizes the rest; both judge the tested batches only, never the pilot's. Private to verdict.cc.
+#ifndef NATGRAD_VERIFY_SIZE_TEST_H_
+#define NATGRAD_VERIFY_SIZE_TEST_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "natgrad/math/work_sharing.h"
+#include "natgrad/verify/dependent_entries.h"
+#include "natgrad/verify/verdict.h"
+
+namespace natgrad::verify {
+
+// What the run is judged on, shared by every batch size.
+struct Plan {
+  bool relative;
+  double tolerance;               // δ·‖target‖ (relative)
+  Eigen::VectorXd per_component;  // δ_k (absolute)
+  double alpha, beta;
+  long long budget;  // episodes per batch size
+  long long pilot;   // pilot batches
+  int streams;       // episodes drawn per episode of the batch (3 for VerifyLimit's pair)
+};
+
+struct Sample {
+  Eigen::MatrixXd estimates;  // one batch estimate a row
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd centred;     // the estimates minus their mean
+  Eigen::MatrixXd covariance;  // of one batch estimate
+};
+
+// Draws batch estimates with streams that depend only on (size, phase, batch index).
+class Run {
+ public:
+  Run(const BatchDraw& draw, const Eigen::VectorXd& target, const std::vector<std::string>& labels,
+      std::uint64_t seed, int streams, const WorkSharing* sharing);
+
+  // Batches first … first + count − 1 of size index s and phase p (0 pilot, 1 test) of M episodes.
+  Eigen::MatrixXd Estimates(std::size_t size_index, int phase, long long first, long long count,
+                            int episodes);
+  Sample Draw(std::size_t size_index, int phase, long long batches, int episodes);
+  [[nodiscard]] long long episodes() const { return episodes_; }
+
+ private:
+  const BatchDraw& draw_;
+  const Eigen::VectorXd& target_;
+  const std::vector<std::string>& labels_;
+  const std::uint64_t seed_;
+  const int streams_;
+  const WorkSharing* sharing_;
+  long long episodes_ = 0;
+};
+
+// The pilot's findings at one size, or the verdict it settled (no room in the budget, or
+// nothing varies).
+struct Pilot {
+  bool settled = false;
+  long long available = 0;  // tested batches the budget allows
+  Sample sample;
+  EntryDependence dependence;
+  std::vector<std::string> tested_labels;  // of dependence.independent
+  double tolerance = 0.0;         // for the tested entries' bias (relative): δ‖target‖/‖L‖
+  Eigen::VectorXd per_component;  // δ_k of the tested entries (absolute)
+};
+
+// Fills in v's batch size and rate, and v's verdict if the pilot settles it. `held`: whether the
+// design holds every tested batch (a cap of kMostHeldEntries entries).
+Pilot RunPilot(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& target,
+               const std::vector<std::string>& labels, const Plan& plan, bool held, SizeVerdict& v);
+
+struct Eigenpair {
+  double value;
+  Eigen::VectorXd vector;
+};
+
+// The largest eigenvalue of a covariance and its direction; @throws if the covariance is
+// singular (a component without variance cannot be tested by T²), naming the component.
+Eigenpair LeadingEigenpair(const Eigen::MatrixXd& S, const std::vector<std::string>& labels);
+
+// (mean − target)/standard error of the tested entries; NaN for the dependent ones.
+Eigen::VectorXd ZScores(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance, double n,
+                        const Eigen::VectorXd& target, const std::vector<Eigen::Index>& tested);
+
+// The noncentrality that T² at rate α with n samples in d dimensions detects with
+// probability `power`.
+double DetectableNoncentrality(Eigen::Index n, Eigen::Index d, double alpha, double power);
+
+// The pilot's, plan's and T²'s test at one fixed size (verdict.h's fixed_size design).
+SizeVerdict TestFixedSize(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& target,
+                          const std::vector<std::string>& labels, const Plan& plan);
+
+// The anytime-valid design (confidence_sequence.h): looks after growing numbers of batches,
+// "fail" once the target leaves the α sequence, "pass" once the β sequence lies inside the
+// tolerance, "inconclusive" when the budget ends first.
+SizeVerdict TestSequentially(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& target,
+                             const std::vector<std::string>& labels, const Plan& plan);
+
+}  // namespace natgrad::verify
+
+#endif  // NATGRAD_VERIFY_SIZE_TEST_H_
