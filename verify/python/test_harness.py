@@ -58,6 +58,16 @@ def test_enac_is_consistent_and_an_undiscounted_score_is_not(problem):
     assert broken.verdict == natgrad.Verdict.FAIL, str(broken)
 
 
+def test_a_limit_is_tested_at_its_own_default_size(problem):
+    """The mean's sizes (2, 20) would give eNAC's regression fewer episodes than unknowns and fail
+    it; a limit's default n is 10(d + 1), and the report says each draw takes 3n episodes."""
+    report = natgrad.verify_consistent(enac, problem, problem.targets.episodic_nac_limit,
+                                       natgrad.VerdictOptions(relative_tolerance=0.1, seed=3))
+    assert report.verdict == natgrad.Verdict.PASS, str(report)
+    assert [s.episodes_per_batch for s in report.sizes] == [10 * (len(problem.labels) + 1)]
+    assert "(3n a draw)" in report.statistic
+
+
 def test_fisher_of_the_trajectory(problem):
     """E[(sum_t grad log pi_t)(sum_t grad log pi_t)'] = F_N (section 3.1: G = F); the same outer
     product of the discounted score sum estimates sum_t gamma^2t F_t instead, and fails."""

@@ -313,7 +313,7 @@ class VerdictOptions:
     stopping: Stopping
     def __init__(self, *, relative_tolerance: float = 0.05,
                  absolute_tolerance: ArrayLike = ..., false_failure_rate: float = 1e-4,
-                 false_pass_rate: float = 0.05, batch_sizes: Sequence[int] = (2, 20),
+                 false_pass_rate: float = 0.05, batch_sizes: Sequence[int] = (),
                  pilot_batches: int = 200, max_episodes: int = 4_000_000,
                  seed: int = 1, stopping: Stopping = Stopping.SEQUENTIAL) -> None: ...
 

@@ -40,7 +40,6 @@ void VerdictOptions::Validate(Eigen::Index dimension) const {
       fail(std::string(name) + ": must lie in [1e-15, 1), got " + FormatNumber(rate));
     }
   }
-  if (batch_sizes.empty()) fail("batch_sizes: must name at least one batch size");
   for (const int m : batch_sizes) {
     if (m < 1) fail("batch_sizes: every size must be >= 1, got " + std::to_string(m));
   }
@@ -54,12 +53,13 @@ namespace {
 
 // VerifyMean's procedure on a statistic each of whose draws at size M uses `streams` · M
 // episodes (the streams first … first + streams·M − 1): 1 for a batch estimate, 3 for the
-// Richardson pair of VerifyLimit.
+// Richardson pair of VerifyLimit; at `default_sizes` unless the options name sizes.
 VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
                      std::vector<std::string> labels, const VerdictOptions& o, int streams,
-                     std::string statistic) {
+                     std::string statistic, const std::vector<int>& default_sizes) {
   const Eigen::Index d = target.size();
   o.Validate(d);
+  const std::vector<int>& sizes = o.batch_sizes.empty() ? default_sizes : o.batch_sizes;
   if (d < 1 || !target.allFinite()) {
     throw std::invalid_argument("the target must have >= 1 finite entry, got " +
                                 FormatMatrix(target));
@@ -74,9 +74,9 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
       .relative = relative,
       .tolerance = relative ? o.relative_tolerance * target.norm() : 0.0,
       .per_component = relative ? Eigen::VectorXd::Constant(d, 1.0) : o.absolute_tolerance,
-      .alpha = o.false_failure_rate / static_cast<double>(o.batch_sizes.size()),
+      .alpha = o.false_failure_rate / static_cast<double>(sizes.size()),
       .beta = o.false_pass_rate,
-      .budget = o.max_episodes / static_cast<long long>(o.batch_sizes.size()),
+      .budget = o.max_episodes / static_cast<long long>(sizes.size()),
       .pilot = std::max<long long>(o.pilot_batches, d + 2),
       .streams = streams};
   if (relative && !(plan.tolerance > 0.0)) {
@@ -94,9 +94,9 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
   report.stopping = o.stopping;
   Run run(draw, target, report.labels, o.seed, streams, o.work_sharing);
   const bool sequential = o.stopping == Stopping::kSequential;
-  for (std::size_t s = 0; s < o.batch_sizes.size(); ++s) {
-    report.sizes.push_back((sequential ? TestSequentially : TestFixedSize)(
-        run, s, o.batch_sizes[s], target, report.labels, plan));
+  for (std::size_t s = 0; s < sizes.size(); ++s) {
+    report.sizes.push_back((sequential ? TestSequentially : TestFixedSize)(run, s, sizes[s], target,
+                                                                           report.labels, plan));
     // The sequential design stops at the first failing size: the verdict is settled.
     if (sequential && report.sizes.back().verdict == Verdict::kFail) break;
   }
@@ -180,7 +180,7 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
 
 VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
                          std::vector<std::string> labels, const VerdictOptions& options) {
-  return Verify(draw, target, std::move(labels), options, 1, "the batch estimate");
+  return Verify(draw, target, std::move(labels), options, 1, "the batch estimate", {2, 20});
 }
 
 VerdictReport VerifyLimit(const BatchDraw& draw, const Eigen::VectorXd& limit,
@@ -197,7 +197,9 @@ VerdictReport VerifyLimit(const BatchDraw& draw, const Eigen::VectorXd& limit,
         }
         return 2.0 * twice - once;
       },
-      limit, std::move(labels), options, 3, "the extrapolated limit 2·ĝ(2n) − ĝ(n)");
+      limit, std::move(labels), options, 3,
+      "the extrapolated limit 2·ĝ(2n) − ĝ(n), n the episodes per batch below (3n a draw)",
+      {ConsistencyBatchSize(limit.size())});
 }
 
 std::string VerdictReport::Describe() const {

@@ -59,10 +59,12 @@ struct VerdictOptions {
   Eigen::VectorXd absolute_tolerance;
   // α and β lie in [kSmallestErrorRate, 1): below 1e-15 the quantiles behind the plan are at
   // the end of double precision (1 − β rounds to 1) and no budget could meet the plan.
-  double false_failure_rate = 1e-4;        // α: P(fail) for an unbiased estimator
-  double false_pass_rate = 0.05;           // β: P(pass) for a bias beyond δ
-  std::vector<int> batch_sizes = {2, 20};  // episodes per batch, each tested on its own
-  int pilot_batches = 200;                 // per batch size (at least dimension + 2 are used)
+  double false_failure_rate = 1e-4;  // α: P(fail) for an unbiased estimator
+  double false_pass_rate = 0.05;     // β: P(pass) for a bias beyond δ
+  // Episodes per batch, each size tested on its own; empty: the check's own default, {2, 20}
+  // for a mean (VerifyMean), {ConsistencyBatchSize(d)} for a limit (VerifyLimit).
+  std::vector<int> batch_sizes;
+  int pilot_batches = 200;  // per batch size (at least dimension + 2 are used)
   // The budget, over all sizes, pilots included: in [1, kMostEpisodes]. A size's tested batches
   // are held in memory, at most kMostHeldEntries estimate entries (1 GiB); a plan past that is
   // cut to it like one past the budget (the report says so).
@@ -150,15 +152,23 @@ using BatchDraw = std::function<Eigen::VectorXd(RandomSeed first, int episodes)>
                                        std::vector<std::string> labels,
                                        const VerdictOptions& options);
 
+// VerifyLimit's default n for a limit of d entries: 10(d + 1), well above the d + 1 unknowns of
+// a regression with an offset (eNAC's w and baseline), whose estimate at fewer episodes than
+// unknowns is not even defined, and where its O(1/n²) remainder is small.
+[[nodiscard]] constexpr int ConsistencyBatchSize(Eigen::Index d) {
+  return 10 * (static_cast<int>(d) + 1);
+}
+
 // Consistency: the verdict on lim_{n→∞} E[draw(·, n)] = limit, for an estimator that is not
 // unbiased but converges, with a bias b(n) = c/n + O(1/n²) (any smooth function of sample
 // means: regressions such as eNAC's w and LSTD-Q's critic, ratio and self-normalised
 // estimators). The error's fall towards the limit is tested at doubling sizes: the Richardson
 // combination 2·ĝ(2n) − ĝ(n) of two independent estimates (3n episodes) cancels the c/n term,
-// and VerifyMean's procedure is applied to it, n running over options.batch_sizes (choose the
-// sizes at which the estimator is used: the O(1/n²) remainder must lie well below δ there, or
-// a correct estimator may fail). An estimator converging to another limit fails once δ is
-// resolved; one whose bias falls slower than 1/n fails where what remains exceeds δ.
+// and VerifyMean's procedure is applied to it, n running over options.batch_sizes (default
+// {ConsistencyBatchSize(d)}; choose the sizes at which the estimator is used: the O(1/n²)
+// remainder must lie well below δ there, or a correct estimator may fail). An estimator converging
+// to another limit fails once δ is resolved; one whose bias falls slower than 1/n fails where what
+// remains exceeds δ.
 // @throws std::invalid_argument as VerifyMean, or if the estimates at n and 2n differ in size.
 [[nodiscard]] VerdictReport VerifyLimit(const BatchDraw& draw, const Eigen::VectorXd& limit,
                                         std::vector<std::string> labels,

@@ -44,7 +44,8 @@ using MatrixEstimator = std::function<Eigen::MatrixXd(const EpisodeBatch&)>;
                                               const VerdictOptions& options);
 
 // VerifyLimit's verdict on lim E[estimate of n episodes] = limit, n over options.batch_sizes
-// (each tested by the pair of batches of 2n and n episodes).
+// (default 10(d + 1), ConsistencyBatchSize; each tested by the pair of batches of 2n and n
+// episodes, 3n a draw).
 // @throws std::invalid_argument as VerifyLimit, or for an empty limit (a target the problem
 //   could not compute because its Fisher matrix is singular).
 [[nodiscard]] VerdictReport VerifyConsistent(const BatchEstimator& estimator,

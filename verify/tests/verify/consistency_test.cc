@@ -44,9 +44,21 @@ TEST(Consistency, EnacConvergesToItsLimitAndNotToTheNaturalGradient) {
   const VerdictOptions o = Options({20});
   const VerdictReport right = VerifyConsistent(&Enac, problem, t.episodic_nac_limit, o);
   EXPECT_EQ(right.verdict, Verdict::kPass) << right.Describe();
-  EXPECT_EQ(right.statistic, "the extrapolated limit 2·ĝ(2n) − ĝ(n)");
+  EXPECT_EQ(right.statistic,
+            "the extrapolated limit 2·ĝ(2n) − ĝ(n), n the episodes per batch below (3n a draw)");
   const VerdictReport wrong = VerifyConsistent(&Enac, problem, t.natural_gradient, o);
   EXPECT_EQ(wrong.verdict, Verdict::kFail) << wrong.Describe();
+}
+
+TEST(Consistency, ByDefaultARegressionGetsWellMoreEpisodesThanUnknowns) {
+  // The mean's sizes {2, 20} gave eNAC (4 unknowns: w and the baseline) 2 episodes, and a
+  // correct eNAC failed at p = 0. The limit's own default is 10(d + 1) = 40.
+  const Problem problem = testing::DoubleIntegrator();
+  const VerdictReport r =
+      VerifyConsistent(&Enac, problem, problem.targets().episodic_nac_limit, Options({}));
+  EXPECT_EQ(r.verdict, Verdict::kPass) << r.Describe();
+  ASSERT_EQ(r.sizes.size(), 1u);
+  EXPECT_EQ(r.sizes[0].episodes_per_batch, 40);
 }
 
 TEST(Consistency, TheRichardsonPairRemovesEnacsSmallSampleBias) {

@@ -33,7 +33,7 @@ struct PropertyCheckOptions {
   double relative_tolerance = 0.25;         // δ, relative to the target's norm
   double false_pass_rate = 0.05;            // β, per case
   double family_false_failure_rate = 1e-3;  // α of the whole property, split over its cases
-  std::vector<int> batch_sizes = {2, 20};
+  std::vector<int> batch_sizes;             // empty: each check's own (verdict.h)
   int pilot_batches = 100;
   long long max_episodes_per_case = 40'000;
   int cases = 0;  // the property's case count; 0: RapidCheck's max_success
