@@ -1,7 +1,9 @@
-// Episodes and seconds to a verdict in both designs (sequential and fixed size), for a correct
+// Episodes and seconds to a verdict in three designs — fixed size without control variates (the
+// earlier default), sequential without them, sequential with them (the default) — for a correct
 // estimator and for realistic bugs, on the double integrator, the cart-pole and a random MDP:
 // the table of docs/benchmarks.md ("Sequential verdicts"). Each row is the median over seeds
-// 1, 2, 3 at the default options (δ = 5 %, α = 1e-4, β = 0.05, sizes 2 and 20, 4·10⁶ episodes).
+// 1, 2, 3 (the cart-pole's: seed 1 alone, a fixed-size run there draws 1.2·10⁹ steps) at the
+// default options (δ = 5 %, α = 1e-4, β = 0.05, sizes 2 and 20, 4·10⁶ episodes).
 //   verdict_stopping [row-filter]   prints the table in Markdown; rows whose name contains
 //                                   row-filter only
 #include <algorithm>
@@ -24,6 +26,12 @@ struct Row {
   std::string name;
   const Problem* problem;
   BatchEstimator estimator;
+  std::uint64_t seeds = 3;
+};
+
+struct Design {
+  Stopping stopping;
+  bool control_variates;
 };
 
 struct Outcome {
@@ -36,13 +44,14 @@ double Median(std::vector<double> x) {
   return x[x.size() / 2];
 }
 
-Outcome Measure(const Row& row, Stopping stopping) {
+Outcome Measure(const Row& row, Design design) {
   Outcome outcome;
   std::vector<double> episodes, seconds;
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+  for (std::uint64_t seed = 1; seed <= row.seeds; ++seed) {
     VerdictOptions o;
     o.seed = seed;
-    o.stopping = stopping;
+    o.stopping = design.stopping;
+    o.control_variates = design.control_variates;
     const auto start = std::chrono::steady_clock::now();
     const VerdictReport r = VerifyUnbiased(row.estimator, *row.problem, o);
     seconds.push_back(
@@ -78,22 +87,28 @@ int Main(int argc, char** argv) {
       {"double integrator: score summed to N - 1", &integrator,
        HandReinforce{.score_to_last = false}},
       {"double integrator: 1.5 x the gradient", &integrator, scaled(1.5)},
-      {"cart-pole: REINFORCE, correct", &cart_pole, &Reinforce},
-      {"cart-pole: 1.5 x the gradient", &cart_pole, scaled(1.5)},
+      {"cart-pole: REINFORCE, correct", &cart_pole, &Reinforce, 1},
+      {"cart-pole: 1.5 x the gradient", &cart_pole, scaled(1.5), 1},
       {"random MDP: REINFORCE, correct", &mdp, &Reinforce},
       {"random MDP: 1.5 x the gradient", &mdp, scaled(1.5)},
       {"random MDP: 1.03 x the gradient", &mdp, scaled(1.03)},
   };
   std::printf(
-      "| problem: estimator | fixed size: verdicts, episodes, s | sequential: verdicts, "
-      "episodes, s | episodes ratio |\n|---|---|---|---|\n");
+      "| problem: estimator | fixed size: verdicts, episodes, s | sequential | sequential with "
+      "control variates | episodes, last / first |\n|---|---|---|---|---|\n");
   for (const Row& row : rows) {
     if (row.name.find(filter) == std::string::npos) continue;
-    const Outcome fixed = Measure(row, Stopping::kFixedSize);
-    const Outcome sequential = Measure(row, Stopping::kSequential);
-    std::printf("| %s | %s, %.3g, %.3g | %s, %.3g, %.3g | %.3g |\n", row.name.c_str(),
-                fixed.verdicts.c_str(), fixed.episodes, fixed.seconds, sequential.verdicts.c_str(),
-                sequential.episodes, sequential.seconds, sequential.episodes / fixed.episodes);
+    std::printf("| %s |", row.name.c_str());
+    std::vector<double> episodes;
+    for (const Design design :
+         {Design{Stopping::kFixedSize, false}, Design{Stopping::kSequential, false},
+          Design{Stopping::kSequential, true}}) {
+      const Outcome o = Measure(row, design);
+      std::printf(" %s, %.3g, %.3g |", o.verdicts.c_str(), o.episodes, o.seconds);
+      std::fflush(stdout);
+      episodes.push_back(o.episodes);
+    }
+    std::printf(" %.3g |\n", episodes.back() / episodes.front());
     std::fflush(stdout);
   }
   return 0;

@@ -112,8 +112,8 @@ natgrad_test_program(dmp
   LINK natgrad::dmp natgrad::verify)
 natgrad_test_program(arm UNITS humanoid_arm inverse_kinematics LINK natgrad::arm)
 natgrad_test_program(verify
-  UNITS richardson_gradient mean_tests sample_size confidence_sequence verdict fisher_verdict
-        consistency repeated_verdicts problem
+  UNITS richardson_gradient mean_tests sample_size confidence_sequence control_variates verdict
+        fisher_verdict consistency repeated_verdicts problem
   STATISTICAL check_unbiased
   CALIBRATION calibration
   LARGE_SAMPLE Consistency.EnacConvergesToItsLimitAndNotToTheNaturalGradient

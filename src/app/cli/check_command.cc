@@ -122,6 +122,9 @@ void WriteJson(const verify::VerdictReport& r, const std::string& estimator, std
   json.Key("episodes").Value(r.episodes);
   json.Key("seed").Value(r.seed);
   json.Key("stopping").Value(r.stopping == verify::Stopping::kSequential ? "sequential" : "fixed");
+  json.Key("control_variates").BeginArray();
+  for (const std::string& name : r.control_variates) json.Value(name);
+  json.EndArray();
   json.Key("sizes").BeginArray();
   for (const verify::SizeVerdict& v : r.sizes) {
     json.BeginObject();
@@ -131,6 +134,7 @@ void WriteJson(const verify::VerdictReport& r, const std::string& estimator, std
     json.Key("planned_batches").Value(v.planned_batches);
     json.Key("p_value").Value(v.p_value);
     json.Key("false_failure_rate").Value(v.false_failure_rate);
+    json.Key("variance_removed").Value(v.controlled ? v.variance_removed : 0.0);
     json.Key("bias_bound").Value(v.bias_bound);
     json.Key("detectable_bias").Value(v.detectable_bias);
     json.Key("mean").Value(v.mean);

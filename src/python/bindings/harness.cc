@@ -91,11 +91,11 @@ void BindOptions(py::module_& m) {
       "delta (relative_tolerance, or absolute_tolerance per component), alpha "
       "(false_failure_rate: P(fail) of an unbiased estimator),\nbeta (false_pass_rate: P(pass) "
       "of a bias beyond delta), the batch sizes tested each on its own, the pilot, the "
-      "episode budget, the seed and the stopping design.")
+      "episode budget, the seed, the stopping design and whether to use the control variates.")
       .def(py::init([](double relative_tolerance, Eigen::VectorXd absolute_tolerance,
                        double false_failure_rate, double false_pass_rate,
                        std::vector<int> batch_sizes, int pilot_batches, long long max_episodes,
-                       std::uint64_t seed, verify::Stopping stopping) {
+                       std::uint64_t seed, verify::Stopping stopping, bool control_variates) {
              return VerdictOptions{relative_tolerance,
                                    std::move(absolute_tolerance),
                                    false_failure_rate,
@@ -104,7 +104,8 @@ void BindOptions(py::module_& m) {
                                    pilot_batches,
                                    max_episodes,
                                    seed,
-                                   stopping};
+                                   stopping,
+                                   control_variates};
            }),
            py::kw_only(), py::arg("relative_tolerance") = defaults.relative_tolerance,
            py::arg("absolute_tolerance") = Eigen::VectorXd(),
@@ -113,7 +114,8 @@ void BindOptions(py::module_& m) {
            py::arg("batch_sizes") = defaults.batch_sizes,
            py::arg("pilot_batches") = defaults.pilot_batches,
            py::arg("max_episodes") = defaults.max_episodes, py::arg("seed") = defaults.seed,
-           py::arg("stopping") = defaults.stopping)
+           py::arg("stopping") = defaults.stopping,
+           py::arg("control_variates") = defaults.control_variates)
       .def_readwrite("relative_tolerance", &VerdictOptions::relative_tolerance)
       .def_readwrite("absolute_tolerance", &VerdictOptions::absolute_tolerance)
       .def_readwrite("false_failure_rate", &VerdictOptions::false_failure_rate)
@@ -122,7 +124,8 @@ void BindOptions(py::module_& m) {
       .def_readwrite("pilot_batches", &VerdictOptions::pilot_batches)
       .def_readwrite("max_episodes", &VerdictOptions::max_episodes)
       .def_readwrite("seed", &VerdictOptions::seed)
-      .def_readwrite("stopping", &VerdictOptions::stopping);
+      .def_readwrite("stopping", &VerdictOptions::stopping)
+      .def_readwrite("control_variates", &VerdictOptions::control_variates);
 }
 
 void BindReport(py::module_& m) {
@@ -147,6 +150,8 @@ void BindReport(py::module_& m) {
       .def_readonly("pilot_missed", &SizeVerdict::pilot_missed)
       .def_readonly("constant_gap", &SizeVerdict::constant_gap)
       .def_readonly("false_failure_rate", &SizeVerdict::false_failure_rate)
+      .def_readonly("controlled", &SizeVerdict::controlled)
+      .def_readonly("variance_removed", &SizeVerdict::variance_removed)
       .def_readonly("mean", &SizeVerdict::mean)
       .def_readonly("z_scores", &SizeVerdict::z_scores)
       .def_readonly("bias_bound", &SizeVerdict::bias_bound)
@@ -165,6 +170,7 @@ void BindReport(py::module_& m) {
       .def_readonly("episodes", &VerdictReport::episodes)
       .def_readonly("seed", &VerdictReport::seed)
       .def_readonly("stopping", &VerdictReport::stopping)
+      .def_readonly("control_variates", &VerdictReport::control_variates)
       .def_property_readonly("passed", &VerdictReport::passed)
       .def("__str__", &VerdictReport::Describe)
       .def("__repr__", [](const VerdictReport& r) {

@@ -89,7 +89,7 @@ SizeVerdict TestFixedSize(Run& run, std::size_t size_index, int M, const Eigen::
                           : std::max<long long>(d + 2, static_cast<long long>(needed));
   v.batches = std::min(v.planned_batches, pilot.available);
 
-  const Sample t = run.Draw(size_index, 1, v.batches, M);
+  const Sample t = MakeSample(pilot.Tested(run.Estimates(size_index, 1, 0, v.batches, M)));
   // A relation of the pilot that the tested batches break was the pilot's accident (an event
   // too rare for its batches): its plan and the entries it tested are not to be trusted.
   const Eigen::Index broken_in_sample = pilot.dependence.FirstBrokenRelation(t.mean);

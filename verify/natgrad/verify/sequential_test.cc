@@ -68,7 +68,7 @@ SizeVerdict TestSequentially(Run& run, std::size_t size_index, int M, const Eige
   while (true) {
     while (moments.count() < look) {
       const long long count = std::min(look - moments.count(), kMostBatchesBetweenLooks);
-      moments.Add(run.Estimates(size_index, 1, moments.count(), count, M));
+      moments.Add(pilot.Tested(run.Estimates(size_index, 1, moments.count(), count, M)));
     }
     const long long n = moments.count();
     const double nn = static_cast<double>(n);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include "natgrad/math/matrix_checks.h"
@@ -72,42 +73,75 @@ double EmbeddingNorm(const EntryDependence& dependence) {
   return Eigen::JacobiSVD<Eigen::MatrixXd>(L).singularValues()(0);
 }
 
+// B = Cov(ĝ, h)·Cov(h)⁺ from the pilot's rows [ĝ; h] (least squares of the centred ĝ on the
+// centred h, minimum norm), unless the adjusted statistic has fewer varying entries than ĝ:
+// controls that explain an entry exactly (natgrad's own estimator checked against itself)
+// would leave it constant, and a constant proves nothing; then the size goes without.
+void UseControls(const Eigen::MatrixXd& raw, const ControlVariates& controls, Pilot& pilot,
+                 SizeVerdict& v) {
+  const Eigen::Index c = controls.means.size();
+  const Eigen::MatrixXd h = raw.rightCols(c).rowwise() - raw.rightCols(c).colwise().mean();
+  const Eigen::MatrixXd B = h.completeOrthogonalDecomposition().solve(pilot.sample.centred);
+  Pilot adjusted = pilot;
+  adjusted.adjustment = B.transpose();
+  adjusted.control_means = controls.means;
+  Sample sample = MakeSample(adjusted.Tested(raw));
+  EntryDependence dependence = FindEntryDependence(sample.estimates);
+  if (dependence.independent.size() < pilot.dependence.independent.size()) return;
+  v.controlled = true;
+  v.variance_removed = 1.0 - sample.covariance.trace() / pilot.sample.covariance.trace();
+  pilot.adjustment = std::move(adjusted.adjustment);
+  pilot.control_means = controls.means;
+  pilot.sample = std::move(sample);
+  pilot.dependence = std::move(dependence);
+}
+
 }  // namespace
 
 Run::Run(const BatchDraw& draw, const Eigen::VectorXd& target,
          const std::vector<std::string>& labels, std::uint64_t seed, int streams,
-         const WorkSharing* sharing)
+         Eigen::Index controls, const WorkSharing* sharing)
     : draw_(draw),
       target_(target),
       labels_(labels),
       seed_(seed),
       streams_(streams),
+      controls_(controls),
       sharing_(sharing) {}
 
 Eigen::MatrixXd Run::Estimates(std::size_t size_index, int phase, long long first, long long count,
                                int episodes) {
   Eigen::MatrixXd estimates =
-      Rows(sharing_, count, target_.size(), [&](long long i) -> Eigen::VectorXd {
+      Rows(sharing_, count, target_.size() + controls_, [&](long long i) -> Eigen::VectorXd {
         const long long b = first + i;
         Eigen::VectorXd g =
             draw_({seed_, FirstStream(size_index, phase, b, streams_ * episodes)}, episodes);
-        RequireEstimate(
-            g, target_.size(),
-            "batch " + std::to_string(b) + " of " + std::to_string(episodes) + " episodes",
-            labels_);
+        const std::string context =
+            "batch " + std::to_string(b) + " of " + std::to_string(episodes) + " episodes";
+        const Eigen::Index own = std::max<Eigen::Index>(g.size() - controls_, 0);
+        RequireEstimate(g.head(own), target_.size(), context, labels_);
+        RequireEstimate(g.tail(controls_), controls_, context + ", its control variates", {});
         return g;
       });
   episodes_ += count * episodes * streams_;
   return estimates;
 }
 
-Sample Run::Draw(std::size_t size_index, int phase, long long batches, int episodes) {
+Sample MakeSample(Eigen::MatrixXd rows) {
   Sample s;
-  s.estimates = Estimates(size_index, phase, 0, batches, episodes);
+  s.estimates = std::move(rows);
   s.mean = s.estimates.colwise().mean().transpose();
   s.centred = s.estimates.rowwise() - s.mean.transpose();
-  s.covariance = s.centred.transpose() * s.centred / static_cast<double>(batches - 1);
+  s.covariance = s.centred.transpose() * s.centred / static_cast<double>(s.estimates.rows() - 1);
   return s;
+}
+
+Eigen::MatrixXd Pilot::Tested(const Eigen::MatrixXd& rows) const {
+  const Eigen::MatrixXd own = rows.leftCols(estimate_size);
+  if (adjustment.size() == 0) return own;
+  const Eigen::MatrixXd h =
+      rows.rightCols(control_means.size()).rowwise() - control_means.transpose();
+  return own - h * adjustment.transpose();
 }
 
 Pilot RunPilot(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& target,
@@ -124,8 +158,11 @@ Pilot RunPilot(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& t
     pilot.settled = true;
     return pilot;
   }
-  pilot.sample = run.Draw(size_index, 0, plan.pilot, M);
+  pilot.estimate_size = d;
+  const Eigen::MatrixXd raw = run.Estimates(size_index, 0, 0, plan.pilot, M);
+  pilot.sample = MakeSample(raw.leftCols(d));
   pilot.dependence = FindEntryDependence(pilot.sample.estimates);
+  if (plan.controls != nullptr) UseControls(raw, *plan.controls, pilot, v);
   const std::vector<Eigen::Index>& tested = pilot.dependence.independent;
   if (!pilot.dependence.dependent.empty() && !plan.relative) {
     throw std::invalid_argument(

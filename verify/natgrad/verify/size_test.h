@@ -26,6 +26,7 @@ struct Plan {
   long long budget;  // episodes per batch size
   long long pilot;   // pilot batches
   int streams;       // episodes drawn per episode of the batch (3 for VerifyLimit's pair)
+  const ControlVariates* controls;  // null: none
 };
 
 struct Sample {
@@ -35,16 +36,20 @@ struct Sample {
   Eigen::MatrixXd covariance;  // of one batch estimate
 };
 
+// The sample of these rows (one estimate a row).
+Sample MakeSample(Eigen::MatrixXd rows);
+
 // Draws batch estimates with streams that depend only on (size, phase, batch index).
 class Run {
  public:
+  // `controls`: the entries of h after ĝ's in every draw.
   Run(const BatchDraw& draw, const Eigen::VectorXd& target, const std::vector<std::string>& labels,
-      std::uint64_t seed, int streams, const WorkSharing* sharing);
+      std::uint64_t seed, int streams, Eigen::Index controls, const WorkSharing* sharing);
 
-  // Batches first … first + count − 1 of size index s and phase p (0 pilot, 1 test) of M episodes.
+  // Batches first … first + count − 1 of size index s and phase p (0 pilot, 1 test) of M
+  // episodes: the rows [ĝ; h].
   Eigen::MatrixXd Estimates(std::size_t size_index, int phase, long long first, long long count,
                             int episodes);
-  Sample Draw(std::size_t size_index, int phase, long long batches, int episodes);
   [[nodiscard]] long long episodes() const { return episodes_; }
 
  private:
@@ -53,6 +58,7 @@ class Run {
   const std::vector<std::string>& labels_;
   const std::uint64_t seed_;
   const int streams_;
+  const Eigen::Index controls_;
   const WorkSharing* sharing_;
   long long episodes_ = 0;
 };
@@ -62,11 +68,17 @@ class Run {
 struct Pilot {
   bool settled = false;
   long long available = 0;  // tested batches the budget allows
-  Sample sample;
+  Sample sample;            // of the tested statistic, ĝ − B(h − E h) or ĝ
   EntryDependence dependence;
   std::vector<std::string> tested_labels;  // of dependence.independent
   double tolerance = 0.0;         // for the tested entries' bias (relative): δ‖target‖/‖L‖
   Eigen::VectorXd per_component;  // δ_k of the tested entries (absolute)
+  Eigen::Index estimate_size = 0;  // entries of ĝ
+  Eigen::MatrixXd adjustment;      // B (empty: the controls are not used)
+  Eigen::VectorXd control_means;   // E h
+
+  // The tested statistic of rows [ĝ; h].
+  [[nodiscard]] Eigen::MatrixXd Tested(const Eigen::MatrixXd& rows) const;
 };
 
 // Fills in v's batch size and rate, and v's verdict if the pilot settles it. `held`: whether the

@@ -56,7 +56,8 @@ namespace {
 // Richardson pair of VerifyLimit; at `default_sizes` unless the options name sizes.
 VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
                      std::vector<std::string> labels, const VerdictOptions& o, int streams,
-                     std::string statistic, const std::vector<int>& default_sizes) {
+                     std::string statistic, const std::vector<int>& default_sizes,
+                     const ControlVariates* controls = nullptr) {
   const Eigen::Index d = target.size();
   o.Validate(d);
   const std::vector<int>& sizes = o.batch_sizes.empty() ? default_sizes : o.batch_sizes;
@@ -78,7 +79,8 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
       .beta = o.false_pass_rate,
       .budget = o.max_episodes / static_cast<long long>(sizes.size()),
       .pilot = std::max<long long>(o.pilot_batches, d + 2),
-      .streams = streams};
+      .streams = streams,
+      .controls = o.control_variates ? controls : nullptr};
   if (relative && !(plan.tolerance > 0.0)) {
     throw std::invalid_argument(
         "relative_tolerance needs a target != 0; give "
@@ -92,7 +94,8 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
   report.seed = o.seed;
   report.statistic = std::move(statistic);
   report.stopping = o.stopping;
-  Run run(draw, target, report.labels, o.seed, streams, o.work_sharing);
+  const Eigen::Index control_count = controls == nullptr ? 0 : controls->means.size();
+  Run run(draw, target, report.labels, o.seed, streams, control_count, o.work_sharing);
   const bool sequential = o.stopping == Stopping::kSequential;
   for (std::size_t s = 0; s < sizes.size(); ++s) {
     report.sizes.push_back((sequential ? TestSequentially : TestFixedSize)(run, s, sizes[s], target,
@@ -101,6 +104,10 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
     if (sequential && report.sizes.back().verdict == Verdict::kFail) break;
   }
   report.episodes = run.episodes();
+  if (plan.controls != nullptr && std::any_of(report.sizes.begin(), report.sizes.end(),
+                                              [](const SizeVerdict& v) { return v.controlled; })) {
+    report.control_variates = plan.controls->names;
+  }
 
   // Fail if any size fails; pass if all pass; otherwise inconclusive.
   char text[400];
@@ -183,6 +190,17 @@ VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
   return Verify(draw, target, std::move(labels), options, 1, "the batch estimate", {2, 20});
 }
 
+VerdictReport VerifyMeanWithControls(const BatchDraw& draw, const ControlVariates& controls,
+                                     const Eigen::VectorXd& target, std::vector<std::string> labels,
+                                     const VerdictOptions& options) {
+  if (controls.means.size() == 0 || !controls.means.allFinite()) {
+    throw std::invalid_argument("control variates: need >= 1 finite mean, got " +
+                                FormatMatrix(controls.means));
+  }
+  return Verify(draw, target, std::move(labels), options, 1, "the batch estimate", {2, 20},
+                &controls);
+}
+
 VerdictReport VerifyLimit(const BatchDraw& draw, const Eigen::VectorXd& limit,
                           std::vector<std::string> labels, const VerdictOptions& options) {
   return Verify(
@@ -206,7 +224,24 @@ std::string VerdictReport::Describe() const {
   std::ostringstream out;
   out.precision(4);
   out << "verdict: " << VerdictName(verdict) << " — " << reason << "\n";
-  out << "tested: " << statistic << "\n";
+  out << "tested: " << statistic;
+  if (!control_variates.empty()) {
+    out << " less B(h − E h), h the control variates";
+    for (std::size_t i = 0; i < control_variates.size(); ++i) {
+      out << (i == 0 ? ": " : "; ") << control_variates[i];
+    }
+    out << " (B fit on the pilot; variance removed:";
+    for (const SizeVerdict& v : sizes) {
+      out << " " << v.episodes_per_batch << " per batch ";
+      if (v.controlled) {
+        out << 100.0 * v.variance_removed << " %";
+      } else {
+        out << "not used";
+      }
+    }
+    out << ")";
+  }
+  out << "\n";
   out << "target norm " << target.norm();
   if (tolerance > 0.0) out << ", tolerance ‖bias‖ <= " << tolerance;
   out << "; " << episodes << " episodes, seed " << seed << "\n";

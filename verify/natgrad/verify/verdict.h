@@ -71,6 +71,10 @@ struct VerdictOptions {
   long long max_episodes = 4'000'000;
   std::uint64_t seed = 1;  // replay: the same seed gives the same verdict, bit for bit
   Stopping stopping = Stopping::kSequential;  // the design: see the top of this file
+  // Test ĝ − B(h − E h) for the statistics h of the same episodes whose means the check knows
+  // exactly (VerifyUnbiased and VerifyExpectation: natgrad's own unbiased GPOMDP and the score
+  // sums; see ControlVariates below); false: ĝ itself.
+  bool control_variates = true;
   // Where the batch estimates are computed (not owned; it must outlive the check): null, this
   // process, in order; an mpi::MpiWorkSharing spreads them over an MPI job's ranks, each rank
   // calling the estimator in batch order (never on two threads at once). The verdict and every
@@ -108,7 +112,12 @@ struct SizeVerdict {
   // −1 otherwise.
   double constant_gap = -1.0;
   double false_failure_rate = 0;  // α of this size
-  Eigen::VectorXd mean;           // of the batch estimates
+  // Whether the control variates were used at this size (they are not where they would
+  // explain the estimate exactly, leaving nothing to test), and the share of the estimate's
+  // variance, tr Cov, they removed on the pilot batches.
+  bool controlled = false;
+  double variance_removed = 0.0;
+  Eigen::VectorXd mean;  // of the batch estimates
   // (mean_k − target_k) / standard error_k; NaN for an entry fixed by the others (tested as a
   // relation, see broken_relation).
   Eigen::VectorXd z_scores;
@@ -129,7 +138,8 @@ struct VerdictReport {
   std::string statistic;            // what was tested against the target
   std::vector<std::string> labels;  // the components' names, in order
   Eigen::VectorXd target;
-  double tolerance = 0.0;          // δ·‖target‖ (relative), or 0 with absolute tolerances
+  double tolerance = 0.0;  // δ·‖target‖ (relative), or 0 with absolute tolerances
+  std::vector<std::string> control_variates;  // the names of those used at some size
   std::vector<SizeVerdict> sizes;  // in options.batch_sizes order; sequential: up to a fail
   long long episodes = 0;          // drawn in all, pilots included
   std::uint64_t seed = 0;
@@ -151,6 +161,25 @@ using BatchDraw = std::function<Eigen::VectorXd(RandomSeed first, int episodes)>
 [[nodiscard]] VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
                                        std::vector<std::string> labels,
                                        const VerdictOptions& options);
+
+// Statistics h of the same episodes as an estimate ĝ whose means E h are known exactly. The
+// verdict then tests ĝ − B(h − E h), whose mean is E ĝ whatever B is: B = Cov(ĝ, h)Cov(h)⁺ is
+// fit on the pilot batches (least squares, minimum norm where h's covariance is singular) and
+// held fixed, so the tested batches stay independent draws of one statistic and α and β hold
+// as without; only the variance falls, by the share of ĝ's variance that h explains.
+struct ControlVariates {
+  std::vector<std::string> names;  // what h holds, in order, for the report
+  Eigen::VectorXd means;           // E h
+};
+
+// VerifyMean for a draw that returns [ĝ; h], h with controls.means.size() entries (used when
+// options.control_variates; else h is dropped).
+// @throws std::invalid_argument as VerifyMean, or if controls.means is empty or not finite.
+[[nodiscard]] VerdictReport VerifyMeanWithControls(const BatchDraw& draw,
+                                                   const ControlVariates& controls,
+                                                   const Eigen::VectorXd& target,
+                                                   std::vector<std::string> labels,
+                                                   const VerdictOptions& options);
 
 // VerifyLimit's default n for a limit of d entries: 10(d + 1), well above the d + 1 unknowns of
 // a regression with an offset (eNAC's w and baseline), whose estimate at fewer episodes than

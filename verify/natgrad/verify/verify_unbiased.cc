@@ -1,8 +1,10 @@
 #include "natgrad/verify/verify_unbiased.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/math/matrix_checks.h"
 #include "natgrad/verify/matrix_entries.h"
 
@@ -15,6 +17,50 @@ constexpr double kTruncationShare = 0.01;
 BatchDraw Draw(const BatchEstimator& estimator, const Problem& problem) {
   return [&estimator, &problem](RandomSeed first, int episodes) {
     return estimator(problem.Sample(first, episodes));
+  };
+}
+
+// The control variates the harness knows for every Problem: natgrad's GPOMDP (leave-one-out
+// optimal baseline; no baseline for one episode), whose mean is ∇J_N exactly (the gradient
+// plus the truncation's shift), and the batch's mean score sum Σ_t ∇log π_t, whose mean is 0.
+// Both when the pilot has 10 batches per control and one, the GPOMDP alone when it has that
+// for it, none below: B's d × c entries are fit on the pilot, and a poorly fit B gives back
+// what the controls remove.
+constexpr int kPilotBatchesPerControl = 10;
+
+ControlVariates ProblemControls(const Problem& problem, const VerdictOptions& o) {
+  const ProblemTargets& t = problem.targets();
+  const Eigen::Index d = t.gradient.size();
+  const long long pilot = std::max<long long>(o.pilot_batches, d + 2);
+  ControlVariates controls;
+  if (pilot < kPilotBatchesPerControl * (d + 1)) return controls;
+  controls.names.push_back("natgrad's GPOMDP (mean ∇J_N)");
+  controls.means = t.gradient + t.truncation_bias;
+  if (pilot >= kPilotBatchesPerControl * (2 * d + 1)) {
+    controls.names.push_back("the score sums Σ_t ∇log π_t (mean 0)");
+    controls.means.conservativeResize(2 * d);
+    controls.means.tail(d).setZero();
+  }
+  return controls;
+}
+
+// The draw of [ĝ; h] for those controls.
+BatchDraw DrawWithControls(const BatchEstimator& estimator, const Problem& problem,
+                           Eigen::Index controls) {
+  return [&estimator, &problem, controls](RandomSeed first, int episodes) {
+    const EpisodeBatch batch = problem.Sample(first, episodes);
+    const Eigen::VectorXd g = estimator(batch);
+    const Eigen::Index d = static_cast<Eigen::Index>(problem.labels().size());
+    Eigen::VectorXd drawn(g.size() + controls);
+    drawn.head(g.size()) = g;
+    drawn.segment(g.size(), d) =
+        EstimateGpomdp(batch.scored, episodes >= 2 ? Baseline::kOptimal : Baseline::kNone).gradient;
+    if (controls == 2 * d) {
+      Eigen::VectorXd score_sum = Eigen::VectorXd::Zero(d);
+      for (const EpisodeScores& e : batch.scored) score_sum += e.scores.rowwise().sum();
+      drawn.tail(d) = score_sum / static_cast<double>(episodes);
+    }
+    return drawn;
   };
 }
 
@@ -56,7 +102,12 @@ VerdictReport VerifyUnbiased(const BatchEstimator& estimator, const Problem& pro
 VerdictReport VerifyExpectation(const BatchEstimator& estimator, const Problem& problem,
                                 const Eigen::VectorXd& target, const VerdictOptions& options) {
   RequireTarget(target, problem);
-  return VerifyMean(Draw(estimator, problem), target, problem.labels(), options);
+  const ControlVariates controls = ProblemControls(problem, options);
+  if (!options.control_variates || controls.means.size() == 0) {
+    return VerifyMean(Draw(estimator, problem), target, problem.labels(), options);
+  }
+  return VerifyMeanWithControls(DrawWithControls(estimator, problem, controls.means.size()),
+                                controls, target, problem.labels(), options);
 }
 
 VerdictReport VerifyConsistent(const BatchEstimator& estimator, const Problem& problem,

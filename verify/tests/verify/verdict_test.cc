@@ -76,8 +76,10 @@ TEST(Verdict, OnAFiniteMdpReinforceIsRightAndALongGradientIsNot) {
 }
 
 TEST(Verdict, ABudgetTooSmallForTheToleranceIsInconclusiveNeverPass) {
+  // 2 000 episodes: with the control variates (90 % of the variance removed at 2 per batch)
+  // a pass needs ≈ 9 000, without them ≈ 1.6·10⁵.
   VerdictOptions o = Options();
-  o.max_episodes = 20'000;
+  o.max_episodes = 2'000;
   const VerdictReport r = VerifyUnbiased(HandReinforce{}, DoubleIntegrator(), o);
   EXPECT_EQ(r.verdict, Verdict::kInconclusive) << r.Describe();
   EXPECT_NE(r.reason.find("would be needed"), std::string::npos) << r.reason;
