@@ -21,8 +21,8 @@ const char kCheckUsage[] =
     "         [--system FILE.json | --model FILE.json] [--theta v1,...] [--gamma G]\n"
     "         [--baseline none|optimal] [--tolerance D] [--false-failure-rate A]\n"
     "         [--false-pass-rate B] [--batch-sizes M1,M2,...] [--max-episodes E]\n"
-    "         [--stopping sequential|fixed] [--seed S] [--repetitions R [--scale-estimate C]]\n"
-    "         [--json]\n"
+    "         [--stopping sequential|fixed] [--control-variates on|off] [--seed S]\n"
+    "         [--repetitions R [--scale-estimate C]] [--json]\n"
     "A verdict (pass, fail or inconclusive, with power) on one of natgrad's estimators on\n"
     "episodes c_0 ... c_N: REINFORCE and GPOMDP (leave-one-out optimal baselines by default)\n"
     "against the exact grad J_N, eNAC's w (Table 2, constant baseline) converging to its exact\n"
@@ -33,6 +33,8 @@ const char kCheckUsage[] =
     "same, bit for bit, for any number of ranks (docs/distributed.md). --stopping: sequential\n"
     "(default) looks as the batches come and stops once decided, alpha and beta anytime-valid;\n"
     "fixed draws a pilot's planned size and tests it once (docs/verification.md).\n"
+    "--control-variates: on tests the estimate less its regression on natgrad's GPOMDP and\n"
+    "the score sums of the same episodes, whose means are known; off (default), as it is.\n"
     "--repetitions R: a calibration run, the verdict at seeds S ... S+R-1, counted, with how\n"
     "likely as many fails are at the stated alpha and as many passes at beta (exit 0; under\n"
     "mpirun the repetitions are spread over the ranks). --scale-estimate C multiplies every\n"
@@ -86,6 +88,11 @@ verify::Stopping ReadStopping(const Arguments& arguments) {
 verify::VerdictOptions ReadOptions(const Arguments& arguments, const Job& job) {
   verify::VerdictOptions o;
   o.stopping = ReadStopping(arguments);
+  const std::string controls = arguments.Text("--control-variates").value_or("off");
+  if (controls != "on" && controls != "off") {
+    throw std::invalid_argument("--control-variates: must be on or off, got '" + controls + "'");
+  }
+  o.control_variates = controls == "on";
   o.relative_tolerance = arguments.Number("--tolerance").value_or(o.relative_tolerance);
   o.false_failure_rate = arguments.Number("--false-failure-rate").value_or(o.false_failure_rate);
   o.false_pass_rate = arguments.Number("--false-pass-rate").value_or(o.false_pass_rate);
@@ -200,7 +207,8 @@ int RunCheck(const std::vector<std::string>& args, const Job& job, std::ostream&
       args,
       {"--estimator", "--horizon", "--system", "--model", "--theta", "--gamma", "--baseline",
        "--tolerance", "--false-failure-rate", "--false-pass-rate", "--batch-sizes",
-       "--max-episodes", "--seed", "--repetitions", "--scale-estimate", "--stopping"},
+       "--max-episodes", "--seed", "--repetitions", "--scale-estimate", "--stopping",
+       "--control-variates"},
       {"--json"});
   const auto estimator = arguments.Text("--estimator");
   if (!estimator) throw std::invalid_argument("--estimator: required (see --help)");

@@ -79,12 +79,19 @@ double MixtureBoundary::PValue(double t2, long long n) const {
 
 RunningMoments::RunningMoments(Eigen::Index dimension)
     : mean_(Eigen::VectorXd::Zero(dimension)),
-      scatter_(Eigen::MatrixXd::Zero(dimension, dimension)) {}
+      scatter_(Eigen::MatrixXd::Zero(dimension, dimension)),
+      power_sums_(Eigen::MatrixXd::Zero(dimension, 4)) {}
 
 void RunningMoments::Add(const Eigen::MatrixXd& rows) {
   if (rows.rows() == 0) return;
   const double m = static_cast<double>(rows.rows());
   const Eigen::VectorXd block_mean = rows.colwise().mean().transpose();
+  if (count_ == 0) shift_ = block_mean;
+  const Eigen::ArrayXXd shifted = (rows.rowwise() - shift_.transpose()).array();
+  Eigen::ArrayXXd power = shifted;
+  for (int p = 0; p < 4; ++p, power *= shifted) {
+    power_sums_.col(p) += power.colwise().sum().transpose().matrix();
+  }
   const Eigen::MatrixXd centred = rows.rowwise() - block_mean.transpose();
   const double n = static_cast<double>(count_);
   const Eigen::VectorXd shift = block_mean - mean_;
@@ -95,6 +102,16 @@ void RunningMoments::Add(const Eigen::MatrixXd& rows) {
 
 Eigen::MatrixXd RunningMoments::Covariance() const {
   return scatter_ / static_cast<double>(count_ - 1);
+}
+
+Eigen::VectorXd RunningMoments::Kurtosis() const {
+  const double n = static_cast<double>(count_);
+  const Eigen::ArrayXd d = power_sums_.col(0).array() / n;  // x̄ − c
+  const Eigen::ArrayXd s2 = power_sums_.col(1).array() / n, s3 = power_sums_.col(2).array() / n,
+                       s4 = power_sums_.col(3).array() / n;
+  const Eigen::ArrayXd m2 = s2 - d * d;
+  const Eigen::ArrayXd m4 = s4 - 4.0 * d * s3 + 6.0 * d * d * s2 - 3.0 * d.pow(4);
+  return (m4 / (m2 * m2)).matrix();
 }
 
 }  // namespace natgrad::verify

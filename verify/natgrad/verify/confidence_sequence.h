@@ -57,11 +57,16 @@ class RunningMoments {
   [[nodiscard]] long long count() const { return count_; }
   [[nodiscard]] const Eigen::VectorXd& mean() const { return mean_; }
   [[nodiscard]] Eigen::MatrixXd Covariance() const;  // with n − 1; needs count() ≥ 2
+  // Per entry, the kurtosis m₄/m₂² of the samples so far (3 for normal samples).
+  [[nodiscard]] Eigen::VectorXd Kurtosis() const;
 
  private:
   long long count_ = 0;
   Eigen::VectorXd mean_;
   Eigen::MatrixXd scatter_;  // Σ (x − x̄)(x − x̄)ᵀ
+  // Σ (x − c)^p for p = 1 … 4 (columns), c the first block's mean: sums that add exactly.
+  Eigen::VectorXd shift_;
+  Eigen::MatrixXd power_sums_;
 };
 
 }  // namespace natgrad::verify

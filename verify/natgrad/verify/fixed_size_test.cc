@@ -2,10 +2,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Cholesky>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/fisher_f.hpp>
 
-#include "natgrad/verify/mean_tests.h"
+#include "natgrad/verify/dependent_entries.h"
 #include "natgrad/verify/size_test.h"
 
 namespace natgrad::verify {
@@ -98,14 +99,22 @@ SizeVerdict TestFixedSize(Run& run, std::size_t size_index, int M, const Eigen::
     return v;  // inconclusive
   }
   const double n = static_cast<double>(v.batches);
-  const Eigen::MatrixXd S = t.covariance(tested, tested);
+  const Eigen::MatrixXd centred = SelectColumns(t.centred, tested);
+  const Eigen::VectorXd kurtosis =
+      (centred.array().pow(4).colwise().mean() / centred.array().square().colwise().mean().square())
+          .transpose()
+          .matrix();
+  const Eigen::MatrixXd S =
+      BoundedCovariance(t.covariance(tested, tested), kurtosis, n, plan.round_off);
   const double lambda_max = LeadingEigenpair(S, pilot.tested_labels).value;
   const Eigen::VectorXd error = SelectEntries(t.mean - target, tested);
   v.mean = t.mean;
   v.z_scores = ZScores(t.mean, t.covariance, n, target, tested);
-  v.p_value =
-      HotellingT2Test(SelectColumns(t.estimates, tested), SelectEntries(target, tested), plan.alpha)
-          .p_value;
+  // Hotelling's T² with the bounded covariance: T²·(n − r)/(r(n − 1)) ~ F(r, n − r).
+  const double rr = static_cast<double>(r);
+  const double t2 = n * error.dot(S.llt().solve(error));
+  v.p_value = boost::math::cdf(boost::math::complement(
+      boost::math::fisher_f_distribution<double>(rr, n - rr), t2 * (n - rr) / (rr * (n - 1.0))));
   const double c_beta = HotellingQuantile(n, static_cast<double>(r), plan.beta);
   v.bias_bound = plan.relative
                      ? (error.norm() + std::sqrt(c_beta * lambda_max / n)) / pilot.tolerance
@@ -121,9 +130,9 @@ SizeVerdict TestFixedSize(Run& run, std::size_t size_index, int M, const Eigen::
                                           .sqrt()
                                           .cwiseQuotient(pilot.per_component.array())
                                           .maxCoeff();
-  v.verdict = v.p_value < plan.alpha                            ? Verdict::kFail
-              : v.bias_bound <= 1.0 && v.detectable_bias <= 1.0 ? Verdict::kPass
-                                                                : Verdict::kInconclusive;
+  v.verdict = v.p_value < plan.alpha && error.norm() > plan.round_off ? Verdict::kFail
+              : v.bias_bound <= 1.0 && v.detectable_bias <= 1.0       ? Verdict::kPass
+                                                                      : Verdict::kInconclusive;
   return v;
 }
 

@@ -18,10 +18,11 @@ namespace {
 
 // Looks after n₀ tested batches (the pilot's count, at least 10 per tested entry and two: the
 // plug-in covariance then has the pilot's accuracy), then after every 25 % more, and at the
-// budget's end. A look costs one r × r factorisation; the batches between looks are drawn
-// together, at most kMostBatchesBetweenLooks (their estimates are folded into running moments
-// and dropped: the sequence holds no batch).
+// budget's end. A look costs one r × r
+// factorisation; the batches between looks are drawn together, at most kMostBatchesBetweenLooks
+// (their estimates are folded into running moments and dropped: the sequence holds no batch).
 constexpr double kLookGrowth = 1.25;
+
 constexpr long long kMostBatchesBetweenLooks = 1 << 16;
 
 // The batches at which an unbiased estimator's β sequence fits the tolerance: its error is
@@ -81,7 +82,8 @@ SizeVerdict TestSequentially(Run& run, std::size_t size_index, int M, const Eige
       return v;  // inconclusive
     }
     const Eigen::MatrixXd covariance = moments.Covariance();
-    S = covariance(tested, tested);
+    S = BoundedCovariance(covariance(tested, tested), SelectEntries(moments.Kurtosis(), tested), nn,
+                          plan.round_off);
     const double lambda_max = LeadingEigenpair(S, pilot.tested_labels).value;
     const Eigen::VectorXd error = SelectEntries(moments.mean(), tested) - tested_target;
     const double t2 = nn * error.dot(S.llt().solve(error));
@@ -102,7 +104,7 @@ SizeVerdict TestSequentially(Run& run, std::size_t size_index, int M, const Eige
     v.batches = n;
     v.mean = moments.mean();
     v.z_scores = ZScores(v.mean, covariance, nn, target, tested);
-    if (v.p_value < plan.alpha) {
+    if (v.p_value < plan.alpha && error.norm() > plan.round_off) {
       v.verdict = Verdict::kFail;
       break;
     }

@@ -73,25 +73,33 @@ double EmbeddingNorm(const EntryDependence& dependence) {
   return Eigen::JacobiSVD<Eigen::MatrixXd>(L).singularValues()(0);
 }
 
-// B = Cov(ĝ, h)·Cov(h)⁺ from the pilot's rows [ĝ; h] (least squares of the centred ĝ on the
-// centred h, minimum norm), unless the adjusted statistic has fewer varying entries than ĝ:
-// controls that explain an entry exactly (natgrad's own estimator checked against itself)
+// B = Cov(ĝ, h)·Cov(h)⁻¹ from the pilot's rows [ĝ; h] (least squares of the centred ĝ on the
+// centred h), on the entries of h that vary independently in the pilot (FindEntryDependence):
+// an entry of h fixed by others adds nothing, and one that is zero but for round-off (the
+// score along a feature every action shares) would let B scale that round-off, whose mean is
+// not exactly E h, up to a bias. Unless the adjusted statistic has fewer varying entries than
+// ĝ: controls that explain an entry exactly (natgrad's own estimator checked against itself)
 // would leave it constant, and a constant proves nothing; then the size goes without.
 void UseControls(const Eigen::MatrixXd& raw, const ControlVariates& controls, Pilot& pilot,
                  SizeVerdict& v) {
   const Eigen::Index c = controls.means.size();
-  const Eigen::MatrixXd h = raw.rightCols(c).rowwise() - raw.rightCols(c).colwise().mean();
-  const Eigen::MatrixXd B = h.completeOrthogonalDecomposition().solve(pilot.sample.centred);
+  const std::vector<Eigen::Index> used = FindEntryDependence(raw.rightCols(c)).independent;
+  if (used.empty()) return;
+  const Eigen::MatrixXd selected = SelectColumns(raw.rightCols(c), used);
+  const Eigen::MatrixXd h = selected.rowwise() - selected.colwise().mean();
+  const Eigen::MatrixXd B = h.colPivHouseholderQr().solve(pilot.sample.centred);
   Pilot adjusted = pilot;
   adjusted.adjustment = B.transpose();
-  adjusted.control_means = controls.means;
+  adjusted.used = used;
+  adjusted.control_means = SelectEntries(controls.means, used);
   Sample sample = MakeSample(adjusted.Tested(raw));
   EntryDependence dependence = FindEntryDependence(sample.estimates);
   if (dependence.independent.size() < pilot.dependence.independent.size()) return;
   v.controlled = true;
   v.variance_removed = 1.0 - sample.covariance.trace() / pilot.sample.covariance.trace();
   pilot.adjustment = std::move(adjusted.adjustment);
-  pilot.control_means = controls.means;
+  pilot.used = std::move(adjusted.used);
+  pilot.control_means = std::move(adjusted.control_means);
   pilot.sample = std::move(sample);
   pilot.dependence = std::move(dependence);
 }
@@ -140,7 +148,8 @@ Eigen::MatrixXd Pilot::Tested(const Eigen::MatrixXd& rows) const {
   const Eigen::MatrixXd own = rows.leftCols(estimate_size);
   if (adjustment.size() == 0) return own;
   const Eigen::MatrixXd h =
-      rows.rightCols(control_means.size()).rowwise() - control_means.transpose();
+      SelectColumns(rows.rightCols(rows.cols() - estimate_size), used).rowwise() -
+      control_means.transpose();
   return own - h * adjustment.transpose();
 }
 
@@ -225,6 +234,14 @@ Eigen::VectorXd ZScores(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cova
     z(k) = (mean(k) - target(k)) / std::sqrt(covariance(k, k) / n);
   }
   return z;
+}
+
+Eigen::MatrixXd BoundedCovariance(const Eigen::MatrixXd& S, const Eigen::VectorXd& kurtosis,
+                                  double n, double round_off) {
+  const double factor = 1.0 + 3.0 * std::sqrt(std::max(kurtosis.maxCoeff() - 1.0, 0.0) / n);
+  Eigen::MatrixXd bounded = factor * S;
+  bounded.diagonal().array() += n * round_off * round_off + 1e-10 * S.trace();
+  return bounded;
 }
 
 double DetectableNoncentrality(Eigen::Index n, Eigen::Index d, double alpha, double power) {

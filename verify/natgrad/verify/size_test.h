@@ -26,6 +26,11 @@ struct Plan {
   long long budget;  // episodes per batch size
   long long pilot;   // pilot batches
   int streams;       // episodes drawn per episode of the batch (3 for VerifyLimit's pair)
+  // The resolution, 1e-9·‖target‖: a mean within it of the target is round-off, never a fail
+  // (a nearly exact estimator, eNAC's w on a one-parameter case, has round-off both in its mean
+  // and in its spread, and T² would see the one against the other), and no direction's
+  // standard error is taken below it (BoundedCovariance).
+  double round_off;
   const ControlVariates* controls;  // null: none
 };
 
@@ -74,8 +79,9 @@ struct Pilot {
   double tolerance = 0.0;         // for the tested entries' bias (relative): δ‖target‖/‖L‖
   Eigen::VectorXd per_component;  // δ_k of the tested entries (absolute)
   Eigen::Index estimate_size = 0;  // entries of ĝ
-  Eigen::MatrixXd adjustment;      // B (empty: the controls are not used)
-  Eigen::VectorXd control_means;   // E h
+  Eigen::MatrixXd adjustment;      // B on the controls used (empty: none is)
+  std::vector<Eigen::Index> used;  // the entries of h used (see UseControls)
+  Eigen::VectorXd control_means;   // E h of those entries
 
   // The tested statistic of rows [ĝ; h].
   [[nodiscard]] Eigen::MatrixXd Tested(const Eigen::MatrixXd& rows) const;
@@ -98,6 +104,21 @@ Eigenpair LeadingEigenpair(const Eigen::MatrixXd& S, const std::vector<std::stri
 // (mean − target)/standard error of the tested entries; NaN for the dependent ones.
 Eigen::VectorXd ZScores(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance, double n,
                         const Eigen::VectorXd& target, const std::vector<Eigen::Index>& tested);
+
+// Batch estimates are heavy-tailed (products of scores and costs; more so once control
+// variates have removed their near-normal part), and at a few hundred batches the sample
+// variance of such an entry runs below the truth often enough to fail a correct estimator.
+// Both designs test with the variance raised to an upper confidence bound, 3 standard errors
+// of s² from the largest kurtosis κ of the tested entries: S·(1 + 3·√((κ − 1)/n)), a factor
+// that falls to 1 as n grows (30 % at 200 normal batches, 4 % at 10⁴). One factor for all of S:
+// scaling entries apart would tilt a nearly degenerate direction and let T² see ordinary
+// sampling error along it.
+// It also floors the standard error of the mean in every direction at the round-off (Plan's)
+// and the variance at 1e-10 of tr S: an entry nearly fixed by others in the tested batches
+// (a spread of 1e-17 where the pilot saw more) would otherwise make S singular, or let T² see
+// round-off along that direction.
+Eigen::MatrixXd BoundedCovariance(const Eigen::MatrixXd& S, const Eigen::VectorXd& kurtosis,
+                                  double n, double round_off);
 
 // The noncentrality that T² at rate α with n samples in d dimensions detects with
 // probability `power`.

@@ -80,6 +80,7 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
       .budget = o.max_episodes / static_cast<long long>(sizes.size()),
       .pilot = std::max<long long>(o.pilot_batches, d + 2),
       .streams = streams,
+      .round_off = 1e-9 * target.norm(),
       .controls = o.control_variates ? controls : nullptr};
   if (relative && !(plan.tolerance > 0.0)) {
     throw std::invalid_argument(

@@ -7,6 +7,7 @@
 #include <array>
 #include <functional>
 #include <iostream>
+#include <string>
 
 #include <boost/math/distributions/chi_squared.hpp>
 #include <gtest/gtest.h>
@@ -73,7 +74,8 @@ TEST(Calibration, NegativeControlPValuesOfABiasedEstimatorAreNot) {
             1e-3);
 }
 
-// The verdicts' error rates, in both designs (sequential and fixed size): 300 verdicts at
+// The verdicts' error rates, in both designs (sequential and fixed size), with and without the
+// control variates (the consistency verdict has none: its two runs are alike): 300 verdicts at
 // α = β = 0.1 and δ = 30 % (to keep each verdict near 0.1 s) on the double integrator. A correct
 // estimator must fail at most as often as Binomial(300, α) allows at rate 1e-3 (≤ 47 fails) and be
 // inconclusive at most 5 % of the time (the plan aims at a decisive verdict in ≥ 99.9 %); one
@@ -82,11 +84,17 @@ TEST(Calibration, NegativeControlPValuesOfABiasedEstimatorAreNot) {
 constexpr int kVerdicts = 300;
 constexpr int kMaxBinomialCount = 47;  // P(Binomial(300, 0.1) > 47) = 8.0e-4
 
-class CalibratedVerdicts : public ::testing::TestWithParam<Stopping> {};
+struct Design {
+  Stopping stopping;
+  bool control_variates;
+};
 
-VerdictOptions CalibrationOptions(std::uint64_t seed, Stopping stopping) {
+class CalibratedVerdicts : public ::testing::TestWithParam<Design> {};
+
+VerdictOptions CalibrationOptions(std::uint64_t seed, Design design) {
   VerdictOptions o;
-  o.stopping = stopping;
+  o.stopping = design.stopping;
+  o.control_variates = design.control_variates;
   o.relative_tolerance = 0.3;
   o.false_failure_rate = 0.1;
   o.false_pass_rate = 0.1;
@@ -98,10 +106,10 @@ VerdictOptions CalibrationOptions(std::uint64_t seed, Stopping stopping) {
 // calibration run of natgrad check --repetitions).
 std::array<int, 3> VerdictCounts(const std::function<VerdictReport(const VerdictOptions&)>& verdict,
                                  std::vector<int> batch_sizes = {2, 20}) {
-  const Stopping stopping = CalibratedVerdicts::GetParam();
+  const Design design = CalibratedVerdicts::GetParam();
   const RepeatedVerdicts repeated = RepeatVerdict(
       [&](std::uint64_t seed) {
-        VerdictOptions o = CalibrationOptions(seed, stopping);
+        VerdictOptions o = CalibrationOptions(seed, design);
         o.batch_sizes = batch_sizes;
         return verdict(o).verdict;
       },
@@ -163,11 +171,15 @@ TEST_P(CalibratedVerdicts, AnEstimatorConvergingDeltaAwayPassesAtMostBeta) {
   EXPECT_LE(counts[0], kMaxBinomialCount);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothDesigns, CalibratedVerdicts,
-                         ::testing::Values(Stopping::kSequential, Stopping::kFixedSize),
-                         [](const ::testing::TestParamInfo<Stopping>& info) {
-                           return info.param == Stopping::kSequential ? "Sequential" : "FixedSize";
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    EveryDesign, CalibratedVerdicts,
+    ::testing::Values(Design{Stopping::kSequential, false}, Design{Stopping::kFixedSize, false},
+                      Design{Stopping::kSequential, true}, Design{Stopping::kFixedSize, true}),
+    [](const ::testing::TestParamInfo<Design>& info) {
+      return std::string(info.param.stopping == Stopping::kSequential ? "Sequential"
+                                                                      : "FixedSize") +
+             (info.param.control_variates ? "WithControlVariates" : "");
+    });
 
 }  // namespace
 }  // namespace natgrad::verify

@@ -33,6 +33,12 @@ TEST(RunningMoments, BlocksOfAnySizeGiveTheDirectMeanAndCovariance) {
   // Round-off of a few operations on values of 10³: 1e-12 relative.
   EXPECT_LT((moments.mean() - mean).norm(), 1e-12 * mean.norm());
   EXPECT_LT((moments.Covariance() - covariance).norm(), 1e-12 * covariance.norm());
+  // The kurtosis m₄/m₂² from the centred rows directly (n, not n − 1, in both moments).
+  for (Eigen::Index k = 0; k < 3; ++k) {
+    const Eigen::ArrayXd c = centred.col(k).array();
+    const double direct = (c.pow(4).mean()) / std::pow(c.square().mean(), 2);
+    EXPECT_NEAR(moments.Kurtosis()(k), direct, 1e-9 * direct) << k;
+  }
 }
 
 TEST(MixtureBoundary, ItsPValueMeetsTheRateExactlyAtTheThreshold) {

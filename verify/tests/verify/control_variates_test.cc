@@ -33,6 +33,12 @@ VerdictOptions Options(bool controls) {
   return o;
 }
 
+VerdictOptions WithControls() {
+  VerdictOptions o;
+  o.control_variates = true;
+  return o;
+}
+
 const ControlVariates kY{{"y (mean 0)"}, Eigen::VectorXd::Zero(1)};
 const Eigen::VectorXd kOne = Eigen::VectorXd::Ones(1);
 
@@ -47,8 +53,9 @@ TEST(ControlVariates, RemoveTheVarianceTheyExplainAndKeepTheMean) {
   EXPECT_NEAR(with.sizes[0].variance_removed, 1.0 / 1.01, 0.005);
   EXPECT_EQ(with.control_variates, std::vector<std::string>{"y (mean 0)"});
   EXPECT_TRUE(without.control_variates.empty());
-  // A hundredth of the variance: the pass comes with far fewer draws (at least 20 times).
-  EXPECT_LT(20 * with.sizes[0].batches, without.sizes[0].batches) << with.Describe() << "\n"
+  // A hundredth of the variance: the pass comes at the first look (200 draws), without the
+  // controls more than ten times later.
+  EXPECT_LT(10 * with.sizes[0].batches, without.sizes[0].batches) << with.Describe() << "\n"
                                                                   << without.Describe();
   EXPECT_NE(with.Describe().find("(B fit on the pilot; variance removed: 1 per batch 98.81 %)"),
             std::string::npos)
@@ -72,7 +79,7 @@ TEST(ControlVariates, ThatExplainTheEstimateExactlyAreLeftOut) {
   const Problem problem = testing::DoubleIntegrator();
   const VerdictReport r = VerifyUnbiased(
       [](const EpisodeBatch& b) { return EstimateGpomdp(b.scored, Baseline::kOptimal).gradient; },
-      problem, VerdictOptions{});
+      problem, WithControls());
   EXPECT_EQ(r.verdict, Verdict::kPass) << r.Describe();
   for (const SizeVerdict& v : r.sizes) EXPECT_FALSE(v.controlled) << r.Describe();
   EXPECT_TRUE(r.control_variates.empty());
@@ -80,7 +87,7 @@ TEST(ControlVariates, ThatExplainTheEstimateExactlyAreLeftOut) {
 
 TEST(ControlVariates, OnAProblemAreNatgradsGpomdpAndTheScoreSums) {
   const VerdictReport r =
-      VerifyUnbiased(testing::HandReinforce{}, testing::DoubleIntegrator(), VerdictOptions{});
+      VerifyUnbiased(testing::HandReinforce{}, testing::DoubleIntegrator(), WithControls());
   EXPECT_EQ(r.verdict, Verdict::kPass) << r.Describe();
   ASSERT_EQ(r.control_variates.size(), 2u);
   EXPECT_EQ(r.control_variates[0], "natgrad's GPOMDP (mean ∇J_N)");
