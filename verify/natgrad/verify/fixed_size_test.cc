@@ -6,7 +6,9 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/fisher_f.hpp>
 
+#include "natgrad/verify/confidence_sequence.h"
 #include "natgrad/verify/dependent_entries.h"
+#include "natgrad/verify/mean_tests.h"
 #include "natgrad/verify/size_test.h"
 
 namespace natgrad::verify {
@@ -99,37 +101,24 @@ SizeVerdict TestFixedSize(Run& run, std::size_t size_index, int M, const Eigen::
     return v;  // inconclusive
   }
   const double n = static_cast<double>(v.batches);
-  const Eigen::MatrixXd centred = SelectColumns(t.centred, tested);
-  const Eigen::VectorXd kurtosis =
-      (centred.array().pow(4).colwise().mean() / centred.array().square().colwise().mean().square())
-          .transpose()
-          .matrix();
+  RunningMoments tested_moments(r);
+  tested_moments.Add(SelectColumns(t.estimates, tested));
   const Eigen::MatrixXd S =
-      BoundedCovariance(t.covariance(tested, tested), kurtosis, n, plan.round_off);
+      BoundedCovariance(t.covariance(tested, tested), tested_moments.Kurtosis(), n, plan.round_off);
   const double lambda_max = LeadingEigenpair(S, pilot.tested_labels).value;
   const Eigen::VectorXd error = SelectEntries(t.mean - target, tested);
   v.mean = t.mean;
   v.z_scores = ZScores(t.mean, t.covariance, n, target, tested);
-  // Hotelling's T² with the bounded covariance: T²·(n − r)/(r(n − 1)) ~ F(r, n − r).
-  const double rr = static_cast<double>(r);
-  const double t2 = n * error.dot(S.llt().solve(error));
-  v.p_value = boost::math::cdf(boost::math::complement(
-      boost::math::fisher_f_distribution<double>(rr, n - rr), t2 * (n - rr) / (rr * (n - 1.0))));
+  // Hotelling's T² with the bounded covariance.
+  v.p_value = HotellingPValue(n * error.dot(S.llt().solve(error)), n, static_cast<double>(r));
   const double c_beta = HotellingQuantile(n, static_cast<double>(r), plan.beta);
-  v.bias_bound = plan.relative
-                     ? (error.norm() + std::sqrt(c_beta * lambda_max / n)) / pilot.tolerance
-                     : ((error.array().abs() + (c_beta * S.diagonal().array() / n).sqrt()) /
-                        pilot.per_component.array())
-                           .maxCoeff();
+  v.bias_bound = RegionBound(error, S, lambda_max, c_beta, n, pilot, plan.relative);
   // T²'s noncentrality for a bias b is n·bᵀS⁻¹b ≥ n‖b‖²/λ_max, and ≥ n·b_k²/S_kk for a bias
   // in component k alone: the detectable bias, relative to the tolerance, from those bounds.
   const double detectable =
       DetectableNoncentrality(static_cast<Eigen::Index>(v.batches), r, plan.alpha, 1.0 - plan.beta);
-  v.detectable_bias = plan.relative ? std::sqrt(detectable * lambda_max / n) / pilot.tolerance
-                                    : (detectable * S.diagonal().array() / n)
-                                          .sqrt()
-                                          .cwiseQuotient(pilot.per_component.array())
-                                          .maxCoeff();
+  v.detectable_bias =
+      RegionBound(Eigen::VectorXd::Zero(r), S, lambda_max, detectable, n, pilot, plan.relative);
   v.verdict = v.p_value < plan.alpha && error.norm() > plan.round_off ? Verdict::kFail
               : v.bias_bound <= 1.0 && v.detectable_bias <= 1.0       ? Verdict::kPass
                                                                       : Verdict::kInconclusive;

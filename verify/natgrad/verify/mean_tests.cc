@@ -79,11 +79,16 @@ MeanTestResult HotellingT2Test(const Eigen::MatrixXd& samples, const Eigen::Vect
   r.statistic = Quadratic(r, S, "sample covariance");
   const boost::math::fisher_f_distribution<double> f(d, n - d);
   const double scale = d * (n - 1.0) / (n - d);  // T² = scale·F
-  r.p_value = boost::math::cdf(boost::math::complement(f, r.statistic / scale));
+  r.p_value = HotellingPValue(r.statistic, n, d);
   r.threshold = scale * boost::math::quantile(boost::math::complement(f, alpha));
   r.rejected = r.statistic > r.threshold;
   r.detectable_bias = (r.threshold * S.diagonal() / n).cwiseSqrt();
   return r;
+}
+
+double HotellingPValue(double t2, double n, double d) {
+  const boost::math::fisher_f_distribution<double> f(d, n - d);
+  return boost::math::cdf(boost::math::complement(f, t2 * (n - d) / (d * (n - 1.0))));
 }
 
 MeanTestResult ChiSquareMeanTest(const Eigen::MatrixXd& samples, const Eigen::VectorXd& reference,

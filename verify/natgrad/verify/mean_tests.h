@@ -44,6 +44,9 @@ struct MeanTestResult {
                                              const Eigen::VectorXd& reference,
                                              double false_failure_rate);
 
+// The p-value of T² from n samples in d dimensions: T²·(n − d)/(d(n − 1)) ~ F(d, n − d).
+[[nodiscard]] double HotellingPValue(double t2, double n, double d);
+
 // @throws std::invalid_argument if the sizes disagree, α ∉ (0, 1) or Σ is not positive definite.
 [[nodiscard]] MeanTestResult ChiSquareMeanTest(const Eigen::MatrixXd& samples,
                                                const Eigen::VectorXd& reference,

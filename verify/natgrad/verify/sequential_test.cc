@@ -89,18 +89,11 @@ SizeVerdict TestSequentially(Run& run, std::size_t size_index, int M, const Eige
     const double t2 = nn * error.dot(S.llt().solve(error));
     v.p_value = std::min(v.p_value, fail_boundary.PValue(t2, n));
     const double pass_threshold = pass_boundary.Threshold(n);
-    v.bias_bound =
-        plan.relative
-            ? (error.norm() + std::sqrt(lambda_max * pass_threshold / nn)) / pilot.tolerance
-            : ((error.array().abs() + (S.diagonal().array() * pass_threshold / nn).sqrt()) /
-               pilot.per_component.array())
-                  .maxCoeff();
+    v.bias_bound = RegionBound(error, S, lambda_max, pass_threshold, nn, pilot, plan.relative);
     // The bias the α boundary detects at power ≈ 1 − β at this look (T² ≈ noncentrality).
-    const double detectable = std::pow(std::sqrt(fail_boundary.Threshold(n)) + power_z, 2) / nn;
-    v.detectable_bias =
-        plan.relative
-            ? std::sqrt(lambda_max * detectable) / pilot.tolerance
-            : ((S.diagonal().array() * detectable).sqrt() / pilot.per_component.array()).maxCoeff();
+    v.detectable_bias = RegionBound(Eigen::VectorXd::Zero(r), S, lambda_max,
+                                    std::pow(std::sqrt(fail_boundary.Threshold(n)) + power_z, 2),
+                                    nn, pilot, plan.relative);
     v.batches = n;
     v.mean = moments.mean();
     v.z_scores = ZScores(v.mean, covariance, nn, target, tested);

@@ -87,19 +87,16 @@ void UseControls(const Eigen::MatrixXd& raw, const ControlVariates& controls, Pi
   if (used.empty()) return;
   const Eigen::MatrixXd selected = SelectColumns(raw.rightCols(c), used);
   const Eigen::MatrixXd h = selected.rowwise() - selected.colwise().mean();
-  const Eigen::MatrixXd B = h.colPivHouseholderQr().solve(pilot.sample.centred);
-  Pilot adjusted = pilot;
-  adjusted.adjustment = B.transpose();
-  adjusted.used = used;
-  adjusted.control_means = SelectEntries(controls.means, used);
-  Sample sample = MakeSample(adjusted.Tested(raw));
+  ControlAdjustment adjustment{.estimate_size = pilot.adjustment.estimate_size,
+                               .B = h.colPivHouseholderQr().solve(pilot.sample.centred).transpose(),
+                               .used = used,
+                               .means = SelectEntries(controls.means, used)};
+  Sample sample = MakeSample(adjustment.Tested(raw));
   EntryDependence dependence = FindEntryDependence(sample.estimates);
   if (dependence.independent.size() < pilot.dependence.independent.size()) return;
   v.controlled = true;
   v.variance_removed = 1.0 - sample.covariance.trace() / pilot.sample.covariance.trace();
-  pilot.adjustment = std::move(adjusted.adjustment);
-  pilot.used = std::move(adjusted.used);
-  pilot.control_means = std::move(adjusted.control_means);
+  pilot.adjustment = std::move(adjustment);
   pilot.sample = std::move(sample);
   pilot.dependence = std::move(dependence);
 }
@@ -144,13 +141,13 @@ Sample MakeSample(Eigen::MatrixXd rows) {
   return s;
 }
 
-Eigen::MatrixXd Pilot::Tested(const Eigen::MatrixXd& rows) const {
+Eigen::MatrixXd ControlAdjustment::Tested(const Eigen::MatrixXd& rows) const {
   const Eigen::MatrixXd own = rows.leftCols(estimate_size);
-  if (adjustment.size() == 0) return own;
+  if (B.size() == 0) return own;
   const Eigen::MatrixXd h =
       SelectColumns(rows.rightCols(rows.cols() - estimate_size), used).rowwise() -
-      control_means.transpose();
-  return own - h * adjustment.transpose();
+      means.transpose();
+  return own - h * B.transpose();
 }
 
 Pilot RunPilot(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& target,
@@ -167,7 +164,7 @@ Pilot RunPilot(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& t
     pilot.settled = true;
     return pilot;
   }
-  pilot.estimate_size = d;
+  pilot.adjustment.estimate_size = d;
   const Eigen::MatrixXd raw = run.Estimates(size_index, 0, 0, plan.pilot, M);
   pilot.sample = MakeSample(raw.leftCols(d));
   pilot.dependence = FindEntryDependence(pilot.sample.estimates);
@@ -225,6 +222,14 @@ Eigenpair LeadingEigenpair(const Eigen::MatrixXd& S, const std::vector<std::stri
         "): an entry without variance, or one fixed by the others, cannot be tested by T²");
   }
   return {largest, eig.eigenvectors().col(d - 1)};
+}
+
+double RegionBound(const Eigen::VectorXd& error, const Eigen::MatrixXd& S, double lambda_max,
+                   double c, double n, const Pilot& pilot, bool relative) {
+  if (relative) return (error.norm() + std::sqrt(c * lambda_max / n)) / pilot.tolerance;
+  return ((error.array().abs() + (c * S.diagonal().array() / n).sqrt()) /
+          pilot.per_component.array())
+      .maxCoeff();
 }
 
 Eigen::VectorXd ZScores(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance, double n,

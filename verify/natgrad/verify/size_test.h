@@ -68,6 +68,17 @@ class Run {
   long long episodes_ = 0;
 };
 
+// The tested statistic ĝ − B(h − E h) of rows [ĝ; h], on the entries `used` of h; ĝ itself
+// where B is empty (no controls).
+struct ControlAdjustment {
+  Eigen::Index estimate_size = 0;  // entries of ĝ
+  Eigen::MatrixXd B;
+  std::vector<Eigen::Index> used;
+  Eigen::VectorXd means;  // E h of the used entries
+
+  [[nodiscard]] Eigen::MatrixXd Tested(const Eigen::MatrixXd& rows) const;
+};
+
 // The pilot's findings at one size, or the verdict it settled (no room in the budget, or
 // nothing varies).
 struct Pilot {
@@ -78,13 +89,11 @@ struct Pilot {
   std::vector<std::string> tested_labels;  // of dependence.independent
   double tolerance = 0.0;         // for the tested entries' bias (relative): δ‖target‖/‖L‖
   Eigen::VectorXd per_component;  // δ_k of the tested entries (absolute)
-  Eigen::Index estimate_size = 0;  // entries of ĝ
-  Eigen::MatrixXd adjustment;      // B on the controls used (empty: none is)
-  std::vector<Eigen::Index> used;  // the entries of h used (see UseControls)
-  Eigen::VectorXd control_means;   // E h of those entries
+  ControlAdjustment adjustment;   // what the tested batches are turned into
 
-  // The tested statistic of rows [ĝ; h].
-  [[nodiscard]] Eigen::MatrixXd Tested(const Eigen::MatrixXd& rows) const;
+  [[nodiscard]] Eigen::MatrixXd Tested(const Eigen::MatrixXd& rows) const {
+    return adjustment.Tested(rows);
+  }
 };
 
 // Fills in v's batch size and rate, and v's verdict if the pilot settles it. `held`: whether the
@@ -100,6 +109,13 @@ struct Eigenpair {
 // The largest eigenvalue of a covariance and its direction; @throws if the covariance is
 // singular (a component without variance cannot be tested by T²), naming the component.
 Eigenpair LeadingEigenpair(const Eigen::MatrixXd& S, const std::vector<std::string>& labels);
+
+// The largest bias, as a fraction of the tolerance, in the region {b : n·bᵀS⁻¹b ≤ c} about
+// `error`: (‖error‖ + √(c·λ_max/n))/tolerance, or per component the worst
+// (|error_k| + √(c·S_kk/n))/δ_k. With a zero error: the bias a boundary c reaches in its least
+// favourable direction.
+double RegionBound(const Eigen::VectorXd& error, const Eigen::MatrixXd& S, double lambda_max,
+                   double c, double n, const Pilot& pilot, bool relative);
 
 // (mean − target)/standard error of the tested entries; NaN for the dependent ones.
 Eigen::VectorXd ZScores(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance, double n,
