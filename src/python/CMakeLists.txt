@@ -17,7 +17,7 @@ if(TARGET natgrad_verify_reaching)
   target_compile_definitions(natgrad_python PRIVATE NATGRAD_PYTHON_REACHING)
 endif()
 
-set(NATGRAD_PYTHON_FILES natgrad/__init__.py natgrad/strategies.py natgrad/_natgrad.pyi
+set(NATGRAD_PYTHON_FILES natgrad/__init__.py natgrad/autograd.py natgrad/strategies.py natgrad/_natgrad.pyi
     natgrad/py.typed)
 foreach(file IN LISTS NATGRAD_PYTHON_FILES)
   configure_file(${file} "${PROJECT_BINARY_DIR}/python/${file}" COPYONLY)

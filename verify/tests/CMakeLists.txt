@@ -88,12 +88,12 @@ natgrad_test_program(math
         stein_equation
   LINK natgrad::rollout natgrad::verify)
 natgrad_test_program(model
-  UNITS cart_pole linear_quadratic_system gaussian_linear_policy
+  UNITS cart_pole linear_quadratic_system gaussian_linear_policy parameterised_gaussian_policy
   LINK natgrad::verify)
 natgrad_test_program(rollout UNITS episode random_stream transition_stream LINK natgrad::rollout)
 natgrad_test_program(reference
   UNITS discounted_lq_reference finite_horizon_lq_reference riccati_equation
-        average_cost_mdp_reference
+        average_cost_mdp_reference parameterised_lq_reference
   STATISTICAL finite_mdp_reference monte_carlo_cost
   LINK natgrad::verify)
 natgrad_test_program(estimators
@@ -113,13 +113,15 @@ natgrad_test_program(dmp
 natgrad_test_program(arm UNITS humanoid_arm inverse_kinematics LINK natgrad::arm)
 natgrad_test_program(verify
   UNITS richardson_gradient mean_tests sample_size confidence_sequence control_variates verdict
-        fisher_verdict consistency repeated_verdicts problem
+        fisher_verdict consistency repeated_verdicts problem parameterised_problem
   STATISTICAL check_unbiased
   CALIBRATION calibration
   LARGE_SAMPLE Consistency.EnacConvergesToItsLimitAndNotToTheNaturalGradient
                Verdict.OnAFiniteMdpReinforceIsRightAndALongGradientIsNot Verdict.RealisticBugsFail
                Verdict.CorrectEstimatorsPass Problem.EpisodicMdpVerdicts
                Problem.DiscountedMdpVerdicts Problem.TheReachingTaskGivesVerdictsAgainstItsClosedForm
+               ParameterisedProblem.NatgradsEstimatorsGiveTheSameVerdictsThroughTheGeneralPath
+               ParameterisedProblem.VerdictsInAFullCovarianceAndOnASubsetOfTheParameters
   LINK natgrad::verify_reaching)
 natgrad_test_program(experiments
   UNITS angle_sweep arm_reaching learners reaching_learner critic_information options

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <Eigen/Dense>
 
@@ -48,8 +49,11 @@ double CostFromValue(const ClosedLoop& loop, const Value& value) {
 }  // namespace
 
 DiscountedLqReference::DiscountedLqReference(const LinearQuadraticSystem& system,
-                                             const GaussianLinearPolicy& policy)
-    : system_(system), policy_(policy), loop_(system, policy), gamma_(system.gamma()) {
+                                             LqPolicyCoordinates policy)
+    : system_(system),
+      policy_(std::move(policy)),
+      loop_(policy_.Loop(system)),
+      gamma_(system.gamma()) {
   discounted_radius_ = RequireDiscountedCostExists(system_, loop_);
   Value value = SolveValue(system_, loop_);
   J_ = CostFromValue(loop_, value);
@@ -63,13 +67,13 @@ DiscountedLqReference::DiscountedLqReference(const LinearQuadraticSystem& system
   moment_residual_ = S.relative_residual;
 
   const Eigen::MatrixXd dJ_dK = GainSensitivity(system_, policy_.K(), loop_, P_) * S_;
-  const Eigen::VectorXd dJ_dsigma2 = ExplorationSensitivity(system_, P_) / (1.0 - gamma_);
-  gradient_ = ThetaGradient(policy_, dJ_dK, dJ_dsigma2);
-  fisher_ = policy_.StateMomentFisher(StateSecondMoment(), 1.0);
+  const Eigen::MatrixXd dJ_dSigma = ExplorationSensitivity(system_, P_) / (1.0 - gamma_);
+  gradient_ = policy_.Gradient(dJ_dK, dJ_dSigma);
+  fisher_ = policy_.Fisher(StateSecondMoment(), 1.0);
 }
 
 Eigen::VectorXd DiscountedLqReference::NaturalGradient() const {
-  return SolveFisher(policy_, StateSecondMoment(), 1.0, gradient_);
+  return policy_.SolveFisher(StateSecondMoment(), 1.0, gradient_);
 }
 
 Eigen::VectorXd DiscountedLqReference::CompatibleWeights() const {

@@ -1,5 +1,7 @@
 // Closed-form ground truth of a Gaussian linear policy on an LQ system, infinite horizon,
-// discount γ < 1 (docs/derivations.md). Computed once on construction, O(n³ + m·n²):
+// discount γ < 1, in natgrad's parameterisation or any other (LqPolicyCoordinates;
+// docs/derivations.md; below Σ_σ = diag(σ²) is the policy's covariance Σ). Computed once on
+// construction, O(n³ + m·n²):
 //
 //   V(x) = xᵀPx + c,       P = Q + KᵀRK + γA_KᵀPA_K,  c = (tr(RΣ_σ) + γ tr(PW))/(1 − γ)
 //   J(θ) = E[Σ_t γ^t c_t] = μ_0ᵀPμ_0 + tr(PΣ_0) + c                  (total, not normalised)
@@ -23,11 +25,11 @@ class DiscountedLqReference {
   // @throws std::invalid_argument if γ = 1 (the discounted cost is infinite: use
   //   FiniteHorizonLqReference), if J(θ) does not exist (√γ·ρ(A+BK) ≥ 1; the message gives
   //   ρ and the bound 1/√γ), or if the dimensions of policy and system differ.
-  DiscountedLqReference(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy);
+  DiscountedLqReference(const LinearQuadraticSystem& system, LqPolicyCoordinates policy);
 
   // J(θ) = E[Σ_{t≥0} γ^t c_t]: total discounted cost from x_0 ~ N(μ_0, Σ_0).
   double J() const { return J_; }
-  // ∇_θ J(θ) of that total cost, θ = [vec K; η].
+  // ∇_θ J(θ) of that total cost (θ = [vec K; η] for natgrad's policy).
   const Eigen::VectorXd& Gradient() const { return gradient_; }
   // F(θ) of eq. 18 over the normalised d^π(x) = (1−γ)Σ_t γ^t Pr(x_t = x).
   const Eigen::MatrixXd& Fisher() const { return fisher_; }
@@ -51,10 +53,11 @@ class DiscountedLqReference {
   double value_residual() const { return value_residual_; }
   double moment_residual() const { return moment_residual_; }
   const ClosedLoop& closed_loop() const { return loop_; }
+  const LinearQuadraticSystem& system() const { return system_; }
 
  private:
   LinearQuadraticSystem system_;
-  GaussianLinearPolicy policy_;
+  LqPolicyCoordinates policy_;
   ClosedLoop loop_;
   double gamma_;
   double discounted_radius_ = 0.0;

@@ -3,21 +3,20 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
-
-#include "natgrad/reference/lq_quantities.h"
 
 namespace natgrad::reference {
 
 FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& system,
-                                                   const GaussianLinearPolicy& policy, int horizon,
+                                                   LqPolicyCoordinates policy, int horizon,
                                                    double moment_memory)
-    : policy_(policy), horizon_(horizon) {
+    : policy_(std::move(policy)), horizon_(horizon) {
   if (horizon < 0 || horizon > kMostHorizon) {
     throw std::invalid_argument("horizon N must lie in [0, 10000000], got " +
                                 std::to_string(horizon));
   }
-  const ClosedLoop loop(system, policy);
+  const ClosedLoop loop = policy_.Loop(system);
   const double g = system.gamma();
   const Eigen::Index n = system.state_dim();
 
@@ -60,19 +59,19 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
   double c_next = 0.0;
   const Eigen::Index m = system.action_dim();
   Eigen::MatrixXd dJ_dK = Eigen::MatrixXd::Zero(m, n), episodic_dK = dJ_dK;
-  Eigen::VectorXd dJ_dsigma2 = Eigen::VectorXd::Zero(m), episodic_dsigma2 = dJ_dsigma2;
+  Eigen::MatrixXd dJ_dSigma = Eigen::MatrixXd::Zero(m, m), episodic_dSigma = dJ_dSigma;
   summed_moment_ = episodic_moment_ = Eigen::MatrixXd::Zero(n, n);
   J_ = 0.0;
   for (int t = horizon; t >= 0; --t) {
     const Eigen::MatrixXd& X_t = moment(t);
     // ∂_t J / γ^t: the sensitivity of step t's action through the cost-to-go from t.
-    const Eigen::MatrixXd step_dK = GainSensitivity(system, policy.K(), loop, P_next) * X_t;
-    const Eigen::VectorXd step_dsigma2 = ExplorationSensitivity(system, P_next);
+    const Eigen::MatrixXd step_dK = GainSensitivity(system, policy_.K(), loop, P_next) * X_t;
+    const Eigen::MatrixXd step_dSigma = ExplorationSensitivity(system, P_next);
     const double episodic = discount[t] * discount[t];
     dJ_dK += discount[t] * step_dK;
-    dJ_dsigma2 += discount[t] * step_dsigma2;
+    dJ_dSigma += discount[t] * step_dSigma;
     episodic_dK += episodic * step_dK;
-    episodic_dsigma2 += episodic * step_dsigma2;
+    episodic_dSigma += episodic * step_dSigma;
     summed_moment_ += X_t;
     episodic_moment_ += episodic * X_t;
     episodic_weight_ += episodic;
@@ -84,21 +83,21 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
   }
   P0_ = P_next;
   c0_ = c_next;
-  gradient_ = ThetaGradient(policy, dJ_dK, dJ_dsigma2);
-  episodic_gradient_ = ThetaGradient(policy, episodic_dK, episodic_dsigma2);
-  fisher_ = policy.StateMomentFisher(summed_moment_, horizon + 1.0);
+  gradient_ = policy_.Gradient(dJ_dK, dJ_dSigma);
+  episodic_gradient_ = policy_.Gradient(episodic_dK, episodic_dSigma);
+  fisher_ = policy_.Fisher(summed_moment_, horizon + 1.0);
 }
 
 Eigen::VectorXd FiniteHorizonLqReference::NaturalGradient() const {
-  return SolveFisher(policy_, summed_moment_, horizon_ + 1.0, gradient_);
+  return policy_.SolveFisher(summed_moment_, horizon_ + 1.0, gradient_);
 }
 
 Eigen::MatrixXd FiniteHorizonLqReference::EpisodicNacFisher() const {
-  return policy_.StateMomentFisher(episodic_moment_, episodic_weight_);
+  return policy_.Fisher(episodic_moment_, episodic_weight_);
 }
 
 Eigen::VectorXd FiniteHorizonLqReference::EpisodicNacLimit() const {
-  return SolveFisher(policy_, episodic_moment_, episodic_weight_, episodic_gradient_);
+  return policy_.SolveFisher(episodic_moment_, episodic_weight_, episodic_gradient_);
 }
 
 }  // namespace natgrad::reference

@@ -1,8 +1,8 @@
 // Closed-form ground truth of a Gaussian linear policy on an LQ system over a finite horizon
-// (the episodic case: eNAC, REINFORCE, GPOMDP), any γ ∈ (0, 1] and any gain K
-// (docs/derivations.md). O(N·n³) time on construction, and memory for all N + 1 moments up
-// to 64 MiB (by default), O(√N·n²) beyond (checkpoints of the forward pass), with
-// X_t = E[x_t x_tᵀ] and cost-to-go P_t:
+// (the episodic case: eNAC, REINFORCE, GPOMDP), any γ ∈ (0, 1] and any gain K, in natgrad's
+// parameterisation or any other (LqPolicyCoordinates; docs/derivations.md). O(N·n³) time on
+// construction, and memory for all N + 1 moments up to 64 MiB (by default), O(√N·n²) beyond
+// (checkpoints of the forward pass), with X_t = E[x_t x_tᵀ] and cost-to-go P_t:
 //
 //   X_0 = Σ_0 + μ_0μ_0ᵀ,  X_{t+1} = A_K X_t A_Kᵀ + W;   P_{N+1} = 0,  P_t = Q + KᵀRK +
 //   γA_KᵀP_{t+1}A_K J_N(θ) = E[Σ_{t=0}^{N} γ^t c_t] = Σ_t γ^t (tr((Q + KᵀRK)X_t) + tr(RΣ_σ)) ∇_K
@@ -14,8 +14,8 @@
 
 #include <Eigen/Core>
 
-#include "natgrad/model/gaussian_linear_policy.h"
 #include "natgrad/model/linear_quadratic_system.h"
+#include "natgrad/reference/lq_quantities.h"
 
 namespace natgrad::reference {
 
@@ -28,7 +28,7 @@ class FiniteHorizonLqReference {
   // without end in sight and the checkpoints' recomputation doubles it.
   // @throws std::invalid_argument if N is outside [0, 10⁷] or the dimensions of policy and
   //   system differ.
-  FiniteHorizonLqReference(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
+  FiniteHorizonLqReference(const LinearQuadraticSystem& system, LqPolicyCoordinates policy,
                            int horizon, double moment_memory = kDefaultMomentMemory);
   static constexpr double kDefaultMomentMemory = 64.0 * 1024 * 1024;
   static constexpr int kMostHorizon = 10'000'000;
@@ -36,7 +36,7 @@ class FiniteHorizonLqReference {
   int horizon() const { return horizon_; }
   // J_N(θ) = E[Σ_{t=0}^{N} γ^t c_t].
   double J() const { return J_; }
-  // ∇_θ J_N(θ), θ = [vec K; η].
+  // ∇_θ J_N(θ) (θ = [vec K; η] for natgrad's policy).
   const Eigen::VectorXd& Gradient() const { return gradient_; }
   // F_N(θ) = Σ_{t=0}^{N} E[F(θ, x_t)] = E[∇log p(τ) ∇log p(τ)ᵀ] of the trajectory τ.
   const Eigen::MatrixXd& Fisher() const { return fisher_; }
@@ -59,7 +59,7 @@ class FiniteHorizonLqReference {
   const Eigen::MatrixXd& SummedStateMoment() const { return summed_moment_; }
 
  private:
-  GaussianLinearPolicy policy_;
+  LqPolicyCoordinates policy_;
   int horizon_;
   double J_ = 0.0, c0_ = 0.0;
   Eigen::VectorXd gradient_;

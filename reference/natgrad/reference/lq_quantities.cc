@@ -2,9 +2,11 @@
 
 #include <stdexcept>
 #include <string>
+#include <variant>
 
 #include <Eigen/Dense>
 
+#include "natgrad/math/fisher_solve.h"
 #include "natgrad/math/matrix_checks.h"
 
 namespace natgrad::reference {
@@ -14,26 +16,37 @@ constexpr double kSingularPivot = 1e-13;  // relative LDLT pivot below which M i
 
 }  // namespace
 
-ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const Eigen::MatrixXd& K,
-                       const Eigen::VectorXd& sigma_in)
-    : sigma(sigma_in) {
+ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const Eigen::MatrixXd& K) {
   if (K.rows() != s.action_dim() || K.cols() != s.state_dim()) {
     throw std::invalid_argument("policy K must be " + std::to_string(s.action_dim()) + "x" +
                                 std::to_string(s.state_dim()) + " to match the system, got " +
                                 std::to_string(K.rows()) + "x" + std::to_string(K.cols()));
   }
+  A_K = s.A() + s.B() * K;
+  stage_cost = s.Q() + K.transpose() * s.R() * K;
+  stage_cost = 0.5 * (stage_cost + stage_cost.transpose()).eval();
+  initial_moment = s.Sigma0() + s.mu0() * s.mu0().transpose();
+}
+
+ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const Eigen::MatrixXd& K,
+                       const Eigen::VectorXd& sigma)
+    : ClosedLoop(s, K) {
   if (sigma.size() != s.action_dim()) {
     throw std::invalid_argument("sigma must have " + std::to_string(s.action_dim()) +
                                 " entries, got " + std::to_string(sigma.size()));
   }
   const Eigen::VectorXd variance = sigma.cwiseAbs2();
-  A_K = s.A() + s.B() * K;
-  stage_cost = s.Q() + K.transpose() * s.R() * K;
-  stage_cost = 0.5 * (stage_cost + stage_cost.transpose()).eval();
   W = s.B() * variance.asDiagonal() * s.B().transpose() + s.SigmaT();
   W = 0.5 * (W + W.transpose()).eval();
-  initial_moment = s.Sigma0() + s.mu0() * s.mu0().transpose();
   exploration_cost = s.R().diagonal().dot(variance);
+}
+
+ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const ParameterisedGaussianPolicy& policy)
+    : ClosedLoop(s, policy.K()) {
+  const Eigen::MatrixXd& Sigma = policy.Covariance();
+  W = s.B() * Sigma * s.B().transpose() + s.SigmaT();
+  W = 0.5 * (W + W.transpose()).eval();
+  exploration_cost = s.R().cwiseProduct(Sigma).sum();
 }
 
 Eigen::MatrixXd GainSensitivity(const LinearQuadraticSystem& s, const Eigen::MatrixXd& K,
@@ -41,9 +54,10 @@ Eigen::MatrixXd GainSensitivity(const LinearQuadraticSystem& s, const Eigen::Mat
   return 2.0 * (s.R() * K + s.gamma() * s.B().transpose() * P_next * loop.A_K);
 }
 
-Eigen::VectorXd ExplorationSensitivity(const LinearQuadraticSystem& s,
+Eigen::MatrixXd ExplorationSensitivity(const LinearQuadraticSystem& s,
                                        const Eigen::MatrixXd& P_next) {
-  return (s.R() + s.gamma() * s.B().transpose() * P_next * s.B()).diagonal();
+  const Eigen::MatrixXd G = s.R() + s.gamma() * s.B().transpose() * P_next * s.B();
+  return 0.5 * (G + G.transpose());
 }
 
 Eigen::VectorXd ThetaGradient(const GaussianLinearPolicy& policy, const Eigen::MatrixXd& dJ_dK,
@@ -85,6 +99,36 @@ Eigen::VectorXd SolveFisher(const GaussianLinearPolicy& policy, const Eigen::Mat
         g(policy.EtaIndex(i)) / (count * 2.0 * ratio) / ratio;  // no ratio² underflow
   }
   return d;
+}
+
+const Eigen::MatrixXd& LqPolicyCoordinates::K() const {
+  return std::visit([](const auto& policy) -> const Eigen::MatrixXd& { return policy.K(); },
+                    policy_);
+}
+
+ClosedLoop LqPolicyCoordinates::Loop(const LinearQuadraticSystem& system) const {
+  return std::visit([&](const auto& policy) { return ClosedLoop(system, policy); }, policy_);
+}
+
+Eigen::VectorXd LqPolicyCoordinates::Gradient(const Eigen::MatrixXd& dJ_dK,
+                                              const Eigen::MatrixXd& dJ_dSigma) const {
+  if (const auto* paper = std::get_if<GaussianLinearPolicy>(&policy_)) {
+    return ThetaGradient(*paper, dJ_dK, dJ_dSigma.diagonal());
+  }
+  return std::get<ParameterisedGaussianPolicy>(policy_).ChainGradient(dJ_dK, dJ_dSigma);
+}
+
+Eigen::MatrixXd LqPolicyCoordinates::Fisher(const Eigen::MatrixXd& M, double count) const {
+  return std::visit([&](const auto& policy) { return policy.StateMomentFisher(M, count); },
+                    policy_);
+}
+
+Eigen::VectorXd LqPolicyCoordinates::SolveFisher(const Eigen::MatrixXd& M, double count,
+                                                 const Eigen::VectorXd& g) const {
+  if (const auto* paper = std::get_if<GaussianLinearPolicy>(&policy_)) {
+    return reference::SolveFisher(*paper, M, count, g);
+  }
+  return SolveFisherSystem(Fisher(M, count), g, "the natural gradient");
 }
 
 }  // namespace natgrad::reference

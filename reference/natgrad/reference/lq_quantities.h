@@ -1,38 +1,47 @@
 // Building blocks shared by the infinite- and finite-horizon LQ references
-// (docs/derivations.md). With u = Kx + σ∘ε the closed loop is x' = A_K x + noise with
+// (docs/derivations.md). With u ~ N(Kx, Σ) the closed loop is x' = A_K x + noise with
 //
-//   A_K = A + BK,   W = B diag(σ²) Bᵀ + Σ_T,   E[c | x] = xᵀ(Q + KᵀRK)x + tr(R diag(σ²)).
+//   A_K = A + BK,   W = BΣBᵀ + Σ_T,   E[c | x] = xᵀ(Q + KᵀRK)x + tr(RΣ),
+//
+// Σ = diag(σ²) for natgrad's own policy. The references work in the policy's own terms (K, Σ)
+// and reach θ through LqPolicyCoordinates.
 #ifndef NATGRAD_REFERENCE_LQ_QUANTITIES_H_
 #define NATGRAD_REFERENCE_LQ_QUANTITIES_H_
 
+#include <utility>
+
 #include <Eigen/Core>
 
-#include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/model/any_gaussian_linear_policy.h"
 #include "natgrad/model/linear_quadratic_system.h"
 
 namespace natgrad::reference {
 
-// A gain K and exploration σ in the system's terms. @throws std::invalid_argument if K is not
-// m×n for the system's n states and m actions, or σ does not have m entries.
+// A gain K and exploration (σ, Σ = diag(σ²); or a full Σ) in the system's terms.
+// @throws std::invalid_argument if K is not m×n for the system's n states and m actions, or σ
+//   does not have m entries (Σ is not m×m).
 struct ClosedLoop {
   ClosedLoop(const LinearQuadraticSystem& system, const Eigen::MatrixXd& K,
              const Eigen::VectorXd& sigma);
   ClosedLoop(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy)
       : ClosedLoop(system, policy.K(), policy.Sigma()) {}
+  ClosedLoop(const LinearQuadraticSystem& system, const ParameterisedGaussianPolicy& policy);
 
   Eigen::MatrixXd A_K;             // A + BK
   Eigen::MatrixXd stage_cost;      // Q + KᵀRK
-  Eigen::MatrixXd W;               // B diag(σ²) Bᵀ + Σ_T
+  Eigen::MatrixXd W;               // BΣBᵀ + Σ_T
   Eigen::MatrixXd initial_moment;  // E[x_0 x_0ᵀ] = Σ_0 + μ_0μ_0ᵀ
-  Eigen::VectorXd sigma;           // σ(η)
-  double exploration_cost;         // tr(R diag(σ²))
+  double exploration_cost = 0.0;   // tr(RΣ)
+
+ private:
+  ClosedLoop(const LinearQuadraticSystem& system, const Eigen::MatrixXd& K);  // A_K, costs, X_0
 };
 
 // ∂/∂K of E[c(x,u) + γ x'ᵀP'x' | x] = 2(RK + γBᵀP'A_K) x xᵀ: the factor 2(RK + γBᵀP'A_K).
 Eigen::MatrixXd GainSensitivity(const LinearQuadraticSystem& system, const Eigen::MatrixXd& K,
                                 const ClosedLoop& loop, const Eigen::MatrixXd& P_next);
-// ∂/∂σ_i² of the same expectation: diag(R + γBᵀP'B).
-Eigen::VectorXd ExplorationSensitivity(const LinearQuadraticSystem& system,
+// ∂/∂Σ of the same expectation: R + γBᵀP'B (its diagonal the ∂/∂σ_i² of a diagonal Σ).
+Eigen::MatrixXd ExplorationSensitivity(const LinearQuadraticSystem& system,
                                        const Eigen::MatrixXd& P_next);
 
 // Chain rule to θ = [vec K; η]: ∂J/∂K_ij as given, ∂J/∂η_i = ∂J/∂σ_i² · 2σ_iσ_i'.
@@ -45,6 +54,27 @@ Eigen::VectorXd ThetaGradient(const GaussianLinearPolicy& policy, const Eigen::M
 //   Fisher matrix is then singular; the message names the block and η_i).
 Eigen::VectorXd SolveFisher(const GaussianLinearPolicy& policy, const Eigen::MatrixXd& M,
                             double count, const Eigen::VectorXd& g);
+
+// θ's view of what the references compute in the policy's own terms — J's derivatives
+// ∂J/∂K and ∂J/∂Σ, state moments M with their weight — for natgrad's own policy by its block
+// formulas above (bit for bit what they always gave), for any other parameterisation by the
+// chain rule of ParameterisedGaussianPolicy. Implicit from either policy.
+class LqPolicyCoordinates {
+ public:
+  LqPolicyCoordinates(const GaussianLinearPolicy& policy) : policy_(policy) {}         // NOLINT
+  LqPolicyCoordinates(const ParameterisedGaussianPolicy& policy) : policy_(policy) {}  // NOLINT
+
+  const Eigen::MatrixXd& K() const;
+  ClosedLoop Loop(const LinearQuadraticSystem& system) const;
+  Eigen::VectorXd Gradient(const Eigen::MatrixXd& dJ_dK, const Eigen::MatrixXd& dJ_dSigma) const;
+  Eigen::MatrixXd Fisher(const Eigen::MatrixXd& M, double count) const;
+  // Fisher(M, count)⁻¹g. @throws std::invalid_argument if that matrix is singular.
+  Eigen::VectorXd SolveFisher(const Eigen::MatrixXd& M, double count,
+                              const Eigen::VectorXd& g) const;
+
+ private:
+  AnyGaussianLinearPolicy policy_;
+};
 
 }  // namespace natgrad::reference
 

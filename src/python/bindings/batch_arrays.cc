@@ -92,10 +92,12 @@ BatchArrays ToArrays(const verify::EpisodeBatch& batch) {
   }
   arrays.start_features = f > 0 ? py::object(std::move(start_features)) : py::none();
   arrays.gamma = batch.gamma;
-  arrays.policy = batch.policy ? py::cast(*batch.policy) : py::none();
+  arrays.policy = batch.policy                 ? py::cast(*batch.policy)
+                  : batch.parameterised_policy ? py::cast(*batch.parameterised_policy)
+                                               : py::none();
   if (batch.episodes.empty()) {
     arrays.states = arrays.final_states = arrays.actions = arrays.costs = py::none();
-  } else if (batch.policy) {
+  } else if (batch.policy || batch.parameterised_policy) {  // LQ: vectors of doubles
     SetPaths<double>(batch.episodes, arrays);
   } else {
     SetPaths<std::int64_t>(batch.episodes, arrays);

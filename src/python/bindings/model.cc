@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -17,7 +18,9 @@
 #include "natgrad/model/cart_pole.h"
 #include "natgrad/model/finite_mdp.h"
 #include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/model/gaussian_parameterisation.h"
 #include "natgrad/model/linear_quadratic_system.h"
+#include "natgrad/model/parameterised_gaussian_policy.h"
 
 namespace py = pybind11;
 
@@ -144,6 +147,79 @@ void BindLq(py::module_& m) {
            "1/sigma_i) sigma_i' for eta_i, e = u - Kx.")
       .def("point_fisher", &GaussianLinearPolicy::PointFisher, py::arg("x"),
            "F(theta, x) of eq. 19: blocks xx'/sigma_i^2 and 2 (sigma_i'/sigma_i)^2.");
+  py::class_<ParameterisedGaussianPolicy>(
+      m, "ParameterisedGaussianPolicy",
+      "u ~ N(K x, Sigma) in a parameterisation of your own, theta -> (K(theta), Sigma(theta)), "
+      "given at one theta by\nK (m x n), Sigma (m x m, positive definite), the gain Jacobian "
+      "dvecK/dtheta (m*n x d, vec row-major)\nand the covariance derivatives dSigma/dtheta "
+      "(d x m x m). natgrad.gaussian_policy_from_torch builds one by autograd.")
+      .def(
+          py::init([](Matrix K, Matrix covariance, Matrix gain_jacobian,
+                      const py::array_t<double, py::array::c_style | py::array::forcecast>&
+                          derivatives) {
+            if (derivatives.ndim() != 3) {
+              throw std::invalid_argument(
+                  "covariance_derivatives must have 3 dimensions (d, m, m), got " +
+                  std::to_string(derivatives.ndim()));
+            }
+            const auto d = static_cast<Eigen::Index>(derivatives.shape(0));
+            const auto rows = static_cast<Eigen::Index>(derivatives.shape(1));
+            const auto cols = static_cast<Eigen::Index>(derivatives.shape(2));
+            std::vector<Matrix> S;
+            for (Eigen::Index p = 0; p < d; ++p) {
+              S.emplace_back(
+                  Eigen::Map<
+                      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                      derivatives.data(p, 0, 0), rows, cols));
+            }
+            return ParameterisedGaussianPolicy(std::move(K), std::move(covariance),
+                                               std::move(gain_jacobian), std::move(S));
+          }),
+          py::arg("K"), py::arg("covariance"), py::arg("gain_jacobian"),
+          py::arg("covariance_derivatives"),
+          "Raises ValueError naming the argument and the rule (shapes, symmetry, a positive "
+          "definite Sigma).")
+      .def_property_readonly("K", &ParameterisedGaussianPolicy::K)
+      .def_property_readonly("covariance", &ParameterisedGaussianPolicy::Covariance)
+      .def_property_readonly("gain_jacobian", &ParameterisedGaussianPolicy::GainJacobian)
+      .def_property_readonly("parameter_count", &ParameterisedGaussianPolicy::ParameterCount)
+      .def_property_readonly("state_dim", &ParameterisedGaussianPolicy::state_dim)
+      .def_property_readonly("action_dim", &ParameterisedGaussianPolicy::action_dim)
+      .def("restricted", &ParameterisedGaussianPolicy::Restricted, py::arg("free"),
+           "The same policy with only theta[free] left to vary (in the order given).")
+      .def("mean", &ParameterisedGaussianPolicy::Mean, py::arg("x"), "Kx.")
+      .def("log_density", &ParameterisedGaussianPolicy::LogDensity, py::arg("x"), py::arg("u"),
+           "log pi(u|x), with the -(m/2) log 2 pi constant.")
+      .def("score", &ParameterisedGaussianPolicy::Score, py::arg("x"), py::arg("u"),
+           "grad_theta log pi(u|x) by the chain rule.")
+      .def(
+          "point_fisher",
+          [](const ParameterisedGaussianPolicy& p, const Vector& x) {
+            RequireLength("x", x.size(), p.state_dim());
+            return p.StateMomentFisher(x * x.transpose(), 1.0);
+          },
+          py::arg("x"), "F(theta, x) of eq. 19.");
+
+  py::class_<GaussianParameterisation>(
+      m, "GaussianParameterisation",
+      "theta = [vec K (row-major); the covariance's parameters] for covariance = 'fixed' (Sigma "
+      "given), 'std' (sigma),\n'log_std', 'softplus_std', 'logistic_std' (natgrad's sigma_min + "
+      "1/(1 + exp(eta))) or 'cholesky' (L row by row, Sigma = LL').")
+      .def(py::init([](Eigen::Index state_dim, Eigen::Index action_dim,
+                       const std::string& covariance, std::optional<Matrix> fixed_covariance,
+                       double sigma_min) {
+             return GaussianParameterisation{state_dim, action_dim,
+                                             ParseCovarianceParameters(covariance),
+                                             fixed_covariance.value_or(Matrix()), sigma_min};
+           }),
+           py::arg("state_dim"), py::arg("action_dim"), py::arg("covariance"),
+           py::arg("fixed_covariance") = py::none(), py::arg("sigma_min") = 0.0)
+      .def_property_readonly("parameter_count", &GaussianParameterisation::ParameterCount)
+      .def("at", &GaussianParameterisation::At, py::arg("theta"),
+           "The ParameterisedGaussianPolicy at theta.");
+  m.def("parameterised", &Parameterised, py::arg("policy"),
+        "natgrad's GaussianLinearPolicy as a ParameterisedGaussianPolicy (the same pi, score and "
+        "Fisher matrix).");
   m.def("cart_pole_centre_policy", &CartPoleCentrePolicy,
         "The paper's cart-pole policy theta = (10, 15, -90, -25, 0), sigma_min = 0.1.");
 

@@ -116,13 +116,29 @@ void BindProblems(py::module_& m) {
       "A sampler of seeded batches coupled with the exact targets an estimator is judged "
       "against.\nEpisode e of a batch drawn at (seed, stream) uses the C++ stream (seed, stream "
       "+ e).")
-      .def_static("finite_horizon_lq", &verify::Problem::FiniteHorizonLq, py::arg("system"),
-                  py::arg("policy"), py::arg("horizon"),
+      .def_static("finite_horizon_lq",
+                  py::overload_cast<const LinearQuadraticSystem&, const GaussianLinearPolicy&, int>(
+                      &verify::Problem::FiniteHorizonLq),
+                  py::arg("system"), py::arg("policy"), py::arg("horizon"),
                   "Episodes of costs c_0..c_N; targets grad J_N, F_N, F_N^-1 grad J_N.")
-      .def_static("discounted_lq", &verify::Problem::DiscountedLq, py::arg("system"),
-                  py::arg("policy"), py::arg("horizon"),
+      .def_static(
+          "finite_horizon_lq",
+          py::overload_cast<const LinearQuadraticSystem&, const ParameterisedGaussianPolicy&, int>(
+              &verify::Problem::FiniteHorizonLq),
+          py::arg("system"), py::arg("policy"), py::arg("horizon"),
+          "The same in the policy's own theta (labels 'theta[p]').")
+      .def_static("discounted_lq",
+                  py::overload_cast<const LinearQuadraticSystem&, const GaussianLinearPolicy&, int>(
+                      &verify::Problem::DiscountedLq),
+                  py::arg("system"), py::arg("policy"), py::arg("horizon"),
                   "The same episodes against the infinite horizon: grad J, F (eq. 18), F^-1 "
                   "grad J.")
+      .def_static(
+          "discounted_lq",
+          py::overload_cast<const LinearQuadraticSystem&, const ParameterisedGaussianPolicy&, int>(
+              &verify::Problem::DiscountedLq),
+          py::arg("system"), py::arg("policy"), py::arg("horizon"),
+          "The same in the policy's own theta (labels 'theta[p]').")
       .def_static("episodic_mdp", &verify::Problem::EpisodicMdp, py::arg("mdp"), py::arg("policy"),
                   py::arg("horizon"))
       .def_static("discounted_mdp", &verify::Problem::DiscountedMdp, py::arg("mdp"),

@@ -25,7 +25,7 @@ using Vector = Eigen::VectorXd;
 
 // Q^π and A^π multiply by A and B before any check of their own: sizes first.
 void RequireStateAction(const DiscountedLqReference& ref, const Vector& x, const Vector& u) {
-  const Eigen::Index n = ref.P().rows(), m = ref.closed_loop().sigma.size();
+  const Eigen::Index n = ref.P().rows(), m = ref.system().action_dim();
   if (x.size() != n || u.size() != m) {
     throw std::invalid_argument("(x, u) must have lengths (" + std::to_string(n) + ", " +
                                 std::to_string(m) + "), got (" + std::to_string(x.size()) + ", " +
@@ -40,6 +40,8 @@ void BindLq(py::module_& m) {
       "discounted cost),\ngrad_K J = 2(RK + gamma B'P A_K) S, F of eq. 18 over the normalised "
       "d^pi, natural gradient F^-1 grad J (eq. 20),\ncompatible weights w = (1 - gamma) F^-1 "
       "grad J (eq. 13-17).")
+      .def(py::init<const LinearQuadraticSystem&, const ParameterisedGaussianPolicy&>(),
+           py::arg("system"), py::arg("policy"), "The same in the policy's own theta.")
       .def(py::init<const LinearQuadraticSystem&, const GaussianLinearPolicy&>(), py::arg("system"),
            py::arg("policy"),
            "Raises ValueError for gamma = 1 or an unstable closed loop (sqrt(gamma) rho(A + BK) "
@@ -78,6 +80,9 @@ void BindLq(py::module_& m) {
       "w (equal to F_N^-1 grad J_N when gamma = 1).")
       .def(py::init<const LinearQuadraticSystem&, const GaussianLinearPolicy&, int>(),
            py::arg("system"), py::arg("policy"), py::arg("horizon"))
+      .def(py::init<const LinearQuadraticSystem&, const ParameterisedGaussianPolicy&, int>(),
+           py::arg("system"), py::arg("policy"), py::arg("horizon"),
+           "The same in the policy's own theta.")
       .def_property_readonly("horizon", &FiniteHorizonLqReference::horizon)
       .def_property_readonly("J", &FiniteHorizonLqReference::J)
       .def_property_readonly("gradient", &FiniteHorizonLqReference::Gradient)

@@ -1,6 +1,7 @@
 #include "natgrad/verify/problem.h"
 
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "natgrad/estimators/score_sums.h"
@@ -37,13 +38,19 @@ Eigen::VectorXd IfRegular(const Solve& solve) {
   }
 }
 
-Problem::Sampler LqSampler(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy,
-                           int horizon) {
-  auto shared = std::make_shared<const GaussianLinearPolicy>(policy);
+template <class Policy>
+Problem::Sampler LqSampler(const LinearQuadraticSystem& system, const Policy& policy, int horizon) {
+  auto shared = std::make_shared<const Policy>(policy);
   const EpisodeSampler sampler(system, policy);
   const double gamma = system.gamma();
   return [shared, sampler, gamma, horizon](RandomSeed first, int count) {
-    EpisodeBatch batch{.scored = {}, .episodes = {}, .gamma = gamma, .policy = shared};
+    EpisodeBatch batch;
+    batch.gamma = gamma;
+    if constexpr (std::is_same_v<Policy, GaussianLinearPolicy>) {
+      batch.policy = shared;
+    } else {
+      batch.parameterised_policy = shared;
+    }
     for (int e = 0; e < count; ++e) {
       RandomEngine engine = first.Offset(static_cast<std::uint64_t>(e)).Engine();
       batch.episodes.push_back(sampler.Sample(horizon, engine));
@@ -63,7 +70,8 @@ Problem::Sampler MdpEpisodeSampler(const FiniteMdp& mdp, const GibbsPolicy& poli
   return [model, horizon](RandomSeed first, int count) {
     const MdpSampler sampler(model->mdp, model->policy);
     const double gamma = model->mdp.gamma();
-    EpisodeBatch batch{.scored = {}, .episodes = {}, .gamma = gamma, .policy = nullptr};
+    EpisodeBatch batch;
+    batch.gamma = gamma;
     for (int e = 0; e < count; ++e) {
       RandomEngine engine = first.Offset(static_cast<std::uint64_t>(e)).Engine();
       batch.episodes.emplace_back();
@@ -97,10 +105,14 @@ Problem::Problem(std::string description, std::vector<std::string> labels, Probl
   if (!sampler_) throw std::invalid_argument("Problem: the sampler is empty");
 }
 
-Problem Problem::FiniteHorizonLq(const LinearQuadraticSystem& system,
-                                 const GaussianLinearPolicy& policy, int horizon) {
+namespace {
+
+// The LQ families for either form of the policy.
+template <class Policy>
+Problem FiniteHorizonLqProblem(const LinearQuadraticSystem& system, const Policy& policy,
+                               int horizon, std::vector<std::string> labels) {
   const reference::FiniteHorizonLqReference ref(system, policy, horizon);
-  return Problem(Description("LQ system", horizon, false), ThetaLabels(policy),
+  return Problem(Description("LQ system", horizon, false), std::move(labels),
                  {.gradient = ref.Gradient(),
                   .fisher = ref.Fisher(),
                   .natural_gradient = IfRegular([&] { return ref.NaturalGradient(); }),
@@ -109,17 +121,42 @@ Problem Problem::FiniteHorizonLq(const LinearQuadraticSystem& system,
                  LqSampler(system, policy, horizon));
 }
 
-Problem Problem::DiscountedLq(const LinearQuadraticSystem& system,
-                              const GaussianLinearPolicy& policy, int horizon) {
+template <class Policy>
+Problem DiscountedLqProblem(const LinearQuadraticSystem& system, const Policy& policy, int horizon,
+                            std::vector<std::string> labels) {
   const reference::DiscountedLqReference infinite(system, policy);
   const reference::FiniteHorizonLqReference finite(system, policy, horizon);
-  return Problem(Description("LQ system", horizon, true), ThetaLabels(policy),
+  return Problem(Description("LQ system", horizon, true), std::move(labels),
                  {.gradient = infinite.Gradient(),
                   .fisher = infinite.Fisher(),
                   .natural_gradient = IfRegular([&] { return infinite.NaturalGradient(); }),
                   .episodic_nac_limit = IfRegular([&] { return finite.EpisodicNacLimit(); }),
                   .truncation_bias = finite.Gradient() - infinite.Gradient()},
                  LqSampler(system, policy, horizon));
+}
+
+}  // namespace
+
+Problem Problem::FiniteHorizonLq(const LinearQuadraticSystem& system,
+                                 const GaussianLinearPolicy& policy, int horizon) {
+  return FiniteHorizonLqProblem(system, policy, horizon, ThetaLabels(policy));
+}
+
+Problem Problem::DiscountedLq(const LinearQuadraticSystem& system,
+                              const GaussianLinearPolicy& policy, int horizon) {
+  return DiscountedLqProblem(system, policy, horizon, ThetaLabels(policy));
+}
+
+Problem Problem::FiniteHorizonLq(const LinearQuadraticSystem& system,
+                                 const ParameterisedGaussianPolicy& policy, int horizon) {
+  return FiniteHorizonLqProblem(system, policy, horizon,
+                                IndexLabels("theta", policy.ParameterCount()));
+}
+
+Problem Problem::DiscountedLq(const LinearQuadraticSystem& system,
+                              const ParameterisedGaussianPolicy& policy, int horizon) {
+  return DiscountedLqProblem(system, policy, horizon,
+                             IndexLabels("theta", policy.ParameterCount()));
 }
 
 Problem Problem::EpisodicMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {

@@ -2,7 +2,8 @@
 // exact targets an estimator on those episodes can be judged against. It is built from each problem
 // family the library has a closed form for:
 //
-//   FiniteHorizonLq   LQ system, Gaussian linear policy, episodes of costs c_0 … c_N;
+//   FiniteHorizonLq   LQ system, Gaussian linear policy (natgrad's own, or any parameterisation
+//                     θ ↦ (K, Σ) as a ParameterisedGaussianPolicy), episodes of costs c_0 … c_N;
 //                     targets ∇J_N, F_N = Σ_t E[F(θ, x_t)], F_N⁻¹∇J_N (FiniteHorizonLqReference)
 //   DiscountedLq      the same episodes as estimates of the infinite horizon: ∇J, F (eq. 18,
 //                     d^π normalised), F⁻¹∇J (DiscountedLqReference); the truncation at N
@@ -31,6 +32,7 @@
 #include "natgrad/model/finite_mdp.h"
 #include "natgrad/model/gaussian_linear_policy.h"
 #include "natgrad/model/linear_quadratic_system.h"
+#include "natgrad/model/parameterised_gaussian_policy.h"
 #include "natgrad/rollout/episode.h"
 #include "natgrad/rollout/scored_episode.h"
 
@@ -47,9 +49,10 @@ struct EpisodeBatch {
   // its episodes carry).
   std::vector<Episode> episodes;
   double gamma = 1.0;
-  // The LQ families' policy (what Score(x, u) of a hand-written estimator needs); null
-  // otherwise.
+  // The LQ families' policy (what Score(x, u) of a hand-written estimator needs): natgrad's
+  // own in `policy`, one of any parameterisation in `parameterised_policy`; null otherwise.
   std::shared_ptr<const GaussianLinearPolicy> policy;
+  std::shared_ptr<const ParameterisedGaussianPolicy> parameterised_policy;
 };
 
 struct ProblemTargets {
@@ -78,6 +81,13 @@ class Problem {
                                                const GaussianLinearPolicy& policy, int horizon);
   [[nodiscard]] static Problem DiscountedLq(const LinearQuadraticSystem& system,
                                             const GaussianLinearPolicy& policy, int horizon);
+  // The same two families in the user's θ (labels "theta[p]"): targets by the chain rule,
+  // scores ∇_θ log π of the user's θ, the same episodes as natgrad's policy of the same π.
+  [[nodiscard]] static Problem FiniteHorizonLq(const LinearQuadraticSystem& system,
+                                               const ParameterisedGaussianPolicy& policy,
+                                               int horizon);
+  [[nodiscard]] static Problem DiscountedLq(const LinearQuadraticSystem& system,
+                                            const ParameterisedGaussianPolicy& policy, int horizon);
   [[nodiscard]] static Problem EpisodicMdp(const FiniteMdp& mdp, const GibbsPolicy& policy,
                                            int horizon);
   [[nodiscard]] static Problem DiscountedMdp(const FiniteMdp& mdp, const GibbsPolicy& policy,

@@ -7,7 +7,10 @@
 
 namespace natgrad {
 
-EpisodeScores ScoreEpisode(const Episode& e, const GaussianLinearPolicy& policy, double gamma) {
+namespace {
+
+template <class Policy>
+EpisodeScores ScoreWith(const Episode& e, const Policy& policy, double gamma) {
   const Eigen::Index steps = static_cast<Eigen::Index>(e.costs.size());
   EpisodeScores s{.scores = Eigen::MatrixXd(policy.ParameterCount(), steps),
                   .discounted_costs = Eigen::VectorXd(steps),
@@ -18,6 +21,17 @@ EpisodeScores ScoreEpisode(const Episode& e, const GaussianLinearPolicy& policy,
     s.discounted_costs(t) = discount * e.costs[t];
   }
   return s;
+}
+
+}  // namespace
+
+EpisodeScores ScoreEpisode(const Episode& e, const GaussianLinearPolicy& policy, double gamma) {
+  return ScoreWith(e, policy, gamma);
+}
+
+EpisodeScores ScoreEpisode(const Episode& e, const ParameterisedGaussianPolicy& policy,
+                           double gamma) {
+  return ScoreWith(e, policy, gamma);
 }
 
 std::vector<EpisodeScores> ScoreEpisodes(const std::vector<Episode>& episodes,

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/model/parameterised_gaussian_policy.h"
 #include "natgrad/rollout/episode.h"
 #include "natgrad/rollout/scored_episode.h"
 
@@ -15,6 +16,8 @@ namespace natgrad {
 
 // @throws std::invalid_argument if the policy does not fit the episode's states and actions.
 EpisodeScores ScoreEpisode(const Episode& episode, const GaussianLinearPolicy& policy,
+                           double gamma);
+EpisodeScores ScoreEpisode(const Episode& episode, const ParameterisedGaussianPolicy& policy,
                            double gamma);
 
 // @throws std::invalid_argument if `episodes` is empty, the episodes differ in length, or the

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <variant>
 
 #include "natgrad/math/matrix_checks.h"
 
@@ -16,15 +18,17 @@ double Episode::DiscountedCost(double gamma) const {
   return total;
 }
 
-EpisodeSampler::EpisodeSampler(const LinearQuadraticSystem& system,
-                               const GaussianLinearPolicy& policy)
+EpisodeSampler::EpisodeSampler(const LinearQuadraticSystem& system, AnyGaussianLinearPolicy policy)
     : system_(system),
-      policy_(policy),
+      policy_(std::move(policy)),
       start_(system.mu0(), system.Sigma0()),
       transition_noise_(Eigen::VectorXd::Zero(system.state_dim()), system.SigmaT()) {
-  if (policy.state_dim() != system.state_dim() || policy.action_dim() != system.action_dim()) {
-    throw std::invalid_argument("policy and system dimensions differ");
-  }
+  const bool fits = std::visit(
+      [&](const auto& p) {
+        return p.state_dim() == system.state_dim() && p.action_dim() == system.action_dim();
+      },
+      policy_);
+  if (!fits) throw std::invalid_argument("policy and system dimensions differ");
 }
 
 Episode EpisodeSampler::Sample(int horizon, RandomEngine& engine) const {
@@ -44,7 +48,8 @@ Episode EpisodeSampler::SampleFrom(const Eigen::VectorXd& x0, int horizon,
   episode.states.push_back(x0);
   for (int t = 0; t <= horizon; ++t) {
     const Eigen::VectorXd& x = episode.states.back();
-    Eigen::VectorXd u = policy_.Action(x, StandardNormalVector(system_.action_dim(), engine));
+    const Eigen::VectorXd epsilon = StandardNormalVector(system_.action_dim(), engine);
+    Eigen::VectorXd u = std::visit([&](const auto& p) { return p.Action(x, epsilon); }, policy_);
     episode.costs.push_back(system_.Cost(x, u));
     Eigen::VectorXd next = system_.A() * x + system_.B() * u + transition_noise_.Draw(engine);
     episode.actions.push_back(std::move(u));

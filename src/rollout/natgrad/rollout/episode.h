@@ -1,5 +1,7 @@
 // Episodes of a Gaussian linear policy on an LQ system, without resets (the closed forms of
 // reference/ assume none): x_0 ~ p(x_0) or fixed, u_t ~ π(·|x_t), x_{t+1} = Ax_t + Bu_t + w_t.
+// Either form of the policy draws u_t = Kx_t + Lε_t from the same m standard normals ε_t
+// (L = diag(σ) for natgrad's own), so both give the same episodes of the same π.
 #ifndef NATGRAD_ROLLOUT_EPISODE_H_
 #define NATGRAD_ROLLOUT_EPISODE_H_
 
@@ -7,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "natgrad/model/gaussian_linear_policy.h"
+#include "natgrad/model/any_gaussian_linear_policy.h"
 #include "natgrad/model/linear_quadratic_system.h"
 #include "natgrad/rollout/gaussian_vector.h"
 #include "natgrad/rollout/random_stream.h"
@@ -26,7 +28,7 @@ struct Episode {
 class EpisodeSampler {
  public:
   // @throws std::invalid_argument if the policy's dimensions differ from the system's.
-  EpisodeSampler(const LinearQuadraticSystem& system, const GaussianLinearPolicy& policy);
+  EpisodeSampler(const LinearQuadraticSystem& system, AnyGaussianLinearPolicy policy);
 
   // An episode with costs c_0 … c_N from x_0 ~ N(μ_0, Σ_0).
   // @throws std::invalid_argument if N < 0.
@@ -37,7 +39,7 @@ class EpisodeSampler {
 
  private:
   LinearQuadraticSystem system_;
-  GaussianLinearPolicy policy_;
+  AnyGaussianLinearPolicy policy_;
   GaussianVector start_, transition_noise_;
 };
 
