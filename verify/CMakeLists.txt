@@ -7,7 +7,7 @@ natgrad_library(verify ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
           natgrad/verify/verify_unbiased.cc natgrad/verify/problem_case.cc
           natgrad/verify/repeated_verdicts.cc natgrad/verify/confidence_sequence.cc
           natgrad/verify/size_test.cc natgrad/verify/fixed_size_test.cc
-          natgrad/verify/sequential_test.cc
+          natgrad/verify/sequential_test.cc natgrad/verify/sampler_check.cc
   EXCEPT natgrad/verify/reaching_problem.h  # natgrad::verify_reaching's
          natgrad/verify/size_test.h  # verdict.cc's own
   PUBLIC natgrad::estimators natgrad::reference Boost::headers

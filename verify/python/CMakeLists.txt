@@ -35,7 +35,7 @@ function(natgrad_python_test name label)
   set_tests_properties(python_${name} PROPERTIES LABELS "${label};python"
                        ENVIRONMENT "${NATGRAD_PYTHON_TEST_ENVIRONMENT}")
 endfunction()
-foreach(file misuse parameterisations references samplers strategies stubs)
+foreach(file misuse parameterisations references sampler_check samplers strategies stubs)
   natgrad_python_test(${file} fast "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py")
 endforeach()
 natgrad_python_test(harness fast "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py"

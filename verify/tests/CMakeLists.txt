@@ -113,7 +113,7 @@ natgrad_test_program(dmp
 natgrad_test_program(arm UNITS humanoid_arm inverse_kinematics LINK natgrad::arm)
 natgrad_test_program(verify
   UNITS richardson_gradient mean_tests sample_size confidence_sequence control_variates verdict
-        fisher_verdict consistency repeated_verdicts problem parameterised_problem
+        fisher_verdict consistency repeated_verdicts problem parameterised_problem sampler_check
   STATISTICAL check_unbiased
   CALIBRATION calibration
   LARGE_SAMPLE Consistency.EnacConvergesToItsLimitAndNotToTheNaturalGradient
@@ -122,6 +122,7 @@ natgrad_test_program(verify
                Problem.DiscountedMdpVerdicts Problem.TheReachingTaskGivesVerdictsAgainstItsClosedForm
                ParameterisedProblem.NatgradsEstimatorsGiveTheSameVerdictsThroughTheGeneralPath
                ParameterisedProblem.VerdictsInAFullCovarianceAndOnASubsetOfTheParameters
+               SamplerCheck.RealisticSimulatorBugsFail SamplerCheck.TheModelsOwnEpisodesPass
   LINK natgrad::verify_reaching)
 natgrad_test_program(experiments
   UNITS angle_sweep arm_reaching learners reaching_learner critic_information options

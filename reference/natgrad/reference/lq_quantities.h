@@ -63,6 +63,7 @@ class LqPolicyCoordinates {
  public:
   LqPolicyCoordinates(const GaussianLinearPolicy& policy) : policy_(policy) {}         // NOLINT
   LqPolicyCoordinates(const ParameterisedGaussianPolicy& policy) : policy_(policy) {}  // NOLINT
+  LqPolicyCoordinates(AnyGaussianLinearPolicy policy) : policy_(std::move(policy)) {}  // NOLINT
 
   const Eigen::MatrixXd& K() const;
   ClosedLoop Loop(const LinearQuadraticSystem& system) const;

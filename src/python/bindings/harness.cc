@@ -8,10 +8,13 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "batch_arrays.h"
 #include "bindings.h"
+#include "natgrad/verify/sampler_check.h"
 #include "natgrad/verify/verdict.h"
 #include "natgrad/verify/verify_unbiased.h"
 
@@ -38,18 +41,17 @@ std::string ShapeText(const Array& a) {
   return text + (a.ndim() == 1 ? ",)" : ")");
 }
 
-// The estimator's return value as float64 of `ndim` dimensions (a list, a NumPy array, a CPU
-// tensor without grad: anything NumPy converts).
-Array EstimateArray(const py::object& value, int ndim, const char* wanted) {
+// A value returned by the user's code as float64 of `ndim` dimensions (a list, a NumPy
+// array, a CPU tensor without grad: anything NumPy converts); `rule` says what was wanted
+// ("the estimator must return a 1-d array").
+Array ReturnedArray(const py::object& value, int ndim, const std::string& rule) {
   Array a = Array::ensure(value);
   if (!a) {
-    throw std::invalid_argument("the estimator must return " + std::string(wanted) +
-                                " of float numbers, got a " + TypeName(value) +
+    throw std::invalid_argument(rule + " of float numbers, got a " + TypeName(value) +
                                 " NumPy cannot convert (a torch tensor needs .detach())");
   }
   if (a.ndim() != ndim) {
-    throw std::invalid_argument("the estimator must return " + std::string(wanted) +
-                                ", got an array of shape " + ShapeText(a));
+    throw std::invalid_argument(rule + ", got an array of shape " + ShapeText(a));
   }
   return a;
 }
@@ -59,7 +61,8 @@ Array EstimateArray(const py::object& value, int ndim, const char* wanted) {
 verify::BatchEstimator VectorEstimator(const py::function& estimator) {
   return [&estimator](const EpisodeBatch& batch) -> Eigen::VectorXd {
     py::gil_scoped_acquire gil;
-    const Array a = EstimateArray(estimator(ToArrays(batch)), 1, "a 1-d array");
+    const Array a =
+        ReturnedArray(estimator(ToArrays(batch)), 1, "the estimator must return a 1-d array");
     return Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
   };
 }
@@ -67,9 +70,45 @@ verify::BatchEstimator VectorEstimator(const py::function& estimator) {
 verify::MatrixEstimator MatrixEstimator(const py::function& estimator) {
   return [&estimator](const EpisodeBatch& batch) -> Eigen::MatrixXd {
     py::gil_scoped_acquire gil;
-    const Array a = EstimateArray(estimator(ToArrays(batch)), 2, "a 2-d array");
+    const Array a =
+        ReturnedArray(estimator(ToArrays(batch)), 2, "the estimator must return a 2-d array");
     using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     return Eigen::Map<const RowMajor>(a.data(), a.shape(0), a.shape(1));
+  };
+}
+
+// The user's sampler draw(episodes, seed) -> (states [M, >= N + 1, n], costs [M, N + 1]) as
+// the sampler check's EpisodeDraw; seed is the first 64-bit draw of natgrad's stream of the
+// batch (distinct for every batch, the same at every replay). `draw` must outlive it.
+verify::EpisodeDraw UserEpisodes(const py::function& draw) {
+  return [&draw](RandomSeed first, int count) {
+    py::gil_scoped_acquire gil;
+    const py::object result = draw(count, first.Engine()());
+    if (!py::isinstance<py::tuple>(result) || py::len(result) != 2) {
+      throw std::invalid_argument(
+          "the sampler must return (states, costs), arrays of shapes (M, N + 1, n) and "
+          "(M, N + 1), got a " +
+          TypeName(result));
+    }
+    const Array states = ReturnedArray(result[py::int_(0)], 3,
+                                       "the sampler must return states of shape (M, N + 1, n)");
+    const Array costs =
+        ReturnedArray(result[py::int_(1)], 2, "the sampler must return costs of shape (M, N + 1)");
+    if (states.shape(0) != count || costs.shape(0) != count) {
+      throw std::invalid_argument("the sampler must return " + std::to_string(count) +
+                                  " episodes, got states " + ShapeText(states) + " and costs " +
+                                  ShapeText(costs));
+    }
+    std::vector<Episode> episodes(static_cast<std::size_t>(count));
+    for (py::ssize_t e = 0; e < count; ++e) {
+      Episode& episode = episodes[static_cast<std::size_t>(e)];
+      for (py::ssize_t t = 0; t < states.shape(1); ++t) {
+        episode.states.emplace_back(
+            Eigen::Map<const Eigen::VectorXd>(states.data(e, t, 0), states.shape(2)));
+      }
+      episode.costs.assign(costs.data(e, 0), costs.data(e, 0) + costs.shape(1));
+    }
+    return episodes;
   };
 }
 
@@ -218,6 +257,27 @@ void BindChecks(py::module_& m) {
       },
       py::arg("estimator"), py::arg("problem"), py::arg("options") = VerdictOptions(),
       "The verdict on E[estimator(batch)] = problem.targets.fisher (d x d, upper triangle).");
+  // One definition a form of the policy (pybind11's variant caster needs alternatives that
+  // can be default-constructed).
+  const auto bind_sampler_check = [&m](auto policy_type) {
+    using Policy = typename decltype(policy_type)::type;
+    m.def(
+        "verify_lq_sampler",
+        [](const py::function& draw, const LinearQuadraticSystem& system, const Policy& policy,
+           int horizon, const VerdictOptions& options, std::vector<int> steps) {
+          return WithoutGil([&] {
+            return verify::VerifyLqSampler(UserEpisodes(draw), system, policy, horizon, options,
+                                           std::move(steps));
+          });
+        },
+        py::arg("draw"), py::arg("system"), py::arg("policy"), py::arg("horizon"),
+        py::arg("options") = VerdictOptions(), py::arg("steps") = std::vector<int>(),
+        "The sampler check: are draw(M, seed) -> (states (M, N + 1, n), costs (M, N + 1)) the "
+        "model's episodes?\nE[x_t], E[x_t x_t'] and E[c_t] at the checked steps against the "
+        "exact ones, each to within delta of its own scale.");
+  };
+  bind_sampler_check(std::type_identity<GaussianLinearPolicy>{});
+  bind_sampler_check(std::type_identity<ParameterisedGaussianPolicy>{});
 }
 
 }  // namespace

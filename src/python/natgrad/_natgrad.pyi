@@ -425,6 +425,9 @@ def verify_consistent(estimator: Callable[[Batch], ArrayLike], problem: Problem,
                       limit: ArrayLike, options: VerdictOptions = ...) -> VerdictReport: ...
 def verify_fisher(estimator: Callable[[Batch], ArrayLike], problem: Problem,
                   options: VerdictOptions = ...) -> VerdictReport: ...
+def verify_lq_sampler(draw: Callable[[int, int], Tuple[ArrayLike, ArrayLike]], system: LqSystem,
+                      policy: AnyLqPolicy, horizon: int, options: VerdictOptions = ...,
+                      steps: Sequence[int] = ...) -> VerdictReport: ...
 
 # With the dmp component:
 class ForcingExploration(enum.Enum):
