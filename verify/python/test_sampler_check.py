@@ -1,6 +1,8 @@
 """The sampler check on a NumPy simulator of the model (the user's own, not natgrad's sampler):
 its episodes pass, with the policy in either form; a transition noise 20 % too large and costs
-reported one step late fail. delta = 10 %, alpha = 1e-4 each."""
+reported one step late fail. The same simulator as a problem's own sampler: a NumPy GPOMDP on
+its episodes passes, and fails on the late costs. delta = 10 % (25 % for the estimator),
+alpha = 1e-4 each."""
 import numpy as np
 import pytest
 
@@ -22,21 +24,27 @@ def policy():
                                         np.array([1.0, 0.5]), 0.1)
 
 
-def simulator(noise_scale=1.0, late_cost=False):
+def simulator(noise_scale=1.0, late_cost=False, with_actions=False):
     s, p = system(), policy()
 
     def draw(episodes, seed):
         rng = np.random.default_rng(seed)
         x = s.mu0 + rng.standard_normal((episodes, 2)) @ np.linalg.cholesky(s.Sigma0).T
-        states, costs = [], []
+        states, actions, costs = [], [], []
         for _ in range(HORIZON + 2):
             u = x @ p.K.T + p.sigma * rng.standard_normal((episodes, 2))
             states.append(x)
+            actions.append(u)
             costs.append(np.einsum("ei,ij,ej->e", x, s.Q, x) + np.einsum("ei,ij,ej->e", u, s.R, u))
             noise = rng.standard_normal((episodes, 2)) @ np.linalg.cholesky(s.SigmaT).T
             x = x @ s.A.T + u @ s.B.T + noise_scale * noise
         first = 1 if late_cost else 0
-        return np.stack(states[:HORIZON + 1], axis=1), np.stack(costs, axis=1)[:, first:first + HORIZON + 1]
+        states = np.stack(states[:HORIZON + 1], axis=1)
+        costs = np.stack(costs, axis=1)[:, first:first + HORIZON + 1]
+        if with_actions:
+            return {"states": states, "actions": np.stack(actions[:HORIZON + 1], axis=1),
+                    "costs": costs}
+        return states, costs
     return draw
 
 
@@ -63,3 +71,30 @@ def test_a_sampler_of_the_wrong_shape_is_refused_by_name():
     with pytest.raises(ValueError, match="must have N \\+ 1 = 7 costs"):
         natgrad.verify_lq_sampler(lambda m, seed: (np.zeros((m, 7, 2)), np.zeros((m, 6))),
                                   system(), policy(), HORIZON, OPTIONS)
+
+
+def gpomdp(batch):
+    """GPOMDP without a baseline, scoring the raw episodes with natgrad's policy in NumPy:
+    d/dK_ij = e_i x_j / sigma_i^2, d/deta_i = (e_i^2 / sigma_i^3 - 1 / sigma_i) sigma_i'."""
+    p = policy()
+    x, u = batch["states"], batch["actions"]
+    e = u - x @ p.K.T
+    sigma = p.sigma
+    s = sigma - p.sigma_min  # 1 / (1 + exp(eta)), so sigma' = -s (1 - s)
+    gain = (e / sigma ** 2)[..., :, None] * x[..., None, :]
+    eta = (e ** 2 / sigma ** 3 - 1 / sigma) * (-s * (1 - s))
+    scores = np.concatenate([gain.reshape(*e.shape[:2], -1), eta], axis=-1)
+    discounted = batch["costs"] * system().gamma ** np.arange(HORIZON + 1)
+    return np.einsum("etk,et->k", np.cumsum(scores, axis=1), discounted) / len(x)
+
+
+def test_an_estimator_on_the_users_own_episodes():
+    problem = natgrad.Problem.finite_horizon_lq(system(), policy(), HORIZON)
+    options = natgrad.VerdictOptions(relative_tolerance=0.25, seed=16, control_variates=True)
+    own = problem.with_sampler(simulator(with_actions=True))
+    assert set(own.sample(3, seed=2)) == {"states", "actions", "costs"}  # draw's own object
+    good = natgrad.verify_unbiased(gpomdp, own, options)
+    assert good.verdict == natgrad.Verdict.PASS, str(good)
+    assert good.control_variates == []
+    late = problem.with_sampler(simulator(late_cost=True, with_actions=True))
+    assert natgrad.verify_unbiased(gpomdp, late, options).verdict == natgrad.Verdict.FAIL

@@ -123,6 +123,7 @@ natgrad_test_program(verify
                ParameterisedProblem.NatgradsEstimatorsGiveTheSameVerdictsThroughTheGeneralPath
                ParameterisedProblem.VerdictsInAFullCovarianceAndOnASubsetOfTheParameters
                SamplerCheck.RealisticSimulatorBugsFail SamplerCheck.TheModelsOwnEpisodesPass
+               OwnSampler.EstimatorVerdictsOnTheUsersEpisodesAgainstTheModelsTargets
   LINK natgrad::verify_reaching)
 natgrad_test_program(experiments
   UNITS angle_sweep arm_reaching learners reaching_learner critic_information options

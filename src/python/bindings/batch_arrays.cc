@@ -1,9 +1,11 @@
 #include "batch_arrays.h"
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "natgrad/model/gaussian_linear_policy.h"
@@ -103,6 +105,21 @@ BatchArrays ToArrays(const verify::EpisodeBatch& batch) {
     SetPaths<std::int64_t>(batch.episodes, arrays);
   }
   return arrays;
+}
+
+py::object EstimatorArgument(const verify::EpisodeBatch& batch) {
+  if (batch.foreign) return *static_cast<const py::object*>(batch.foreign.get());
+  return py::cast(ToArrays(batch));
+}
+
+verify::EpisodeBatch ForeignBatch(py::object object) {
+  verify::EpisodeBatch batch;
+  batch.foreign = std::shared_ptr<const py::object>(new py::object(std::move(object)),
+                                                    [](const py::object* held) {
+                                                      py::gil_scoped_acquire gil;
+                                                      delete held;
+                                                    });
+  return batch;
 }
 
 }  // namespace natgrad::python

@@ -27,6 +27,13 @@ struct BatchArrays {
 // Needs the GIL. @throws std::invalid_argument if the episodes differ in length or shape.
 [[nodiscard]] BatchArrays ToArrays(const verify::EpisodeBatch& batch);
 
+// What a Python estimator receives for the batch: the object a user's sampler returned
+// (Problem.with_sampler), else ToArrays(batch). Needs the GIL.
+[[nodiscard]] pybind11::object EstimatorArgument(const verify::EpisodeBatch& batch);
+// A batch whose `foreign` is `object` (a user's sampler's return value); the last copy's
+// release takes the GIL. Needs the GIL.
+[[nodiscard]] verify::EpisodeBatch ForeignBatch(pybind11::object object);
+
 }  // namespace natgrad::python
 
 #endif  // NATGRAD_PYTHON_BATCH_ARRAYS_H_

@@ -61,8 +61,8 @@ Array ReturnedArray(const py::object& value, int ndim, const std::string& rule) 
 verify::BatchEstimator VectorEstimator(const py::function& estimator) {
   return [&estimator](const EpisodeBatch& batch) -> Eigen::VectorXd {
     py::gil_scoped_acquire gil;
-    const Array a =
-        ReturnedArray(estimator(ToArrays(batch)), 1, "the estimator must return a 1-d array");
+    const Array a = ReturnedArray(estimator(EstimatorArgument(batch)), 1,
+                                  "the estimator must return a 1-d array");
     return Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
   };
 }
@@ -70,8 +70,8 @@ verify::BatchEstimator VectorEstimator(const py::function& estimator) {
 verify::MatrixEstimator MatrixEstimator(const py::function& estimator) {
   return [&estimator](const EpisodeBatch& batch) -> Eigen::MatrixXd {
     py::gil_scoped_acquire gil;
-    const Array a =
-        ReturnedArray(estimator(ToArrays(batch)), 2, "the estimator must return a 2-d array");
+    const Array a = ReturnedArray(estimator(EstimatorArgument(batch)), 2,
+                                  "the estimator must return a 2-d array");
     using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     return Eigen::Map<const RowMajor>(a.data(), a.shape(0), a.shape(1));
   };

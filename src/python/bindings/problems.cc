@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -151,11 +152,37 @@ void BindProblems(py::module_& m) {
           "sample",
           [](const verify::Problem& problem, int episodes, std::uint64_t seed,
              std::uint64_t stream) {
-            return ToArrays(SampleInChunks(problem, episodes, seed, stream));
+            if (!problem.natgrads_sampler()) {  // the user's sampler: its object, in one call
+              verify::EpisodeBatch batch;
+              {
+                py::gil_scoped_release release;
+                batch = problem.Sample({seed, stream}, episodes);
+              }
+              return EstimatorArgument(batch);
+            }
+            return py::cast(ToArrays(SampleInChunks(problem, episodes, seed, stream)));
           },
           py::arg("episodes"), py::arg("seed") = 1, py::arg("stream") = 0,
           "The batch of `episodes` episodes drawn from streams (seed, stream), (seed, stream + "
           "1), ... Raises ValueError if it would take more than 8 GiB; Ctrl-C interrupts it.")
+      .def(
+          "with_sampler",
+          [](const verify::Problem& problem, const py::function& draw) {
+            // Copies of the sampler share one reference to draw, released with the GIL.
+            const std::shared_ptr<const py::function> held(new py::function(draw),
+                                                           [](const py::function* f) {
+                                                             py::gil_scoped_acquire gil;
+                                                             delete f;
+                                                           });
+            return problem.WithSampler([held](RandomSeed first, int count) {
+              py::gil_scoped_acquire gil;
+              return ForeignBatch((*held)(count, first.Engine()()));
+            });
+          },
+          py::arg("draw"),
+          "The same targets, batches from draw(M, seed): whatever it returns is what the "
+          "estimator receives\n(seed: distinct for every batch, the same at every replay). No "
+          "control variates on such batches.")
       .def("__repr__",
            [](const verify::Problem& p) { return "<natgrad.Problem: " + p.description() + ">"; });
 }

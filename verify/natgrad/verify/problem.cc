@@ -184,6 +184,12 @@ Problem Problem::DiscountedMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, 
                  MdpEpisodeSampler(mdp, policy, horizon));
 }
 
+Problem Problem::WithSampler(Sampler sampler) const {
+  Problem own(description_ + ", episodes from your sampler", labels_, targets_, std::move(sampler));
+  own.natgrads_sampler_ = false;
+  return own;
+}
+
 EpisodeBatch Problem::Sample(RandomSeed first, int episodes) const {
   if (episodes < 1) {
     throw std::invalid_argument("a batch needs >= 1 episode, got " + std::to_string(episodes));

@@ -53,6 +53,9 @@ struct EpisodeBatch {
   // own in `policy`, one of any parameterisation in `parameterised_policy`; null otherwise.
   std::shared_ptr<const GaussianLinearPolicy> policy;
   std::shared_ptr<const ParameterisedGaussianPolicy> parameterised_policy;
+  // A batch that a user's sampler made in another language, for the user's estimator as it
+  // is (the Python bindings: the object the sampler returned); null from C++ samplers.
+  std::shared_ptr<const void> foreign;
 };
 
 struct ProblemTargets {
@@ -93,6 +96,16 @@ class Problem {
   [[nodiscard]] static Problem DiscountedMdp(const FiniteMdp& mdp, const GibbsPolicy& policy,
                                              int horizon);
 
+  // Bring your own sampler: the same targets, batches from `sampler` (your simulator's
+  // episodes in EpisodeBatch's layout, drawn from the randomness of `first` alone so that a
+  // verdict replays). The verdicts then judge your estimator on your episodes against the
+  // model's exact targets; check the sampler itself with VerifyLqSampler (sampler_check.h).
+  // No control variates are fit on such batches: their known means hold for the model's
+  // episodes only. @throws std::invalid_argument if the sampler is empty.
+  [[nodiscard]] Problem WithSampler(Sampler sampler) const;
+  // False for a problem from WithSampler.
+  bool natgrads_sampler() const { return natgrads_sampler_; }
+
   // Episode e draws from first.Offset(e).
   // @throws std::invalid_argument if episodes < 1.
   [[nodiscard]] EpisodeBatch Sample(RandomSeed first, int episodes) const;
@@ -107,6 +120,7 @@ class Problem {
   std::vector<std::string> labels_;
   ProblemTargets targets_;
   Sampler sampler_;
+  bool natgrads_sampler_ = true;
 };
 
 // The names of θ = [vec K (row-major); η]: "K[i][j]", then "eta[i]".

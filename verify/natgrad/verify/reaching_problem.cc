@@ -18,11 +18,8 @@ Problem ReachingProblem(const ReachingTask& task, const Eigen::VectorXd& w) {
                   .episodic_nac_limit = natural,
                   .truncation_bias = {}},
                  [shared, w](RandomSeed first, int count) {
-                   EpisodeBatch batch{.scored = {},
-                                      .episodes = {},
-                                      .gamma = 1.0,
-                                      .policy = nullptr,
-                                      .parameterised_policy = nullptr};
+                   EpisodeBatch batch;
+                   batch.gamma = 1.0;
                    for (int e = 0; e < count; ++e) {
                      RandomEngine engine = first.Offset(static_cast<std::uint64_t>(e)).Engine();
                      batch.scored.push_back(shared->Sample(w, engine).scored);

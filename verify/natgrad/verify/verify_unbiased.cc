@@ -25,7 +25,7 @@ BatchDraw Draw(const BatchEstimator& estimator, const Problem& problem) {
 // plus the truncation's shift), and the batch's mean score sum Σ_t ∇log π_t, whose mean is 0.
 // Both when the pilot has 10 batches per control and one, the GPOMDP alone when it has that
 // for it, none below: B's d × c entries are fit on the pilot, and a poorly fit B gives back
-// what the controls remove.
+// what the controls remove. None on a user's sampler's batches, whose means may differ.
 constexpr int kPilotBatchesPerControl = 10;
 
 ControlVariates ProblemControls(const Problem& problem, const VerdictOptions& o) {
@@ -33,7 +33,7 @@ ControlVariates ProblemControls(const Problem& problem, const VerdictOptions& o)
   const Eigen::Index d = t.gradient.size();
   const long long pilot = std::max<long long>(o.pilot_batches, d + 2);
   ControlVariates controls;
-  if (pilot < kPilotBatchesPerControl * (d + 1)) return controls;
+  if (!problem.natgrads_sampler() || pilot < kPilotBatchesPerControl * (d + 1)) return controls;
   controls.names.push_back("natgrad's GPOMDP (mean ∇J_N)");
   controls.means = t.gradient + t.truncation_bias;
   if (pilot >= kPilotBatchesPerControl * (2 * d + 1)) {

@@ -1,8 +1,9 @@
 // The sampler check on a simulator written by hand (not natgrad's EpisodeSampler): the model's
 // own episodes pass, in either form of the policy and from a fixed start; a transition noise
 // 20 % too large, costs reported one step late and a start shifted by 20 % of its root mean
-// square fail. The exact step moments agree with the finite-horizon reference. Verdicts at
-// δ = 10 %, α = 1e-4 each (as the other verdict tests).
+// square fail. The same simulator as a Problem's own sampler: an estimator's verdicts on it. The
+// exact step moments agree with the finite-horizon reference. Verdicts at δ = 10 %, α = 1e-4 each
+// (as the other verdict tests).
 #include "natgrad/verify/sampler_check.h"
 
 #include <string>
@@ -11,10 +12,14 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/estimators/score_sums.h"
 #include "natgrad/model/gaussian_parameterisation.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/reference/lq_step_moments.h"
+#include "natgrad/verify/problem.h"
 #include "natgrad/verify/seed.h"
+#include "natgrad/verify/verify_unbiased.h"
 #include "support/matrix_expect.h"
 #include "support/refusal.h"
 
@@ -145,6 +150,39 @@ TEST(SamplerCheck, RealisticSimulatorBugsFail) {
     const VerdictReport report = Check(bug);
     EXPECT_EQ(report.verdict, Verdict::kFail) << report.Describe();
   }
+}
+
+TEST(OwnSampler, EstimatorVerdictsOnTheUsersEpisodesAgainstTheModelsTargets) {
+  // natgrad's GPOMDP on the hand simulator's episodes (scored with the policy): the model's
+  // own pass; with costs one step late the same estimator fails, as it estimates another
+  // problem's gradient. No control variates on a user's batches, even when asked for.
+  const auto own = [](const HandSimulator& simulator) {
+    return Problem::FiniteHorizonLq(simulator.system, simulator.policy, kHorizon)
+        .WithSampler([simulator](RandomSeed first, int count) {
+          EpisodeBatch batch;
+          batch.episodes = simulator(first, count);
+          for (const Episode& e : batch.episodes) {
+            batch.scored.push_back(ScoreEpisode(e, simulator.policy, simulator.system.gamma()));
+          }
+          batch.gamma = simulator.system.gamma();
+          return batch;
+        });
+  };
+  const auto gpomdp = [](const EpisodeBatch& batch) {
+    return EstimateGpomdp(batch.scored, Baseline::kOptimal).gradient;
+  };
+  VerdictOptions o = Options();
+  o.relative_tolerance = 0.25;
+  o.control_variates = true;
+  const Problem good = own({TwoActionSystem(), TwoActionPolicy()});
+  EXPECT_FALSE(good.natgrads_sampler());
+  const VerdictReport pass = VerifyUnbiased(gpomdp, good, o);
+  EXPECT_EQ(pass.verdict, Verdict::kPass) << pass.Describe();
+  EXPECT_TRUE(pass.control_variates.empty());
+  HandSimulator late{TwoActionSystem(), TwoActionPolicy()};
+  late.late_cost = true;
+  const VerdictReport fail = VerifyUnbiased(gpomdp, own(late), o);
+  EXPECT_EQ(fail.verdict, Verdict::kFail) << fail.Describe();
 }
 
 TEST(SamplerCheck, DefaultStepsAreAllOrADoublingSequenceEndingAtTheHorizon) {
