@@ -5,6 +5,7 @@
 
 #include "natgrad/math/stein_equation.h"
 #include "natgrad/model/cart_pole.h"
+#include "natgrad/model/gaussian_parameterisation.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/reference/riccati_equation.h"
@@ -41,6 +42,19 @@ void BM_HumanoidDiscountedJGradFisher(benchmark::State& state) {
 }
 BENCHMARK(BM_HumanoidDiscountedJGradFisher)->Unit(benchmark::kMillisecond);
 
+// The same policy in the general form (Parameterised): the chain rule's dense Fisher matrix
+// Dᵀ(Σ⁻¹ ⊗ M)D + [½ tr(Σ⁻¹S_pΣ⁻¹S_q)] instead of natgrad's block formulas.
+void BM_HumanoidDiscountedParameterised(benchmark::State& state) {
+  const verify::RandomLqProblem p = Humanoid();
+  const ParameterisedGaussianPolicy general = Parameterised(p.policy);
+  for (auto _ : state) {
+    const reference::DiscountedLqReference ref(p.system, general);
+    benchmark::DoNotOptimize(ref.Gradient().data());
+    benchmark::DoNotOptimize(ref.Fisher().data());
+  }
+}
+BENCHMARK(BM_HumanoidDiscountedParameterised)->Unit(benchmark::kMillisecond);
+
 void BM_HumanoidNaturalGradient(benchmark::State& state) {
   const verify::RandomLqProblem p = Humanoid();
   const reference::DiscountedLqReference ref(p.system, p.policy);
@@ -72,6 +86,16 @@ void BM_CartPoleReference(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CartPoleReference)->Unit(benchmark::kMicrosecond);
+
+void BM_CartPoleReferenceParameterised(benchmark::State& state) {
+  const LinearQuadraticSystem system = CartPole();
+  const ParameterisedGaussianPolicy general = Parameterised(CartPoleCentrePolicy());
+  for (auto _ : state) {
+    const reference::DiscountedLqReference ref(system, general);
+    benchmark::DoNotOptimize(ref.NaturalGradient().data());
+  }
+}
+BENCHMARK(BM_CartPoleReferenceParameterised)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace natgrad

@@ -18,10 +18,12 @@
 #ifndef NATGRAD_MODEL_PARAMETERISED_GAUSSIAN_POLICY_H_
 #define NATGRAD_MODEL_PARAMETERISED_GAUSSIAN_POLICY_H_
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 namespace natgrad {
 
@@ -35,15 +37,15 @@ class ParameterisedGaussianPolicy {
                               Eigen::MatrixXd gain_jacobian,
                               std::vector<Eigen::MatrixXd> covariance_derivatives);
 
-  Eigen::Index ParameterCount() const { return gain_jacobian_.cols(); }
-  Eigen::Index state_dim() const { return K_.cols(); }
-  Eigen::Index action_dim() const { return K_.rows(); }
-  const Eigen::MatrixXd& K() const { return K_; }
-  const Eigen::MatrixXd& Covariance() const { return covariance_; }
+  Eigen::Index ParameterCount() const { return state_->gain_jacobian.cols(); }
+  Eigen::Index state_dim() const { return state_->K.cols(); }
+  Eigen::Index action_dim() const { return state_->K.rows(); }
+  const Eigen::MatrixXd& K() const { return state_->K; }
+  const Eigen::MatrixXd& Covariance() const { return state_->covariance; }
   // L with Σ = LLᵀ, lower triangular.
-  Eigen::MatrixXd CovarianceFactor() const { return factor_.matrixL(); }
-  const Eigen::MatrixXd& GainJacobian() const { return gain_jacobian_; }
-  const std::vector<Eigen::MatrixXd>& CovarianceDerivatives() const { return derivatives_; }
+  Eigen::MatrixXd CovarianceFactor() const { return state_->factor.matrixL(); }
+  const Eigen::MatrixXd& GainJacobian() const { return state_->gain_jacobian; }
+  const std::vector<Eigen::MatrixXd>& CovarianceDerivatives() const { return state_->derivatives; }
 
   // The same policy with only the parameters `free` (indices into θ, in the order given)
   // left to vary, the rest frozen: the columns of D and the S_p of those indices.
@@ -65,10 +67,19 @@ class ParameterisedGaussianPolicy {
                                 const Eigen::MatrixXd& dJ_dSigma) const;
 
  private:
-  Eigen::MatrixXd K_, covariance_, gain_jacobian_;
-  std::vector<Eigen::MatrixXd> derivatives_;
-  Eigen::LLT<Eigen::MatrixXd> factor_;
-  Eigen::MatrixXd precision_;  // Σ⁻¹
+  // One immutable state that copies share (a 1 830-parameter policy holds tens of MB).
+  struct State {
+    Eigen::MatrixXd K, covariance, gain_jacobian;
+    std::vector<Eigen::MatrixXd> derivatives;
+    Eigen::LLT<Eigen::MatrixXd> factor;
+    Eigen::MatrixXd precision;  // Σ⁻¹
+    // D as a sparse matrix and the parameters with S_p ≠ 0: most maps move each gain by one
+    // parameter and Σ by a few, so the chain rule costs O(nnz(D)·m·n) and O(active²), not
+    // O(d²·m·n).
+    Eigen::SparseMatrix<double> sparse_jacobian;
+    std::vector<Eigen::Index> covariance_active;
+  };
+  std::shared_ptr<const State> state_;
 };
 
 }  // namespace natgrad
