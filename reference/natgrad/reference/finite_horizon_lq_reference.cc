@@ -29,14 +29,11 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
   const int segment = stored_bytes <= moment_memory
                           ? horizon + 1
                           : static_cast<int>(std::ceil(std::sqrt(horizon + 1.0)));
-  const auto step = [&loop](const Eigen::MatrixXd& X) {
-    return Eigen::MatrixXd(loop.A_K * X * loop.A_K.transpose() + loop.W);
-  };
   std::vector<Eigen::MatrixXd> checkpoints;
   Eigen::MatrixXd forward = loop.initial_moment;
   for (int t = 0; t <= horizon / segment * segment; ++t) {  // up to the last checkpoint
     if (t % segment == 0) checkpoints.push_back(forward);
-    forward = step(forward);
+    forward = loop.NextMoment(forward);
   }
   std::vector<Eigen::MatrixXd> X(static_cast<std::size_t>(segment));  // one segment's X_t
   int segment_first = -1;
@@ -45,7 +42,7 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
     if (first != segment_first) {
       segment_first = first;
       X[0] = checkpoints[static_cast<std::size_t>(first / segment)];
-      for (int k = 1; k < segment && first + k <= horizon; ++k) X[k] = step(X[k - 1]);
+      for (int k = 1; k < segment && first + k <= horizon; ++k) X[k] = loop.NextMoment(X[k - 1]);
     }
     return X[static_cast<std::size_t>(t - first)];
   };
@@ -75,7 +72,7 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
     summed_moment_ += X_t;
     episodic_moment_ += episodic * X_t;
     episodic_weight_ += episodic;
-    J_ += discount[t] * (loop.stage_cost.cwiseProduct(X_t).sum() + loop.exploration_cost);
+    J_ += discount[t] * loop.ExpectedCost(X_t);
     const double c = loop.exploration_cost + g * (P_next.cwiseProduct(loop.W).sum() + c_next);
     Eigen::MatrixXd P = loop.stage_cost + g * loop.A_K.transpose() * P_next * loop.A_K;
     P_next = 0.5 * (P + P.transpose());

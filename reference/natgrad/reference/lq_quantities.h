@@ -33,6 +33,15 @@ struct ClosedLoop {
   Eigen::MatrixXd initial_moment;  // E[x_0 x_0ᵀ] = Σ_0 + μ_0μ_0ᵀ
   double exploration_cost = 0.0;   // tr(RΣ)
 
+  // X_{t+1} = A_K X_t A_Kᵀ + W, the state's next second moment.
+  Eigen::MatrixXd NextMoment(const Eigen::MatrixXd& X) const {
+    return A_K * X * A_K.transpose() + W;
+  }
+  // E[c_t] = tr((Q + KᵀRK) X_t) + tr(RΣ) for X_t = E[x_t x_tᵀ].
+  double ExpectedCost(const Eigen::MatrixXd& X) const {
+    return stage_cost.cwiseProduct(X).sum() + exploration_cost;
+  }
+
  private:
   ClosedLoop(const LinearQuadraticSystem& system, const Eigen::MatrixXd& K);  // A_K, costs, X_0
 };

@@ -20,10 +20,9 @@ std::vector<StepMoments> LqStepMoments(const LinearQuadraticSystem& system,
   Eigen::VectorXd mean = system.mu0();
   Eigen::MatrixXd X = loop.initial_moment;
   for (int t = 0; t <= horizon; ++t) {
-    steps.push_back({mean, X, loop.stage_cost.cwiseProduct(X).sum() + loop.exploration_cost});
+    steps.push_back({mean, X, loop.ExpectedCost(X)});
     mean = loop.A_K * mean;
-    X = loop.A_K * X * loop.A_K.transpose() + loop.W;
-    X = 0.5 * (X + X.transpose()).eval();
+    X = loop.NextMoment(X);
   }
   return steps;
 }
