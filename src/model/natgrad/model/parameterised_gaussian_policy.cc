@@ -44,8 +44,12 @@ ParameterisedGaussianPolicy::ParameterisedGaussianPolicy(
     RequireShape(name, s.derivatives[p], m, m);
     RequireFinite(name, s.derivatives[p]);
     RequireSymmetric(name, s.derivatives[p]);
-    if (!s.derivatives[p].isZero(0.0)) s.covariance_active.push_back(static_cast<Eigen::Index>(p));
+    if (!s.derivatives[p].isZero(0.0)) {
+      s.covariance_active.push_back(static_cast<Eigen::Index>(p));
+      s.precision_traces.push_back(s.precision.cwiseProduct(s.derivatives[p]).sum());
+    }
   }
+  s.log_det = 2.0 * s.factor.matrixLLT().diagonal().array().log().sum();
   s.sparse_jacobian = s.gain_jacobian.sparseView();
   state_ = std::move(state);
 }
@@ -86,8 +90,7 @@ double ParameterisedGaussianPolicy::LogDensity(const Eigen::VectorXd& x,
                                                const Eigen::VectorXd& u) const {
   RequireLength("u", u.size(), action_dim());
   const Eigen::VectorXd z = state_->factor.matrixL().solve(u - Mean(x));  // L⁻¹e: eᵀΣ⁻¹e = |z|²
-  const double log_det = 2.0 * state_->factor.matrixLLT().diagonal().array().log().sum();
-  return -0.5 * (z.squaredNorm() + log_det +
+  return -0.5 * (z.squaredNorm() + state_->log_det +
                  static_cast<double>(action_dim()) * std::log(2.0 * std::numbers::pi));
 }
 
@@ -100,9 +103,10 @@ Eigen::VectorXd ParameterisedGaussianPolicy::Score(const Eigen::VectorXd& x,
     vec_gain.segment(i * state_dim(), state_dim()) = a(i) * x;
   }
   Eigen::VectorXd score = state_->sparse_jacobian.transpose() * vec_gain;
-  for (Eigen::Index p : state_->covariance_active) {
+  for (std::size_t k = 0; k < state_->covariance_active.size(); ++k) {
+    const Eigen::Index p = state_->covariance_active[k];
     const Eigen::MatrixXd& S = state_->derivatives[static_cast<std::size_t>(p)];
-    score(p) += 0.5 * (a.dot(S * a) - state_->precision.cwiseProduct(S).sum());
+    score(p) += 0.5 * (a.dot(S * a) - state_->precision_traces[k]);
   }
   return score;
 }

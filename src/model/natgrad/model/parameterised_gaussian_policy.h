@@ -78,6 +78,10 @@ class ParameterisedGaussianPolicy {
     // O(d²·m·n).
     Eigen::SparseMatrix<double> sparse_jacobian;
     std::vector<Eigen::Index> covariance_active;
+    // Constants of every score and log-density: tr(Σ⁻¹S_p) of the active parameters, in
+    // their order, and log det Σ.
+    std::vector<double> precision_traces;
+    double log_det = 0.0;
   };
   std::shared_ptr<const State> state_;
 };
