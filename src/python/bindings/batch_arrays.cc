@@ -112,13 +112,16 @@ py::object EstimatorArgument(const verify::EpisodeBatch& batch) {
   return py::cast(ToArrays(batch));
 }
 
+std::shared_ptr<const py::object> HeldWithoutGil(py::object object) {
+  return {new py::object(std::move(object)), [](const py::object* held) {
+            py::gil_scoped_acquire gil;
+            delete held;
+          }};
+}
+
 verify::EpisodeBatch ForeignBatch(py::object object) {
   verify::EpisodeBatch batch;
-  batch.foreign = std::shared_ptr<const py::object>(new py::object(std::move(object)),
-                                                    [](const py::object* held) {
-                                                      py::gil_scoped_acquire gil;
-                                                      delete held;
-                                                    });
+  batch.foreign = HeldWithoutGil(std::move(object));
   return batch;
 }
 

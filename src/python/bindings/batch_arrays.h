@@ -6,6 +6,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <memory>
+
 #include "natgrad/verify/problem.h"
 
 namespace natgrad::python {
@@ -30,8 +32,10 @@ struct BatchArrays {
 // What a Python estimator receives for the batch: the object a user's sampler returned
 // (Problem.with_sampler), else ToArrays(batch). Needs the GIL.
 [[nodiscard]] pybind11::object EstimatorArgument(const verify::EpisodeBatch& batch);
-// A batch whose `foreign` is `object` (a user's sampler's return value); the last copy's
-// release takes the GIL. Needs the GIL.
+// `object` behind a pointer that C++ may copy without the GIL (a copy touches no Python
+// reference count); the last copy's release takes the GIL. Needs the GIL.
+[[nodiscard]] std::shared_ptr<const pybind11::object> HeldWithoutGil(pybind11::object object);
+// A batch whose `foreign` holds `object` (a user's sampler's return value). Needs the GIL.
 [[nodiscard]] verify::EpisodeBatch ForeignBatch(pybind11::object object);
 
 }  // namespace natgrad::python

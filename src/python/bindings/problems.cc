@@ -168,12 +168,8 @@ void BindProblems(py::module_& m) {
       .def(
           "with_sampler",
           [](const verify::Problem& problem, const py::function& draw) {
-            // Copies of the sampler share one reference to draw, released with the GIL.
-            const std::shared_ptr<const py::function> held(new py::function(draw),
-                                                           [](const py::function* f) {
-                                                             py::gil_scoped_acquire gil;
-                                                             delete f;
-                                                           });
+            // Copies of the sampler share one reference to draw.
+            const std::shared_ptr<const py::object> held = HeldWithoutGil(draw);
             return problem.WithSampler([held](RandomSeed first, int count) {
               py::gil_scoped_acquire gil;
               return ForeignBatch((*held)(count, first.Engine()()));
