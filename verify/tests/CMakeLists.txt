@@ -93,7 +93,7 @@ natgrad_test_program(model
 natgrad_test_program(rollout UNITS episode random_stream transition_stream LINK natgrad::rollout)
 natgrad_test_program(reference
   UNITS discounted_lq_reference finite_horizon_lq_reference riccati_equation
-        average_cost_mdp_reference parameterised_lq_reference
+        average_cost_mdp_reference parameterised_lq_reference discount_near_one
   STATISTICAL finite_mdp_reference monte_carlo_cost
   LINK natgrad::verify)
 natgrad_test_program(estimators

@@ -1,7 +1,9 @@
 // Exact ground truth of a Gibbs policy on a finite MDP (docs/derivations.md, "Finite MDPs"),
-// by one sparse solver of I − γP_π and its transpose (UMFPACK's LU by default, or any
-// SparseSystemFactory: PETSc's Krylov solves with algebraic multigrid in natgrad::petsc),
-// never densely:
+// by one sparse solver of M = I − γP_π + e_r e_rᵀ and its transpose (UMFPACK's LU by default,
+// or any SparseSystemFactory: PETSc's Krylov solves with algebraic multigrid in
+// natgrad::petsc), never densely. M, pinned at a recurrent state r, stays well conditioned as
+// γ → 1 where I − γP_π does not, and gives V as V(r)·1 plus an O(1) relative value h, so that
+// the advantages in ∇J are not differences of numbers of size 1/(1 − γ):
 //
 //   P_π = Σ_a diag(π(a|·)) P_a,  c_π(s) = Σ_a π(a|s) c(s, a),
 //   V = (I − γP_π)⁻¹ c_π,  Q(s, a) = c(s, a) + γ (P_a V)(s),  J = p₀ᵀV   (total discounted cost)
@@ -19,11 +21,16 @@
 
 namespace natgrad::reference {
 
+// The largest κ∞(M) accepted: the results' relative error is about κ∞(M)·2⁻⁵³ ≤ 1.1e-6 with
+// UMFPACK's LU (with an iterative solver, κ∞(M) times its relative residual).
+inline constexpr double kMaxCondition = 1e10;
+
 class FiniteMdpReference {
  public:
-  // @throws std::invalid_argument if the policy's state or action count differs, or a sparse
-  //   factorisation fails (I − γP_π is always invertible for γ < 1, so this means bad input);
-  //   what `solver` throws.
+  // @throws std::invalid_argument if the policy's state or action count differs, a sparse
+  //   factorisation fails (M is always invertible for γ < 1, so this means bad input), or
+  //   κ∞(M) > kMaxCondition (a chain of several recurrent classes, or mixing too slowly for γ:
+  //   the message names γ and κ); what `solver` throws.
   FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy,
                      const SparseSystemFactory& solver = FactoriseByUmfpack);
 
@@ -37,9 +44,11 @@ class FiniteMdpReference {
   //   the actions of some visited state carry no information).
   Eigen::VectorXd NaturalGradient() const;
   Eigen::VectorXd CompatibleWeights() const { return (1.0 - gamma_) * NaturalGradient(); }
+  // κ∞(M) = ‖M‖∞‖M⁻¹‖∞ (‖M⁻¹‖∞ = max M⁻¹1 exactly, as M⁻¹ ≥ 0 entrywise).
+  double Condition() const { return condition_; }
 
  private:
-  double gamma_, J_ = 0.0;
+  double gamma_, J_ = 0.0, condition_ = 0.0;
   Eigen::VectorXd V_, d_, gradient_;
   Eigen::MatrixXd Q_, fisher_;
 };

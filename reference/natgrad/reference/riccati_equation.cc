@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -128,37 +130,92 @@ Eigen::MatrixXd DiscountedRiccatiResidual(const LinearQuadraticSystem& s,
          g * g * BtPA.transpose() * H.ldlt().solve(BtPA) - P;
 }
 
-RiccatiSolution SolveDiscountedRiccati(const LinearQuadraticSystem& s) {
+namespace {
+
+struct Candidate {
+  Eigen::MatrixXd P, K;
+  double residual;  // ‖Ric(P) − P‖_F/‖P‖_F, +∞ before the first value matrix
+};
+
+double RelativeResidual(const LinearQuadraticSystem& s, const Eigen::MatrixXd& P) {
+  return DiscountedRiccatiResidual(s, P).norm() / std::max(P.norm(), 1e-300);
+}
+
+// Newton's method on the Riccati equation (Hewer 1971; Kleinman): P ← the value matrix of the
+// gain K, a Stein solve for its closed loop, then K ← the greedy gain of P. From a stabilising
+// gain every iterate stabilises and P falls monotonically to the solution; quadratic near it.
+// Keeps the iterate of least residual and stops once that is acceptable and the next does not
+// improve on it, or when a gain does not stabilise (round-off, far from the solution).
+Candidate Newton(const LinearQuadraticSystem& s, Candidate best, int max_steps) {
   const double root_gamma = std::sqrt(s.gamma());
-  const auto relative_residual = [&s](const Eigen::MatrixXd& P) {
-    return DiscountedRiccatiResidual(s, P).norm() / std::max(P.norm(), 1e-300);
-  };
-  Eigen::MatrixXd P = SchurSolution(s);
-  Eigen::MatrixXd K = GreedyGain(s, P);
-  double residual = relative_residual(P);
-  // Newton's method on the Riccati equation (Hewer 1971; Kleinman): P ← the value matrix of
-  // the greedy gain of P, a Stein solve for its closed loop. Quadratic from the Schur
-  // solution; stopped when the residual stops falling.
-  for (int step = 0; step < kMaxNewtonSteps; ++step) {
+  Eigen::MatrixXd K = best.K;
+  for (int step = 0; step < max_steps; ++step) {
     const Eigen::MatrixXd closed_loop = root_gamma * (s.A() + s.B() * K);
-    if (!(SpectralRadius(closed_loop) < 1.0)) break;  // Hewer needs a stabilising gain
+    if (!(SpectralRadius(closed_loop) < 1.0)) break;
     const Eigen::MatrixXd stage = s.Q() + K.transpose() * s.R() * K;
     Eigen::MatrixXd next = SolveStein(closed_loop.transpose(), 0.5 * (stage + stage.transpose())).X;
-    const double next_residual = relative_residual(next);
-    if (!(next_residual < residual)) break;
-    P = std::move(next);
-    K = GreedyGain(s, P);
-    residual = next_residual;
+    const double next_residual = RelativeResidual(s, next);
+    K = GreedyGain(s, next);
+    if (next_residual < best.residual) {
+      best = {std::move(next), K, next_residual};
+    } else if (best.residual <= kMaxRelativeResidual) {
+      break;
+    }
   }
-  if (!(residual <= kMaxRelativeResidual)) {
+  return best;
+}
+
+// A gain that stabilises (√γA, √γB), to start Newton's method where the Schur method failed:
+// zero if √γA is stable; else the optimal gain of the same dynamics with costs Q = I and
+// R = ‖B‖²I, which the Schur method solves whatever scale the costs of `s` had.
+std::optional<Eigen::MatrixXd> StabilisingGain(const LinearQuadraticSystem& s) {
+  const Eigen::Index n = s.state_dim(), m = s.action_dim();
+  if (SpectralRadius(std::sqrt(s.gamma()) * s.A()) < 1.0) return Eigen::MatrixXd::Zero(m, n);
+  const double b = s.B().squaredNorm();
+  try {
+    const LinearQuadraticSystem unit_costs(s.A(), s.B(), Eigen::MatrixXd::Identity(n, n),
+                                           (b > 0.0 ? b : 1.0) * Eigen::MatrixXd::Identity(m, m),
+                                           s.Sigma0(), s.SigmaT(), s.mu0(), s.gamma());
+    return GreedyGain(unit_costs, SchurSolution(unit_costs));
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
+
+constexpr int kMaxNewtonStepsFromAGain = 200;
+
+}  // namespace
+
+RiccatiSolution SolveDiscountedRiccati(const LinearQuadraticSystem& s) {
+  std::string schur_failure;
+  Candidate best{Eigen::MatrixXd(), Eigen::MatrixXd(), std::numeric_limits<double>::infinity()};
+  try {
+    Eigen::MatrixXd P = SchurSolution(s);
+    Eigen::MatrixXd K = GreedyGain(s, P);
+    const double residual = RelativeResidual(s, P);
+    best = Newton(s, {std::move(P), std::move(K), residual}, kMaxNewtonSteps);
+  } catch (const std::invalid_argument& e) {
+    schur_failure = e.what();
+  }
+  // Costs or dynamics at extreme scales (R = 1e-152, A·1e-150, γ = 5e-324) can defeat the
+  // pencil; Newton's method from a stabilising gain does not depend on it.
+  if (!(best.residual <= kMaxRelativeResidual)) {
+    if (const std::optional<Eigen::MatrixXd> K = StabilisingGain(s)) {
+      const Candidate newton =
+          Newton(s, {Eigen::MatrixXd(), *K, best.residual}, kMaxNewtonStepsFromAGain);
+      if (newton.residual < best.residual) best = newton;
+    }
+  }
+  if (!(best.residual <= kMaxRelativeResidual)) {
+    if (!schur_failure.empty()) throw std::invalid_argument(schur_failure);
     throw std::invalid_argument(
-        "Riccati: the best solution found has relative residual " + std::to_string(residual) +
+        "Riccati: the best solution found has relative residual " + std::to_string(best.residual) +
         " > " + std::to_string(kMaxRelativeResidual) +
         " (the problem is too ill-conditioned for double precision; rescale its states or "
         "inputs)");
   }
-  const double radius = SpectralRadius(root_gamma * (s.A() + s.B() * K));
-  return {std::move(P), std::move(K), radius, residual};
+  const double radius = SpectralRadius(std::sqrt(s.gamma()) * (s.A() + s.B() * best.K));
+  return {std::move(best.P), std::move(best.K), radius, best.residual};
 }
 
 }  // namespace natgrad::reference

@@ -9,7 +9,10 @@
 // power of two, since P(Q/α, R/α) = P/α) and the pencil by LAPACK's dggbal (diagonal row and
 // column scalings, which handle states and inputs of very different scales). Newton (Hewer)
 // steps, each a Stein solve for the closed loop of the current gain, then polish P to
-// round-off. O(n³); A need not be invertible.
+// round-off. Where the pencil fails at extreme scales (A × 1e-150, R × 1e±150, γ = 5e-324),
+// Newton's method runs from a stabilising gain instead (zero if √γA is stable, else the
+// optimal gain for unit costs), which converges from any such gain. O(n³) a step; A need not
+// be invertible.
 #ifndef NATGRAD_REFERENCE_RICCATI_EQUATION_H_
 #define NATGRAD_REFERENCE_RICCATI_EQUATION_H_
 
@@ -30,10 +33,10 @@ struct RiccatiSolution {
   double relative_residual;   // ‖P − Ric(P)‖_F / ‖P‖_F
 };
 
-// @throws std::invalid_argument if (√γA, √γB) has no stabilising solution (the pencil
-//   does not have n stable eigenvalues, e.g. an unstabilisable mode: the message gives the
-//   count), the stable subspace is not a graph (U₁ singular), or the best solution's relative
-//   residual exceeds kMaxRelativeResidual.
+// @throws std::invalid_argument if neither route finds a solution of relative residual at most
+//   kMaxRelativeResidual: with the pencil's reason where it had one (fewer than n stable
+//   eigenvalues, e.g. an unstabilisable mode: the message gives the count; U₁ singular), else
+//   the best residual.
 RiccatiSolution SolveDiscountedRiccati(const LinearQuadraticSystem& system);
 
 // Ric(P) − P for the discounted equation above (zero at the solution).

@@ -1,10 +1,10 @@
 #include "natgrad/verify/problem_case.h"
 
-#include <charconv>
 #include <sstream>
 
 #include "natgrad/io/mdp_file.h"
 #include "natgrad/io/system_file.h"
+#include "natgrad/math/exact_number.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/episodic_mdp_reference.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
@@ -14,13 +14,6 @@ namespace natgrad::verify {
 namespace {
 
 constexpr char kCaseFile[] = "case.json";
-
-// The shortest decimal form that reads back to the same double (the command replays θ exactly).
-std::string ExactNumber(double v) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
-  return std::string(text, end);
-}
 
 const char* KindName(HorizonKind kind) {
   return kind == HorizonKind::kFinite ? "finite horizon" : "infinite horizon, truncated";
@@ -63,7 +56,7 @@ std::string LqCase::ReferenceCommand(const std::string& path) const {
   const Eigen::VectorXd theta = policy.Theta();
   for (Eigen::Index i = 0; i < theta.size(); ++i) {
     if (i > 0) command += ",";
-    command += ExactNumber(theta(i));
+    command += FormatExactNumber(theta(i));
   }
   if (kind == HorizonKind::kFinite) command += " --horizon " + std::to_string(horizon);
   return command;

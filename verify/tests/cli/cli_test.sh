@@ -123,9 +123,9 @@ expect 2 'start\[1\] = -0.5 must be a probability, finite and >= 0' reference md
 expect 2 'costs: rows must have A = 2 entries \(one per action\), got 3' reference mdp --model "/tmp/natgrad_cli_mdp.$$.costs"
 expect 0 '^J: 13.662867' reference mdp --model "/tmp/natgrad_cli_mdp.$$.bom" --fields J
 rm -f /tmp/natgrad_cli_mdp.$$.*
-# A result that overflows double precision is refused by name, never printed as inf or null.
-printf '{"states": 1, "actions": 2, "gamma": 0.9, "transitions": [[0, 0, 0, 1], [0, 1, 0, 1]], "costs": [[1e307, 2e307]], "start": [1], "features": [[1], [0]]}' >/tmp/natgrad_cli_big.$$
-expect 2 'grad: not finite: it overflows double precision' reference mdp --model /tmp/natgrad_cli_big.$$ --json
+# A result that overflows double precision (J = 1.35e309) is refused by name, never printed as inf or null.
+printf '{"states": 1, "actions": 2, "gamma": 0.9, "transitions": [[0, 0, 0, 1], [0, 1, 0, 1]], "costs": [[1e308, 1.7e308]], "start": [1], "features": [[1], [0]]}' >/tmp/natgrad_cli_big.$$
+expect 2 'J: not finite: it overflows double precision' reference mdp --model /tmp/natgrad_cli_big.$$ --json
 rm -f /tmp/natgrad_cli_big.$$
 # check: every option's range is stated and enforced; seeds past 2⁶³ are printed as they are.
 check=(check --estimator gpomdp --horizon 3 --model "$mdp")

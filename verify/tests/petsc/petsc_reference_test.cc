@@ -105,7 +105,8 @@ TEST(PetscReference, ASolveThatDoesNotConvergeIsRefusedByName) {
                           {.relative_tolerance = 1e-13, .max_iterations = 1, .petsc_options = ""}));
     ADD_FAILURE() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("PETSc solve of finite MDP's I − γP_π did not converge"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "PETSc solve of finite MDP's I − γP_π + e_r e_rᵀ (r = state 0) did not converge"),
               std::string::npos)
         << e.what();
   }

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
@@ -108,6 +111,35 @@ TEST(DiscountedRiccati, IsInvariantToTheScaleOfTheInput) {
   EXPECT_LT(strong.relative_residual, kResidualTolerance);
   EXPECT_MATRICES_NEAR(1e8 * strong.K, cheap.K, 1e-9);
   EXPECT_MATRICES_NEAR(strong.P, ValueIteration(system(1e8, 1.0)), kValueIterationTolerance);
+}
+
+TEST(DiscountedRiccati, SolvesSystemsAtScalesThatDefeatThePencil) {
+  // Stable, stabilisable systems whose symplectic pencil the Schur method could not resolve
+  // ("U1 singular", or a wrong count of stable eigenvalues): the cart-pole with A × 1e-150,
+  // R × 1e150 or R × 1e-150, or γ = 5e-324, and ρ(A) = 0.9 with Q = diag(1, 2e20),
+  // R = 5e-237, A₀₀ = 9e-290. Each is solved (Newton's method from a stabilising gain) to the
+  // residual of the ordinary cases and agrees with value iteration.
+  const LinearQuadraticSystem c = CartPole(0.95);
+  const auto with = [&c](const Eigen::MatrixXd& A, const Eigen::MatrixXd& R, double gamma) {
+    return LinearQuadraticSystem(A, c.B(), c.Q(), R, c.Sigma0(), c.SigmaT(), c.mu0(), gamma);
+  };
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  const std::vector<std::pair<std::string, LinearQuadraticSystem>> systems = {
+      {"A x 1e-150", with(c.A() * 1e-150, c.R(), 0.95)},
+      {"R x 1e150", with(c.A(), c.R() * 1e150, 0.95)},
+      {"R x 1e-150", with(c.A(), c.R() * 1e-150, 0.95)},
+      {"gamma 5e-324", with(c.A(), c.R(), 5e-324)},
+      {"Q diag(1, 2e20)",
+       LinearQuadraticSystem(Eigen::Matrix2d{{9e-290, 0}, {0, 0.9}}, Eigen::Vector2d(1, 1),
+                             Eigen::Matrix2d{{1, 0}, {0, 2e20}},
+                             Eigen::MatrixXd::Constant(1, 1, 5e-237), 0.1 * I, 0.001 * I,
+                             Eigen::Vector2d::Zero(), 0.95)}};
+  for (const auto& [name, system] : systems) {
+    const RiccatiSolution solution = SolveDiscountedRiccati(system);
+    EXPECT_LT(solution.relative_residual, kResidualTolerance) << name;
+    EXPECT_LT(solution.closed_loop_radius, 1.0) << name;
+    EXPECT_MATRICES_NEAR(solution.P, ValueIteration(system), kValueIterationTolerance) << name;
+  }
 }
 
 TEST(DiscountedRiccati, RefusesAnUnstabilisableSystem) {

@@ -60,6 +60,7 @@ class KrylovSolve {
     Check(KSPGMRESSetRestart(ksp_, 100), "KSPGMRESSetRestart");
     Check(KSPSetPCSide(ksp_, PC_RIGHT), "KSPSetPCSide");
     Check(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+    Check(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE), "KSPSetInitialGuessNonzero");
     Check(KSPSetTolerances(ksp_, o.relative_tolerance, 0.0, PETSC_DEFAULT, o.max_iterations),
           "KSPSetTolerances");
     PC pc;
@@ -94,6 +95,10 @@ Eigen::VectorXd KrylovSolve::Solve(const Eigen::VectorXd& b, PetscInt first,
   Check(VecGetArray(b_, &mine), "VecGetArray");
   for (PetscInt k = 0; k < local; ++k) mine[k] = b(first + k);
   Check(VecRestoreArray(b_, &mine), "VecRestoreArray");
+  // x₀ = b: the first residual b − Mb is then spread over b's neighbours. From x₀ = 0 a unit
+  // vector b (the occupancy's p₀ = e_r) is BiCGStab's shadow residual too, and r̂₀ᵀr_k can
+  // vanish before convergence (a breakdown at 1e-11 of ‖b‖ on the gridworlds).
+  Check(VecCopy(b_, x_), "VecCopy");
   Check(KSPSolve(ksp_, b_, x_), "KSPSolve");
   KSPConvergedReason reason;
   Check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
