@@ -110,6 +110,43 @@ def test_ctrl_c_ends_a_long_draw_within_a_chunk():
     assert time.monotonic() - started < 2.0
 
 
+@pytest.mark.parametrize(
+    "computation",
+    [
+        # about 12 s each to the end (10**7 cart-pole steps, 1.2 µs a step)
+        lambda: natgrad.FiniteHorizonLqReference(
+            natgrad.cart_pole(), natgrad.cart_pole_centre_policy(), 10**7
+        ),
+        lambda: natgrad.Problem.finite_horizon_lq(
+            natgrad.cart_pole(), natgrad.cart_pole_centre_policy(), 10**7
+        ),
+        # about 10 s to the end: 10**7 steps of the two-state MDP's backward recursion
+        lambda: natgrad.EpisodicMdpReference(*natgrad.read_mdp_file(MDP_FILE), 10**7),
+    ],
+    ids=["finite_horizon_reference", "finite_horizon_problem", "episodic_mdp_reference"],
+)
+def test_ctrl_c_ends_a_long_reference_within_milliseconds(computation):
+    """SIGINT (by the kernel's timer, as a terminal's Ctrl-C comes from outside the interpreter)
+    0.3 s into a reference's recursion: the C++ loop polls Python's signals every 10 ms, so the
+    KeyboardInterrupt arrives in well under 4 s (0.3–0.5 s on an idle machine; freeing what was
+    built and a loaded machine add the rest) instead of after the whole computation (7–15 s
+    unsanitized, measured without the poll)."""
+    import signal
+    import time
+
+    previous = signal.signal(signal.SIGALRM, signal.default_int_handler)
+    try:
+        started = time.monotonic()
+        signal.setitimer(signal.ITIMER_REAL, 0.3)
+        with pytest.raises(KeyboardInterrupt):
+            computation()
+        elapsed = time.monotonic() - started
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+    assert elapsed < 4.0, f"KeyboardInterrupt after {elapsed:.2f} s"
+
+
 def test_horizons_past_the_references_bounds_are_refused_at_once():
     system, policy = natgrad.cart_pole(), natgrad.cart_pole_centre_policy()
     rule = r"horizon N must lie in \[0, 10000000\], got 1000000000"

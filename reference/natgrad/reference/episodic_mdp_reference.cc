@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "natgrad/math/fisher_solve.h"
+#include "natgrad/math/interruption.h"
 #include "natgrad/reference/policy_chain.h"
 
 namespace natgrad::reference {
@@ -30,6 +31,7 @@ EpisodicMdpReference::EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPoli
   std::vector<Eigen::MatrixXd> Q(horizon + 1);
   Q[0] = mdp.costs();
   for (int j = 1; j <= horizon; ++j) {
+    PollInterruption();
     const Eigen::VectorXd V = pi.cwiseProduct(Q[j - 1]).rowwise().sum();
     Q[j] = mdp.costs();
     for (Eigen::Index a = 0; a < A; ++a) Q[j].col(a) += gamma * (mdp.P(a) * V);
@@ -41,6 +43,7 @@ EpisodicMdpReference::EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPoli
   Eigen::VectorXd p = mdp.start();
   double discount = 1.0;
   for (int t = 0; t <= horizon; ++t, discount *= gamma) {
+    PollInterruption();
     Eigen::VectorXd g = Eigen::VectorXd::Zero(k);
     Eigen::MatrixXd F = Eigen::MatrixXd::Zero(k, k);
     for (Eigen::Index s = 0; s < S; ++s) {

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "natgrad/math/interruption.h"
+
 namespace natgrad::reference {
 
 FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& system,
@@ -32,6 +34,7 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
   std::vector<Eigen::MatrixXd> checkpoints;
   Eigen::MatrixXd forward = loop.initial_moment;
   for (int t = 0; t <= horizon / segment * segment; ++t) {  // up to the last checkpoint
+    PollInterruption();
     if (t % segment == 0) checkpoints.push_back(forward);
     forward = loop.NextMoment(forward);
   }
@@ -60,6 +63,7 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
   summed_moment_ = episodic_moment_ = Eigen::MatrixXd::Zero(n, n);
   J_ = 0.0;
   for (int t = horizon; t >= 0; --t) {
+    PollInterruption();
     const Eigen::MatrixXd& X_t = moment(t);
     // ∂_t J / γ^t: the sensitivity of step t's action through the cost-to-go from t.
     const Eigen::MatrixXd step_dK = GainSensitivity(system, policy_.K(), loop, P_next) * X_t;

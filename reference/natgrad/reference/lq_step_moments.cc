@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "natgrad/math/interruption.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 
 namespace natgrad::reference {
@@ -20,6 +21,7 @@ std::vector<StepMoments> LqStepMoments(const LinearQuadraticSystem& system,
   Eigen::VectorXd mean = system.mu0();
   Eigen::MatrixXd X = loop.initial_moment;
   for (int t = 0; t <= horizon; ++t) {
+    PollInterruption();
     steps.push_back({mean, X, loop.ExpectedCost(X)});
     mean = loop.A_K * mean;
     X = loop.NextMoment(X);
