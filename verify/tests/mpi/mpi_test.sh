@@ -186,6 +186,21 @@ PY
   "$mpiexec" --oversubscribe -n 2 "$natgrad" reference mdp --model "$model" > /dev/null 2> "$work/err"
   grep -q -- "--solver umfpack: runs in one process, not on 2 MPI ranks" "$work/err" ||
     fail "umfpack on 2 ranks was not refused: $(cat "$work/err")"
+  # PETSc's options are the user's input: an unknown method or a solve that cannot converge
+  # within them exits 2 in PETSc's words, without its traceback; what PETSc prints (-help,
+  # -ksp_view) goes to stderr, so that stdout holds natgrad's JSON alone.
+  petsc=("$natgrad" reference mdp --model "$model" --solver petsc --json --petsc-options)
+  "${petsc[@]}" "-ksp_type nonsense" > "$work/out" 2> "$work/err"; rc=$?
+  [[ $rc -eq 2 && ! -s "$work/out" ]] && grep -q "Unable to find requested KSP type nonsense" "$work/err" &&
+    ! grep -q "PETSC ERROR" "$work/err" || fail "an unknown -ksp_type: exit $rc, $(head -c 400 "$work/err")"
+  "${petsc[@]}" "-ksp_max_it 0" > "$work/out" 2> "$work/err"; rc=$?
+  [[ $rc -eq 2 ]] && grep -q "did not converge (DIVERGED_ITS" "$work/err" ||
+    fail "a solve stopped at 0 iterations: exit $rc, $(head -c 400 "$work/err")"
+  for option in -help -ksp_view; do
+    "${petsc[@]}" "$option" > "$work/out" 2> "$work/err" && "$python" -c \
+      'import json, sys; json.load(open(sys.argv[1]))' "$work/out" && [[ -s "$work/err" ]] ||
+      fail "with $option stdout is not natgrad's JSON alone: $(head -c 300 "$work/out")"
+  done
 fi
 
 ((failures == 0)) && echo "mpi_test: all passed" || { echo "mpi_test: $failures failure(s)"; exit 1; }

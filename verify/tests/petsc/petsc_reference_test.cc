@@ -4,6 +4,7 @@
 // random MDP; every rank receives the same solution, bit for bit. The agreement's power: a
 // solve stopped at a residual of 1e-6 is seen to differ by far more than 1e-10.
 #include <mpi.h>
+#include <petscsys.h>
 
 #include <cstring>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #include "natgrad/model/gridworld.h"
 #include "natgrad/petsc/petsc_system.h"
 #include "natgrad/reference/finite_mdp_reference.h"
+#include "support/refusal.h"
 
 namespace natgrad {
 namespace {
@@ -104,12 +106,28 @@ TEST(PetscReference, ASolveThatDoesNotConvergeIsRefusedByName) {
         PetscKrylovSolver(MPI_COMM_WORLD,
                           {.relative_tolerance = 1e-13, .max_iterations = 1, .petsc_options = ""}));
     ADD_FAILURE() << "no exception";
-  } catch (const std::runtime_error& e) {
+  } catch (const std::invalid_argument& e) {  // the options' fault: exit 2 from the CLI
     EXPECT_NE(std::string(e.what()).find(
                   "PETSc solve of finite MDP's I − γP_π + e_r e_rᵀ (r = state 0) did not converge"),
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(PetscReference, AnUnknownMethodIsRefusedInPetscsWords) {
+  const Gridworld g = MakeGridworld(10, 0.9);
+  const std::string refusal = testing::RefusalOf([&] {
+    const reference::FiniteMdpReference ref(
+        g.mdp, g.policy,
+        PetscKrylovSolver(MPI_COMM_WORLD, {.relative_tolerance = 1e-13,
+                                           .max_iterations = 100,
+                                           .petsc_options = "-ksp_type nonsense"}));
+  });
+  // The options database is PETSc's, process-wide: the entry must not reach later tests.
+  PetscOptionsClearValue(nullptr, "-ksp_type");
+  EXPECT_NE(refusal.find("PETSc options: KSPSetFromOptions failed"), std::string::npos) << refusal;
+  EXPECT_NE(refusal.find("Unable to find requested KSP type nonsense"), std::string::npos)
+      << refusal;
 }
 
 TEST(PetscReference, RefusesBadOptionsAndShapes) {

@@ -3,6 +3,8 @@
 #include <petscksp.h>
 
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -14,12 +16,43 @@
 namespace natgrad {
 namespace {
 
+// PETSc's own words for its latest error (its handler is set to return codes, not to print).
+std::string PetscMessage(PetscErrorCode code) {
+  const char* generic = nullptr;
+  char* specific = nullptr;
+  PetscErrorMessage(static_cast<int>(code), &generic, &specific);
+  std::string message = "error " + std::to_string(static_cast<int>(code));
+  if (generic) message += ", " + std::string(generic);
+  if (specific && *specific) message += ": " + std::string(specific);
+  return message;
+}
+
 void Check(PetscErrorCode code, const char* call) {
   if (code != 0) {
-    throw std::runtime_error(std::string("PETSc: ") + call + " failed with error " +
-                             std::to_string(static_cast<int>(code)));
+    throw std::runtime_error(std::string("PETSc: ") + call + " failed (" + PetscMessage(code) +
+                             ")");
   }
 }
+
+// The calls that read the options database: their failures (an unknown -ksp_type, a bad value)
+// are the options' fault, and refused as bad input.
+void CheckOptions(PetscErrorCode code, const char* call) {
+  if (code != 0) {
+    throw std::invalid_argument(std::string("PETSc options: ") + call + " failed (" +
+                                PetscMessage(code) + ")");
+  }
+}
+
+class StdoutToStderr {
+ public:
+  StdoutToStderr() : saved_(stdout) { stdout = stderr; }
+  ~StdoutToStderr() { stdout = saved_; }
+  StdoutToStderr(const StdoutToStderr&) = delete;
+  StdoutToStderr& operator=(const StdoutToStderr&) = delete;
+
+ private:
+  FILE* saved_;
+};
 
 // One KSP on one assembled matrix: M or Mᵀ, each with a multigrid set-up of its own (BoomerAMG's
 // transposed V-cycle, which one set-up would serve, breaks down with its default smoothers).
@@ -29,6 +62,10 @@ class KrylovSolve {
   // `csr`: the whole matrix row by row (every rank has it); rows [first, first + local) are ours.
   KrylovSolve(const Eigen::SparseMatrix<double, Eigen::RowMajor>& csr, PetscInt first,
               PetscInt local, MPI_Comm comm, const PetscSolverOptions& o, const char* prefix) {
+    // The set-up prints what -help asks, some of it (the lists of types) to C's stdout
+    // whatever PETSC_STDOUT says: stdout points at stderr meanwhile, so that natgrad's result
+    // (written later, through std::cout) is alone on standard output.
+    const StdoutToStderr help_to_stderr;
     try {
       Create(csr, first, local, comm, o, prefix);
     } catch (...) {
@@ -67,8 +104,8 @@ class KrylovSolve {
     Check(KSPGetPC(ksp_, &pc), "KSPGetPC");
     Check(PCSetType(pc, PCHYPRE), "PCSetType");
     Check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
-    Check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
-    Check(KSPSetUp(ksp_), "KSPSetUp");
+    CheckOptions(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
+    CheckOptions(KSPSetUp(ksp_), "KSPSetUp");
     Check(MatCreateVecs(matrix_, &x_, &b_), "MatCreateVecs");
     Check(VecScatterCreateToAll(x_, &to_all_, &all_), "VecScatterCreateToAll");
   }
@@ -107,10 +144,11 @@ Eigen::VectorXd KrylovSolve::Solve(const Eigen::VectorXd& b, PetscInt first,
     PetscReal residual = 0.0;
     KSPGetIterationNumber(ksp_, &iterations);
     KSPGetResidualNorm(ksp_, &residual);
-    throw std::runtime_error("PETSc solve of " + what + " did not converge (" +
-                             KSPConvergedReasons[reason] + " after " + std::to_string(iterations) +
-                             " iterations, residual " + FormatNumber(residual / b.norm()) +
-                             " of ‖b‖)");
+    // The options (tolerance, iterations, method) ask what this system does not give.
+    throw std::invalid_argument("PETSc solve of " + what + " did not converge (" +
+                                KSPConvergedReasons[reason] + " after " +
+                                std::to_string(iterations) + " iterations, residual " +
+                                FormatNumber(residual / b.norm()) + " of ‖b‖)");
   }
   Check(VecScatterBegin(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
   Check(VecScatterEnd(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
@@ -184,6 +222,18 @@ void SetDefault(const std::string& name, const char* value) {
   if (!set) Check(PetscOptionsSetValue(nullptr, name.c_str(), value), "PetscOptionsSetValue");
 }
 
+// PETSc's help lines (-help), on the communicator's first rank, to standard error.
+PetscErrorCode HelpToStandardError(MPI_Comm comm, const char format[], ...) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank != 0) return 0;
+  va_list arguments;
+  va_start(arguments, format);
+  std::vfprintf(stderr, format, arguments);
+  va_end(arguments);
+  return 0;
+}
+
 void SetDefaultOptions() {
   for (const std::string prefix : {"-", "-transposed_"}) {
     SetDefault(prefix + "pc_hypre_boomeramg_coarsen_type", "HMIS");
@@ -218,6 +268,13 @@ PetscSession::PetscSession() {
   Check(PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr), "PetscOptionsSetValue");
   Check(PetscInitializeNoArguments(), "PetscInitialize");
   initialised_here_ = true;
+  // natgrad's standard output is its result (JSON, say): PETSc's (-help, -ksp_view,
+  // -log_view) goes to standard error. (PetscInitialize sets PETSC_STDOUT to stdout.)
+  PETSC_STDOUT = stderr;
+  PetscHelpPrintf = &HelpToStandardError;
+  // Errors become codes that Check turns into exceptions with PETSc's message, instead of
+  // tracebacks printed by every rank.
+  Check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
 }
 
 PetscSession::~PetscSession() {

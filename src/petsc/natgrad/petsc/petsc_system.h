@@ -35,6 +35,8 @@ struct PetscSolverOptions {
 };
 
 // PETSc for its lifetime (and MPI with it, if nobody initialised MPI before). Collective.
+// PETSc's printing (-help, -ksp_view, -log_view) goes to standard error, and its errors come
+// back as exceptions carrying its message (no traceback).
 class PetscSession {
  public:
   PetscSession();
@@ -48,7 +50,10 @@ class PetscSession {
 
 // The factory of PETSc solvers on `communicator`, for FiniteMdpReference and the like; every rank
 // calls it together, with the same M. A PetscSession must live while its systems do.
-// @throws std::invalid_argument for invalid options.
+// @throws std::invalid_argument for invalid options. The systems it makes throw
+//   std::invalid_argument where PETSc refuses the options database's entries (an unknown
+//   -ksp_type) or a solve does not converge within them, std::runtime_error for PETSc's other
+//   failures.
 [[nodiscard]] SparseSystemFactory PetscKrylovSolver(MPI_Comm communicator,
                                                     PetscSolverOptions options = {});
 
