@@ -16,7 +16,10 @@
 #     leaves no output file behind; so does a rank of learn cartpole or report killed by a
 #     signal mid-run (no CSV, no report, no staging directory);
 #   * with PETSc, natgrad reference mdp --solver petsc on 1, 2, 3 ranks agrees with UMFPACK's
-#     references to 1e-10 relative (an iterative solve: not bit for bit across rank counts).
+#     references to 1e-10 relative (an iterative solve: not bit for bit across rank counts);
+#     PETSc's refusals exit 2 in its words, and its printing stays off stdout;
+#   * SIGINT to mpirun ends every rank with nothing written; a stopped rank stalls the job
+#     until the launcher's time limit (--timeout) ends it.
 #   mpi_test.sh NATGRAD MPI_FAULT_PROBE MPIEXEC [PYTHON]
 set -uo pipefail
 natgrad=$1 probe=$2 mpiexec=$3 python=${4:-}
@@ -202,5 +205,42 @@ PY
       fail "with $option stdout is not natgrad's JSON alone: $(head -c 300 "$work/out")"
   done
 fi
+
+# Ctrl-C and a stopped rank. A check that would run for minutes (tolerance 0.001):
+long_check=(check --estimator gpomdp --horizon 5 --system "$repo/verify/tests/mpi/double_integrator.json"
+  --theta -1,-0.5,-2 --tolerance 0.001 --max-episodes 1000000000000 --json)
+# SIGINT to mpirun: Open MPI forwards SIGTERM to every rank, each ends as natgrad does on
+# SIGTERM (nothing written), and mpirun exits non-zero (1, its own code) within a second.
+"$mpiexec" --oversubscribe -n 2 "$natgrad" "${long_check[@]}" > "$work/out" 2> "$work/err" &
+launcher=$!
+sleep 2
+kill -INT "$launcher"
+started=$SECONDS
+wait "$launcher"; rc=$?
+((rc != 0 && SECONDS - started <= 5)) && [[ ! -s "$work/out" ]] &&
+  grep -q "interrupted (SIGTERM): no output was written" "$work/err" ||
+  fail "SIGINT to mpirun: exit $rc after $((SECONDS - started)) s, stdout $(wc -c < "$work/out") bytes"
+# A stopped rank (SIGSTOP, a debugger): MPI has no timeout, so the others wait in the next
+# exchange for as long as it stays stopped; the launcher's time limit ends the job. A check
+# that takes T s on 2 ranks is still running T + 2 s after rank 1 stopped, and --timeout ends it.
+short_check=(check --estimator gpomdp --horizon 5 --system "$repo/verify/tests/mpi/double_integrator.json"
+  --theta -1,-0.5,-2 --tolerance 0.03 --max-episodes 1000000000000 --json)
+started=$SECONDS
+"$mpiexec" --oversubscribe -n 2 "$natgrad" "${short_check[@]}" > /dev/null 2>&1 || fail "the short check failed"
+control=$((SECONDS - started + 1))
+"$mpiexec" --oversubscribe --timeout $((2 * control + 4)) -n 2 "$natgrad" "${short_check[@]}" \
+  > "$work/out" 2> "$work/err" &
+launcher=$!
+sleep 1
+stopped=0
+for pid in $(pgrep -f "natgrad check --estimator gpomdp --horizon 5 --system"); do
+  grep -qz '^OMPI_COMM_WORLD_RANK=1$' "/proc/$pid/environ" 2>/dev/null && kill -STOP "$pid" && stopped=1
+done
+((stopped)) || fail "rank 1 of the short check was not found to stop"
+sleep $((control + 2))
+kill -0 "$launcher" 2>/dev/null || fail "the check with a stopped rank ended within $((control + 3)) s"
+wait "$launcher"; rc=$?
+((rc != 0)) && [[ ! -s "$work/out" ]] || fail "a stopped rank under --timeout: exit $rc"
+pkill -KILL -f "natgrad check --estimator gpomdp --horizon 5 --system" 2>/dev/null
 
 ((failures == 0)) && echo "mpi_test: all passed" || { echo "mpi_test: $failures failure(s)"; exit 1; }
