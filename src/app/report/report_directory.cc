@@ -73,7 +73,7 @@ std::optional<std::set<std::string>> ListedFiles(const fs::path& report) {
 // report that lists its files may be replaced if it holds no other entry; one without the list
 // (an earlier natgrad's) if it holds only files that the new report writes too, which is
 // judged when that report is complete (written != nullptr).
-void RequireReplaceable(const fs::path& target, const std::set<std::string>* written) {
+void RequireReplaceableOrThrow(const fs::path& target, const std::set<std::string>* written) {
   std::error_code error;
   const fs::file_status status = fs::symlink_status(target, error);
   if (!fs::exists(status)) return;
@@ -105,6 +105,18 @@ void RequireReplaceable(const fs::path& target, const std::set<std::string>* wri
                        ", which is not a file of natgrad's report: refusing to replace the "
                        "report (and so delete it); move it away or choose another directory");
     }
+  }
+}
+
+// RequireReplaceableOrThrow with a directory it may not read or search (another user's, mode
+// 0700) refused by name, as filesystem_error would have ended natgrad as an internal error.
+void RequireReplaceable(const fs::path& target, const std::set<std::string>* written) {
+  try {
+    RequireReplaceableOrThrow(target, written);
+  } catch (const fs::filesystem_error& e) {
+    Fail(target, "cannot be examined (" + e.code().message() +
+                     "): a report replaces only a directory whose files it can read; the old "
+                     "one is kept");
   }
 }
 

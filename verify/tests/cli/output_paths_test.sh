@@ -3,7 +3,8 @@
 # path is: a regular file its permissions, and a FIFO, a terminal or a device (or a link to one)
 # is written in place (its reader gets the data; /dev/null stays a device); a directory is
 # refused by name. A write that fails (/dev/full: "No space left on device") exits 2 naming the
-# output, on standard output as in a file, for natgrad and natgrad-selftest alike.
+# output, on standard output as in a file, for natgrad and natgrad-selftest alike. A report
+# over another user's is refused by name, the old one kept.
 #   output_paths_test.sh NATGRAD NATGRAD_SELFTEST SOURCE_DIR
 set -u
 natgrad=$1
@@ -75,6 +76,30 @@ expect_refusal "natgrad: $full" "$natgrad" reference mdp --model "$source_dir/do
 expect_refusal "natgrad: $full" "$natgrad" check --estimator gpomdp --horizon 3 \
   --model "$source_dir/docs/examples/two_state_mdp.json" --max-episodes 4000 --json
 expect_refusal "natgrad-selftest: $full" "$selftest" --family mdp-finite --cases 2
+
+# Another user's report, for a run as nobody (when the test runs as root and nobody can reach
+# the program): a directory it cannot read is refused at once; one it can read but not replace
+# is kept, after the new report was computed, with no staging directory left; both exit 2.
+as_nobody=(setpriv --reuid=nobody --regid=nogroup --clear-groups)
+if [[ $(id -u) -eq 0 ]] && command -v setpriv >/dev/null && "${as_nobody[@]}" test -x "$natgrad"; then
+  shared=$(mktemp -d -p "$work")
+  chmod 1777 "$work" "$shared"
+  mkdir "$shared/report"
+  printf 'natgrad report; the files it wrote:\nindex.html\n' >"$shared/report/.natgrad-report"
+  printf '<html>the old report</html>\n' >"$shared/report/index.html"
+  for mode in 700 555; do
+    chmod "$mode" "$shared/report"
+    "${as_nobody[@]}" "$natgrad" report --quick --out "$shared/report" >/dev/null 2>"$work/err"
+    rc=$?
+    reason=$([[ $mode == 700 ]] && echo "cannot be examined" || echo "cannot put the new report in place")
+    [[ $rc -eq 2 ]] && grep -q "$reason" "$work/err" || fail "another user's report, mode $mode: exit $rc, $(tail -c 300 "$work/err")"
+    grep -q "the old report" "$shared/report/index.html" || fail "another user's report, mode $mode: not kept"
+    [[ -z $(find "$shared" -maxdepth 1 -name '.report.staging-*') ]] || fail "mode $mode left a staging directory"
+  done
+  chmod 755 "$shared/report"
+else
+  echo "skipped: another user's report (needs root, setpriv, and a program that nobody can run)"
+fi
 
 echo "output paths: $failures failed"
 [[ $failures -eq 0 ]]
