@@ -100,6 +100,30 @@ TEST(SystemFile, TypesAreStrictAndKeysUnique) {
   EXPECT_EQ(ErrorOf(""), "sys.json: malformed JSON: the file is empty");
 }
 
+TEST(SystemFile, NumbersNoDoubleOrIntegerHoldsAreNamedInPlainWords) {
+  // The parsers had said "[json.exception.out_of_range.406] number overflow parsing '1e309'"
+  // and "Problem while parsing a number" (2⁶⁴); the place is found past strings that hold
+  // number-like text.
+  ExpectRefusals(
+      &ParseSystemFile, kValid, "sys.json",
+      {{"\"gamma\": 0.9", "\"gamma\": 1e309",
+        "sys.json: unreadable number at line 4, column 12: 1e309 lies past the range of double "
+        "precision (magnitudes up to 1.8e308)"},
+       {"[1, -1]", "[18446744073709551616, -1]",
+        "sys.json: unreadable number at line 3, column 77: 18446744073709551616 is a whole number "
+        "past 64 bits (they lie in [-9223372036854775808, 18446744073709551615]; write larger "
+        "ones with an exponent, e.g. 1.8e19)"},
+       {"[1, -1]", "[1, -9223372036854775809]",
+        "sys.json: unreadable number at line 3, column 80: -9223372036854775809 is a whole number "
+        "past 64 bits (they lie in [-9223372036854775808, 18446744073709551615]; write larger "
+        "ones with an exponent, e.g. 1.8e19)"},
+       // The largest of each kind still reads (and is then judged by the field's own rule).
+       {"[1, -1]", "[18446744073709551615, -9223372036854775808]", ""}});
+  EXPECT_EQ(ErrorOf("{\"1e999 \\\" -1e999\": [\n  -2e400]}"),
+            "sys.json: unreadable number at line 2, column 3: -2e400 lies past the range of "
+            "double precision (magnitudes up to 1.8e308)");
+}
+
 TEST(SystemFile, DeepNestingIsRefusedWithoutRecursion) {
   // Provenance: 105 200 brackets crashed the earlier recursive parser (stack overflow).
   for (const std::size_t depth : {33, 5'500, 105'200}) {

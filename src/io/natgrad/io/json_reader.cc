@@ -6,8 +6,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <string_view>
@@ -80,6 +83,55 @@ std::string LocateSyntaxError(const simdjson::padded_string& text) {
   SyntaxErrorLocator locator;
   nlohmann::json::sax_parse(text.data(), text.data() + text.size(), &locator);
   return Printable(locator.message);
+}
+
+// The first number literal of valid syntax that no double or 64-bit integer holds, with its
+// place and the rule it breaks ("" if none): the parser's own words for it are jargon.
+std::string DescribeUnreadableNumber(std::string_view text) {
+  int line = 1, column = 1;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i, ++column) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      continue;
+    }
+    if (in_string) {
+      in_string = escaped || c != '"';
+      escaped = !escaped && c == '\\';
+      continue;
+    }
+    if (c == '"') in_string = true;
+    if (c != '-' && (c < '0' || c > '9')) continue;
+    const std::size_t end = text.find_first_not_of("+-0123456789.eE", i);
+    const std::string literal(text.substr(i, end == std::string_view::npos ? end : end - i));
+    const std::string at = "at line " + std::to_string(line) + ", column " +
+                           std::to_string(column) + ": " + Printable(literal);
+    if (literal.find_first_of(".eE") == std::string::npos) {
+      std::int64_t signed_value = 0;
+      std::uint64_t unsigned_value = 0;
+      const char* first = literal.data();
+      const char* last = first + literal.size();
+      const bool fits = literal[0] == '-'
+                            ? std::from_chars(first, last, signed_value).ec == std::errc()
+                            : std::from_chars(first, last, unsigned_value).ec == std::errc();
+      if (!fits) {
+        return at +
+               " is a whole number past 64 bits (they lie in [-9223372036854775808, "
+               "18446744073709551615]; write larger ones with an exponent, e.g. 1.8e19)";
+      }
+    } else {
+      errno = 0;
+      const double value = std::strtod(literal.c_str(), nullptr);
+      if (errno == ERANGE && std::isinf(value)) {
+        return at + " lies past the range of double precision (magnitudes up to 1.8e308)";
+      }
+    }
+    column += static_cast<int>(literal.size()) - 1;
+    i += literal.size() - 1;
+  }
+  return "";
 }
 
 [[noreturn]] void FailToRead(const std::string& source, const std::string& what,
@@ -226,6 +278,10 @@ simdjson::dom::element ParseJsonRoot(simdjson::dom::parser& parser,
                                 " levels (natgrad's formats need 3)");
   }
   if (error == simdjson::EMPTY) throw std::invalid_argument("malformed JSON: the file is empty");
+  if (error == simdjson::NUMBER_ERROR || error == simdjson::NUMBER_OUT_OF_RANGE) {
+    const std::string number = DescribeUnreadableNumber(std::string_view(text.data(), text.size()));
+    if (!number.empty()) throw std::invalid_argument("unreadable number " + number);
+  }
   const std::string located = LocateSyntaxError(text);
   throw std::invalid_argument(
       "malformed JSON " +
