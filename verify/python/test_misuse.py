@@ -157,3 +157,41 @@ def test_horizons_past_the_references_bounds_are_refused_at_once():
     mdp, gibbs = natgrad.read_mdp_file(MDP_FILE)
     with pytest.raises(ValueError, match=r"\(N \+ 1\)·S·A = 1000000000·2·2 numbers"):
         natgrad.Problem.episodic_mdp(mdp, gibbs, 10**9 - 1)
+
+
+COMPLEX_RULE = r"holds complex numbers: natgrad takes real ones"
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda z: natgrad.GaussianLinearPolicy(np.array([[1.0 + z, 0.0]]), np.zeros(1), 0.1),
+        lambda z: natgrad.GaussianLinearPolicy(np.array([[1.0, 0.0]]), np.array([z]), 0.1),
+        lambda z: natgrad.GibbsPolicy(2, 2, features(4) + z, np.zeros(2)),
+    ],
+    ids=["gain", "eta", "features"],
+)
+def test_complex_arrays_are_refused_not_cast_to_real(make):
+    """NumPy's cast to float64 drops an imaginary part with only a ComplexWarning; natgrad refuses
+    the array instead, even when the imaginary part is zero (the dtype is the rule). The control:
+    the same real array is taken."""
+    make(0.0)
+    with pytest.raises(ValueError, match=COMPLEX_RULE):
+        make(2j)
+    with pytest.raises(ValueError, match=COMPLEX_RULE):
+        make(0j)
+
+
+def test_an_estimator_returning_complex_numbers_is_refused():
+    problem = cart_pole_problem(horizon=5)
+
+    def imaginary_estimate(batch):
+        estimate = np.zeros(5, dtype=complex)
+        estimate[0] = 1j
+        return estimate
+
+    with pytest.raises(ValueError, match="the estimator must return a 1-d array of real numbers"):
+        natgrad.verify_unbiased(imaginary_estimate, problem)
+    # The control: the same estimate as float64 is taken (and its bias judged: a fail).
+    report = natgrad.verify_unbiased(lambda batch: imaginary_estimate(batch).real, problem)
+    assert report.verdict == natgrad.Verdict.FAIL

@@ -1,7 +1,6 @@
 // The harness's problems held as data (natgrad/verify/problem_case.h): what a property test
 // prints about the case it shrank to, the documented file and the natgrad call that computes
 // its references. natgrad.strategies draws them with Hypothesis.
-#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include <cstdint>
@@ -11,6 +10,7 @@
 
 #include "bindings.h"
 #include "natgrad/verify/problem_case.h"
+#include "real_arrays.h"
 
 namespace py = pybind11;
 

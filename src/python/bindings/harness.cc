@@ -2,7 +2,6 @@
 // estimator is a callable batch -> array, called once per batch with the batch's arrays
 // (batch_arrays.h). The check runs in C++ without the GIL, which is taken for each call of the
 // estimator alone; nothing that refers to a Python object is copied without it.
-#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -17,6 +16,7 @@
 #include "natgrad/verify/sampler_check.h"
 #include "natgrad/verify/verdict.h"
 #include "natgrad/verify/verify_unbiased.h"
+#include "real_arrays.h"
 
 namespace py = pybind11;
 
@@ -45,6 +45,12 @@ std::string ShapeText(const Array& a) {
 // array, a CPU tensor without grad: anything NumPy converts); `rule` says what was wanted
 // ("the estimator must return a 1-d array").
 Array ReturnedArray(const py::object& value, int ndim, const std::string& rule) {
+  const py::array given = py::array::ensure(value);
+  if (given && given.dtype().kind() == 'c') {
+    throw std::invalid_argument(rule +
+                                " of real numbers, got complex ones (natgrad would not "
+                                "drop the imaginary part; return .real if that is meant)");
+  }
   Array a = Array::ensure(value);
   if (!a) {
     throw std::invalid_argument(rule + " of float numbers, got a " + TypeName(value) +

@@ -1,6 +1,5 @@
 // The model layer in Python: LQ systems and the Gaussian linear policy (eq. 19), finite MDPs and
 // the Gibbs policy, and their JSON files (docs/system-file.md, docs/mdp-file.md).
-#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -21,6 +20,7 @@
 #include "natgrad/model/gaussian_parameterisation.h"
 #include "natgrad/model/linear_quadratic_system.h"
 #include "natgrad/model/parameterised_gaussian_policy.h"
+#include "real_arrays.h"
 
 namespace py = pybind11;
 

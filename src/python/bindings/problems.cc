@@ -1,7 +1,6 @@
 // The harness's problems in Python (natgrad/verify/problem.h): a sampler of seeded batches and
 // the exact targets. A batch drawn here at (seed, stream) holds the episodes the C++ Problem
 // draws there, bit for bit: both run the same sampler.
-#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
@@ -15,6 +14,7 @@
 #include "bindings.h"
 #include "natgrad/math/matrix_checks.h"
 #include "natgrad/verify/problem.h"
+#include "real_arrays.h"
 
 namespace py = pybind11;
 

@@ -1,12 +1,12 @@
 // The movement-primitive reaching task of section 4.2 in Python, with its open-loop LQ closed
 // form (docs/dmp.md) and as a harness problem. Built only with the dmp component (Ceres).
-#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include "bindings.h"
 #include "natgrad/dmp/reaching_task.h"
 #include "natgrad/reference/open_loop_lq_reference.h"
 #include "natgrad/verify/reaching_problem.h"
+#include "real_arrays.h"
 
 namespace py = pybind11;
 

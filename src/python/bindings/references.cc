@@ -1,5 +1,4 @@
 // The closed forms in Python (reference/, docs/derivations.md): every estimator's target.
-#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include <string>
@@ -10,6 +9,7 @@
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/reference/finite_mdp_reference.h"
 #include "natgrad/reference/riccati_equation.h"
+#include "real_arrays.h"
 
 namespace py = pybind11;
 
