@@ -127,6 +127,13 @@ rm -f /tmp/natgrad_cli_mdp.$$.*
 printf '{"states": 1, "actions": 2, "gamma": 0.9, "transitions": [[0, 0, 0, 1], [0, 1, 0, 1]], "costs": [[1e308, 1.7e308]], "start": [1], "features": [[1], [0]]}' >/tmp/natgrad_cli_big.$$
 expect 2 'J: not finite: it overflows double precision' reference mdp --model /tmp/natgrad_cli_big.$$ --json
 rm -f /tmp/natgrad_cli_big.$$
+# A closed-loop quantity that overflows is named for what it is, not for a solver's internal
+# matrix ("C must have finite entries") or as a singular Fisher matrix (pivot -nan).
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); d["mu0"] = [1e200, 0, 0, 0]; json.dump(d, open(sys.argv[2], "w"))' \
+  "$source_dir/docs/examples/cartpole.json" /tmp/natgrad_cli_mu.$$
+expect 2 "J: the start state's second moment Sigma0 \+ mu0 mu0ᵀ overflows double precision" reference lq --system /tmp/natgrad_cli_mu.$$ --theta 10,15,-90,-25,0
+rm -f /tmp/natgrad_cli_mu.$$
+expect 2 "natural_gradient: the Fisher matrix's state second moment overflows double precision" reference lq --gamma 1 --horizon 100000 --theta 1,1,1,1,0 --fields natural_gradient
 # check: every option's range is stated and enforced; seeds past 2⁶³ are printed as they are.
 check=(check --estimator gpomdp --horizon 3 --model "$mdp")
 expect 2 '--false-failure-rate: must lie in \[1e-15, 1\), got 1e-200' "${check[@]}" --false-failure-rate 1e-200
