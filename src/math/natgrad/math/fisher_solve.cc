@@ -21,9 +21,10 @@ constexpr double kSmallestAccurate =
 Eigen::VectorXd SolveFisherSystem(const Eigen::MatrixXd& F, const Eigen::VectorXd& g,
                                   const std::string& what) {
   if (!F.allFinite()) {
-    throw std::invalid_argument(what + ": the Fisher matrix overflows double precision (its "
-                                       "state moments grow past 1.8e308: scale the system or the "
-                                       "horizon down)");
+    throw std::invalid_argument(what +
+                                ": the Fisher matrix overflows double precision (its "
+                                "state moments grow past 1.8e308: scale the system or the "
+                                "horizon down)");
   }
   const double largest = F.cwiseAbs().maxCoeff();
   if (!(largest >= kSmallestAccurate)) {
