@@ -6,20 +6,31 @@ natgrad=$1
 source_dir=$2
 failures=0
 
+source "$(dirname "${BASH_SOURCE[0]}")/outcome.sh"
+
 expect() {  # expect CODE PATTERN ARGS...: exit code CODE, stderr+stdout matching PATTERN
   local code=$1 pattern=$2
   shift 2
-  local out err rc
-  out=$("$natgrad" "$@" 2>/tmp/natgrad_cli_err.$$); rc=$?
+  local out err rc outcome
+  out=$(timeout 120 "$natgrad" "$@" 2>/tmp/natgrad_cli_err.$$); rc=$?
   err=$(cat /tmp/natgrad_cli_err.$$)
-  if [[ $rc -ne $code ]]; then
-    echo "FAIL: natgrad $* exited $rc, expected $code; stderr: $err"; failures=$((failures + 1))
-  elif ! grep -qE -- "$pattern" <<<"$out$err"; then
-    echo "FAIL: natgrad $* output does not match /$pattern/: $out$err"; failures=$((failures + 1))
-  elif [[ $code -ne 0 && -n "$out" ]]; then
-    echo "FAIL: natgrad $* wrote to stdout on error: $out"; failures=$((failures + 1))
+  outcome=$(classify_outcome "$code" "$rc" "$pattern" "$out" "$err")
+  record "$(surface_of "$@")" "$outcome"
+  if [[ $outcome != clean ]]; then
+    echo "FAIL ($outcome): natgrad $* exited $rc, expected $code and /$pattern/: $out$err"
+    failures=$((failures + 1))
   fi
 }
+
+# The classifier's power: each kind of bad outcome is named (a hang, a crash, a sanitizer's
+# report, a wrong exit code, a non-finite number, stdout on an error, a misleading message).
+for planted in "hang|2|124|x||-" "crash|2|139|x||-" "crash|2|2|x||==1==ERROR: AddressSanitizer" \
+  "wrong-exit|2|1|x||x" "garbage|0|0|J|J: nan|-" "garbage|0|0|J|J: -inf|-" "garbage|2|2|x|J: 1|x" \
+  "misleading|2|2|rule||other words" "clean|2|2|rule||the rule" "clean|0|0|info|information: 1|-"; do
+  IFS='|' read -r kind code rc pattern out err <<<"$planted"
+  got=$(classify_outcome "$code" "$rc" "$pattern" "$out" "$err")
+  [[ $got == "$kind" ]] || { echo "FAIL: classify_outcome $planted gave $got"; failures=$((failures + 1)); }
+done
 
 expect 0 '"K_opt": \[\[0.28994' reference lq --json
 expect 0 '"compatible_w"' reference lq --json

@@ -48,16 +48,15 @@ ln -s /dev/null "$work/to_null"
 [[ -L "$work/to_null" && -c /dev/null ]] || fail "--out a link to /dev/null replaced the link"
 
 # Refusals, by name and exit code 2, with nothing written.
+source "$(dirname "${BASH_SOURCE[0]}")/outcome.sh"
 expect_refusal() {  # expect_refusal PATTERN COMMAND...: exit 2, stderr matching PATTERN
   local pattern=$1
   shift
-  local err rc
-  err=$("$@" 2>&1 >/dev/full); rc=$?
-  if [[ $rc -ne 2 ]]; then
-    fail "$* exited $rc, expected 2: $err"
-  elif ! grep -qE -- "$pattern" <<<"$err"; then
-    fail "$*: message does not match /$pattern/: $err"
-  fi
+  local err rc outcome
+  err=$(timeout 120 "$@" 2>&1 >/dev/full); rc=$?
+  outcome=$(classify_outcome 2 "$rc" "$pattern" "" "$err")
+  record "write errors" "$outcome"
+  [[ $outcome == clean ]] || fail "$* ($outcome): exited $rc, expected 2 and /$pattern/: $err"
 }
 mkdir "$work/dir"
 expect_refusal "$work/dir: cannot write the output file: is a directory" \
