@@ -73,7 +73,7 @@ MeanTestResult CheckMeanOfDependentBatches(const BatchEstimate& estimate_batch,
                : MeanTestResult{};
   if (!relations_hold) {
     result.rejected = true;
-    result.p_value = 0.0;
+    result.p_value = kLeastPValue;  // no mean with the relation of every batch is the target
     result.test += " (an entry fixed by the others differs from the target)";
   }
   return result;

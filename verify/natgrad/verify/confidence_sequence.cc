@@ -1,5 +1,6 @@
 #include "natgrad/verify/confidence_sequence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -8,6 +9,7 @@
 #include <boost/math/distributions/fisher_f.hpp>
 
 #include "natgrad/math/matrix_checks.h"
+#include "natgrad/verify/mean_tests.h"
 
 namespace natgrad::verify {
 namespace {
@@ -74,7 +76,7 @@ double MixtureBoundary::PValue(double t2, long long n) const {
   const double x = static_cast<double>(n) * rho2_;
   const double log_inverse =
       0.5 * (t2 / SmallSampleFactor(n) / (1.0 + 1.0 / x) - dimension_ * std::log1p(x));
-  return std::min(1.0, std::exp(-log_inverse));
+  return std::clamp(std::exp(-log_inverse), kLeastPValue, 1.0);
 }
 
 RunningMoments::RunningMoments(Eigen::Index dimension)

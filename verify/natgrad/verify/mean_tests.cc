@@ -1,5 +1,6 @@
 #include "natgrad/verify/mean_tests.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -88,7 +89,8 @@ MeanTestResult HotellingT2Test(const Eigen::MatrixXd& samples, const Eigen::Vect
 
 double HotellingPValue(double t2, double n, double d) {
   const boost::math::fisher_f_distribution<double> f(d, n - d);
-  return boost::math::cdf(boost::math::complement(f, t2 * (n - d) / (d * (n - 1.0))));
+  return std::max(kLeastPValue,
+                  boost::math::cdf(boost::math::complement(f, t2 * (n - d) / (d * (n - 1.0)))));
 }
 
 MeanTestResult ChiSquareMeanTest(const Eigen::MatrixXd& samples, const Eigen::VectorXd& reference,
@@ -99,7 +101,7 @@ MeanTestResult ChiSquareMeanTest(const Eigen::MatrixXd& samples, const Eigen::Ve
   MeanTestResult r = Start("chi-square", samples, reference, alpha);
   r.statistic = Quadratic(r, covariance, "covariance");
   const boost::math::chi_squared_distribution<double> chi2(static_cast<double>(r.dimension));
-  r.p_value = boost::math::cdf(boost::math::complement(chi2, r.statistic));
+  r.p_value = std::max(kLeastPValue, boost::math::cdf(boost::math::complement(chi2, r.statistic)));
   r.threshold = boost::math::quantile(boost::math::complement(chi2, alpha));
   r.rejected = r.statistic > r.threshold;
   r.detectable_bias = (r.threshold * covariance.diagonal() / static_cast<double>(r.n)).cwiseSqrt();

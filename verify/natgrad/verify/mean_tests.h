@@ -18,6 +18,10 @@
 
 namespace natgrad::verify {
 
+// The least p-value reported, 2⁻¹⁰²² ≈ 2.2e-308 (the least normal double): a p-value is an upper
+// bound, and one that underflows is reported as this bound, printed "≤ 2.2e-308", never as 0.
+inline constexpr double kLeastPValue = 0x1p-1022;
+
 struct MeanTestResult {
   std::string test;            // "Hotelling T2" or "chi-square"
   Eigen::Index n = 0;          // samples
@@ -44,7 +48,8 @@ struct MeanTestResult {
                                              const Eigen::VectorXd& reference,
                                              double false_failure_rate);
 
-// The p-value of T² from n samples in d dimensions: T²·(n − d)/(d(n − 1)) ~ F(d, n − d).
+// The p-value of T² from n samples in d dimensions: T²·(n − d)/(d(n − 1)) ~ F(d, n − d); at least
+// kLeastPValue.
 [[nodiscard]] double HotellingPValue(double t2, double n, double d);
 
 // @throws std::invalid_argument if the sizes disagree, α ∉ (0, 1) or Σ is not positive definite.

@@ -192,7 +192,7 @@ Pilot RunPilot(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& t
     v.relation_gap = std::abs(target(broken) - pilot.dependence.Predict(j, target));
     v.rare_deviation_bound =
         v.relation_gap * static_cast<double>(plan.pilot) / -std::log(plan.alpha);
-    v.p_value = 0.0;
+    v.p_value = plan.alpha;  // the level at which the rare-deviation bound holds
     v.verdict = Verdict::kFail;
     pilot.settled = true;
     return pilot;

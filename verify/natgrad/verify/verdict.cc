@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "natgrad/math/matrix_checks.h"
+#include "natgrad/verify/mean_tests.h"
 #include "natgrad/verify/problem.h"
 #include "natgrad/verify/size_test.h"
 
@@ -50,6 +51,14 @@ void VerdictOptions::Validate(Eigen::Index dimension) const {
 }
 
 namespace {
+
+// A p-value as the bound it is: "≤ 2.2e-308" where it underflowed (never "0").
+std::string PValueText(double p) {
+  if (p <= kLeastPValue) return "≤ 2.2e-308";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", p);
+  return text;
+}
 
 // VerifyMean's procedure on a statistic each of whose draws at size M uses `streams` · M
 // episodes (the streams first … first + streams·M − 1): 1 for a batch estimate, 3 for the
@@ -131,12 +140,12 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
                   failing->rare_deviation_bound, failing->false_failure_rate);
   } else if (failing != report.sizes.end()) {
     report.verdict = Verdict::kFail;
-    std::snprintf(text, sizeof text,
-                  "at %d episodes per batch the mean differs from the target: %s p-value %.3g < "
-                  "%.3g over %lld batches",
-                  failing->episodes_per_batch,
-                  o.stopping == Stopping::kFixedSize ? "T²" : "anytime-valid", failing->p_value,
-                  failing->false_failure_rate, failing->batches);
+    std::snprintf(
+        text, sizeof text,
+        "at %d episodes per batch the mean differs from the target: %s p-value %s < "
+        "%.3g over %lld batches",
+        failing->episodes_per_batch, o.stopping == Stopping::kFixedSize ? "T²" : "anytime-valid",
+        PValueText(failing->p_value).c_str(), failing->false_failure_rate, failing->batches);
   } else if (open == report.sizes.end()) {
     report.verdict = Verdict::kPass;
     std::snprintf(text, sizeof text,
@@ -174,11 +183,11 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
         text, sizeof text,
         "at %d episodes per batch the data allow a bias up to %.0f %% of the tolerance "
         "and detect (at power 1 − β) only biases of %.0f %% of it or more (not rejected, p = "
-        "%.3g): %lld batches (%lld "
+        "%s): %lld batches (%lld "
         "episodes) would be needed, the budget allowed %lld",
         open->episodes_per_batch, 100.0 * open->bias_bound, 100.0 * open->detectable_bias,
-        open->p_value, open->planned_batches, open->planned_batches * open->episodes_per_batch,
-        open->batches);
+        PValueText(open->p_value).c_str(), open->planned_batches,
+        open->planned_batches * open->episodes_per_batch, open->batches);
   }
   report.reason = text;
   return report;
@@ -276,9 +285,10 @@ std::string VerdictReport::Describe() const {
     } else {
       out << "sequential, stopped once decided";
     }
-    out << "), " << (stopping == Stopping::kFixedSize ? "" : "anytime ") << "p-value " << v.p_value
-        << " (alpha " << v.false_failure_rate << "), bias bound " << 100.0 * v.bias_bound
-        << " % and detectable bias " << 100.0 * v.detectable_bias << " % of the tolerance";
+    out << "), " << (stopping == Stopping::kFixedSize ? "" : "anytime ") << "p-value "
+        << PValueText(v.p_value) << " (alpha " << v.false_failure_rate << "), bias bound "
+        << 100.0 * v.bias_bound << " % and detectable bias " << 100.0 * v.detectable_bias
+        << " % of the tolerance";
     out << "\n    z (largest first):";
     std::vector<Eigen::Index> order, fixed;
     for (Eigen::Index k = 0; k < v.z_scores.size(); ++k) {

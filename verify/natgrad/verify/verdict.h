@@ -94,8 +94,9 @@ struct SizeVerdict {
   // What δ needs at this size: fixed size, the pilot's plan; sequential, the batches it took to
   // decide, or (inconclusive) what the last look's spread says a pass would need. −1: untested.
   long long planned_batches = 0;
-  // Of "bias = 0": T²'s (fixed size), or the anytime-valid one of the α sequence, the least
-  // over its looks (sequential).
+  // Of "bias = 0", an upper bound: T²'s (fixed size), or the anytime-valid one of the α
+  // sequence, the least over its looks (sequential); α for a broken relation (below). Never
+  // below kLeastPValue (mean_tests.h), printed "≤ 2.2e-308" there: never 0.
   double p_value = 1.0;
   // An entry that is an exact affine function of others (or a constant) in every pilot batch
   // whose target breaks that relation by relation_gap: the size fails. An estimator with the

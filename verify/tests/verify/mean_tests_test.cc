@@ -60,6 +60,18 @@ TEST(MeanTests, TinyPValuesSurviveThroughTheComplement) {
   EXPECT_LT(r.p_value, 1e-30);
 }
 
+TEST(MeanTests, APValuePastDoublePrecisionIsItsBoundNotZero) {
+  // A 10⁴-standard-error bias: the F tail underflows to 0; the bound kLeastPValue stands for it.
+  RandomEngine engine = RandomStream(112, 0);
+  Eigen::MatrixXd X(400, 2);
+  for (int i = 0; i < 400; ++i) X.row(i) = StandardNormalVector(2, engine).transpose();
+  X.col(0).array() += 1e4;
+  const MeanTestResult r = HotellingT2Test(X, Eigen::Vector2d::Zero(), 1e-4);
+  EXPECT_TRUE(r.rejected);
+  EXPECT_EQ(r.p_value, kLeastPValue);
+  EXPECT_EQ(HotellingPValue(1e300, 400, 2), kLeastPValue);
+}
+
 TEST(MeanTests, RefusesWhatTheyCannotTest) {
   EXPECT_THROW(HotellingT2Test(FiveSamples().topRows(2), Eigen::Vector2d::Zero(), 0.05),
                std::invalid_argument);  // n ≤ d

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "natgrad/estimators/likelihood_ratio.h"
+#include "natgrad/verify/mean_tests.h"
 #include "natgrad/verify/random_mdp.h"
 #include "natgrad/verify/seed.h"
 #include "natgrad/verify/verify_unbiased.h"
@@ -119,6 +120,7 @@ TEST(Verdict, AnEstimateThatNeverVariesFailsOffItsTargetAndIsInconclusiveOnIt) {
   EXPECT_NEAR(r.sizes[0].rare_deviation_bound, 0.2 * 200 / std::log(2e4), 1e-9);
   EXPECT_NE(r.reason.find("entry [1] was constant in all 200 pilot batches"), std::string::npos)
       << r.reason;
+  EXPECT_EQ(r.sizes[0].p_value, 1e-4 / 2);  // the level the rare-deviation bound holds at
   // At its target, a constant is no evidence either way.
   const VerdictReport at = VerifyMean(constant, Eigen::Vector2d(1.0, 2.0), {}, VerdictOptions{});
   EXPECT_EQ(at.verdict, Verdict::kInconclusive) << at.Describe();
@@ -131,6 +133,22 @@ TEST(Verdict, AnEstimateThatNeverVariesFailsOffItsTargetAndIsInconclusiveOnIt) {
   const VerdictReport r2 = VerifyMean(rounded, Eigen::Vector2d(1.0, 2.2), {}, VerdictOptions{});
   EXPECT_EQ(r2.verdict, Verdict::kFail) << r2.Describe();
   EXPECT_NEAR(r2.sizes[0].constant_gap, 0.2 / std::sqrt(5.84), 1e-12);
+}
+
+TEST(Verdict, AFailFarPastDoublePrecisionPrintsItsPValueAsABound) {
+  // 10⁴ standard errors off: the anytime-valid p-value underflows; the report says "≤ 2.2e-308",
+  // never "0", in its reason and its description.
+  const BatchDraw far = [](RandomSeed first, int) {
+    RandomEngine engine = first.Engine();
+    return (Eigen::Vector2d(1e4, 0.0) + StandardNormalVector(2, engine)).eval();
+  };
+  const VerdictReport r = VerifyMean(far, Eigen::Vector2d(1.0, 2.0), {}, VerdictOptions{});
+  EXPECT_EQ(r.verdict, Verdict::kFail);
+  EXPECT_EQ(r.sizes[0].p_value, kLeastPValue);
+  EXPECT_NE(r.reason.find("p-value ≤ 2.2e-308 <"), std::string::npos) << r.reason;
+  EXPECT_NE(r.Describe().find("anytime p-value ≤ 2.2e-308 (alpha"), std::string::npos)
+      << r.Describe();
+  EXPECT_EQ(r.Describe().find("p-value 0"), std::string::npos) << r.Describe();
 }
 
 TEST(Verdict, OneSeedReplaysTheSameReport) {
