@@ -1,6 +1,7 @@
 #include "natgrad/verify/mean_tests.h"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include <Eigen/LU>
@@ -17,6 +18,15 @@ namespace {
 Eigen::MatrixXd FiveSamples() {
   Eigen::MatrixXd X(5, 2);
   X << 0, 1, 1, 2, 2, 3, 3, 3, -1, 1;
+  return X;
+}
+
+// `rows` standard-normal samples of `dims` entries (stream `seed`), the first entry shifted.
+Eigen::MatrixXd ShiftedNormalSamples(std::uint64_t seed, int rows, int dims, double shift) {
+  RandomEngine engine = RandomStream(seed, 0);
+  Eigen::MatrixXd X(rows, dims);
+  for (int i = 0; i < rows; ++i) X.row(i) = StandardNormalVector(dims, engine).transpose();
+  X.col(0).array() += shift;
   return X;
 }
 
@@ -50,11 +60,8 @@ TEST(MeanTests, ChiSquareUsesTheKnownCovariance) {
 
 TEST(MeanTests, TinyPValuesSurviveThroughTheComplement) {
   // A 40-standard-error bias: 1 − cdf would round to 0, the complement does not.
-  RandomEngine engine = RandomStream(111, 0);
-  Eigen::MatrixXd X(100, 3);
-  for (int i = 0; i < 100; ++i) X.row(i) = StandardNormalVector(3, engine).transpose();
-  X.col(0).array() += 4.0;
-  const MeanTestResult r = HotellingT2Test(X, Eigen::Vector3d::Zero(), 1e-4);
+  const MeanTestResult r =
+      HotellingT2Test(ShiftedNormalSamples(111, 100, 3, 4.0), Eigen::Vector3d::Zero(), 1e-4);
   EXPECT_TRUE(r.rejected);
   EXPECT_GT(r.p_value, 0.0);
   EXPECT_LT(r.p_value, 1e-30);
@@ -62,11 +69,8 @@ TEST(MeanTests, TinyPValuesSurviveThroughTheComplement) {
 
 TEST(MeanTests, APValuePastDoublePrecisionIsItsBoundNotZero) {
   // A 10⁴-standard-error bias: the F tail underflows to 0; the bound kLeastPValue stands for it.
-  RandomEngine engine = RandomStream(112, 0);
-  Eigen::MatrixXd X(400, 2);
-  for (int i = 0; i < 400; ++i) X.row(i) = StandardNormalVector(2, engine).transpose();
-  X.col(0).array() += 1e4;
-  const MeanTestResult r = HotellingT2Test(X, Eigen::Vector2d::Zero(), 1e-4);
+  const MeanTestResult r =
+      HotellingT2Test(ShiftedNormalSamples(112, 400, 2, 1e4), Eigen::Vector2d::Zero(), 1e-4);
   EXPECT_TRUE(r.rejected);
   EXPECT_EQ(r.p_value, kLeastPValue);
   EXPECT_EQ(HotellingPValue(1e300, 400, 2), kLeastPValue);
