@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -13,6 +14,7 @@
 
 #include "batch_arrays.h"
 #include "bindings.h"
+#include "natgrad/verify/repeated_verdicts.h"
 #include "natgrad/verify/sampler_check.h"
 #include "natgrad/verify/verdict.h"
 #include "natgrad/verify/verify_unbiased.h"
@@ -286,12 +288,52 @@ void BindChecks(py::module_& m) {
   bind_sampler_check(std::type_identity<ParameterisedGaussianPolicy>{});
 }
 
+// A calibration run from Python: the user's verdict(seed) at consecutive seeds, in order, with
+// the GIL held between the calls (each verdict releases it for its own C++ work).
+void BindCalibration(py::module_& m) {
+  using verify::RepeatedVerdicts;
+  using verify::Verdict;
+  py::class_<RepeatedVerdicts>(m, "RepeatedVerdicts",
+                               "A verdict repeated at consecutive seeds (a calibration run).")
+      .def_readonly("first_seed", &RepeatedVerdicts::first_seed)
+      .def_readonly("verdicts", &RepeatedVerdicts::verdicts)
+      .def("count", &RepeatedVerdicts::Count, py::arg("verdict"))
+      .def("seeds", &RepeatedVerdicts::Seeds, py::arg("verdict"),
+           "The seeds at which `verdict` came: the verdict at one of them replays it.")
+      .def("upper_tail", &RepeatedVerdicts::UpperTail, py::arg("verdict"), py::arg("rate"),
+           "P(Binomial(repetitions, rate) >= count(verdict)): small for FAIL at alpha when the "
+           "verdict fails a correct estimator more often than it states.");
+  m.def(
+      "repeat_verdict",
+      [](const py::function& verdict, std::uint64_t first_seed, int repetitions) {
+        return verify::RepeatVerdict(
+            [&verdict](std::uint64_t seed) {
+              const py::object result = verdict(seed);
+              if (py::isinstance<VerdictReport>(result)) {
+                return result.cast<const VerdictReport&>().verdict;
+              }
+              if (!py::isinstance<Verdict>(result)) {
+                throw std::invalid_argument(
+                    "verdict(seed) must return a VerdictReport or a "
+                    "Verdict, got a " +
+                    TypeName(result));
+              }
+              return result.cast<Verdict>();
+            },
+            first_seed, repetitions);
+      },
+      py::arg("verdict"), py::arg("first_seed"), py::arg("repetitions"),
+      "verdict(seed) at seed = first_seed ... first_seed + repetitions - 1, in order: how often "
+      "it fails, passes and is inconclusive, and at which seeds (RepeatVerdict).");
+}
+
 }  // namespace
 
 void BindHarness(py::module_& m) {
   BindOptions(m);
   BindReport(m);
   BindChecks(m);
+  BindCalibration(m);
 }
 
 }  // namespace natgrad::python
