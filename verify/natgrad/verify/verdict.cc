@@ -120,7 +120,7 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
   }
 
   // Fail if any size fails; pass if all pass; otherwise inconclusive.
-  char text[400];
+  char text[600];
   const auto failing =
       std::find_if(report.sizes.begin(), report.sizes.end(),
                    [](const SizeVerdict& v) { return v.verdict == Verdict::kFail; });
@@ -179,15 +179,33 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
                   o.max_episodes, open->episodes_per_batch, static_cast<long long>(d + 2));
   } else {
     report.verdict = Verdict::kInconclusive;
+    // What every open size needs, for the budget that would decide them all.
+    long long needed = 0;
+    int unplanned = 0;
+    for (const SizeVerdict& v : report.sizes) {
+      if (v.verdict != Verdict::kInconclusive) continue;
+      if (v.planned_batches < 0) {
+        ++unplanned;
+      } else {
+        needed += v.planned_batches * v.episodes_per_batch;
+      }
+    }
+    char total[160];
+    std::snprintf(
+        total, sizeof total, "; the open sizes together need about %lld episodes%s", needed,
+        unplanned > 0
+            ? (" and what " + std::to_string(unplanned) + " sizes past the budget's reach need")
+                  .c_str()
+            : "");
     std::snprintf(
         text, sizeof text,
         "at %d episodes per batch the data allow a bias up to %.0f %% of the tolerance "
         "and detect (at power 1 − β) only biases of %.0f %% of it or more (not rejected, p = "
         "%s): %lld batches (%lld "
-        "episodes) would be needed, the budget allowed %lld",
+        "episodes) would be needed, the budget allowed %lld%s",
         open->episodes_per_batch, 100.0 * open->bias_bound, 100.0 * open->detectable_bias,
         PValueText(open->p_value).c_str(), open->planned_batches,
-        open->planned_batches * open->episodes_per_batch, open->batches);
+        open->planned_batches * open->episodes_per_batch, open->batches, total);
   }
   report.reason = text;
   return report;

@@ -85,6 +85,17 @@ TEST(Verdict, ABudgetTooSmallForTheToleranceIsInconclusiveNeverPass) {
   EXPECT_EQ(r.verdict, Verdict::kInconclusive) << r.Describe();
   EXPECT_NE(r.reason.find("would be needed"), std::string::npos) << r.reason;
   EXPECT_LE(r.episodes, o.max_episodes);
+  // The total is every open size's batches needed times its batch size.
+  long long needed = 0;
+  for (const SizeVerdict& v : r.sizes) {
+    if (v.verdict == Verdict::kInconclusive && v.planned_batches >= 0) {
+      needed += v.planned_batches * v.episodes_per_batch;
+    }
+  }
+  EXPECT_NE(r.reason.find("the open sizes together need about " + std::to_string(needed) +
+                          " episodes"),
+            std::string::npos)
+      << r.reason;
 }
 
 TEST(Verdict, ARelationOnlyThePilotSawIsInconclusiveNotAnError) {
