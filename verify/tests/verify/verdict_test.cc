@@ -92,9 +92,9 @@ TEST(Verdict, ABudgetTooSmallForTheToleranceIsInconclusiveNeverPass) {
       needed += v.planned_batches * v.episodes_per_batch;
     }
   }
-  EXPECT_NE(r.reason.find("the open sizes together need about " + std::to_string(needed) +
-                          " episodes"),
-            std::string::npos)
+  EXPECT_NE(
+      r.reason.find("the open sizes together need about " + std::to_string(needed) + " episodes"),
+      std::string::npos)
       << r.reason;
 }
 
