@@ -119,6 +119,16 @@ TEST(SystemFile, NumbersNoDoubleOrIntegerHoldsAreNamedInPlainWords) {
         "ones with an exponent, e.g. 1.8e19)"},
        // The largest of each kind still reads (and is then judged by the field's own rule).
        {"[1, -1]", "[18446744073709551615, -9223372036854775808]", ""}});
+  // Literals that are not numbers at all are syntax errors, not numbers past a range; one
+  // whose readable prefix overflows is named by that prefix.
+  for (const char* broken : {"-", "--5"}) {
+    EXPECT_EQ(
+        ErrorOf(std::string("{\"A\": [") + broken + "]}").find("sys.json: malformed JSON at "), 0u)
+        << broken;
+  }
+  EXPECT_EQ(ErrorOf("{\"A\": [1e999.5e]}"),
+            "sys.json: unreadable number at line 1, column 8: 1e999 lies past the range of double "
+            "precision (magnitudes up to 1.8e308)");
   EXPECT_EQ(ErrorOf("{\"1e999 \\\" -1e999\": [\n  -2e400]}"),
             "sys.json: unreadable number at line 2, column 3: -2e400 lies past the range of "
             "double precision (magnitudes up to 1.8e308)");

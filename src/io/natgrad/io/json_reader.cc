@@ -106,26 +106,30 @@ std::string DescribeUnreadableNumber(std::string_view text) {
     if (c != '-' && (c < '0' || c > '9')) continue;
     const std::size_t end = text.find_first_not_of("+-0123456789.eE", i);
     const std::string literal(text.substr(i, end == std::string_view::npos ? end : end - i));
-    const std::string at = "at line " + std::to_string(line) + ", column " +
-                           std::to_string(column) + ": " + Printable(literal);
+    // The number is the literal's longest readable prefix ("1e999" of "1e999.5"); "-" and
+    // "--5" read as none, and are syntax errors, said elsewhere.
+    const std::string at =
+        "at line " + std::to_string(line) + ", column " + std::to_string(column) + ": ";
     if (literal.find_first_of(".eE") == std::string::npos) {
       std::int64_t signed_value = 0;
       std::uint64_t unsigned_value = 0;
       const char* first = literal.data();
       const char* last = first + literal.size();
-      const bool fits = literal[0] == '-'
-                            ? std::from_chars(first, last, signed_value).ec == std::errc()
-                            : std::from_chars(first, last, unsigned_value).ec == std::errc();
-      if (!fits) {
-        return at +
+      const std::from_chars_result read = literal[0] == '-'
+                                              ? std::from_chars(first, last, signed_value)
+                                              : std::from_chars(first, last, unsigned_value);
+      if (read.ec == std::errc::result_out_of_range) {
+        return at + Printable(std::string_view(first, read.ptr)) +
                " is a whole number past 64 bits (they lie in [-9223372036854775808, "
                "18446744073709551615]; write larger ones with an exponent, e.g. 1.8e19)";
       }
     } else {
       errno = 0;
-      const double value = std::strtod(literal.c_str(), nullptr);
+      char* read_to = nullptr;
+      const double value = std::strtod(literal.c_str(), &read_to);
       if (errno == ERANGE && std::isinf(value)) {
-        return at + " lies past the range of double precision (magnitudes up to 1.8e308)";
+        return at + Printable(std::string_view(literal.c_str(), read_to)) +
+               " lies past the range of double precision (magnitudes up to 1.8e308)";
       }
     }
     column += static_cast<int>(literal.size()) - 1;
