@@ -12,8 +12,7 @@
 #   * the output paths and signals: output_paths_test.sh's and interrupt_test.sh's scenarios
 #     (a failed check there is counted as data loss: an output lost, left or misdirected);
 #   * the Python API: verify/python/test_misuse.py (in Debian's interpreter, or NATGRAD_PYTHON),
-#     one case a test (a failure counted as a
-#     wrong exit: no ValueError where one was due).
+#     one case a test (a failure counted as a wrong exit: no ValueError where one was due).
 # Prints a Markdown table; exits 1 if any case is not clean.
 set -uo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

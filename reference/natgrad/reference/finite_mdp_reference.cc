@@ -79,8 +79,8 @@ FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& 
   if (!(solves.condition <= kMaxCondition)) {
     throw std::invalid_argument(
         "finite MDP at gamma = " + FormatExactNumber(gamma_) +
-        ": I − γP_π + e_r e_rᵀ has condition " + "number " + FormatNumber(solves.condition) +
-        " > " + FormatNumber(kMaxCondition) +
+        ": I − γP_π + e_r e_rᵀ has condition number " + FormatNumber(solves.condition) + " > " +
+        FormatNumber(kMaxCondition) +
         " (relative accuracy 1e-6 not assured): the policy's chain has more than one recurrent "
         "class, or mixes too slowly for this gamma (1 - gamma = " +
         FormatExactNumber(1.0 - gamma_) + "); the average-cost reference is the limit gamma → 1");

@@ -47,8 +47,7 @@ std::string ShapeText(const Array& a) {
 // array, a CPU tensor without grad: anything NumPy converts); `rule` says what was wanted
 // ("the estimator must return a 1-d array").
 Array ReturnedArray(const py::object& value, int ndim, const std::string& rule) {
-  const py::array given = py::array::ensure(value);
-  if (given && given.dtype().kind() == 'c') {
+  if (HoldsComplexNumbers(value)) {
     throw std::invalid_argument(rule +
                                 " of real numbers, got complex ones (natgrad would not "
                                 "drop the imaginary part; return .real if that is meant)");

@@ -12,6 +12,17 @@
 
 #include <Eigen/Core>
 
+namespace natgrad::python {
+
+// Whether NumPy reads `value` (an array, a list, a CPU tensor) as complex numbers: the rule of
+// the casters below and of the estimators' and samplers' returns.
+inline bool HoldsComplexNumbers(pybind11::handle value) {
+  const pybind11::array given = pybind11::array::ensure(value);
+  return given && given.dtype().kind() == 'c';
+}
+
+}  // namespace natgrad::python
+
 namespace pybind11::detail {
 
 // The caster of `Plain`: loads through pybind11's own caster of `Twin`, the same matrix without
@@ -24,13 +35,10 @@ struct RealEigenCaster {
   PYBIND11_TYPE_CASTER(Plain, props::descriptor);
 
   bool load(handle src, bool convert) {
-    if (convert) {
-      const array given = array::ensure(src);
-      if (given && given.dtype().kind() == 'c') {
-        throw value_error(
-            "an array argument holds complex numbers: natgrad takes real ones (it would not "
-            "drop the imaginary part; pass .real if that is meant)");
-      }
+    if (convert && natgrad::python::HoldsComplexNumbers(src)) {
+      throw value_error(
+          "an array argument holds complex numbers: natgrad takes real ones (it would not "
+          "drop the imaginary part; pass .real if that is meant)");
     }
     type_caster<Twin> twin;
     if (!twin.load(src, convert)) return false;
