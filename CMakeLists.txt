@@ -27,6 +27,13 @@ option(NATGRAD_SANITIZED
        "The build is instrumented by sanitizers (scripts/sanitize.sh): its large-sample statistical tests and verdicts are labelled nightly, not fast"
        OFF)
 set(NATGRAD_PROPERTY_CASES 200 CACHE STRING "RapidCheck cases a property program runs")
+# A unity build: a target's sources are compiled eight at a time in one compiler call, which
+# nearly halves the compile time of the Eigen-heavy layers (docs/benchmarks.md, "Build and
+# CI"). So a library file's internal names are unique in its layer, and a test file's helpers
+# live in a namespace named after the file. -DCMAKE_UNITY_BUILD=OFF compiles file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 include(natgradDependencies)
 
 # Compiler warnings for natgrad's own targets only.

@@ -4,22 +4,27 @@
 # not recover). CI runs the default after the README's test command (docs/verification.md,
 # "The sanitizer stage"):
 #   scripts/sanitize.sh            label `fast` at small sample sizes: every unit and shell test,
-#                                  the properties at 20 cases, the large-sample statistical
+#                                  at 20 cases the properties that drive readers, writers,
+#                                  sparse solvers and the estimators' loops (MEMORY in
+#                                  properties/CMakeLists.txt), the large-sample statistical
 #                                  programs and verdicts left out (label `nightly` in this tree)
-#   scripts/sanitize.sh --nightly  labels `fast` and `nightly` at the full sizes: 200 cases
-#                                  a property, the statistical programs and verdicts
+#   scripts/sanitize.sh --nightly  labels `fast` and `nightly` at the full sizes: every property
+#                                  at 200 cases, the statistical programs and verdicts
 # Left out in both: the install tests (label `install`: packaging, their outside projects built
 # without the sanitizers), valgrind's (label `memcheck`) and the Google Benchmarks.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-cases=20 labels=fast
+cases=20 labels=fast every_property=OFF
 case ${1:-} in
   "") ;;
-  --nightly) cases=200 labels="fast|nightly" ;;
+  --nightly) cases=200 labels="fast|nightly" every_property=ON ;;
   *) echo "sanitize.sh: unknown argument '$1' (the one option is --nightly)" >&2; exit 2 ;;
 esac
 "$repo/scripts/install_packages.sh"
 source "$repo/scripts/compiler_cache.sh"
+# A new build tree is a Ninja one: it compiles a target's objects while the libraries it links
+# are still being built, where Make waits for them (an existing tree keeps its generator).
+export CMAKE_GENERATOR=${CMAKE_GENERATOR:-Ninja}
 
 # A Debug build at -O1 -g1: quick to build on 2 cores, line numbers in reports, asserts kept.
 # The Python module is built too, and its tests run in Debian's interpreter with the sanitizers'
@@ -36,7 +41,7 @@ cmake -S "$repo" -B "$repo/build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DNATGRAD_BUILD_BENCHMARKS=OFF \
   -DPython3_EXECUTABLE=/usr/bin/python3 -DNATGRAD_WITH_MPI=OFF -DNATGRAD_SANITIZED=ON \
-  -DNATGRAD_PROPERTY_CASES="$cases" >&2
+  -DNATGRAD_PROPERTY_CASES="$cases" -DNATGRAD_SANITIZE_EVERY_PROPERTY=$every_property >&2
 cmake --build "$repo/build-sanitize" --parallel "$(nproc)" >&2
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"

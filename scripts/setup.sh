@@ -8,6 +8,9 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 "$repo/scripts/install_packages.sh"
 source "$repo/scripts/compiler_cache.sh"
+# A new build tree is a Ninja one: it compiles a target's objects while the libraries it links
+# are still being built, where Make waits for them (an existing tree keeps its generator).
+export CMAKE_GENERATOR=${CMAKE_GENERATOR:-Ninja}
 
 # The Python module is built for Debian's interpreter, which sees the Debian packages above
 # (NumPy, pytest, Hypothesis, PyTorch) whatever other python3 comes first on PATH.

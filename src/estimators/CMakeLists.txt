@@ -8,3 +8,6 @@ natgrad_library(estimators ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
           natgrad/estimators/gpomdp_stream.cc
   PUBLIC natgrad::rollout
   PRIVATE OpenMP::OpenMP_CXX)
+# An archive member of its own (not in a unity batch): the self-test's planted copy displaces
+# it at link time (verify/tests/install/CMakeLists.txt).
+set_source_files_properties(natgrad/estimators/score_sums.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -7,6 +7,10 @@ set(NATGRAD_PYTHON_SOURCES bindings/module.cc bindings/model.cc bindings/referen
 if(TARGET natgrad_verify_reaching)
   list(APPEND NATGRAD_PYTHON_SOURCES bindings/reaching.cc)
 endif()
+# Without pybind11's link-time optimisation: it would optimise only the bindings' own objects
+# (natgrad's libraries are compiled without it), in a serial link step that no compiler cache
+# keeps and every build pays again.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(natgrad_python MODULE ${NATGRAD_PYTHON_SOURCES})
 set(NATGRAD_PYTHON_PACKAGE_DIR "${PROJECT_BINARY_DIR}/python/natgrad")
 set_target_properties(natgrad_python PROPERTIES OUTPUT_NAME _natgrad

@@ -124,11 +124,12 @@ def test_the_estimators_own_exception_comes_through(problem):
 def test_a_calibration_run_counts_the_verdicts_at_consecutive_seeds(problem):
     """repeat_verdict as RepeatVerdict: verdict(seed) at first_seed ... in order, counted, with
     the seeds of each outcome and the binomial tail. A correct REINFORCE at a loose δ passes at
-    every seed; the same estimator scaled by 1.5 (a bias of 2.5 δ) fails at every seed."""
+    every seed; the same estimator scaled by 2.25 (a bias of 2.5 δ) fails at every seed. (A loose δ:
+    valgrind runs this test too, at about fifty times the cost.)"""
 
     def verdict(scale):
         def at(seed):
-            options = natgrad.VerdictOptions(relative_tolerance=0.2, max_episodes=200_000, seed=seed)
+            options = natgrad.VerdictOptions(relative_tolerance=0.5, max_episodes=200_000, seed=seed)
             return natgrad.verify_unbiased(lambda b: scale * reinforce(b), problem, options)
 
         return at
@@ -137,11 +138,11 @@ def test_a_calibration_run_counts_the_verdicts_at_consecutive_seeds(problem):
     assert correct.first_seed == 40 and len(correct.verdicts) == 3
     assert correct.count(natgrad.Verdict.PASS) == 3 and correct.count(natgrad.Verdict.FAIL) == 0
     assert correct.upper_tail(natgrad.Verdict.FAIL, 1e-4) == 1.0  # P(Bin ≥ 0)
-    biased = natgrad.repeat_verdict(verdict(1.5), 40, 3)
+    biased = natgrad.repeat_verdict(verdict(2.25), 40, 3)
     assert biased.seeds(natgrad.Verdict.FAIL) == [40, 41, 42]
     assert biased.upper_tail(natgrad.Verdict.FAIL, 0.5) == pytest.approx(0.125)
     # The replay: the verdict at a listed seed is that repetition's.
-    assert verdict(1.5)(41).verdict == natgrad.Verdict.FAIL
+    assert verdict(2.25)(41).verdict == natgrad.Verdict.FAIL
     with pytest.raises(ValueError, match="must return a VerdictReport or a Verdict, got a int"):
         natgrad.repeat_verdict(lambda seed: 3, 0, 2)
     with pytest.raises(ValueError, match="repetitions: must be >= 1, got 0"):

@@ -140,10 +140,13 @@ set_tests_properties(layering format PROPERTIES LABELS fast)
 add_subdirectory(cli)
 add_subdirectory(install)
 
-# The tests under mpirun (mpi/, petsc/): their environment (root may start mpirun here), and
+# The tests under mpirun (mpi/, petsc/): their environment (root may start mpirun here; the
+# ranks of one machine talk through shared memory, which spares each job 0.2 s of probing
+# for network transports), and
 # natgrad_rank_tests(<name> <program>), <program> on 1, 2 and 3 ranks as the tests <name>_1 …
 # <name>_3 (labels `fast;mpi`; PROCESSORS: a test on K ranks holds K of CTest's slots).
-set(NATGRAD_MPI_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
+set(NATGRAD_MPI_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    OMPI_MCA_pml=ob1 OMPI_MCA_btl=self,vader)
 function(natgrad_rank_tests name program)
   foreach(ranks 1 2 3)
     add_test(NAME ${name}_${ranks}

@@ -16,7 +16,7 @@ constexpr double kSingularPivot = 1e-13;  // relative LDLT pivot below which M i
 
 // A closed-loop quantity that overflowed double precision, refused by what it is made of (the
 // solvers downstream would blame their own internal matrices).
-void RequireFinite(const Eigen::MatrixXd& M, const char* what) {
+void RequireNoOverflow(const Eigen::MatrixXd& M, const char* what) {
   if (!M.allFinite()) {
     throw std::invalid_argument(std::string(what) +
                                 " overflows double precision (scale the system's states, inputs, "
@@ -36,9 +36,9 @@ ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const Eigen::MatrixXd& K)
   stage_cost = s.Q() + K.transpose() * s.R() * K;
   stage_cost = 0.5 * (stage_cost + stage_cost.transpose()).eval();
   initial_moment = s.Sigma0() + s.mu0() * s.mu0().transpose();
-  RequireFinite(A_K, "the closed loop A + BK");
-  RequireFinite(stage_cost, "the stage cost Q + KᵀRK");
-  RequireFinite(initial_moment, "the start state's second moment Sigma0 + mu0 mu0ᵀ");
+  RequireNoOverflow(A_K, "the closed loop A + BK");
+  RequireNoOverflow(stage_cost, "the stage cost Q + KᵀRK");
+  RequireNoOverflow(initial_moment, "the start state's second moment Sigma0 + mu0 mu0ᵀ");
 }
 
 ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const Eigen::MatrixXd& K,
@@ -51,7 +51,7 @@ ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const Eigen::MatrixXd& K,
   const Eigen::VectorXd variance = sigma.cwiseAbs2();
   W = s.B() * variance.asDiagonal() * s.B().transpose() + s.SigmaT();
   W = 0.5 * (W + W.transpose()).eval();
-  RequireFinite(W, "the step noise B diag(sigma²) Bᵀ + SigmaT");
+  RequireNoOverflow(W, "the step noise B diag(sigma²) Bᵀ + SigmaT");
   exploration_cost = s.R().diagonal().dot(variance);
 }
 
@@ -60,7 +60,7 @@ ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const ParameterisedGaussi
   const Eigen::MatrixXd& Sigma = policy.Covariance();
   W = s.B() * Sigma * s.B().transpose() + s.SigmaT();
   W = 0.5 * (W + W.transpose()).eval();
-  RequireFinite(W, "the step noise B Sigma Bᵀ + SigmaT");
+  RequireNoOverflow(W, "the step noise B Sigma Bᵀ + SigmaT");
   exploration_cost = s.R().cwiseProduct(Sigma).sum();
 }
 
@@ -93,7 +93,7 @@ Eigen::VectorXd SolveFisher(const GaussianLinearPolicy& policy, const Eigen::Mat
   const Eigen::Index n = policy.state_dim();
   const Eigen::VectorXd sigma = policy.Sigma();
   const Eigen::VectorXd dsigma = policy.SigmaDerivative();
-  RequireFinite(M, "the Fisher matrix's state second moment");
+  RequireNoOverflow(M, "the Fisher matrix's state second moment");
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
   const double pivot_floor = kSingularPivot * ldlt.vectorD().cwiseAbs().maxCoeff();
   if (ldlt.info() != Eigen::Success || ldlt.vectorD().minCoeff() <= pivot_floor) {

@@ -13,7 +13,7 @@
 namespace natgrad::app::report {
 namespace {
 
-constexpr double kGamma = 0.99;
+constexpr double kFigureTwoGamma = 0.99;
 
 // Per update index, the quartiles of the relative excess cost J/J* − 1 over the policies (a
 // finished trace keeps its last J; an unstable policy's excess is +∞).
@@ -99,7 +99,7 @@ std::string VanillaRatio(const CartPoleExperiment& e) {
 
 ReportSection CartPoleSection(const ReportOptions& options) {
   CartPoleExperimentOptions o;
-  o.gamma = kGamma;
+  o.gamma = kFigureTwoGamma;
   o.noise_scale = 0.0;
   o.policies = options.quick ? 6 : 100;
   o.minutes = options.quick ? 1.0 : 10.0;
@@ -112,7 +112,7 @@ ReportSection CartPoleSection(const ReportOptions& options) {
   noisy.paired_baselines = false;
   noisy.policies = options.quick ? 4 : 100;
   const CartPoleExperiment n = RunCartPoleExperiment(noisy);
-  const Eigen::MatrixXd K_star = reference::SolveDiscountedRiccati(CartPole(kGamma)).K;
+  const Eigen::MatrixXd K_star = reference::SolveDiscountedRiccati(CartPole(kFigureTwoGamma)).K;
 
   ReportSection s;
   s.id = "cartpole";

@@ -17,7 +17,7 @@
 namespace natgrad::app::report {
 namespace {
 
-constexpr double kGamma = 0.99;
+constexpr double kNoisyCartPoleGamma = 0.99;
 
 struct NoiseLevel {
   const char* label;  // headline key part
@@ -61,7 +61,7 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
       {}};
   for (std::size_t c = 0; c < std::size(kCriticNoise); ++c) {
     const NoiseLevel& noise = kCriticNoise[c];
-    const LinearQuadraticSystem system = CartPoleWithNoiseScale(kGamma, noise.scale);
+    const LinearQuadraticSystem system = CartPoleWithNoiseScale(kNoisyCartPoleGamma, noise.scale);
     const std::vector<GaussianLinearPolicy> initial =
         DrawPaperInitialPolicies(system, policies, options.seed);
     std::vector<std::vector<std::optional<double>>> angles(policies);
@@ -116,14 +116,14 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
                   {}};
   for (const NoiseLevel& noise : kSweepNoise) {
     CartPoleExperimentOptions o;
-    o.gamma = kGamma;
+    o.gamma = kNoisyCartPoleGamma;
     o.noise_scale = noise.scale;
     o.policies = options.quick ? 4 : 100;
     o.minutes = options.quick ? 1.0 : 10.0;
     o.seed = options.seed;
     o.work_sharing = options.work_sharing;
     const CartPoleExperiment e = RunCartPoleExperiment(o);
-    const LinearQuadraticSystem system = CartPoleWithNoiseScale(kGamma, noise.scale);
+    const LinearQuadraticSystem system = CartPoleWithNoiseScale(kNoisyCartPoleGamma, noise.scale);
     std::vector<std::vector<NaturalStepComparison>> comparisons(e.runs.size());
     ParallelFor(static_cast<int>(e.runs.size()), [&](int i) {
       comparisons[i] = CompareWithNaturalSteps(system, e.runs[i].trace, kPaperSigmaMin);

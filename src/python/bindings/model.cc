@@ -96,7 +96,7 @@ std::string MdpFileText(const FiniteMdp& mdp, const GibbsPolicy& policy) {
   return out.str();
 }
 
-void BindLq(py::module_& m) {
+void BindLqModel(py::module_& m) {
   py::class_<LinearQuadraticSystem>(
       m, "LqSystem",
       "x_{t+1} = A x_t + B u_t + w_t, w_t ~ N(0, SigmaT), x_0 ~ N(mu0, Sigma0),\n"
@@ -234,7 +234,7 @@ void BindLq(py::module_& m) {
         "The system file that read_system_file takes back bit for bit.");
 }
 
-void BindMdp(py::module_& m) {
+void BindMdpModel(py::module_& m) {
   py::class_<FiniteMdp>(m, "FiniteMdp",
                         "States s < S, actions a < A, P(s'|s, a), costs c(s, a), start "
                         "distribution p(s_0), discount gamma in (0, 1). Immutable.")
@@ -281,8 +281,8 @@ void BindMdp(py::module_& m) {
 }  // namespace
 
 void BindModel(py::module_& m) {
-  BindLq(m);
-  BindMdp(m);
+  BindLqModel(m);
+  BindMdpModel(m);
 }
 
 }  // namespace natgrad::python

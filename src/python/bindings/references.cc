@@ -33,7 +33,7 @@ void RequireStateAction(const DiscountedLqReference& ref, const Vector& x, const
   }
 }
 
-void BindLq(py::module_& m) {
+void BindLqReferences(py::module_& m) {
   py::class_<DiscountedLqReference>(
       m, "DiscountedLqReference",
       "Infinite horizon, gamma < 1: V(x) = x'Px + c, J = mu0'P mu0 + tr(P Sigma0) + c (total "
@@ -111,7 +111,7 @@ void BindLq(py::module_& m) {
         py::arg("sigma"), "J(K, sigma) for an exploration sigma given directly.");
 }
 
-void BindMdp(py::module_& m) {
+void BindMdpReferences(py::module_& m) {
   py::class_<FiniteMdpReference>(
       m, "FiniteMdpReference",
       "Discounted, by sparse LU: V = (I - gamma P_pi)^-1 c_pi, Q(s, a) = c(s, a) + gamma (P_a "
@@ -151,8 +151,8 @@ void BindMdp(py::module_& m) {
 }  // namespace
 
 void BindReferences(py::module_& m) {
-  BindLq(m);
-  BindMdp(m);
+  BindLqReferences(m);
+  BindMdpReferences(m);
 }
 
 }  // namespace natgrad::python

@@ -13,7 +13,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace humanoid_arm_test {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 // Winter (2009) segments of the model file: lengths (m) and masses (kg).
@@ -194,5 +194,5 @@ TEST(HumanoidArm, RefusesTheDataOfAnotherArm) {
             "the ArmData was made from another HumanoidArm");
 }
 
-}  // namespace
+}  // namespace humanoid_arm_test
 }  // namespace natgrad

@@ -10,7 +10,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace inverse_kinematics_test {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -63,5 +63,5 @@ TEST(InverseKinematics, RejectsARestPostureOutsideTheRanges) {
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace inverse_kinematics_test
 }  // namespace natgrad

@@ -11,7 +11,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace dmp_fit_test {
 
 MovementPrimitive Primitive(double tau,
                             DmpIntegrator integrator = DmpIntegrator::kSemiImplicitEuler) {
@@ -130,5 +130,5 @@ TEST(DmpFit, RejectsATemplateThatDoesNotFit) {
   EXPECT_THROW(FitWithCeres(p, demo, 1.0), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace dmp_fit_test
 }  // namespace natgrad

@@ -14,7 +14,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace movement_primitive_test {
 
 // Sums and products of O(1) numbers over ≤ 10⁵ steps: round-off stays below this.
 constexpr double kRoundOff = 1e-11;
@@ -235,5 +235,5 @@ TEST(MovementPrimitive, AccelerationIsTheTransformationSystem) {
   }
 }
 
-}  // namespace
+}  // namespace movement_primitive_test
 }  // namespace natgrad

@@ -13,7 +13,7 @@
 #include "natgrad/verify/seed.h"
 
 namespace natgrad {
-namespace {
+namespace reaching_estimators_test {
 
 constexpr double kFalseFailureRate = 2e-5;  // 6 assertions: 1.2e-4 of the suite's 1e-3
 constexpr int kBatches = 200;
@@ -95,5 +95,5 @@ INSTANTIATE_TEST_SUITE_P(Explorations, ReachingEstimators,
                          ::testing::Values(ForcingExploration::kPerStep,
                                            ForcingExploration::kFeatureSpan));
 
-}  // namespace
+}  // namespace reaching_estimators_test
 }  // namespace natgrad

@@ -13,7 +13,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace reaching_task_test {
 
 // The two routes sum 100 squares of O(1–10) numbers differently: 1e-10 relative covers it.
 constexpr double kRouteTolerance = 1e-10;
@@ -135,5 +135,5 @@ TEST(OpenLoopLqReference, RejectsFeaturesTheExplorationCannotIdentify) {
   EXPECT_THROW(reference::OpenLoopLqReference{p}, std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace reaching_task_test
 }  // namespace natgrad

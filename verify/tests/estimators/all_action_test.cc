@@ -10,7 +10,7 @@
 #include "support/matrix_expect.h"
 
 namespace natgrad {
-namespace {
+namespace all_action_test {
 
 TEST(AllAction, IsTheWeightedAverageOfPointFishers) {
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
@@ -42,5 +42,5 @@ TEST(AllAction, EpisodeEstimateConvergesToTheClosedFormFisher) {
                        ref.Gradient(), 1e-10);
 }
 
-}  // namespace
+}  // namespace all_action_test
 }  // namespace natgrad

@@ -17,7 +17,7 @@
 #include "support/matrix_expect.h"
 
 namespace natgrad {
-namespace {
+namespace episodic_nac_test {
 
 constexpr int kHorizon = 10;
 
@@ -175,5 +175,5 @@ TEST(EpisodicNac, SingularSystemIsRegularisedAndReported) {
   EXPECT_TRUE(s.w.allFinite());
 }
 
-}  // namespace
+}  // namespace episodic_nac_test
 }  // namespace natgrad

@@ -9,7 +9,7 @@
 #include "support/matrix_expect.h"
 
 namespace natgrad {
-namespace {
+namespace finite_difference_test {
 
 TEST(FiniteDifference, ApproachesTheClosedFormGradient) {
   // Provenance: a random 3-state, 1-action system of closed-loop radius 0.5, N = 20,
@@ -30,5 +30,5 @@ TEST(FiniteDifference, ApproachesTheClosedFormGradient) {
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace finite_difference_test
 }  // namespace natgrad

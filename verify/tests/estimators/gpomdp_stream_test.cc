@@ -19,7 +19,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace gpomdp_stream_test {
 
 using verify::Verdict;
 using verify::VerdictReport;
@@ -101,5 +101,5 @@ TEST(GpomdpStream, FootnoteTwosMdpWithTheRewardOfTheStateArrivedAt) {
   EXPECT_EQ(v.verdict, Verdict::kPass) << v.Describe();
 }
 
-}  // namespace
+}  // namespace gpomdp_stream_test
 }  // namespace natgrad

@@ -13,7 +13,7 @@
 #include "natgrad/verify/seed.h"
 
 namespace natgrad {
-namespace {
+namespace likelihood_ratio_test {
 
 // 4 estimator variants × 5 components = 20 two-sided z-tests sharing a false-failure budget
 // of 1e-4: 5e-6 each, |z| ≤ 4.56.
@@ -120,5 +120,5 @@ TEST(LikelihoodRatio, RefusesEmptyOrRaggedBatches) {
   EXPECT_THROW(EstimateGpomdp(ragged, p.lq.policy, kGamma, Baseline::kNone), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace likelihood_ratio_test
 }  // namespace natgrad

@@ -16,7 +16,7 @@
 #include "support/matrix_expect.h"
 
 namespace natgrad {
-namespace {
+namespace lstdq_critic_test {
 
 // Deterministic transitions: the Bellman equation (28) holds sample by sample, so LSTD-Q is
 // exact once A is invertible; what is left is the round-off of a d = 16 solve.
@@ -120,5 +120,5 @@ TEST(LstdqCritic, RefusesBadOptionsAndInputs) {
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace lstdq_critic_test
 }  // namespace natgrad

@@ -23,7 +23,7 @@
 #include "support/tabular_critic.h"
 
 namespace natgrad {
-namespace {
+namespace mdp_estimators_test {
 
 constexpr double kRate = 1e-5;
 constexpr int kHorizon = 30, kBatches = 200, kEpisodesPerBatch = 20;
@@ -234,5 +234,5 @@ TEST_F(MdpEstimators, LstdqStatisticsHaveTheirClosedFormMeansWhoseSolutionIsTheE
   EXPECT_TRUE(control.rejected) << control.Describe();
 }
 
-}  // namespace
+}  // namespace mdp_estimators_test
 }  // namespace natgrad

@@ -15,7 +15,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::app {
-namespace {
+namespace angle_sweep_test {
 
 // Angles that encode what the repetition was given: estimator 0 gets stream/1000 rad, 1 gets
 // 1/size rad.
@@ -76,5 +76,5 @@ TEST(AngleSweep, AnErrorInsideTheParallelLoopReachesTheCallerFromTheLowestSize) 
             "size 30");
 }
 
-}  // namespace
+}  // namespace angle_sweep_test
 }  // namespace natgrad::app

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 namespace natgrad::app {
-namespace {
+namespace arm_reaching_test {
 
 const Eigen::Vector3d kTarget(0.4, -0.1, -0.2);
 
@@ -49,5 +49,5 @@ TEST(ArmReaching, RefusesATargetOutOfReach) {
   EXPECT_THROW(LearnArmReach(arm, Eigen::Vector3d(0.0, 0.0, -1.0), {}), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace arm_reaching_test
 }  // namespace natgrad::app

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 namespace natgrad::app {
-namespace {
+namespace critic_information_test {
 
 CriticInformationOptions NoiseFree() {
   CriticInformationOptions o;
@@ -66,5 +66,5 @@ TEST(CriticInformation, RefusesOptionsNamingTheField) {
             "resampling.starts: must be >= 1, got 0");
 }
 
-}  // namespace
+}  // namespace critic_information_test
 }  // namespace natgrad::app

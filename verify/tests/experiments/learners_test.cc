@@ -14,7 +14,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::app {
-namespace {
+namespace learners_test {
 
 TEST(CartPoleExperiment, InitialPoliciesFollowThePapersDrawAndAreStable) {
   const LinearQuadraticSystem system = CartPole(0.95);
@@ -139,5 +139,5 @@ TEST(CartPoleExperiment, OptionsNameTheFieldTheyBreakAndKeepNestedOptionsTheirOw
             "(REINFORCE, GPOMDP); leave its default");
 }
 
-}  // namespace
+}  // namespace learners_test
 }  // namespace natgrad::app

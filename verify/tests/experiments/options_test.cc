@@ -19,7 +19,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::app {
-namespace {
+namespace options_test {
 
 template <typename Options>
 std::string Refusal(const Options& o) {
@@ -92,5 +92,5 @@ TEST(Options, TheirUsersRefuseThemBeforeAnyWork) {
             "nac.beta: must lie in [0, 1], got 1.5");
 }
 
-}  // namespace
+}  // namespace options_test
 }  // namespace natgrad::app

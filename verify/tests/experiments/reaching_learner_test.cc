@@ -12,7 +12,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::app {
-namespace {
+namespace reaching_learner_test {
 
 constexpr std::uint64_t kSeed = 7;
 constexpr int kRuns = 10;
@@ -95,5 +95,5 @@ TEST(ReachingLearner, RejectsBadOptionsWithTheRuleTheyBroke) {
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace reaching_learner_test
 }  // namespace natgrad::app

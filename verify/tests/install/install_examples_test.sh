@@ -9,8 +9,7 @@ set -euo pipefail
 export RC_PARAMS="seed=20261214 max_success=25"
 build_dir=$1
 examples_dir=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/build_directory.sh" "$build_dir" installed_examples
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 built=0

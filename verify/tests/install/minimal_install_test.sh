@@ -11,8 +11,7 @@
 #   minimal_install_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build_dir=$1 source_dir=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/build_directory.sh" "$build_dir" minimal_install
 without=(-DCMAKE_DISABLE_FIND_PACKAGE_Ceres=ON -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON)
 fail() { echo "minimal_install_test: $*" >&2; exit 1; }
 

@@ -7,8 +7,7 @@
 set -euo pipefail
 build_dir=$1
 example=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/build_directory.sh" "$build_dir" property_example
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
 export RC_PARAMS="seed=20261214 max_success=200"
 natgrad="$work/prefix/bin/natgrad"

@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 namespace natgrad {
-namespace {
+namespace json_writer_test {
 
 TEST(JsonWriter, WritesArraysOfObjectsAndEmptyContainers) {
   std::ostringstream out;
@@ -84,5 +84,5 @@ TEST(JsonWriter, EveryFiniteDoubleReadsBackExactly) {
   }
 }
 
-}  // namespace
+}  // namespace json_writer_test
 }  // namespace natgrad

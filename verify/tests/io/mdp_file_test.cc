@@ -11,7 +11,7 @@
 #include "support/document_errors.h"
 
 namespace natgrad {
-namespace {
+namespace mdp_file_test {
 
 // Provenance: docs/examples/two_state_mdp.json.
 constexpr char kValid[] = R"({"states": 2, "actions": 2, "gamma": 0.9,
@@ -100,5 +100,5 @@ TEST(MdpFile, ErrorsNameTheEntryAndTheRule) {
             "mdp.json: transitions: must be an array, got an object");
 }
 
-}  // namespace
+}  // namespace mdp_file_test
 }  // namespace natgrad

@@ -11,7 +11,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace system_file_test {
 
 constexpr char kValid[] = R"({
   "A": [[0.9, 0.1], [0, 0.8]], "B": [[0], [1]], "Q": [[1, 0], [0, 2]], "R": [[0.5]],
@@ -157,5 +157,5 @@ TEST(SystemFile, UnreadableFilesAreNamedWithTheReason) {
   EXPECT_EQ(error("/tmp"), "/tmp: cannot read the system file: it is a directory");
 }
 
-}  // namespace
+}  // namespace system_file_test
 }  // namespace natgrad

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 namespace natgrad {
-namespace {
+namespace angle_window_test {
 
 TEST(AngleWindow, AngleIsTheGeometricAngle) {
   EXPECT_NEAR(Angle(Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1)), std::numbers::pi / 4, 1e-15);
@@ -40,5 +40,5 @@ TEST(AngleWindow, ConvergesOnlyWhenTheWholeWindowAgrees) {
   EXPECT_THROW(AngleWindow(-1, 0.1), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace angle_window_test
 }  // namespace natgrad

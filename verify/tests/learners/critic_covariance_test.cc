@@ -15,7 +15,7 @@
 #include "natgrad/model/cart_pole.h"
 
 namespace natgrad {
-namespace {
+namespace critic_covariance_test {
 
 // The critic's squared error in the Fisher metric, (ŵ − w*)ᵀF(ŵ − w*), after n transitions of
 // one stream at the frozen policy.
@@ -140,5 +140,5 @@ TEST(CriticCovariance, RefusesEmptyStreamsAndDraws) {
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace critic_covariance_test
 }  // namespace natgrad

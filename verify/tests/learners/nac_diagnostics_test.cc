@@ -10,7 +10,7 @@
 #include "natgrad/model/cart_pole.h"
 
 namespace natgrad {
-namespace {
+namespace nac_diagnostics_test {
 
 TEST(FrozenCriticAngles, VanishOnceTheCriticIsExact) {
   // Deterministic transitions: LSTD-Q is exact once A is invertible (lstdq_critic_test); before
@@ -65,5 +65,5 @@ TEST(CompareWithNaturalSteps, TheTrueNaturalGradientHasAngleZeroAndItsOppositeNe
   }
 }
 
-}  // namespace
+}  // namespace nac_diagnostics_test
 }  // namespace natgrad

@@ -10,7 +10,7 @@
 #include "natgrad/verify/random_lq_problem.h"
 
 namespace natgrad {
-namespace {
+namespace policy_improvement_test {
 
 // Greedy means ∂Q^π(x, u)/∂u = 0 at u = K'x for every x. Q comes from DiscountedLqReference
 // (cost plus γE[V(x')]), not from the H and E of the improvement's derivation; central
@@ -87,5 +87,5 @@ TEST(PolicyImprovement, MovesTheGainByTheCriticsErrorAlone) {
   EXPECT_THROW(improvement.Improve(Eigen::VectorXd::Zero(3)), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace policy_improvement_test
 }  // namespace natgrad

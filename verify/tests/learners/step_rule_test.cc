@@ -9,7 +9,7 @@
 #include "support/matrix_expect.h"
 
 namespace natgrad {
-namespace {
+namespace step_rule_test {
 
 TEST(StepRule, FixedStepScalesTheDirection) {
   const GaussianLinearPolicy policy = CartPoleCentrePolicy();
@@ -57,5 +57,5 @@ TEST(StepRule, RefusesADegenerateMetric) {
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace step_rule_test
 }  // namespace natgrad

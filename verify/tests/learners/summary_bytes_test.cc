@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 namespace natgrad {
-namespace {
+namespace summary_bytes_test {
 
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -83,5 +83,5 @@ TEST(SummaryBytes, RefusesWhatIsNoSummary) {
   EXPECT_THROW((void)SummaryFromBytes(huge), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace summary_bytes_test
 }  // namespace natgrad

@@ -10,7 +10,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::reference {
-namespace {
+namespace fisher_solve_test {
 
 constexpr double kRoundOff = 1e-14;  // a 2×2 LDLT solve of a well-conditioned matrix
 
@@ -51,5 +51,5 @@ TEST(SolveFisherSystem, RefusesAnUnderflowedOrSingularFisherMatrix) {
             0u);
 }
 
-}  // namespace
+}  // namespace fisher_solve_test
 }  // namespace natgrad::reference

@@ -9,7 +9,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace matrix_checks_test {
 
 std::string MessageOf(void (*check)(const std::string&, const Eigen::MatrixXd&),
                       const Eigen::MatrixXd& M) {
@@ -72,5 +72,5 @@ TEST(MatrixChecks, SizesThatWouldWrapRoundAreRefusedNotMatched) {
             "horizon must be >= 0, got -1");
 }
 
-}  // namespace
+}  // namespace matrix_checks_test
 }  // namespace natgrad

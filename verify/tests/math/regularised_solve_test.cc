@@ -8,7 +8,7 @@
 #include "support/matrix_expect.h"
 
 namespace natgrad {
-namespace {
+namespace regularised_solve_test {
 
 TEST(RegularisedSolve, SolvesAWellConditionedSystemExactly) {
   Eigen::Matrix3d A;
@@ -46,5 +46,5 @@ TEST(RegularisedSolve, RefusesBadInput) {
   EXPECT_THROW(RegularisedSolve(A, Eigen::Vector2d::Zero()), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace regularised_solve_test
 }  // namespace natgrad

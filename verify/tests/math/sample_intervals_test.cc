@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 namespace natgrad {
-namespace {
+namespace sample_intervals_test {
 
 // P(Bin(n, p) ≤ k) by direct summation in log space: a route independent of Boost.Math.
 double BinomialCdf(int n, double p, int k) {
@@ -71,5 +71,5 @@ TEST(ProportionInterval, HasTheClopperPearsonTailsAtEachEnd) {
   EXPECT_THROW(ProportionInterval(1, 2, 0.0), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace sample_intervals_test
 }  // namespace natgrad

@@ -12,7 +12,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::reference {
-namespace {
+namespace sparse_lu_test {
 
 constexpr double kRoundOff = 1e-12;  // n = 200, κ ≈ 10 by the diagonal shift below
 
@@ -61,5 +61,5 @@ TEST(SparseLu, RefusesANonSquareMatrixAndAWrongRightHandSide) {
   EXPECT_THROW(lu.SolveTransposed(Eigen::VectorXd::Ones(6)), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace sparse_lu_test
 }  // namespace natgrad::reference

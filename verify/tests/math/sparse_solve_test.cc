@@ -10,7 +10,7 @@
 #include "support/matrix_expect.h"
 
 namespace natgrad {
-namespace {
+namespace sparse_solve_test {
 
 // Σ φφᵀ over 3 000 sparse feature vectors of dimension 400 with 4 active features each (as a
 // tile coding gives): sparse, symmetric positive definite. Seed 101.
@@ -58,5 +58,5 @@ TEST(SparseSolve, RefusesMismatchedSizes) {
   EXPECT_THROW(SparseRegularisedSolve(A, Eigen::VectorXd::Ones(2)), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace sparse_solve_test
 }  // namespace natgrad

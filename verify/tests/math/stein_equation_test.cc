@@ -12,7 +12,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::reference {
-namespace {
+namespace stein_equation_test {
 
 // Round-off: a backward-stable O(n³) solve leaves a relative residual of a few n·ε; 1e-12
 // leaves room for n = 60 and ρ(F) = 0.95.
@@ -77,5 +77,5 @@ TEST(SteinEquation, RefusesNonSymmetricRightHandSide) {
   EXPECT_THROW(SolveStein(0.5 * Eigen::MatrixXd::Identity(2, 2), C), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace stein_equation_test
 }  // namespace natgrad::reference

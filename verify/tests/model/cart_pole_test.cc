@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 namespace natgrad {
-namespace {
+namespace cart_pole_test {
 
 TEST(CartPole, MatchesSection41) {
   // Provenance: section 4.1 of the paper, entry by entry.
@@ -42,5 +42,5 @@ TEST(CartPole, AcceptableRegionIsSixtyDegreesAndThreeMetresWide) {
   EXPECT_FALSE(region.Contains(Eigen::Vector4d(0, 0, -0.53, 0)));  // 0.53 > π/6 = 0.5236
 }
 
-}  // namespace
+}  // namespace cart_pole_test
 }  // namespace natgrad

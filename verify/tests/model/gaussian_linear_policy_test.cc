@@ -13,7 +13,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace gaussian_linear_policy_test {
 
 constexpr double kDerivativeTolerance = 1e-8;   // analytic vs Richardson FD of smooth terms
 constexpr double kQuadratureTolerance = 1e-10;  // 61-point Gauss–Kronrod on Gaussian moments
@@ -124,5 +124,5 @@ TEST(GaussianLinearPolicy, RefusesBadParameters) {
             "state_dim n must be >= 1, got -1");
 }
 
-}  // namespace
+}  // namespace gaussian_linear_policy_test
 }  // namespace natgrad

@@ -8,7 +8,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace linear_quadratic_system_test {
 
 struct Fields {
   Eigen::MatrixXd A = Eigen::Matrix2d::Identity() * 0.5;
@@ -59,5 +59,5 @@ TEST(LinearQuadraticSystem, ErrorsNameTheFieldAndTheRule) {
   EXPECT_EQ(f.Error(), "gamma must lie in (0, 1], got 1.5");
 }
 
-}  // namespace
+}  // namespace linear_quadratic_system_test
 }  // namespace natgrad

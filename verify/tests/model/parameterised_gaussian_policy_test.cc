@@ -12,7 +12,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace parameterised_gaussian_policy_test {
 
 constexpr double kDerivativeTolerance = 1e-8;  // analytic vs Richardson FD of smooth terms
 constexpr double kRoundOff = 1e-13;            // two routes through the same closed form
@@ -173,5 +173,5 @@ TEST(ParameterisedGaussianPolicy, RefusesWhatIsNotAGaussianPolicyNamingTheRule) 
             "sigma_min must be finite and > 0, got 0");
 }
 
-}  // namespace
+}  // namespace parameterised_gaussian_policy_test
 }  // namespace natgrad

@@ -1,6 +1,7 @@
 # The distributed checks and experiments (label `mpi`, in the default run when MPI is found):
 # the work sharing's suites, for verdicts and experiments (one program), on 1, 2 and 3 ranks,
-# and the program's reports, CSV files and fault paths (mpi_test.sh, on up to 3 ranks).
+# and the program's reports, CSV files and fault paths on up to 3 ranks (mpi_test.sh, in four
+# parts: mpi_program_identical, _refusals, _faults, _petsc).
 add_executable(mpi_tests main.cc mpi_verdicts_test.cc mpi_work_sharing_test.cc)
 target_link_libraries(mpi_tests PRIVATE natgrad::mpi natgrad::verify natgrad_app_experiments
                       GTest::gtest natgrad_warnings)
@@ -8,9 +9,19 @@ target_include_directories(mpi_tests PRIVATE "${PROJECT_SOURCE_DIR}/verify/tests
 add_executable(mpi_fault_probe mpi_fault_probe.cc)
 target_link_libraries(mpi_fault_probe PRIVATE natgrad::mpi natgrad::verify natgrad_warnings)
 natgrad_rank_tests(mpi_suites mpi_tests)
-add_test(NAME mpi_program
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh" $<TARGET_FILE:natgrad>
-                 $<TARGET_FILE:mpi_fault_probe> ${MPIEXEC_EXECUTABLE}
-                 $<$<BOOL:${NATGRAD_HAVE_PETSC}>:${Python3_EXECUTABLE}>)
-set_tests_properties(mpi_program PROPERTIES LABELS "fast;mpi" PROCESSORS 3
-                     ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
+set(parts identical refusals faults)
+if(NATGRAD_HAVE_PETSC)
+  list(APPEND parts petsc)
+endif()
+foreach(part IN LISTS parts)
+  set(ranks 3)  # the most ranks a part starts
+  if(part STREQUAL refusals)
+    set(ranks 2)
+  endif()
+  add_test(NAME mpi_program_${part}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh" ${part} $<TARGET_FILE:natgrad>
+                   $<TARGET_FILE:mpi_fault_probe> ${MPIEXEC_EXECUTABLE}
+                   $<$<BOOL:${NATGRAD_HAVE_PETSC}>:${Python3_EXECUTABLE}>)
+  set_tests_properties(mpi_program_${part} PROPERTIES LABELS "fast;mpi" PROCESSORS ${ranks}
+                       ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
+endforeach()

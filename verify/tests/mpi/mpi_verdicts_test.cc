@@ -20,7 +20,7 @@
 #include "support/mpi_world.h"
 
 namespace natgrad::verify {
-namespace {
+namespace mpi_verdicts_test {
 
 using testing::Rank;
 using testing::Size;
@@ -100,5 +100,5 @@ TEST(MpiVerdicts, AnEstimateRefusedOnOneRankFailsTheCheckOnEveryRank) {
   }
 }
 
-}  // namespace
+}  // namespace mpi_verdicts_test
 }  // namespace natgrad::verify

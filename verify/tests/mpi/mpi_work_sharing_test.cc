@@ -23,7 +23,7 @@
 #include "support/mpi_world.h"
 
 namespace natgrad::mpi {
-namespace {
+namespace mpi_work_sharing_test {
 
 using testing::Rank;
 using testing::Size;
@@ -187,5 +187,5 @@ TEST(MpiWorkSharing, AThrowingPieceEndsTheStepOnEveryRankWithTheLowestPiecesErro
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace mpi_work_sharing_test
 }  // namespace natgrad::mpi

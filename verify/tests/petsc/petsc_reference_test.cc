@@ -18,7 +18,7 @@
 #include "support/refusal.h"
 
 namespace natgrad {
-namespace {
+namespace petsc_reference_test {
 
 constexpr double kAgreement = 1e-10;
 
@@ -147,7 +147,7 @@ TEST(PetscReference, RefusesBadOptionsAndShapes) {
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace petsc_reference_test
 }  // namespace natgrad
 
 int main(int argc, char** argv) {

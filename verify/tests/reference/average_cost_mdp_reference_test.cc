@@ -21,7 +21,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::reference {
-namespace {
+namespace average_cost_mdp_reference_test {
 
 constexpr double kRoundOff = 1e-11;          // sparse LU against dense routes, S ≤ 40
 constexpr double kGradientTolerance = 1e-7;  // analytic against Richardson differences
@@ -153,5 +153,5 @@ TEST(AverageCostMdpReference, RefusesAChainWithTwoRecurrentClasses) {
   EXPECT_NE(refusal.find("more than one recurrent class"), std::string::npos) << refusal;
 }
 
-}  // namespace
+}  // namespace average_cost_mdp_reference_test
 }  // namespace natgrad::reference

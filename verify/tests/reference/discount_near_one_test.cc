@@ -15,7 +15,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::reference {
-namespace {
+namespace discount_near_one_test {
 
 using Quad = boost::multiprecision::cpp_bin_float_quad;
 using QuadVector = Eigen::Matrix<Quad, Eigen::Dynamic, 1>;
@@ -211,5 +211,5 @@ TEST(DiscountNearOne, TwoRecurrentClassesAreRefusedNamingGammaAndTheCondition) {
   EXPECT_NE(refusal.find("more than one recurrent class"), std::string::npos) << refusal;
 }
 
-}  // namespace
+}  // namespace discount_near_one_test
 }  // namespace natgrad::reference

@@ -14,7 +14,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::reference {
-namespace {
+namespace discounted_lq_reference_test {
 
 // natgrad's bound for analytic vs Richardson-extrapolated finite differences.
 constexpr double kGradientTolerance = 1e-6;
@@ -156,5 +156,5 @@ TEST(DiscountedLqReference, RefusesMismatchedDimensions) {
   EXPECT_THROW(DiscountedLqReference(CartPole(), policy), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace discounted_lq_reference_test
 }  // namespace natgrad::reference

@@ -12,7 +12,7 @@
 #include "support/matrix_expect.h"
 
 namespace natgrad::reference {
-namespace {
+namespace finite_horizon_lq_reference_test {
 
 constexpr double kGradientTolerance = 1e-6;  // analytic vs Richardson FD: natgrad's bound
 constexpr double kRoundOff = 1e-10;          // two closed-form routes, O(N·n³) flops each
@@ -125,5 +125,5 @@ TEST(FiniteHorizonLqReference, RefusesANegativeHorizon) {
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace finite_horizon_lq_reference_test
 }  // namespace natgrad::reference

@@ -16,7 +16,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::reference {
-namespace {
+namespace finite_mdp_reference_test {
 
 constexpr double kRoundOff = 1e-10;          // sparse LU vs dense routes, S ≤ 50
 constexpr double kGradientTolerance = 1e-6;  // analytic vs Richardson FD
@@ -150,11 +150,11 @@ TEST(GibbsPolicy, IsANormalisedSoftmaxWithZeroMeanScore) {
   }
 }
 
-}  // namespace
+}  // namespace finite_mdp_reference_test
 }  // namespace natgrad::reference
 
 namespace natgrad {
-namespace {
+namespace finite_mdp_reference_test {
 
 TEST(Gridworld, IsAValidMdpWithAnAbsorbingFreeGoal) {
   // 5×4 grid, slip 0.2, γ = 0.9: the goal (top right) costs nothing and never leaves, every
@@ -175,5 +175,5 @@ TEST(Gridworld, IsAValidMdpWithAnAbsorbingFreeGoal) {
   EXPECT_THROW(Gridworld(3, 3, 1.5, 0.9), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace finite_mdp_reference_test
 }  // namespace natgrad

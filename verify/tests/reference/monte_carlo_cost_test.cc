@@ -13,7 +13,7 @@
 #include "natgrad/verify/seed.h"
 
 namespace natgrad {
-namespace {
+namespace monte_carlo_cost_test {
 
 // Two-sided z-test at false-failure rate 1e-4 per assertion: |z| ≤ 3.891.
 constexpr double kCriticalZ = 3.891;
@@ -66,5 +66,5 @@ TEST(MonteCarloCost, NegativeControlRejectsAWrongDiscount) {
       << "MC " << mc.mean << " ± " << mc.standard_error << " vs wrong closed form " << wrong;
 }
 
-}  // namespace
+}  // namespace monte_carlo_cost_test
 }  // namespace natgrad

@@ -13,7 +13,7 @@
 #include "support/matrix_expect.h"
 
 namespace natgrad::reference {
-namespace {
+namespace parameterised_lq_reference_test {
 
 constexpr double kGradientTolerance = 1e-6;  // analytic vs Richardson FD: natgrad's bound
 constexpr double kRoundOff = 1e-11;          // two closed-form routes, O(N·n³) flops each
@@ -123,5 +123,5 @@ TEST(ParameterisedLqReference, NatgradsPolicyThroughTheGeneralPathIsTheSpecialis
   }
 }
 
-}  // namespace
+}  // namespace parameterised_lq_reference_test
 }  // namespace natgrad::reference

@@ -16,7 +16,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::reference {
-namespace {
+namespace riccati_equation_test {
 
 constexpr double kResidualTolerance = 1e-12;       // round-off of the QZ solve plus a Hewer step
 constexpr double kPaperGainTolerance = 0.01;       // "within 1 %" of the paper's K*, per component
@@ -156,5 +156,5 @@ TEST(DiscountedRiccati, RefusesAnUnstabilisableSystem) {
   }
 }
 
-}  // namespace
+}  // namespace riccati_equation_test
 }  // namespace natgrad::reference

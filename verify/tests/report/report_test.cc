@@ -21,7 +21,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::app::report {
-namespace {
+namespace report_test {
 
 namespace fs = std::filesystem;
 
@@ -270,5 +270,5 @@ TEST(ReadCtestJunit, RefusesWhatCtestDoesNotWrite) {
   fs::remove(file);
 }
 
-}  // namespace
+}  // namespace report_test
 }  // namespace natgrad::app::report

@@ -5,7 +5,7 @@
 #include "natgrad/model/cart_pole.h"
 
 namespace natgrad {
-namespace {
+namespace episode_test {
 
 TEST(EpisodeSampler, EpisodeHasNPlusOneStepsAndConsistentCosts) {
   const LinearQuadraticSystem system = CartPole();
@@ -37,5 +37,5 @@ TEST(EpisodeSampler, RefusesMismatchedPolicyAndNegativeHorizon) {
   EXPECT_THROW(sampler.Sample(-1, engine), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace episode_test
 }  // namespace natgrad

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 namespace natgrad {
-namespace {
+namespace random_stream_test {
 
 TEST(RandomStream, SameSeedAndRunGiveTheSameStream) {
   RandomEngine a = RandomStream(7, 3), b = RandomStream(7, 3);
@@ -28,5 +28,5 @@ TEST(RandomStream, OutputIsFixedAcrossPlatforms) {
   EXPECT_EQ(v(2), 0.63579822630893967);
 }
 
-}  // namespace
+}  // namespace random_stream_test
 }  // namespace natgrad

@@ -5,7 +5,7 @@
 #include "natgrad/model/cart_pole.h"
 
 namespace natgrad {
-namespace {
+namespace transition_stream_test {
 
 TEST(TransitionStream, FollowsTheDynamicsAndChainsStates) {
   const LinearQuadraticSystem system = CartPole();
@@ -43,5 +43,5 @@ TEST(TransitionStream, SameStreamGivesTheSameTransitions) {
   for (int t = 0; t < 500; ++t) ASSERT_EQ(a.Next(policy).x_next, b.Next(policy).x_next);
 }
 
-}  // namespace
+}  // namespace transition_stream_test
 }  // namespace natgrad

@@ -21,7 +21,7 @@
 #include "support/double_integrator.h"
 
 namespace natgrad::verify {
-namespace {
+namespace calibration_test {
 
 constexpr int kRepetitions = 400;
 constexpr int kBins = 10;
@@ -181,5 +181,5 @@ INSTANTIATE_TEST_SUITE_P(
              (info.param.control_variates ? "WithControlVariates" : "");
     });
 
-}  // namespace
+}  // namespace calibration_test
 }  // namespace natgrad::verify

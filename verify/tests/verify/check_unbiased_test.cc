@@ -18,7 +18,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::verify {
-namespace {
+namespace check_unbiased_test {
 
 // This file makes 5 assertions that a correct estimator passes; they share 1e-4 of the
 // suite's budget (kSuiteFalseFailureRate = 1e-3), 2e-5 each.
@@ -137,5 +137,5 @@ TEST(CheckEstimateMean, RejectsEnacsStatisticAgainstTheVanillaGradient) {
   EXPECT_TRUE(control.rejected) << control.Describe();
 }
 
-}  // namespace
+}  // namespace check_unbiased_test
 }  // namespace natgrad::verify

@@ -14,7 +14,7 @@
 #include "natgrad/rollout/random_stream.h"
 
 namespace natgrad::verify {
-namespace {
+namespace confidence_sequence_test {
 
 TEST(RunningMoments, BlocksOfAnySizeGiveTheDirectMeanAndCovariance) {
   RandomEngine engine = RandomStream(5, 0);
@@ -120,5 +120,5 @@ TEST(MixtureBoundary, KeepsItsRateUnderPeekingWhereTheFixedSizeBoundaryDoesNot) 
             << fixed_crossings << "\n";
 }
 
-}  // namespace
+}  // namespace confidence_sequence_test
 }  // namespace natgrad::verify

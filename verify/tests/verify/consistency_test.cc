@@ -20,7 +20,7 @@
 #include "support/tabular_critic.h"
 
 namespace natgrad::verify {
-namespace {
+namespace consistency_test {
 
 VerdictOptions Options(std::vector<int> sizes) {
   VerdictOptions o;
@@ -104,5 +104,5 @@ TEST(Consistency, AnEmptyLimitIsRefusedWithTheReason) {
   EXPECT_NE(error.find("singular"), std::string::npos) << error;
 }
 
-}  // namespace
+}  // namespace consistency_test
 }  // namespace natgrad::verify

@@ -13,7 +13,7 @@
 #include "support/double_integrator.h"
 
 namespace natgrad::verify {
-namespace {
+namespace control_variates_test {
 
 // ĝ = 1 + 0.1·x + y and h = y, x and y independent N(0, 1): Var ĝ = 1.01, of which h explains
 // 1/1.01 = 99.0 %; shifting ĝ by `bias` shifts its mean only.
@@ -103,5 +103,5 @@ TEST(ControlVariates, NeedFiniteMeans) {
       std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace control_variates_test
 }  // namespace natgrad::verify

@@ -14,7 +14,7 @@
 #include "support/fisher_estimates.h"
 
 namespace natgrad::verify {
-namespace {
+namespace fisher_verdict_test {
 
 using testing::OuterProductOfStateSums;
 using testing::SummedPointFisher;
@@ -74,5 +74,5 @@ TEST(FisherVerdict, AConstantEntryOffItsTargetIsNamedAndFails) {
   EXPECT_NE(r.reason.find("was fixed by the others in all"), std::string::npos) << r.reason;
 }
 
-}  // namespace
+}  // namespace fisher_verdict_test
 }  // namespace natgrad::verify

@@ -12,7 +12,7 @@
 #include "natgrad/rollout/random_stream.h"
 
 namespace natgrad::verify {
-namespace {
+namespace mean_tests_test {
 
 // Provenance: five 2-vectors, by hand: x̄ = (1, 2), S = [2.5 1.25; 1.25 2.5] (n − 1 = 4).
 Eigen::MatrixXd FiveSamples() {
@@ -88,5 +88,5 @@ TEST(MeanTests, RefusesWhatTheyCannotTest) {
       std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace mean_tests_test
 }  // namespace natgrad::verify

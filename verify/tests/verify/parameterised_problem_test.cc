@@ -19,7 +19,7 @@
 #include "support/matrix_expect.h"
 
 namespace natgrad::verify {
-namespace {
+namespace parameterised_problem_test {
 
 using testing::DoubleIntegratorPolicy;
 using testing::DoubleIntegratorSystem;
@@ -111,5 +111,5 @@ TEST(ParameterisedProblem, VerdictsInAFullCovarianceAndOnASubsetOfTheParameters)
   }
 }
 
-}  // namespace
+}  // namespace parameterised_problem_test
 }  // namespace natgrad::verify

@@ -26,7 +26,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::verify {
-namespace {
+namespace problem_test {
 
 using testing::DoubleIntegratorPolicy;
 using testing::DoubleIntegratorSystem;
@@ -171,5 +171,5 @@ TEST(Problem, TheReachingTaskGivesVerdictsAgainstItsClosedForm) {
   ExpectVerdicts(problem, Options());
 }
 
-}  // namespace
+}  // namespace problem_test
 }  // namespace natgrad::verify

@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 namespace natgrad::verify {
-namespace {
+namespace repeated_verdicts_test {
 
 // P(Binomial(n, p) ≥ k) by summing the probability mass from k to n.
 double DirectUpperTail(int k, int n, double p) {
@@ -71,5 +71,5 @@ TEST(RepeatedVerdicts, RefusesNoRepetitionsAndSeedsThatWrap) {
   EXPECT_EQ(RepeatVerdict(pass, last - 2, 3).Count(Verdict::kPass), 3);
 }
 
-}  // namespace
+}  // namespace repeated_verdicts_test
 }  // namespace natgrad::verify

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 namespace natgrad::verify {
-namespace {
+namespace richardson_gradient_test {
 
 TEST(RichardsonGradient, DifferentiatesASmoothFunctionToNearRoundOff) {
   // f(x) = exp(x₀)·sin(x₁) + x₀³x₁, ∇f = [exp(x₀)sin(x₁) + 3x₀²x₁, exp(x₀)cos(x₁) + x₀³].
@@ -27,5 +27,5 @@ TEST(RichardsonGradient, RefusesBadOptions) {
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace richardson_gradient_test
 }  // namespace natgrad::verify

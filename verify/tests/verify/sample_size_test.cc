@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 namespace natgrad::verify {
-namespace {
+namespace sample_size_test {
 
 TEST(SampleSize, OneDimensionalPlanMatchesTheTTest) {
   // d = 1 makes T² the square of the two-sided t statistic. Provenance: the textbook
@@ -34,5 +34,5 @@ TEST(SampleSize, RefusesAZeroBias) {
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace sample_size_test
 }  // namespace natgrad::verify

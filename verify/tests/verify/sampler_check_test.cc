@@ -24,7 +24,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::verify {
-namespace {
+namespace sampler_check_test {
 
 constexpr double kRoundOff = 1e-12;  // two sums of the same O(N·n³) recursion
 constexpr int kHorizon = 6;
@@ -211,5 +211,5 @@ TEST(SamplerCheck, RefusesStepsAndEpisodesThatDoNotFitNamingTheRule) {
   EXPECT_NE(check(short_episodes, {}).find("must have N + 1 = 7 costs"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace sampler_check_test
 }  // namespace natgrad::verify

@@ -20,7 +20,7 @@
 #include "support/refusal.h"
 
 namespace natgrad::verify {
-namespace {
+namespace verdict_test {
 
 using testing::DoubleIntegrator;
 using testing::HandReinforce;
@@ -206,5 +206,5 @@ TEST(Verdict, MessagesNameTheOptionOrTheEntry) {
             "batch 0 of 2 episodes: entry eta[0] = nan is not finite");
 }
 
-}  // namespace
+}  // namespace verdict_test
 }  // namespace natgrad::verify

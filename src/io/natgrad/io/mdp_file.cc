@@ -58,7 +58,7 @@ std::vector<FiniteMdp::Transitions> ParseTransitions(const JsonValue& transition
   return P;
 }
 
-MdpFile FromJson(const JsonValue& document) {
+MdpFile MdpFileFromJson(const JsonValue& document) {
   const JsonObject root = document.Object(
       {"states", "actions", "gamma", "transitions", "costs", "start", "features", "theta"});
   const Eigen::Index S = ParseCount(root.Require("states"));
@@ -90,11 +90,12 @@ MdpFile FromJson(const JsonValue& document) {
 }  // namespace
 
 MdpFile ParseMdpFile(std::istream& in, const std::string& source) {
-  return ParseJson(ReadWholeStream(in, source, {"MDP file", kMaxMdpFileBytes}), source, FromJson);
+  return ParseJson(ReadWholeStream(in, source, {"MDP file", kMaxMdpFileBytes}), source,
+                   MdpFileFromJson);
 }
 
 MdpFile ReadMdpFile(const std::string& path) {
-  return ParseJson(ReadWholeFile(path, {"MDP file", kMaxMdpFileBytes}), path, FromJson);
+  return ParseJson(ReadWholeFile(path, {"MDP file", kMaxMdpFileBytes}), path, MdpFileFromJson);
 }
 
 void WriteMdpFile(std::ostream& out, const FiniteMdp& mdp, const GibbsPolicy& policy) {

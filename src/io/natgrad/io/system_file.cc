@@ -9,7 +9,7 @@
 namespace natgrad {
 namespace {
 
-SystemFile FromJson(const JsonValue& document) {
+SystemFile SystemFileFromJson(const JsonValue& document) {
   const JsonObject root =
       document.Object({"A", "B", "Q", "R", "Sigma0", "SigmaT", "mu0", "gamma", "sigma_min"});
   const std::vector<double> mu0 = root.Require("mu0").Numbers();
@@ -26,11 +26,12 @@ SystemFile FromJson(const JsonValue& document) {
 
 SystemFile ParseSystemFile(std::istream& in, const std::string& source) {
   return ParseJson(ReadWholeStream(in, source, {"system file", kMaxSystemFileBytes}), source,
-                   FromJson);
+                   SystemFileFromJson);
 }
 
 SystemFile ReadSystemFile(const std::string& path) {
-  return ParseJson(ReadWholeFile(path, {"system file", kMaxSystemFileBytes}), path, FromJson);
+  return ParseJson(ReadWholeFile(path, {"system file", kMaxSystemFileBytes}), path,
+                   SystemFileFromJson);
 }
 
 void WriteSystemFile(std::ostream& out, const LinearQuadraticSystem& system, double sigma_min) {
