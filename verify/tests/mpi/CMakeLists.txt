@@ -1,7 +1,8 @@
 # The distributed checks and experiments (label `mpi`, in the default run when MPI is found):
 # the work sharing's suites, for verdicts and experiments (one program), on 1, 2 and 3 ranks,
 # and the program's reports, CSV files and fault paths on up to 3 ranks (mpi_test.sh, in four
-# parts: mpi_program_identical, _refusals, _faults, _petsc).
+# parts: mpi_program_identical, _refusals, _faults, _petsc; label `integration`, not `fast`:
+# a minute of mpirun jobs that hold both of CTest's slots, which CI runs beside the install tests).
 add_executable(mpi_tests main.cc mpi_verdicts_test.cc mpi_work_sharing_test.cc)
 target_link_libraries(mpi_tests PRIVATE natgrad::mpi natgrad::verify natgrad_app_experiments
                       GTest::gtest natgrad_warnings)
@@ -13,15 +14,14 @@ set(parts identical refusals faults)
 if(NATGRAD_HAVE_PETSC)
   list(APPEND parts petsc)
 endif()
+# One of CTest's slots each, though they start up to 3 ranks (--oversubscribe; their few
+# timings are measured against a control run or generous): so they run beside the
+# single-threaded install and valgrind tests instead of waiting for both slots to be free.
 foreach(part IN LISTS parts)
-  set(ranks 3)  # the most ranks a part starts
-  if(part STREQUAL refusals)
-    set(ranks 2)
-  endif()
   add_test(NAME mpi_program_${part}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh" ${part} $<TARGET_FILE:natgrad>
                    $<TARGET_FILE:mpi_fault_probe> ${MPIEXEC_EXECUTABLE}
                    $<$<BOOL:${NATGRAD_HAVE_PETSC}>:${Python3_EXECUTABLE}>)
-  set_tests_properties(mpi_program_${part} PROPERTIES LABELS "fast;mpi" PROCESSORS ${ranks}
+  set_tests_properties(mpi_program_${part} PROPERTIES LABELS "integration;mpi"
                        ENVIRONMENT "${NATGRAD_MPI_ENVIRONMENT}")
 endforeach()
