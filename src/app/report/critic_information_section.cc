@@ -55,12 +55,12 @@ CriticInformationOptions Options(const ReportOptions& options) {
   o.resampling.starts = 100;
   if (options.quick) {
     o.checkpoints = {1000, 3000};
-    o.streams = 8;
+    o.streams = 4;
     o.optimum_transitions = 3000;
-    o.optimum_runs = 6;
-    o.draws = 200;
-    o.resampling.stream_length = 30000;
-    o.resampling.starts = 20;
+    o.optimum_runs = 3;
+    o.draws = 100;
+    o.resampling.stream_length = 10000;
+    o.resampling.starts = 10;
   }
   return o;
 }

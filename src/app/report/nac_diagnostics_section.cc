@@ -40,9 +40,9 @@ constexpr double kExcess[] = {0.01, 0.05, 0.10};
 }  // namespace
 
 ReportSection NacDiagnosticsSection(const ReportOptions& options) {
-  const int policies = options.quick ? 4 : 30;
+  const int policies = options.quick ? 2 : 30;
   const std::vector<long long> checkpoints =
-      options.quick ? std::vector<long long>{300, 3000}
+      options.quick ? std::vector<long long>{300, 1000}
                     : std::vector<long long>{100, 300, 1000, 3000, 10000, 36000};
   ReportSection s;
   s.id = "nac_diagnostics";
@@ -118,7 +118,7 @@ ReportSection NacDiagnosticsSection(const ReportOptions& options) {
     CartPoleExperimentOptions o;
     o.gamma = kNoisyCartPoleGamma;
     o.noise_scale = noise.scale;
-    o.policies = options.quick ? 4 : 100;
+    o.policies = options.quick ? 2 : 100;
     o.minutes = options.quick ? 1.0 : 10.0;
     o.seed = options.seed;
     o.work_sharing = options.work_sharing;
