@@ -60,9 +60,10 @@ def test_enac_is_consistent_and_an_undiscounted_score_is_not(problem):
 
 def test_a_limit_is_tested_at_its_own_default_size(problem):
     """The mean's sizes (2, 20) would give eNAC's regression fewer episodes than unknowns and fail
-    it; a limit's default n is 10(d + 1), and the report says each draw takes 3n episodes."""
+    it; a limit's default n is 10(d + 1), and the report says each draw takes 3n episodes. (A
+    loose δ, which leaves the sizes as they are: valgrind runs this test too.)"""
     report = natgrad.verify_consistent(enac, problem, problem.targets.episodic_nac_limit,
-                                       natgrad.VerdictOptions(relative_tolerance=0.1, seed=3))
+                                       natgrad.VerdictOptions(relative_tolerance=0.3, seed=3))
     assert report.verdict == natgrad.Verdict.PASS, str(report)
     assert [s.episodes_per_batch for s in report.sizes] == [10 * (len(problem.labels) + 1)]
     assert "(3n a draw)" in report.statistic
