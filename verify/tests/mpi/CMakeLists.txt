@@ -2,7 +2,7 @@
 # the work sharing's suites, for verdicts and experiments (one program), on 1, 2 and 3 ranks,
 # and the program's reports, CSV files and fault paths on up to 3 ranks (mpi_test.sh, in four
 # parts: mpi_program_identical, _refusals, _faults, _petsc; label `integration`, not `fast`:
-# a minute of mpirun jobs that hold both of CTest's slots, which CI runs beside the install tests).
+# a minute of mpirun jobs, which CI runs beside the install tests).
 add_executable(mpi_tests main.cc mpi_verdicts_test.cc mpi_work_sharing_test.cc)
 target_link_libraries(mpi_tests PRIVATE natgrad::mpi natgrad::verify natgrad_app_experiments
                       GTest::gtest natgrad_warnings)

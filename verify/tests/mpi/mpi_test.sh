@@ -261,8 +261,9 @@ PY
 }
 
 case $part in
-  identical | refusals | petsc) export OMPI_MCA_odls_base_sigkill_timeout=0 ;&
-  faults) "$part" ;;
+  identical | refusals | faults | petsc) ;;
   *) echo "mpi_test.sh: unknown part '$part' (identical, refusals, faults or petsc)" >&2; exit 2 ;;
 esac
+[[ $part == faults ]] || export OMPI_MCA_odls_base_sigkill_timeout=0
+"$part"
 ((failures == 0)) && echo "mpi_test: all passed" || { echo "mpi_test: $failures failure(s)"; exit 1; }
