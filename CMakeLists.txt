@@ -34,6 +34,10 @@ set(NATGRAD_PROPERTY_CASES 200 CACHE STRING "RapidCheck cases a property program
 if(NOT DEFINED CMAKE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
 endif()
+# __FILE__ (assert's and GoogleTest's messages) relative to the source tree: a unity source
+# includes its files by absolute path, and an absolute __FILE__ would make every compile of a
+# fresh clone in another folder a compiler-cache miss (scripts/compiler_cache.sh).
+add_compile_options("-fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=")
 include(natgradDependencies)
 
 # Compiler warnings for natgrad's own targets only.

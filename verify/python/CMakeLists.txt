@@ -11,10 +11,11 @@ set(NATGRAD_PYTHON_TEST_ENVIRONMENT
 # instrumented) is started with the sanitizers' runtimes preloaded, and Python's objects taken
 # from malloc so that AddressSanitizer sees them. Leak checking is off there: CPython frees
 # neither its interned objects nor the modules' at exit (natgrad's own leaks are the C++ tests'
-# to find). The harness's whole verdicts at their default sizes (the worked examples, eNAC's
-# consistency, the replayed report) go with the examples to `nightly` there.
+# to find). The worked examples and the tests marked large_sample (whole verdicts at their
+# default sizes: eNAC's consistency, the replayed report, a verdict on the user's own episodes)
+# go to `nightly` there, as the test python_large_sample.
 set(NATGRAD_PYTHON_EXAMPLES_LABEL fast)
-set(NATGRAD_PYTHON_EXAMPLES "example")
+set(NATGRAD_PYTHON_SIZES)
 if(NATGRAD_SANITIZED)
   set(runtimes)
   foreach(runtime libasan.so libubsan.so)
@@ -27,7 +28,7 @@ if(NATGRAD_SANITIZED)
       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   list(APPEND NATGRAD_PYTHON_TEST_ENVIRONMENT ${NATGRAD_SANITIZER_RUNTIME_ENVIRONMENT})
   set(NATGRAD_PYTHON_EXAMPLES_LABEL nightly)
-  set(NATGRAD_PYTHON_EXAMPLES "example or consistent or replay")
+  set(NATGRAD_PYTHON_SIZES -m "not large_sample")
 endif()
 function(natgrad_python_test name label)
   add_test(NAME python_${name} COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
@@ -35,13 +36,20 @@ function(natgrad_python_test name label)
   set_tests_properties(python_${name} PROPERTIES LABELS "${label};python"
                        ENVIRONMENT "${NATGRAD_PYTHON_TEST_ENVIRONMENT}")
 endfunction()
+set(files)
 foreach(file misuse parameterisations references sampler_check samplers strategies stubs)
-  natgrad_python_test(${file} fast "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py")
+  natgrad_python_test(${file} fast "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py"
+                      ${NATGRAD_PYTHON_SIZES})
+  list(APPEND files "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py")
 endforeach()
-natgrad_python_test(harness fast "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py"
-                    -k "not (${NATGRAD_PYTHON_EXAMPLES})")
+natgrad_python_test(harness fast "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "not example"
+                    ${NATGRAD_PYTHON_SIZES})
 natgrad_python_test(examples ${NATGRAD_PYTHON_EXAMPLES_LABEL}
-                    "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k "${NATGRAD_PYTHON_EXAMPLES}")
+                    "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py" -k example)
+if(NATGRAD_SANITIZED)
+  natgrad_python_test(large_sample nightly ${files} "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py"
+                      -k "not example" -m large_sample)
+endif()
 
 # The component `python` installed under a fresh prefix and imported from there.
 add_test(NAME python_install
@@ -66,7 +74,7 @@ if(NOT NATGRAD_SANITIZED)
                    "${CMAKE_CURRENT_SOURCE_DIR}/test_misuse.py"
                    "${CMAKE_CURRENT_SOURCE_DIR}/test_samplers.py"
                    "${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py"
-                   -k "not example and not torch and not consistent and not replay and not ctrl_c")
+                   -k "not example and not torch and not ctrl_c" -m "not large_sample")
   set_tests_properties(python_memcheck PROPERTIES LABELS "memcheck;python" ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONMALLOC=malloc;PYTHONDONTWRITEBYTECODE=1")
 endif()

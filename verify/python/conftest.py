@@ -16,6 +16,13 @@ settings.register_profile("random", deadline=None, print_blob=True,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
+
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "large_sample: a whole verdict at its default size, hundreds of thousands of "
+        "episodes (label nightly in the sanitized build, whose fast tests run the same bindings "
+        "on small samples)")
+
 DOCS_EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "docs" / "examples"
 PYTHON_EXAMPLES = DOCS_EXAMPLES / "python"
 sys.path.insert(0, str(PYTHON_EXAMPLES))

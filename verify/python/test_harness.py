@@ -48,6 +48,7 @@ def enac(batch, discounted_score=True):
     return w_and_J[:-1]
 
 
+@pytest.mark.large_sample
 def test_enac_is_consistent_and_an_undiscounted_score_is_not(problem):
     options = natgrad.VerdictOptions(relative_tolerance=0.1, batch_sizes=[20, 40], seed=3)
     limit = problem.targets.episodic_nac_limit
@@ -82,6 +83,7 @@ def test_fisher_of_the_trajectory(problem):
     assert broken.verdict == natgrad.Verdict.FAIL, str(broken)
 
 
+@pytest.mark.large_sample
 def test_report_fields_and_replay(problem):
     options = natgrad.VerdictOptions(relative_tolerance=0.2, max_episodes=200_000, seed=9)
     first = natgrad.verify_unbiased(reinforce, problem, options)
@@ -92,6 +94,9 @@ def test_report_fields_and_replay(problem):
     assert np.array_equal(first.target, problem.targets.gradient)
     assert [s.episodes_per_batch for s in first.sizes] == [2, 20]
     assert first.seed == 9 and first.episodes <= 200_000
+    for size in first.sizes:  # the bias over the tolerance, inside its 1 - beta interval
+        assert 0 <= size.bias_least <= size.bias_estimate <= size.bias_bound
+        assert f"bias {size.bias_estimate * 100:.4g} % of the tolerance" in str(first)
     assert first.passed == (first.verdict == natgrad.Verdict.PASS)
 
 

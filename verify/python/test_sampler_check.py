@@ -88,6 +88,7 @@ def gpomdp(batch):
     return np.einsum("etk,et->k", np.cumsum(scores, axis=1), discounted) / len(x)
 
 
+@pytest.mark.large_sample
 def test_an_estimator_on_the_users_own_episodes():
     problem = natgrad.Problem.finite_horizon_lq(system(), policy(), HORIZON)
     options = natgrad.VerdictOptions(relative_tolerance=0.25, seed=16, control_variates=True)

@@ -39,9 +39,10 @@ endfunction()
 
 # natgrad_test_program(<layer> UNITS <unit>… [STATISTICAL <unit>…] [CALIBRATION <unit>]
 #                      [LARGE_SAMPLE <Suite.Case>…] LINK <library>…): the program <layer>_tests
-# of <layer>/<unit>_test.cc. LARGE_SAMPLE names cases that draw whole verdicts' millions of
-# episodes: a sanitized build runs them together as the test <layer>_large_sample_cases, label
-# `nightly` (smaller cases of the same code stay in `fast`).
+# of <layer>/<unit>_test.cc. LARGE_SAMPLE names cases whose samples are large (whole verdicts'
+# millions of episodes, convergence to a limit, 10⁶ draws): a sanitized build runs them
+# together as the test <layer>_large_sample_cases, label `nightly` (smaller cases of the same
+# code stay in `fast`).
 function(natgrad_test_program layer)
   cmake_parse_arguments(ARG "" "CALIBRATION" "UNITS;STATISTICAL;LARGE_SAMPLE;LINK" ${ARGN})
   set(program ${layer}_tests)
@@ -99,6 +100,10 @@ natgrad_test_program(reference
 natgrad_test_program(estimators
   UNITS all_action episodic_nac finite_difference gpomdp_stream lstdq_critic
   STATISTICAL likelihood_ratio mdp_estimators
+  LARGE_SAMPLE LstdqCritic.ErrorShrinksLikeOneOverRootN
+               EpisodicNac.StartStateBaselineHasTheSameLimit
+               EpisodicNac.ConvergesToTheFiniteHorizonNaturalGradientForGammaOne
+               GpomdpStream.ConvergesToTheDiscountedTraceGradientNotToTheGradient
   LINK natgrad::learners natgrad::verify)
 natgrad_test_program(learners
   UNITS angle_window nac_diagnostics step_rule summary_bytes critic_covariance policy_improvement
@@ -117,7 +122,11 @@ natgrad_test_program(verify
   STATISTICAL check_unbiased
   CALIBRATION calibration
   LARGE_SAMPLE Consistency.EnacConvergesToItsLimitAndNotToTheNaturalGradient
+               Consistency.ByDefaultARegressionGetsWellMoreEpisodesThanUnknowns
+               Consistency.NacsCriticConvergesToTheCompatibleWeights
+               ControlVariates.ThatExplainTheEstimateExactlyAreLeftOut
                Verdict.OnAFiniteMdpReinforceIsRightAndALongGradientIsNot Verdict.RealisticBugsFail
+               Verdict.TheBiasIntervalCoversTheTrueBias
                Verdict.CorrectEstimatorsPass Problem.EpisodicMdpVerdicts
                Problem.DiscountedMdpVerdicts Problem.TheReachingTaskGivesVerdictsAgainstItsClosedForm
                ParameterisedProblem.NatgradsEstimatorsGiveTheSameVerdictsThroughTheGeneralPath
@@ -127,6 +136,8 @@ natgrad_test_program(verify
   LINK natgrad::verify_reaching)
 natgrad_test_program(experiments
   UNITS angle_sweep arm_reaching learners reaching_learner critic_information options
+  LARGE_SAMPLE CartPoleExperiment.DrawsAsManyInitialPoliciesAsTheCommandLineAllows
+               NacLearner.ReachesTheOptimumWhenTheCriticIsExact
   LINK natgrad_app_experiments natgrad::verify OpenMP::OpenMP_CXX)
 natgrad_test_program(report UNITS report LINK natgrad_app_report simdjson::simdjson OpenMP::OpenMP_CXX)
 

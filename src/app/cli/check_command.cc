@@ -142,6 +142,8 @@ void WriteJson(const verify::VerdictReport& r, const std::string& estimator, std
     json.Key("p_value").Value(v.p_value);
     json.Key("false_failure_rate").Value(v.false_failure_rate);
     json.Key("variance_removed").Value(v.controlled ? v.variance_removed : 0.0);
+    json.Key("bias_estimate").Value(v.bias_estimate);
+    json.Key("bias_least").Value(v.bias_least);
     json.Key("bias_bound").Value(v.bias_bound);
     json.Key("detectable_bias").Value(v.detectable_bias);
     json.Key("mean").Value(v.mean);

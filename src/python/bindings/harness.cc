@@ -200,6 +200,8 @@ void BindReport(py::module_& m) {
       .def_readonly("variance_removed", &SizeVerdict::variance_removed)
       .def_readonly("mean", &SizeVerdict::mean)
       .def_readonly("z_scores", &SizeVerdict::z_scores)
+      .def_readonly("bias_estimate", &SizeVerdict::bias_estimate)
+      .def_readonly("bias_least", &SizeVerdict::bias_least)
       .def_readonly("bias_bound", &SizeVerdict::bias_bound)
       .def_readonly("detectable_bias", &SizeVerdict::detectable_bias);
 

@@ -112,13 +112,17 @@ SizeVerdict TestFixedSize(Run& run, std::size_t size_index, int M, const Eigen::
   // Hotelling's T² with the bounded covariance.
   v.p_value = HotellingPValue(n * error.dot(S.llt().solve(error)), n, static_cast<double>(r));
   const double c_beta = HotellingQuantile(n, static_cast<double>(r), plan.beta);
-  v.bias_bound = RegionBound(error, S, lambda_max, c_beta, n, pilot, plan.relative);
+  const BiasRange bias = RegionRange(error, S, lambda_max, c_beta, n, pilot, plan.relative);
+  v.bias_estimate = bias.estimate;
+  v.bias_least = bias.least;
+  v.bias_bound = bias.largest;
   // T²'s noncentrality for a bias b is n·bᵀS⁻¹b ≥ n‖b‖²/λ_max, and ≥ n·b_k²/S_kk for a bias
   // in component k alone: the detectable bias, relative to the tolerance, from those bounds.
   const double detectable =
       DetectableNoncentrality(static_cast<Eigen::Index>(v.batches), r, plan.alpha, 1.0 - plan.beta);
   v.detectable_bias =
-      RegionBound(Eigen::VectorXd::Zero(r), S, lambda_max, detectable, n, pilot, plan.relative);
+      RegionRange(Eigen::VectorXd::Zero(r), S, lambda_max, detectable, n, pilot, plan.relative)
+          .largest;
   v.verdict = v.p_value < plan.alpha && error.norm() > plan.round_off ? Verdict::kFail
               : v.bias_bound <= 1.0 && v.detectable_bias <= 1.0       ? Verdict::kPass
                                                                       : Verdict::kInconclusive;

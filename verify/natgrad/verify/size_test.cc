@@ -224,12 +224,19 @@ Eigenpair LeadingEigenpair(const Eigen::MatrixXd& S, const std::vector<std::stri
   return {largest, eig.eigenvectors().col(d - 1)};
 }
 
-double RegionBound(const Eigen::VectorXd& error, const Eigen::MatrixXd& S, double lambda_max,
-                   double c, double n, const Pilot& pilot, bool relative) {
-  if (relative) return (error.norm() + std::sqrt(c * lambda_max / n)) / pilot.tolerance;
-  return ((error.array().abs() + (c * S.diagonal().array() / n).sqrt()) /
-          pilot.per_component.array())
-      .maxCoeff();
+BiasRange RegionRange(const Eigen::VectorXd& error, const Eigen::MatrixXd& S, double lambda_max,
+                      double c, double n, const Pilot& pilot, bool relative) {
+  if (relative) {
+    const double size = error.norm(), radius = std::sqrt(c * lambda_max / n);
+    return {.estimate = size / pilot.tolerance,
+            .least = std::max(size - radius, 0.0) / pilot.tolerance,
+            .largest = (size + radius) / pilot.tolerance};
+  }
+  const Eigen::ArrayXd size = error.array().abs(), radius = (c * S.diagonal().array() / n).sqrt();
+  const Eigen::ArrayXd delta = pilot.per_component.array();
+  return {.estimate = (size / delta).maxCoeff(),
+          .least = ((size - radius).max(0.0) / delta).maxCoeff(),
+          .largest = ((size + radius) / delta).maxCoeff()};
 }
 
 Eigen::VectorXd ZScores(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance, double n,

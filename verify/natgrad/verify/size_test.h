@@ -110,12 +110,17 @@ struct Eigenpair {
 // singular (a component without variance cannot be tested by T²), naming the component.
 Eigenpair LeadingEigenpair(const Eigen::MatrixXd& S, const std::vector<std::string>& labels);
 
-// The largest bias, as a fraction of the tolerance, in the region {b : n·bᵀS⁻¹b ≤ c} about
-// `error`: (‖error‖ + √(c·λ_max/n))/tolerance, or per component the worst
-// (|error_k| + √(c·S_kk/n))/δ_k. With a zero error: the bias a boundary c reaches in its least
-// favourable direction.
-double RegionBound(const Eigen::VectorXd& error, const Eigen::MatrixXd& S, double lambda_max,
-                   double c, double n, const Pilot& pilot, bool relative);
+// The size of a bias b as a fraction of the tolerance (‖b‖/tolerance, or per component the
+// worst |b_k|/δ_k): at b = `error`, and its least and largest over the region
+// {b : n·(b − error)ᵀS⁻¹(b − error) ≤ c}, bounded through the ball of radius √(c·λ_max/n)
+// about `error` that holds the region (per component: the box |b_k − error_k| ≤ √(c·S_kk/n)).
+// With a zero error, `largest` is the bias a boundary c reaches in its least favourable
+// direction.
+struct BiasRange {
+  double estimate = 0.0, least = 0.0, largest = 0.0;
+};
+BiasRange RegionRange(const Eigen::VectorXd& error, const Eigen::MatrixXd& S, double lambda_max,
+                      double c, double n, const Pilot& pilot, bool relative);
 
 // (mean − target)/standard error of the tested entries; NaN for the dependent ones.
 Eigen::VectorXd ZScores(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance, double n,

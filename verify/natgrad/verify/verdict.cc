@@ -304,9 +304,10 @@ std::string VerdictReport::Describe() const {
       out << "sequential, stopped once decided";
     }
     out << "), " << (stopping == Stopping::kFixedSize ? "" : "anytime ") << "p-value "
-        << PValueText(v.p_value) << " (alpha " << v.false_failure_rate << "), bias bound "
-        << 100.0 * v.bias_bound << " % and detectable bias " << 100.0 * v.detectable_bias
-        << " % of the tolerance";
+        << PValueText(v.p_value) << " (alpha " << v.false_failure_rate << "), bias "
+        << 100.0 * v.bias_estimate << " % of the tolerance (" << 100.0 * v.bias_least << " to "
+        << 100.0 * v.bias_bound << " % at confidence 1 − beta), detectable bias "
+        << 100.0 * v.detectable_bias << " %";
     out << "\n    z (largest first):";
     std::vector<Eigen::Index> order, fixed;
     for (Eigen::Index k = 0; k < v.z_scores.size(); ++k) {

@@ -123,8 +123,12 @@ struct SizeVerdict {
   // (mean_k − target_k) / standard error_k; NaN for an entry fixed by the others (tested as a
   // relation, see broken_relation).
   Eigen::VectorXd z_scores;
-  // The largest bias compatible with the data at confidence 1 − β, as a fraction of the
-  // tolerance (in norm, or the worst component): a pass needs it ≤ 1.
+  // The bias as a fraction of the tolerance (in norm, or the worst component): the estimate,
+  // ‖mean − target‖ of the tested entries, and an interval at confidence 1 − β, the least and
+  // the largest bias compatible with the data (anytime-valid in the sequential design). A pass
+  // needs bias_bound ≤ 1; bias_least > 0 says the data exclude a zero bias at 1 − β.
+  double bias_estimate = 0.0;
+  double bias_least = 0.0;
   double bias_bound = 0.0;
   // The bias (in the least favourable direction) that this size's test detects with
   // probability 1 − β, as a fraction of the tolerance: the detectable bias at the run's size.
@@ -148,7 +152,8 @@ struct VerdictReport {
   Stopping stopping = Stopping::kSequential;
 
   [[nodiscard]] bool passed() const { return verdict == Verdict::kPass; }
-  // The verdict, the reason, each size's batches, p-value, bias bound and detectable bias,
+  // The verdict, the reason, each size's batches, p-value, bias with its interval and
+  // detectable bias,
   // the labelled z-scores (largest first, ties by index), and how to replay the run.
   [[nodiscard]] std::string Describe() const;
 };
