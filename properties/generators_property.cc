@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <Eigen/Eigenvalues>
@@ -45,14 +46,14 @@ double SmallestEigenvalue(const Eigen::MatrixXd& M) {
 constexpr double kRoundOff = 1e-9;
 
 // A truncating case's horizon truncates the infinite horizon within ε‖∇J‖; a finite one lies in
-// [0, max_horizon].
+// [min_horizon, max_horizon].
 template <class Case, class Options>
 void RequireDocumentedHorizon(const Case& c, const Options& options, const Problem& problem) {
   if (c.kind == HorizonKind::kDiscounted) {
     RC_ASSERT(problem.targets().truncation_bias.norm() <=
               options.truncation * problem.targets().gradient.norm());
   } else {
-    RC_ASSERT(c.horizon >= 0 && c.horizon <= options.max_horizon);
+    RC_ASSERT(c.horizon >= options.min_horizon && c.horizon <= options.max_horizon);
   }
 }
 
@@ -128,10 +129,10 @@ TEST(VerdictProperty, AFailingReachingPropertyEndsOnTheBareSpringDamper) {
 
 TEST(VerdictProperty, AFailingLqPropertyEndsOnTheSimplestLqCase) {
   const Failure f = FailureOf([](const LqCase&) { RC_FAIL("always"); });
-  EXPECT_NE(f.counterexample.find("LQ, N = 0 (finite horizon): n = 1, m = 1, seed 0"),
+  EXPECT_NE(f.counterexample.find("LQ, N = 1 (finite horizon): n = 1, m = 1, seed 0"),
             std::string::npos)
       << f.counterexample;
-  EXPECT_NE(f.counterexample.find("--theta 0,0 --horizon 0"), std::string::npos);
+  EXPECT_NE(f.counterexample.find("--theta 0,0 --horizon 1"), std::string::npos);
   std::istringstream file(CaseFile(f.counterexample));
   const SystemFile simplest = ParseSystemFile(file, "case.json");
   EXPECT_EQ(simplest.system.A()(0, 0), 0.0);  // x' = u + w
@@ -142,7 +143,7 @@ TEST(VerdictProperty, AFailingLqPropertyEndsOnTheSimplestLqCase) {
 
 TEST(VerdictProperty, AFailingMdpPropertyEndsOnTheSimplestMdpCase) {
   const Failure f = FailureOf([](const MdpCase&) { RC_FAIL("always"); });
-  EXPECT_NE(f.counterexample.find("finite MDP, N = 0 (finite horizon): S = 1, A = 2, k = 1"),
+  EXPECT_NE(f.counterexample.find("finite MDP, N = 1 (finite horizon): S = 1, A = 2, k = 1"),
             std::string::npos)
       << f.counterexample;
   std::istringstream file(CaseFile(f.counterexample));
@@ -151,13 +152,44 @@ TEST(VerdictProperty, AFailingMdpPropertyEndsOnTheSimplestMdpCase) {
   EXPECT_EQ(simplest.mdp.costs()(0, 1), 1.0);  // c(s, a) = a
 }
 
+TEST(VerdictProperty, TheOneStepEpisodeIsDrawnOnlyWhenAskedFor) {
+  // N = 0 hides a dropped discount, a reward-to-go from t + 1 and a dropped last step: the
+  // default draws N ≥ 1, and a property failing everywhere shrinks to N = 0 only when
+  // min_horizon = 0 allows it.
+  const auto always = [](const LqCase&) { RC_FAIL("always"); };
+  EXPECT_EQ(FailureOf(always).counterexample.find("N = 0"), std::string::npos);
+  const rc::Gen<LqCase> with_one_step = GenLqCase({.min_horizon = 0});
+  const Failure f = FailureOf([&] {
+    const LqCase c = *with_one_step;
+    RC_FAIL("always, N = " + std::to_string(c.horizon));
+  });
+  EXPECT_NE(f.description.find("always, N = 0"), std::string::npos) << f.description;
+  const auto refusal = [](const auto& make) {
+    try {
+      (void)make();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no refusal");
+  };
+  EXPECT_EQ(refusal([] { return GenMdpCase({.max_horizon = 0}); }),
+            "max_horizon: must be >= min_horizon (1), got 0 (min_horizon = 0 allows the "
+            "one-step episode, N = 0)");
+  EXPECT_EQ(refusal([] { return GenLqCase({.min_horizon = -1}); }),
+            "min_horizon: must be >= 0, got -1");
+}
+
 TEST(VerdictProperty, AReinforceWithoutItsDiscountShrinksToOneStateAndOneAction) {
-  // Planted: the return summed without γ^t. Invisible at γ = 1 and at N = 0.
+  // Planted: the return summed without γ^t. Invisible at γ = 1 and at N = 0; at γ = 0.9 and a
+  // few steps small enough that a shrink step's verdict may be inconclusive and the shrinking
+  // stop at n = 2 (1 of 6 RapidCheck seeds did), so γ ∈ {1, 0.5}: towards 1, where it cannot
+  // go (8 of 8 seeds reach n = 1).
   const BatchEstimator undiscounted = [](const EpisodeBatch& b) {
     return EstimateReinforce(b.episodes, *b.policy, 1.0, Baseline::kNone).gradient;
   };
   const PropertyCheckOptions fast{.batch_sizes = {20}};
-  const Failure f = FailureOf([&](const LqCase& c) { RequireUnbiased(undiscounted, c, fast); });
+  const rc::Gen<LqCase> cases = GenLqCase({.gammas = {1.0, 0.5}});
+  const Failure f = FailureOf([&] { RequireUnbiased(undiscounted, *cases, fast); });
   EXPECT_NE(f.description.find("verdict: fail"), std::string::npos) << f.description;
   EXPECT_NE(f.counterexample.find("n = 1, m = 1"), std::string::npos) << f.counterexample;
   std::istringstream file(CaseFile(f.counterexample));

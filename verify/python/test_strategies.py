@@ -2,6 +2,7 @@
 radius, a truncating horizon within its epsilon, an MDP whose gradient does not vanish), printed
 with the file the natgrad program takes back, and shrinking to the simplest valid case."""
 import numpy as np
+import pytest
 from hypothesis import find, given, settings
 
 import natgrad
@@ -17,7 +18,7 @@ def test_lq_closed_loop_has_the_drawn_radius(case):
     # A nilpotent shape (rho = 0) stays as it is; otherwise the radius is one of the list's.
     assert radius < 1e-6 or min(abs(radius - 0.5), abs(radius - 0.9)) < 1e-9
     assert np.all(np.linalg.eigvalsh(s.R) >= 0.1 - 1e-12)
-    assert 0 <= case.horizon <= 10
+    assert 1 <= case.horizon <= 10  # N = 0 only when asked for (min_horizon=0)
 
 
 @settings(max_examples=20)
@@ -39,7 +40,7 @@ def test_mdp_cases_are_valid(case):
 def test_lq_shrinks_to_the_simplest_case():
     case = find(lq_cases(), lambda c: True)
     s = case.system
-    assert (s.state_dim, s.action_dim, case.horizon, s.gamma) == (1, 1, 0, 1.0)
+    assert (s.state_dim, s.action_dim, case.horizon, s.gamma) == (1, 1, 1, 1.0)
     assert s.A.tolist() == [[0.0]] and s.B.tolist() == [[1.0]]
     assert s.Q.tolist() == [[1.0]] and s.R.tolist() == [[1.0]]
     assert case.policy.theta.tolist() == [0.0, 0.0] and case.seed == 0
@@ -48,13 +49,23 @@ def test_lq_shrinks_to_the_simplest_case():
 def test_mdp_shrinks_to_the_simplest_case():
     case = find(mdp_cases(), lambda c: True)
     assert (case.mdp.state_count, case.mdp.action_count, case.policy.parameter_count) == (1, 2, 1)
-    assert case.horizon == 0 and case.policy.theta.tolist() == [0.0]
+    assert case.horizon == 1 and case.policy.theta.tolist() == [0.0]
+
+
+def test_the_one_step_episode_is_drawn_only_when_asked_for():
+    """N = 0 hides a dropped discount, a reward-to-go from t + 1 and a dropped last step."""
+    assert find(lq_cases(min_horizon=0), lambda c: True).horizon == 0
+    assert find(mdp_cases(min_horizon=0), lambda c: True).horizon == 0
+    with pytest.raises(ValueError, match=r"max_horizon: must be >= min_horizon \(1\), got 0"):
+        find(lq_cases(max_horizon=0), lambda c: True)
+    with pytest.raises(ValueError, match="min_horizon: must be >= 0, got -1"):
+        find(mdp_cases(min_horizon=-1), lambda c: True)
 
 
 def test_a_planted_property_failure_shrinks_to_small_sizes():
     """A property that fails once the state has two dimensions ends on n = 2, m = 1."""
     case = find(lq_cases(), lambda c: c.system.state_dim >= 2)
-    assert (case.system.state_dim, case.system.action_dim, case.horizon) == (2, 1, 0)
+    assert (case.system.state_dim, case.system.action_dim, case.horizon) == (2, 1, 1)
 
 
 def test_a_printed_case_is_what_the_program_reads(tmp_path):

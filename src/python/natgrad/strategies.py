@@ -75,23 +75,33 @@ def _require(condition, rule):
         raise ValueError(rule)
 
 
+def _require_horizons(min_horizon, max_horizon):
+    _require(min_horizon >= 0, f"min_horizon: must be >= 0, got {min_horizon}")
+    _require(max_horizon >= min_horizon,
+             f"max_horizon: must be >= min_horizon ({min_horizon}), got {max_horizon} "
+             "(min_horizon=0 allows the one-step episode, N = 0)")
+
+
 @st.composite
-def lq_cases(draw, kind=HorizonKind.FINITE, max_state_dim=4, max_action_dim=2, max_horizon=10,
-             gammas=None, discounted_radii=(0.5, 0.2, 0.8, 0.9), nonzero_start_mean=True,
-             sigma_min=0.1, truncation=1e-4):
-    """LqCase of n <= max_state_dim states, m <= max_action_dim actions, N <= max_horizon
-    (FINITE); gammas default to (1, 0.9, 0.5) for FINITE, (0.5, 0.8, 0.9) for DISCOUNTED."""
+def lq_cases(draw, kind=HorizonKind.FINITE, max_state_dim=4, max_action_dim=2, min_horizon=1,
+             max_horizon=10, gammas=None, discounted_radii=(0.5, 0.2, 0.8, 0.9),
+             nonzero_start_mean=True, sigma_min=0.1, truncation=1e-4):
+    """LqCase of n <= max_state_dim states, m <= max_action_dim actions, min_horizon <= N <=
+    max_horizon (FINITE; N = 0, the one-step episode where many bugs vanish, only when asked
+    for by min_horizon=0); gammas default to (1, 0.9, 0.5) for FINITE, (0.5, 0.8, 0.9) for
+    DISCOUNTED."""
     finite = kind == HorizonKind.FINITE
     gammas = gammas or ((1.0, 0.9, 0.5) if finite else (0.5, 0.8, 0.9))
-    _require(max_state_dim >= 1 and max_action_dim >= 1 and max_horizon >= 0,
-             "max_state_dim, max_action_dim: must be >= 1; max_horizon >= 0")
+    _require(max_state_dim >= 1 and max_action_dim >= 1,
+             "max_state_dim, max_action_dim: must be >= 1")
+    _require_horizons(min_horizon, max_horizon)
     _require(all(0 < g <= 1 and (finite or g < 1) for g in gammas),
              f"gammas: must lie in (0, 1{']' if finite else ')'}, got {list(gammas)}")
     _require(all(0 < r < 1 for r in discounted_radii),
              f"discounted_radii: must lie in (0, 1), got {list(discounted_radii)}")
     n = draw(st.integers(1, max_state_dim))
     m = draw(st.integers(1, max_action_dim))
-    horizon = draw(st.integers(0, max_horizon)) if finite else 0
+    horizon = draw(st.integers(min_horizon, max_horizon)) if finite else 0
     gamma = draw(st.sampled_from(gammas))
     radius = draw(st.sampled_from(discounted_radii))
 
@@ -116,19 +126,21 @@ def lq_cases(draw, kind=HorizonKind.FINITE, max_state_dim=4, max_action_dim=2, m
 
 @st.composite
 def mdp_cases(draw, kind=HorizonKind.FINITE, max_states=6, max_actions=3, max_features=3,
-              max_branching=3, max_horizon=10, gammas=(0.9, 0.5, 0.95), max_logit_spread=2.0,
-              truncation=1e-4):
+              max_branching=3, min_horizon=1, max_horizon=10, gammas=(0.9, 0.5, 0.95),
+              max_logit_spread=2.0, truncation=1e-4):
     """MdpCase of S <= max_states states, 2 <= A <= max_actions actions, k <= max_features
-    features, each (s, a) with <= max_branching successors."""
+    features, each (s, a) with <= max_branching successors, min_horizon <= N <= max_horizon
+    (FINITE; N = 0 only when asked for, as in lq_cases)."""
     finite = kind == HorizonKind.FINITE
     _require(max_states >= 1 and max_actions >= 2 and max_features >= 1 and max_branching >= 1,
              "max_states, max_features, max_branching: must be >= 1; max_actions >= 2")
+    _require_horizons(min_horizon, max_horizon)
     _require(all(0 < g < 1 for g in gammas), f"gammas: must lie in (0, 1), got {list(gammas)}")
     S = draw(st.integers(1, max_states))
     A = draw(st.integers(2, max_actions))
     k = draw(st.integers(1, max_features))
     branching = draw(st.integers(1, max_branching))
-    horizon = draw(st.integers(0, max_horizon)) if finite else 0
+    horizon = draw(st.integers(min_horizon, max_horizon)) if finite else 0
     gamma = draw(st.sampled_from(gammas))
 
     P = np.zeros((A, S, S))

@@ -72,6 +72,15 @@ Case WithTruncatedHorizon(Case c, double truncation, double gamma) {
                                       " truncates the infinite horizon this closely");
 }
 
+void RequireHorizons(int min_horizon, int max_horizon) {
+  RequireOptionAtLeast("min_horizon", min_horizon, 0);
+  if (max_horizon < min_horizon) {
+    throw std::invalid_argument(
+        "max_horizon: must be >= min_horizon (" + std::to_string(min_horizon) + "), got " +
+        std::to_string(max_horizon) + " (min_horizon = 0 allows the one-step episode, N = 0)");
+  }
+}
+
 }  // namespace
 
 double PickGridEntry(double step) {
@@ -83,7 +92,7 @@ double PickGridEntry(double step) {
 void LqCaseOptions::Validate() const {
   RequireOptionAtLeast("max_state_dim", max_state_dim, 1);
   RequireOptionAtLeast("max_action_dim", max_action_dim, 1);
-  RequireOptionAtLeast("max_horizon", max_horizon, 0);
+  RequireHorizons(min_horizon, max_horizon);
   if (!gammas.empty()) ValidateGammas(gammas, kind == HorizonKind::kFinite);
   if (discounted_radii.empty()) throw std::invalid_argument("discounted_radii: must not be empty");
   for (std::size_t i = 0; i < discounted_radii.size(); ++i) {
@@ -99,7 +108,7 @@ void MdpCaseOptions::Validate() const {
   RequireOptionAtLeast("max_actions", max_actions, 2);
   RequireOptionAtLeast("max_features", max_features, 1);
   RequireOptionAtLeast("max_branching", max_branching, 1);
-  RequireOptionAtLeast("max_horizon", max_horizon, 0);
+  RequireHorizons(min_horizon, max_horizon);
   ValidateGammas(gammas, false);
   RequireOptionPositive("max_logit_spread", max_logit_spread);
   RequireOptionIn("truncation", truncation, 0.0, 0.1, Bounds::kOpenBelow);
@@ -115,7 +124,8 @@ rc::Gen<LqCase> GenLqCase(const LqCaseOptions& options) {
   return rc::gen::exec([options, gammas, finite] {
     const Eigen::Index n = *rc::gen::inRange(1, options.max_state_dim + 1);
     const Eigen::Index m = *rc::gen::inRange(1, options.max_action_dim + 1);
-    const int horizon = finite ? *rc::gen::inRange(0, options.max_horizon + 1) : 0;
+    const int horizon =
+        finite ? *rc::gen::inRange(options.min_horizon, options.max_horizon + 1) : 0;
     const double gamma = PickFirstShrinking(gammas);
     const double radius = PickFirstShrinking(options.discounted_radii);
 
@@ -148,7 +158,8 @@ rc::Gen<MdpCase> GenMdpCase(const MdpCaseOptions& options) {
     const Eigen::Index A = *rc::gen::inRange(2, options.max_actions + 1);
     const Eigen::Index k = *rc::gen::inRange(1, options.max_features + 1);
     const int branching = *rc::gen::inRange(1, options.max_branching + 1);
-    const int horizon = finite ? *rc::gen::inRange(0, options.max_horizon + 1) : 0;
+    const int horizon =
+        finite ? *rc::gen::inRange(options.min_horizon, options.max_horizon + 1) : 0;
     const double gamma = PickFirstShrinking(options.gammas);
 
     std::vector<FiniteMdp::Transitions> P;

@@ -44,7 +44,11 @@ struct LqCaseOptions {
   HorizonKind kind = HorizonKind::kFinite;
   int max_state_dim = 4;   // n ∈ [1, max_state_dim]
   int max_action_dim = 2;  // m ∈ [1, max_action_dim]
-  int max_horizon = 10;    // kFinite: N ∈ [0, max_horizon]
+  // kFinite: N ∈ [min_horizon, max_horizon]. N = 0, the one-step episode, is drawn only when
+  // asked for (min_horizon = 0): many bugs vanish there (a discount, a reward-to-go's offset,
+  // the last step dropped), and a property would pass them on every such case.
+  int min_horizon = 1;
+  int max_horizon = 10;
   // Empty: {1, 0.9, 0.5} for kFinite, {0.5, 0.8, 0.9} for kDiscounted (which needs γ < 1).
   std::vector<double> gammas = {};
   std::vector<double> discounted_radii = {0.5, 0.2, 0.8, 0.9};  // √γ·ρ(A_K), each in (0, 1)
@@ -52,7 +56,8 @@ struct LqCaseOptions {
   double sigma_min = 0.1;
   double truncation = 1e-4;  // ε of the truncating family's horizon
 
-  // @throws std::invalid_argument naming the field: sizes ≥ 1, max_horizon ≥ 0, γ ∈ (0, 1]
+  // @throws std::invalid_argument naming the field: sizes ≥ 1, 0 ≤ min_horizon ≤ max_horizon,
+  //   γ ∈ (0, 1]
   //   (< 1 for kDiscounted), radii in (0, 1), σ_min > 0, ε ∈ (0, 0.1].
   void Validate() const;
 };
@@ -63,13 +68,15 @@ struct MdpCaseOptions {
   int max_actions = 3;                            // A ∈ [2, max_actions]
   int max_features = 3;                           // k ∈ [1, max_features]
   int max_branching = 3;                          // successors per (s, a) ∈ [1, max_branching]
-  int max_horizon = 10;                           // kFinite: N ∈ [0, max_horizon]
+  int min_horizon = 1;                            // kFinite: N ∈ [min_horizon, max_horizon],
+  int max_horizon = 10;                           // N = 0 only when asked (see LqCaseOptions)
   std::vector<double> gammas = {0.9, 0.5, 0.95};  // each in (0, 1)
   double max_logit_spread = 2.0;
   double truncation = 1e-4;
 
   // @throws std::invalid_argument naming the field: max_states, max_features, max_branching
-  //   ≥ 1, max_actions ≥ 2, max_horizon ≥ 0, γ ∈ (0, 1), max_logit_spread > 0, ε ∈ (0, 0.1].
+  //   ≥ 1, max_actions ≥ 2, 0 ≤ min_horizon ≤ max_horizon, γ ∈ (0, 1), max_logit_spread > 0,
+  //   ε ∈ (0, 0.1].
   void Validate() const;
 };
 
