@@ -182,8 +182,8 @@ TEST(VerdictProperty, TheOneStepEpisodeIsDrawnOnlyWhenAskedFor) {
 TEST(VerdictProperty, AReinforceWithoutItsDiscountShrinksToOneStateAndOneAction) {
   // Planted: the return summed without γ^t. Invisible at γ = 1 and at N = 0; at γ = 0.9 and a
   // few steps small enough that a shrink step's verdict may be inconclusive and the shrinking
-  // stop at n = 2 (1 of 6 RapidCheck seeds did), so γ ∈ {1, 0.5}: towards 1, where it cannot
-  // go (8 of 8 seeds reach n = 1).
+  // stop at n = 2 (1 of 8 RapidCheck seeds did, this suite's among them), so γ ∈ {1, 0.5}:
+  // towards 1, where it cannot go (8 of 8 seeds reach n = 1, with or without the controls).
   const BatchEstimator undiscounted = [](const EpisodeBatch& b) {
     return EstimateReinforce(b.episodes, *b.policy, 1.0, Baseline::kNone).gradient;
   };

@@ -34,7 +34,7 @@ const char kCheckUsage[] =
     "(default) looks as the batches come and stops once decided, alpha and beta anytime-valid;\n"
     "fixed draws a pilot's planned size and tests it once (docs/verification.md).\n"
     "--control-variates: on tests the estimate less its regression on natgrad's GPOMDP and\n"
-    "the score sums of the same episodes, whose means are known; off (default), as it is.\n"
+    "the score sums of the same episodes, whose means are known (default); off, as it is.\n"
     "--repetitions R: a calibration run, the verdict at seeds S ... S+R-1, counted, with how\n"
     "likely as many fails are at the stated alpha and as many passes at beta (exit 0; under\n"
     "mpirun the repetitions are spread over the ranks). --scale-estimate C multiplies every\n"
@@ -88,7 +88,7 @@ verify::Stopping ReadStopping(const Arguments& arguments) {
 verify::VerdictOptions ReadOptions(const Arguments& arguments, const Job& job) {
   verify::VerdictOptions o;
   o.stopping = ReadStopping(arguments);
-  const std::string controls = arguments.Text("--control-variates").value_or("off");
+  const std::string controls = arguments.Text("--control-variates").value_or("on");
   if (controls != "on" && controls != "off") {
     throw std::invalid_argument("--control-variates: must be on or off, got '" + controls + "'");
   }

@@ -73,9 +73,9 @@ struct VerdictOptions {
   Stopping stopping = Stopping::kSequential;  // the design: see the top of this file
   // Test ĝ − B(h − E h) for the statistics h of the same episodes whose means the check knows
   // exactly (VerifyUnbiased and VerifyExpectation: natgrad's own unbiased GPOMDP and the score
-  // sums; see ControlVariates below); false (the default): ĝ itself. Off by default: calibrated,
-  // but with it a property's failing case shrinks less far (docs/verification.md).
-  bool control_variates = false;
+  // sums; see ControlVariates below), the default: the same α and β, a smaller variance, and
+  // in a property more decisive cases; false: ĝ itself (docs/verification.md).
+  bool control_variates = true;
   // Where the batch estimates are computed (not owned; it must outlive the check): null, this
   // process, in order; an mpi::MpiWorkSharing spreads them over an MPI job's ranks, each rank
   // calling the estimator in batch order (never on two threads at once). The verdict and every

@@ -35,7 +35,7 @@ expect_shrunk() {
   fi
   grep -q "verdict: fail" "$out"
   grep -m1 -E "^\((LQ|finite MDP), N = " "$out" | tee "$work/$1/case.txt"
-  grep -qE "$3" "$work/$1/case.txt"
+  grep -q "$3" "$work/$1/case.txt"
   awk '/^case.json:$/ {on = 1; next} on {print} on && /^}$/ {exit}' "$out" >"$work/$1/case.json"
   command=$(grep -m1 "^references: natgrad reference" "$out" | sed 's/^references: natgrad //')
   (cd "$work/$1" && "$natgrad" $command >/dev/null)
@@ -45,8 +45,6 @@ expect_shrunk() {
 build correct ""
 "$work/correct/build/property_test" | grep -E "OK|passed|%"
 build discount 's/discount \*= batch.gamma;/discount *= 1.0;/'
-# Shrinking runs a verdict at each step and stops where one is not "fail": over eight RapidCheck
-# seeds a dropped discount ends on n = 1 at seven, on n = 2 at this one (docs/verification.md).
-expect_shrunk discount "MyGpomdp.IsUnbiasedOnLqSystems" "n = [12], m = 1"
+expect_shrunk discount "MyGpomdp.IsUnbiasedOnLqSystems" "n = 1, m = 1"
 build first_score 's/score_so_far += scores.col(t);/score_so_far += scores.col(0);/'
 expect_shrunk first_score "MyGpomdp.IsUnbiasedOnFiniteMdps" "S = 1, A = 2"

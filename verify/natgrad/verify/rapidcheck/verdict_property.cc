@@ -25,6 +25,7 @@ VerdictOptions CaseVerdictOptions(const PropertyCheckOptions& options, std::uint
   verdict.pilot_batches = options.pilot_batches;
   verdict.max_episodes = options.max_episodes_per_case;
   verdict.seed = seed;
+  verdict.control_variates = options.control_variates;
   return verdict;
 }
 

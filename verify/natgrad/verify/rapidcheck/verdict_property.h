@@ -37,6 +37,9 @@ struct PropertyCheckOptions {
   int pilot_batches = 100;
   long long max_episodes_per_case = 40'000;
   int cases = 0;  // the property's case count; 0: RapidCheck's max_success
+  // VerdictOptions::control_variates: the verdicts that know the means of statistics of the
+  // same episodes test ĝ − B(h − E h), with the same α and β and a smaller variance.
+  bool control_variates = true;
 };
 
 // α_family / cases, the running property's case count if cases = 0.
