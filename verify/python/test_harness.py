@@ -4,6 +4,7 @@ inconsistent, a Fisher estimate, replay from the seed, and how a wrong estimator
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -98,6 +99,26 @@ def test_report_fields_and_replay(problem):
         assert 0 <= size.bias_least <= size.bias_estimate <= size.bias_bound
         assert f"bias {size.bias_estimate * 100:.4g} % of the tolerance" in str(first)
     assert first.passed == (first.verdict == natgrad.Verdict.PASS)
+
+
+def test_progress_is_reported_and_a_wall_clock_budget_ends_the_verdict(problem):
+    seen = []
+    options = natgrad.VerdictOptions(relative_tolerance=0.5, seed=9, progress=seen.append)
+    report = natgrad.verify_unbiased(reinforce, problem, options)
+    assert seen and all(isinstance(p, natgrad.VerdictProgress) for p in seen)
+    assert [p.episodes for p in seen] == sorted(p.episodes for p in seen)
+    assert seen[-1].episodes == report.episodes and seen[-1].batches == report.sizes[-1].batches
+
+    def slow(batch):  # a millisecond a batch: without a budget, tens of seconds here
+        time.sleep(0.001)
+        return reinforce(batch)
+    timed = natgrad.VerdictOptions(relative_tolerance=0.05, seed=9, max_seconds=0.2)
+    stopped = natgrad.verify_unbiased(slow, problem, timed)
+    assert stopped.verdict == natgrad.Verdict.INCONCLUSIVE
+    assert "the wall-clock budget of 0.2 s ran out" in stopped.reason
+    assert all(size.out_of_time for size in stopped.sizes)
+    with pytest.raises(ValueError, match="max_seconds: must be finite and >= 0"):
+        natgrad.verify_unbiased(reinforce, problem, natgrad.VerdictOptions(max_seconds=-1.0))
 
 
 def test_a_wrong_estimator_is_refused_by_name(problem):

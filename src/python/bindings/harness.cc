@@ -2,10 +2,12 @@
 // estimator is a callable batch -> array, called once per batch with the batch's arrays
 // (batch_arrays.h). The check runs in C++ without the GIL, which is taken for each call of the
 // estimator alone; nothing that refers to a Python object is copied without it.
+#include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -141,7 +143,9 @@ void BindOptions(py::module_& m) {
       .def(py::init([](double relative_tolerance, Eigen::VectorXd absolute_tolerance,
                        double false_failure_rate, double false_pass_rate,
                        std::vector<int> batch_sizes, int pilot_batches, long long max_episodes,
-                       std::uint64_t seed, verify::Stopping stopping, bool control_variates) {
+                       std::uint64_t seed, verify::Stopping stopping, bool control_variates,
+                       double max_seconds,
+                       std::function<void(const verify::VerdictProgress&)> progress) {
              return VerdictOptions{relative_tolerance,
                                    std::move(absolute_tolerance),
                                    false_failure_rate,
@@ -151,7 +155,9 @@ void BindOptions(py::module_& m) {
                                    max_episodes,
                                    seed,
                                    stopping,
-                                   control_variates};
+                                   control_variates,
+                                   max_seconds,
+                                   std::move(progress)};
            }),
            py::kw_only(), py::arg("relative_tolerance") = defaults.relative_tolerance,
            py::arg("absolute_tolerance") = Eigen::VectorXd(),
@@ -161,7 +167,8 @@ void BindOptions(py::module_& m) {
            py::arg("pilot_batches") = defaults.pilot_batches,
            py::arg("max_episodes") = defaults.max_episodes, py::arg("seed") = defaults.seed,
            py::arg("stopping") = defaults.stopping,
-           py::arg("control_variates") = defaults.control_variates)
+           py::arg("control_variates") = defaults.control_variates,
+           py::arg("max_seconds") = defaults.max_seconds, py::arg("progress") = py::none())
       .def_readwrite("relative_tolerance", &VerdictOptions::relative_tolerance)
       .def_readwrite("absolute_tolerance", &VerdictOptions::absolute_tolerance)
       .def_readwrite("false_failure_rate", &VerdictOptions::false_failure_rate)
@@ -171,7 +178,20 @@ void BindOptions(py::module_& m) {
       .def_readwrite("max_episodes", &VerdictOptions::max_episodes)
       .def_readwrite("seed", &VerdictOptions::seed)
       .def_readwrite("stopping", &VerdictOptions::stopping)
-      .def_readwrite("control_variates", &VerdictOptions::control_variates);
+      .def_readwrite("control_variates", &VerdictOptions::control_variates)
+      .def_readwrite("max_seconds", &VerdictOptions::max_seconds)
+      .def_readwrite("progress", &VerdictOptions::progress);
+
+  py::class_<verify::VerdictProgress>(
+      m, "VerdictProgress",
+      "Where a running verdict is: passed to VerdictOptions.progress after each look (sequential) "
+      "or each batch size's test (fixed size), on the calling thread.")
+      .def_readonly("episodes_per_batch", &verify::VerdictProgress::episodes_per_batch)
+      .def_readonly("batches", &verify::VerdictProgress::batches)
+      .def_readonly("episodes", &verify::VerdictProgress::episodes)
+      .def_readonly("p_value", &verify::VerdictProgress::p_value)
+      .def_readonly("bias_bound", &verify::VerdictProgress::bias_bound)
+      .def_readonly("seconds", &verify::VerdictProgress::seconds);
 }
 
 void BindReport(py::module_& m) {
@@ -198,6 +218,7 @@ void BindReport(py::module_& m) {
       .def_readonly("false_failure_rate", &SizeVerdict::false_failure_rate)
       .def_readonly("controlled", &SizeVerdict::controlled)
       .def_readonly("variance_removed", &SizeVerdict::variance_removed)
+      .def_readonly("out_of_time", &SizeVerdict::out_of_time)
       .def_readonly("mean", &SizeVerdict::mean)
       .def_readonly("z_scores", &SizeVerdict::z_scores)
       .def_readonly("bias_estimate", &SizeVerdict::bias_estimate)

@@ -126,6 +126,7 @@ SizeVerdict TestFixedSize(Run& run, std::size_t size_index, int M, const Eigen::
   v.verdict = v.p_value < plan.alpha && error.norm() > plan.round_off ? Verdict::kFail
               : v.bias_bound <= 1.0 && v.detectable_bias <= 1.0       ? Verdict::kPass
                                                                       : Verdict::kInconclusive;
+  plan.clock.Report(v, run.episodes());
   return v;
 }
 

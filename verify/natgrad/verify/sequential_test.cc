@@ -102,12 +102,17 @@ SizeVerdict TestSequentially(Run& run, std::size_t size_index, int M, const Eige
     v.batches = n;
     v.mean = moments.mean();
     v.z_scores = ZScores(v.mean, covariance, nn, target, tested);
+    plan.clock.Report(v, run.episodes());
     if (v.p_value < plan.alpha && error.norm() > plan.round_off) {
       v.verdict = Verdict::kFail;
       break;
     }
     if (v.bias_bound <= 1.0) {
       v.verdict = Verdict::kPass;
+      break;
+    }
+    if (plan.clock.OutOfTime()) {
+      v.out_of_time = true;
       break;
     }
     if (n >= pilot.available) break;

@@ -5,7 +5,9 @@
 #ifndef NATGRAD_VERIFY_SIZE_TEST_H_
 #define NATGRAD_VERIFY_SIZE_TEST_H_
 
+#include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,35 @@
 #include "natgrad/verify/verdict.h"
 
 namespace natgrad::verify {
+
+// The verdict's wall-clock budget and progress report (VerdictOptions::max_seconds, progress;
+// the options, which hold the report, outlive the verdict: it is never copied, which for a
+// Python callable would need the GIL).
+class VerdictClock {
+ public:
+  VerdictClock(double max_seconds, const std::function<void(const VerdictProgress&)>& progress)
+      : max_seconds_(max_seconds), progress_(&progress) {}
+  [[nodiscard]] double Seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  [[nodiscard]] bool OutOfTime() const { return max_seconds_ > 0.0 && Seconds() >= max_seconds_; }
+  // Calls the progress report, if any, with where size v stands.
+  void Report(const SizeVerdict& v, long long episodes) const {
+    if (*progress_) {
+      (*progress_)({.episodes_per_batch = v.episodes_per_batch,
+                    .batches = v.batches,
+                    .episodes = episodes,
+                    .p_value = v.p_value,
+                    .bias_bound = v.bias_bound,
+                    .seconds = Seconds()});
+    }
+  }
+
+ private:
+  double max_seconds_;
+  const std::function<void(const VerdictProgress&)>* progress_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
 
 // What the run is judged on, shared by every batch size.
 struct Plan {
@@ -32,6 +63,7 @@ struct Plan {
   // standard error is taken below it (BoundedCovariance).
   double round_off;
   const ControlVariates* controls;  // null: none
+  VerdictClock clock;
 };
 
 struct Sample {

@@ -48,6 +48,16 @@ void VerdictOptions::Validate(Eigen::Index dimension) const {
   if (max_episodes < 1 || max_episodes > kMostEpisodes) {
     fail("max_episodes: must lie in [1, 1e12], got " + std::to_string(max_episodes));
   }
+  if (!(max_seconds >= 0.0 && std::isfinite(max_seconds))) {
+    fail("max_seconds: must be finite and >= 0 (0: no wall-clock budget), got " +
+         FormatNumber(max_seconds));
+  }
+  if (max_seconds > 0.0 && work_sharing != nullptr) {
+    fail(
+        "max_seconds: a wall-clock budget needs work_sharing = null (the ranks' clocks would "
+        "disagree on where to stop), got " +
+        FormatNumber(max_seconds));
+  }
 }
 
 namespace {
@@ -90,7 +100,8 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
       .pilot = std::max<long long>(o.pilot_batches, d + 2),
       .streams = streams,
       .round_off = 1e-9 * target.norm(),
-      .controls = o.control_variates ? controls : nullptr};
+      .controls = o.control_variates ? controls : nullptr,
+      .clock = VerdictClock(o.max_seconds, o.progress)};
   if (relative && !(plan.tolerance > 0.0)) {
     throw std::invalid_argument(
         "relative_tolerance needs a target != 0; give "
@@ -108,6 +119,13 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
   Run run(draw, target, report.labels, o.seed, streams, control_count, o.work_sharing);
   const bool sequential = o.stopping == Stopping::kSequential;
   for (std::size_t s = 0; s < sizes.size(); ++s) {
+    if (plan.clock.OutOfTime()) {  // the sizes not begun
+      report.sizes.push_back({.episodes_per_batch = sizes[s],
+                              .planned_batches = -1,
+                              .false_failure_rate = plan.alpha,
+                              .out_of_time = true});
+      continue;
+    }
     report.sizes.push_back((sequential ? TestSequentially : TestFixedSize)(run, s, sizes[s], target,
                                                                            report.labels, plan));
     // The sequential design stops at the first failing size: the verdict is settled.
@@ -171,6 +189,12 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
                   "batches but not in the tested ones: the pilot did not see the estimate's "
                   "variation (raise pilot_batches)",
                   open->episodes_per_batch, open->pilot_missed.c_str(), plan.pilot);
+  } else if (open->out_of_time) {
+    report.verdict = Verdict::kInconclusive;
+    std::snprintf(text, sizeof text,
+                  "the wall-clock budget of %.3g s ran out at %d episodes per batch, %lld batches "
+                  "tested, undecided (%lld episodes drawn in all)",
+                  o.max_seconds, open->episodes_per_batch, open->batches, run.episodes());
   } else if (open->planned_batches < 0) {
     report.verdict = Verdict::kInconclusive;
     std::snprintf(text, sizeof text,
@@ -276,7 +300,7 @@ std::string VerdictReport::Describe() const {
   for (const SizeVerdict& v : sizes) {
     out << "  " << v.episodes_per_batch << " episodes per batch: ";
     if (v.planned_batches < 0) {
-      out << "not tested (budget)\n";
+      out << (v.out_of_time ? "not tested (wall-clock budget)\n" : "not tested (budget)\n");
       continue;
     }
     if (!v.broken_relation.empty()) {
@@ -299,7 +323,8 @@ std::string VerdictReport::Describe() const {
     if (stopping == Stopping::kFixedSize) {
       out << v.planned_batches << " planned";
     } else if (v.verdict == Verdict::kInconclusive) {
-      out << "sequential, about " << v.planned_batches << " needed";
+      out << "sequential, " << (v.out_of_time ? "stopped by the wall-clock budget, " : "")
+          << "about " << v.planned_batches << " needed";
     } else {
       out << "sequential, stopped once decided";
     }

@@ -52,6 +52,17 @@ inline constexpr double kSmallestErrorRate = 1e-15;
 inline constexpr long long kMostEpisodes = 1'000'000'000'000;
 inline constexpr long long kMostHeldEntries = 1LL << 27;
 
+// Where a running verdict is, after each look of the sequential design and after each batch
+// size's test in the fixed-size design (VerdictOptions::progress).
+struct VerdictProgress {
+  int episodes_per_batch = 0;
+  long long batches = 0;    // tested at this size so far
+  long long episodes = 0;   // drawn in all, pilots included
+  double p_value = 1.0;     // SizeVerdict::p_value so far
+  double bias_bound = 0.0;  // SizeVerdict::bias_bound at this look
+  double seconds = 0.0;     // since the verdict started
+};
+
 struct VerdictOptions {
   // δ: the bias that must be detected, relative to ‖target‖; or, if `absolute_tolerance` has
   // one entry per component, |bias_k| ≤ absolute_tolerance_k.
@@ -76,6 +87,14 @@ struct VerdictOptions {
   // sums; see ControlVariates below), the default: the same α and β, a smaller variance, and
   // in a property more decisive cases; false: ĝ itself (docs/verification.md).
   bool control_variates = true;
+  // A wall-clock budget in seconds beside max_episodes (0: none), looked at after each look of
+  // the sequential design and before each batch size: once spent, the verdict stops,
+  // inconclusive at the sizes not yet decided (SizeVerdict::out_of_time; the reason says so).
+  // Where it stops depends on the machine's speed: such a run replays bit for bit only to the
+  // same stop. Not with work_sharing, whose ranks' clocks would disagree on where to stop.
+  double max_seconds = 0.0;
+  // Called on the calling thread with where the run is (see VerdictProgress); empty: none.
+  std::function<void(const VerdictProgress&)> progress;
   // Where the batch estimates are computed (not owned; it must outlive the check): null, this
   // process, in order; an mpi::MpiWorkSharing spreads them over an MPI job's ranks, each rank
   // calling the estimator in batch order (never on two threads at once). The verdict and every
@@ -119,7 +138,8 @@ struct SizeVerdict {
   // variance, tr Cov, they removed on the pilot batches.
   bool controlled = false;
   double variance_removed = 0.0;
-  Eigen::VectorXd mean;  // of the batch estimates
+  bool out_of_time = false;  // stopped undecided by VerdictOptions::max_seconds
+  Eigen::VectorXd mean;      // of the batch estimates
   // (mean_k − target_k) / standard error_k; NaN for an entry fixed by the others (tested as a
   // relation, see broken_relation).
   Eigen::VectorXd z_scores;

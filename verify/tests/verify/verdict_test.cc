@@ -3,11 +3,14 @@
 // "inconclusive", never a pass. (On this system with N = 20 a fixed 200 × 20 check said "ok"
 // to all three bugs; here N = 5 and little start noise keep each verdict to about 10⁵
 // episodes per batch size, a second or two.)
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <boost/random/uniform_01.hpp>
 #include <gtest/gtest.h>
@@ -116,6 +119,73 @@ TEST(Verdict, TheBiasIntervalCoversTheTrueBias) {
     EXPECT_LE(misses_correct, 5) << design;
     EXPECT_GE(excluded_zero, 10) << design;
   }
+}
+
+// A stand-in for MPI's work sharing, for the refusal below: each piece in order, here.
+class InOrder : public WorkSharing {
+ public:
+  std::vector<std::string> All(long long first, long long count, const std::string&,
+                               const Piece& piece, Threads) const override {
+    std::vector<std::string> results;
+    for (long long i = 0; i < count; ++i) results.push_back(piece(first + i));
+    return results;
+  }
+};
+
+TEST(Verdict, ReportsProgressAndStopsAtItsWallClockBudget) {
+  const Problem problem = DoubleIntegrator();
+  VerdictOptions o = Options();
+  std::vector<VerdictProgress> seen;
+  o.progress = [&](const VerdictProgress& p) { seen.push_back(p); };
+  const VerdictReport r = VerifyUnbiased(HandReinforce{}, problem, o);
+  // A call at each look: the batches growing within a size, episodes and seconds never falling,
+  // the last call where the report ends; the calls change nothing in the verdict.
+  ASSERT_GE(seen.size(), 2u);
+  for (std::size_t i = 1; i < seen.size(); ++i) {
+    EXPECT_GE(seen[i].episodes, seen[i - 1].episodes);
+    EXPECT_GE(seen[i].seconds, seen[i - 1].seconds);
+    if (seen[i].episodes_per_batch == seen[i - 1].episodes_per_batch) {
+      EXPECT_GT(seen[i].batches, seen[i - 1].batches);
+    }
+  }
+  EXPECT_EQ(seen.back().episodes, r.episodes);
+  EXPECT_EQ(seen.back().batches, r.sizes.back().batches);
+  EXPECT_EQ(seen.back().bias_bound, r.sizes.back().bias_bound);
+  EXPECT_EQ(VerifyUnbiased(HandReinforce{}, problem, Options()).Describe(), r.Describe());
+
+  // An estimator of a millisecond a batch, which the sample above (≈ 10⁴ batches) would keep
+  // for tens of seconds: a budget of 0.2 s ends it undecided within a look's time.
+  VerdictOptions timed = Options();
+  timed.max_seconds = 0.2;
+  const auto start = std::chrono::steady_clock::now();
+  const VerdictReport t = VerifyUnbiased(
+      [](const EpisodeBatch& batch) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        return HandReinforce{}(batch);
+      },
+      problem, timed);
+  const double took =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(t.verdict, Verdict::kInconclusive) << t.Describe();
+  EXPECT_NE(t.reason.find("the wall-clock budget of 0.2 s ran out at 2 episodes per batch"),
+            std::string::npos)
+      << t.reason;
+  ASSERT_EQ(t.sizes.size(), 2u);
+  EXPECT_TRUE(t.sizes[0].out_of_time && t.sizes[1].out_of_time);
+  EXPECT_EQ(t.sizes[1].planned_batches, -1);
+  EXPECT_NE(t.Describe().find("not tested (wall-clock budget)"), std::string::npos);
+  EXPECT_LT(took, 10.0);
+
+  timed.max_seconds = -1.0;
+  EXPECT_EQ(testing::RefusalOf([&] { (void)VerifyUnbiased(HandReinforce{}, problem, timed); }),
+            "max_seconds: must be finite and >= 0 (0: no wall-clock budget), got -1");
+  const InOrder sharing;
+  timed.max_seconds = 1.0;
+  timed.work_sharing = &sharing;
+  EXPECT_NE(testing::RefusalOf([&] {
+              (void)VerifyUnbiased(HandReinforce{}, problem, timed);
+            }).find("max_seconds: a wall-clock budget needs work_sharing = null"),
+            std::string::npos);
 }
 
 TEST(Verdict, ABudgetTooSmallForTheToleranceIsInconclusiveNeverPass) {
