@@ -10,6 +10,7 @@
 #include <string>
 
 #include <Eigen/Eigenvalues>
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -18,6 +19,7 @@
 #include "natgrad/io/mdp_file.h"
 #include "natgrad/io/system_file.h"
 #include "natgrad/math/stein_equation.h"
+#include "natgrad/verify/rapidcheck/decisive_property.h"
 #include "natgrad/verify/rapidcheck/generators.h"
 #include "natgrad/verify/rapidcheck/reaching_generators.h"
 #include "natgrad/verify/rapidcheck/verdict_property.h"
@@ -195,6 +197,30 @@ TEST(VerdictProperty, AReinforceWithoutItsDiscountShrinksToOneStateAndOneAction)
   std::istringstream file(CaseFile(f.counterexample));
   const SystemFile shrunk = ParseSystemFile(file, "case.json");
   EXPECT_LT(shrunk.system.gamma(), 1.0);
+}
+
+TEST(VerdictProperty, ADecisivePropertyNeedsMostOfItsCasesDecided) {
+  // natgrad's GPOMDP on finite MDPs at RequireUnbiased's defaults decides most cases; the same
+  // estimator at 1 000 episodes a case decides few, and the decisive recipe rejects that
+  // property where the plain one passes it. 20 cases each (the rates: the property's own).
+  const BatchEstimator gpomdp = [](const EpisodeBatch& b) {
+    return EstimateGpomdp(b.scored, Baseline::kOptimal).gradient;
+  };
+  const VerdictCounts decided = CheckDecisiveProperty(
+      [&](const MdpCase& c) { RequireUnbiased(gpomdp, c); }, kDefaultDecisiveShare, 20);
+  EXPECT_EQ(decided.total(), 20) << decided.Describe();
+  EXPECT_EQ(decided.fail, 0) << decided.Describe();
+  const PropertyCheckOptions starved{.max_episodes_per_case = 1'000};
+  const auto weak = [&](const LqCase& c) { RequireUnbiased(gpomdp, c, starved); };
+  VerdictCounts undecided;
+  EXPECT_NONFATAL_FAILURE(undecided = CheckDecisiveProperty(weak, kDefaultDecisiveShare, 20),
+                          "the property had no power at its tolerance");
+  EXPECT_LT(undecided.DecisiveShare(), kDefaultDecisiveShare) << undecided.Describe();
+  EXPECT_EQ(undecided.fail, 0) << undecided.Describe();
+  // A failing property is reported as such, its counterexample shown.
+  EXPECT_NONFATAL_FAILURE(
+      (void)CheckDecisiveProperty([](const LqCase&) { RC_FAIL("always"); }, 0.0, 20),
+      "the property failed after 0 cases");
 }
 
 TEST(VerdictProperty, TheCaseRateIsTheFamilyRateOverTheCases) {

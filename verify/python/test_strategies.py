@@ -7,7 +7,8 @@ from hypothesis import find, given, settings
 
 import natgrad
 from conftest import reference_json
-from natgrad.strategies import lq_cases, mdp_cases
+from natgrad.strategies import VerdictTally, lq_cases, mdp_cases
+from reinforce_numpy import reinforce
 
 
 @settings(max_examples=40)
@@ -78,3 +79,26 @@ def test_a_printed_case_is_what_the_program_reads(tmp_path):
     cli = reference_json(case.reference_command("case.json"), tmp_path / "case.json")
     ref = natgrad.FiniteHorizonLqReference(case.system, case.policy, case.horizon)
     assert cli["J"] == ref.J and cli["grad"] == ref.gradient.tolist()
+
+
+def test_a_tally_rejects_a_property_of_mostly_inconclusive_cases():
+    """The example's REINFORCE decides most LQ cases at 4e4 episodes a case and few at 1 000; the
+    plain recipe passes both properties, the tally rejects the second."""
+    def run(max_episodes):
+        tally = VerdictTally()
+
+        @settings(max_examples=8)
+        @given(case=lq_cases(max_state_dim=2, max_horizon=5))
+        def prop(case):
+            options = natgrad.VerdictOptions(relative_tolerance=0.25, max_episodes=max_episodes,
+                                             seed=case.seed)
+            tally.require_no_fail(natgrad.verify_unbiased(reinforce, case.problem(), options))
+        prop()
+        return tally
+
+    decided = run(40_000)
+    decided.require_decisive()
+    assert decided.counts[natgrad.Verdict.FAIL] == 0
+    starved = run(1_000)
+    with pytest.raises(AssertionError, match="the property had no power at its tolerance"):
+        starved.require_decisive()

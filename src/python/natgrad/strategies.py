@@ -7,8 +7,8 @@ documented file and the natgrad call that computes its references.
 LQ: the closed loop A_K = A + BK is a shape matrix scaled to a chosen discounted spectral radius
 sqrt(gamma) rho(A_K) (no rejection), A = A_K - BK; Q, R = 0.1I + 0.9(I + G)(I + G)' and Sigma0,
 SigmaT = 0.1 (the same form); B = [I 0]' + G; every G, the shape, K, eta and mu0 are entries on a
-grid of quarters in [-2, 2]. Shrinking: n, m -> 1, N -> 0, gamma and the radius -> the first of
-their lists, every grid entry -> 0: x' = u + w, Q = R = I, K = 0.
+grid of quarters in [-2, 2]. Shrinking: n, m -> 1, N -> min_horizon (1), gamma and the radius
+-> the first of their lists, every grid entry -> 0: x' = u + w, Q = R = I, K = 0.
 
 Finite MDPs: each (s, a) moves to `branching` drawn successors with weights 1 + k/4, costs
 c(s, a) = a + grid, start weights 1 + k/4, phi(s, a) = [a; 0 ...] + grid, theta on the grid scaled
@@ -18,6 +18,8 @@ drawn.
 
 For the DISCOUNTED kind N is the first of ceil(ln eps / ln gamma), doubled, whose exact truncation
 shift |grad J_N - grad J| is at most eps |grad J|.
+
+VerdictTally counts a property's verdicts and rejects one whose cases were mostly inconclusive.
 """
 import math
 
@@ -25,7 +27,7 @@ import numpy as np
 from hypothesis import assume, strategies as st
 
 from ._natgrad import (FiniteMdp, GaussianLinearPolicy, GibbsPolicy, HorizonKind, LqCase,
-                       LqSystem, MdpCase)
+                       LqSystem, MdpCase, Verdict)
 
 GRID_STEPS = 8
 VANISHING_GRADIENT = 1e-9
@@ -167,3 +169,32 @@ def mdp_cases(draw, kind=HorizonKind.FINITE, max_states=6, max_actions=3, max_fe
     case = make(horizon) if finite else _with_truncated_horizon(make, truncation, gamma)
     assume(np.linalg.norm(case.problem().targets.gradient) > VANISHING_GRADIENT)
     return case
+
+
+class VerdictTally:
+    """A property's verdicts, counted. In the property call ``require_no_fail(report)``: it fails
+    the case on "fail", as ``assert report.verdict != Verdict.FAIL`` does; after the run call
+    ``require_decisive()``, which fails unless at least ``min_decisive`` of the cases decided
+    (pass or fail). A property whose cases are mostly inconclusive passes whatever the estimator
+    does at its tolerance; the plain recipe cannot tell."""
+
+    def __init__(self):
+        self.counts = {Verdict.PASS: 0, Verdict.FAIL: 0, Verdict.INCONCLUSIVE: 0}
+
+    def require_no_fail(self, report):
+        self.counts[report.verdict] += 1
+        assert report.verdict != Verdict.FAIL, str(report)
+
+    @property
+    def decisive_share(self):
+        total = sum(self.counts.values())
+        return (self.counts[Verdict.PASS] + self.counts[Verdict.FAIL]) / total if total else 0.0
+
+    def require_decisive(self, min_decisive=0.8):
+        if self.decisive_share < min_decisive:
+            pass_, fail, open_ = (self.counts[v] for v in
+                                  (Verdict.PASS, Verdict.FAIL, Verdict.INCONCLUSIVE))
+            raise AssertionError(
+                f"the property had no power at its tolerance: {100 * self.decisive_share:.3g} % "
+                f"of its cases decided, {100 * min_decisive:.3g} % needed ({pass_} pass, {fail} "
+                f"fail, {open_} inconclusive); raise the per-case budget or the tolerance")

@@ -29,8 +29,32 @@ VerdictOptions CaseVerdictOptions(const PropertyCheckOptions& options, std::uint
   return verdict;
 }
 
+namespace {
+thread_local VerdictTally* current_tally = nullptr;
+}  // namespace
+
+double VerdictCounts::DecisiveShare() const {
+  return total() == 0 ? 0.0 : static_cast<double>(pass + fail) / static_cast<double>(total());
+}
+
+std::string VerdictCounts::Describe() const {
+  return std::to_string(pass) + " pass, " + std::to_string(fail) + " fail, " +
+         std::to_string(inconclusive) + " inconclusive of " + std::to_string(total());
+}
+
+VerdictTally::VerdictTally() : outer_(current_tally) { current_tally = this; }
+VerdictTally::~VerdictTally() { current_tally = outer_; }
+VerdictTally* VerdictTally::Current() { return current_tally; }
+
+void VerdictTally::Count(Verdict verdict) {
+  ++(verdict == Verdict::kPass   ? counts_.pass
+     : verdict == Verdict::kFail ? counts_.fail
+                                 : counts_.inconclusive);
+}
+
 void RequireNoFail(const VerdictReport& report) {
   RC_TAG(std::string(VerdictName(report.verdict)));
+  if (VerdictTally* tally = VerdictTally::Current()) tally->Count(report.verdict);
   if (report.verdict == Verdict::kFail) RC_FAIL(report.Describe());
 }
 

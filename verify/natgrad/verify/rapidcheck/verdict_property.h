@@ -19,6 +19,7 @@
 #define NATGRAD_VERIFY_RAPIDCHECK_VERDICT_PROPERTY_H_
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <rapidcheck.h>
@@ -52,7 +53,34 @@ struct PropertyCheckOptions {
 [[nodiscard]] VerdictOptions CaseVerdictOptions(const PropertyCheckOptions& options,
                                                 std::uint64_t seed);
 
-// Tags the case with the verdict's name; on "fail", fails the case with the report.
+// A property's verdicts by kind, and the share that decided: (pass + fail)/all.
+struct VerdictCounts {
+  long long pass = 0, fail = 0, inconclusive = 0;
+  [[nodiscard]] long long total() const { return pass + fail + inconclusive; }
+  [[nodiscard]] double DecisiveShare() const;  // 0 with no verdict
+  [[nodiscard]] std::string Describe() const;  // "170 pass, 0 fail, 30 inconclusive of 200"
+};
+
+// Counts the verdicts RequireNoFail sees on this thread while it lives (an inner tally counts
+// for itself alone, until it ends).
+class VerdictTally {
+ public:
+  VerdictTally();
+  ~VerdictTally();
+  VerdictTally(const VerdictTally&) = delete;
+  VerdictTally& operator=(const VerdictTally&) = delete;
+  [[nodiscard]] const VerdictCounts& counts() const { return counts_; }
+  // The innermost live tally of this thread, or null.
+  [[nodiscard]] static VerdictTally* Current();
+  void Count(Verdict verdict);
+
+ private:
+  VerdictCounts counts_;
+  VerdictTally* outer_;
+};
+
+// Tags the case with the verdict's name and counts it in the current tally, if any; on "fail",
+// fails the case with the report.
 void RequireNoFail(const VerdictReport& report);
 
 // VerifyUnbiased, VerifyConsistent (against targets().episodic_nac_limit, eNAC's w: a case
