@@ -22,6 +22,7 @@ const char kCheckUsage[] =
     "         [--baseline none|optimal] [--tolerance D] [--false-failure-rate A]\n"
     "         [--false-pass-rate B] [--batch-sizes M1,M2,...] [--max-episodes E]\n"
     "         [--stopping sequential|fixed] [--control-variates on|off] [--seed S]\n"
+    "         [--max-seconds T]\n"
     "         [--repetitions R [--scale-estimate C]] [--json]\n"
     "A verdict (pass, fail or inconclusive, with power) on one of natgrad's estimators on\n"
     "episodes c_0 ... c_N: REINFORCE and GPOMDP (leave-one-out optimal baselines by default)\n"
@@ -35,6 +36,8 @@ const char kCheckUsage[] =
     "fixed draws a pilot's planned size and tests it once (docs/verification.md).\n"
     "--control-variates: on tests the estimate less its regression on natgrad's GPOMDP and\n"
     "the score sums of the same episodes, whose means are known (default); off, as it is.\n"
+    "--max-seconds T: a wall-clock budget beside --max-episodes: past it the verdict stops,\n"
+    "inconclusive where undecided (one process only: the ranks' clocks would disagree).\n"
     "--repetitions R: a calibration run, the verdict at seeds S ... S+R-1, counted, with how\n"
     "likely as many fails are at the stated alpha and as many passes at beta (exit 0; under\n"
     "mpirun the repetitions are spread over the ranks). --scale-estimate C multiplies every\n"
@@ -97,6 +100,15 @@ verify::VerdictOptions ReadOptions(const Arguments& arguments, const Job& job) {
   o.false_failure_rate = arguments.Number("--false-failure-rate").value_or(o.false_failure_rate);
   o.false_pass_rate = arguments.Number("--false-pass-rate").value_or(o.false_pass_rate);
   o.max_episodes = arguments.Integer("--max-episodes").value_or(o.max_episodes);
+  if (const auto seconds = arguments.Number("--max-seconds")) {
+    job.RequireOneProcess("--max-seconds",
+                          "a wall-clock budget: the ranks' clocks would disagree on where to stop");
+    if (!(*seconds > 0.0 && std::isfinite(*seconds))) {
+      throw std::invalid_argument("--max-seconds: must be finite and > 0, got " +
+                                  FormatNumber(*seconds));
+    }
+    o.max_seconds = *seconds;
+  }
   o.seed = arguments.Seed().value_or(o.seed);
   if (const auto sizes = arguments.IntegerList("--batch-sizes")) {
     o.batch_sizes.clear();
@@ -142,6 +154,7 @@ void WriteJson(const verify::VerdictReport& r, const std::string& estimator, std
     json.Key("p_value").Value(v.p_value);
     json.Key("false_failure_rate").Value(v.false_failure_rate);
     json.Key("variance_removed").Value(v.controlled ? v.variance_removed : 0.0);
+    json.Key("out_of_time").Value(v.out_of_time);
     json.Key("bias_estimate").Value(v.bias_estimate);
     json.Key("bias_least").Value(v.bias_least);
     json.Key("bias_bound").Value(v.bias_bound);
@@ -210,7 +223,7 @@ int RunCheck(const std::vector<std::string>& args, const Job& job, std::ostream&
       {"--estimator", "--horizon", "--system", "--model", "--theta", "--gamma", "--baseline",
        "--tolerance", "--false-failure-rate", "--false-pass-rate", "--batch-sizes",
        "--max-episodes", "--seed", "--repetitions", "--scale-estimate", "--stopping",
-       "--control-variates"},
+       "--control-variates", "--max-seconds"},
       {"--json"});
   const auto estimator = arguments.Text("--estimator");
   if (!estimator) throw std::invalid_argument("--estimator: required (see --help)");

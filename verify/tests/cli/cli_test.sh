@@ -151,6 +151,13 @@ expect 2 '--false-failure-rate: must lie in \[1e-15, 1\), got 1e-200' "${check[@
 expect 2 '--false-pass-rate: must lie in \[1e-15, 1\), got 1e-20' "${check[@]}" --false-pass-rate 1e-20
 expect 2 '--max-episodes: must lie in \[1, 1e12\], got 9223372036854775807' "${check[@]}" --max-episodes 9223372036854775807
 expect 0 '^ +9223372036854775808$' "${check[@]}" --seed 9223372036854775807 --repetitions 2 --max-episodes 3000 --json
+expect 2 '--max-seconds: must be finite and > 0, got -1' "${check[@]}" --max-seconds -1
+# A wall-clock budget ends an undecided verdict: exit 4 (inconclusive), the reason naming it.
+out=$(timeout 60 "$natgrad" "${check[@]}" --tolerance 0.001 --max-seconds 0.05 2>&1); rc=$?
+if [[ $rc -ne 4 || $out != *"the wall-clock budget of 0.05 s ran out"* ]]; then
+  echo "FAIL: check --max-seconds 0.05 exited $rc: $out"
+  failures=$((failures + 1))
+fi
 expect 0 '^V: 13.66286704  13.13155323' reference mdp --model "$mdp"
 expect 2 '--model: required' reference mdp
 expect 2 'theta must have 2 entries, one per feature column, got 3' reference mdp --model "$mdp" --theta 1,2,3
