@@ -11,6 +11,7 @@
 #include "natgrad/io/json_writer.h"
 #include "natgrad/io/mdp_file.h"
 #include "natgrad/math/matrix_checks.h"
+#include "natgrad/math/option_checks.h"
 #include "natgrad/verify/repeated_verdicts.h"
 #include "natgrad/verify/verify_unbiased.h"
 
@@ -103,10 +104,7 @@ verify::VerdictOptions ReadOptions(const Arguments& arguments, const Job& job) {
   if (const auto seconds = arguments.Number("--max-seconds")) {
     job.RequireOneProcess("--max-seconds",
                           "a wall-clock budget: the ranks' clocks would disagree on where to stop");
-    if (!(*seconds > 0.0 && std::isfinite(*seconds))) {
-      throw std::invalid_argument("--max-seconds: must be finite and > 0, got " +
-                                  FormatNumber(*seconds));
-    }
+    RequireOptionPositive("--max-seconds", *seconds);
     o.max_seconds = *seconds;
   }
   o.seed = arguments.Seed().value_or(o.seed);

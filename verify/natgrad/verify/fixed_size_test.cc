@@ -112,10 +112,7 @@ SizeVerdict TestFixedSize(Run& run, std::size_t size_index, int M, const Eigen::
   // Hotelling's T² with the bounded covariance.
   v.p_value = HotellingPValue(n * error.dot(S.llt().solve(error)), n, static_cast<double>(r));
   const double c_beta = HotellingQuantile(n, static_cast<double>(r), plan.beta);
-  const BiasRange bias = RegionRange(error, S, lambda_max, c_beta, n, pilot, plan.relative);
-  v.bias_estimate = bias.estimate;
-  v.bias_least = bias.least;
-  v.bias_bound = bias.largest;
+  RecordBias(RegionRange(error, S, lambda_max, c_beta, n, pilot, plan.relative), v);
   // T²'s noncentrality for a bias b is n·bᵀS⁻¹b ≥ n‖b‖²/λ_max, and ≥ n·b_k²/S_kk for a bias
   // in component k alone: the detectable bias, relative to the tolerance, from those bounds.
   const double detectable =

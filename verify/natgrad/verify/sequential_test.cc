@@ -89,11 +89,7 @@ SizeVerdict TestSequentially(Run& run, std::size_t size_index, int M, const Eige
     const double t2 = nn * error.dot(S.llt().solve(error));
     v.p_value = std::min(v.p_value, fail_boundary.PValue(t2, n));
     const double pass_threshold = pass_boundary.Threshold(n);
-    const BiasRange bias =
-        RegionRange(error, S, lambda_max, pass_threshold, nn, pilot, plan.relative);
-    v.bias_estimate = bias.estimate;
-    v.bias_least = bias.least;
-    v.bias_bound = bias.largest;
+    RecordBias(RegionRange(error, S, lambda_max, pass_threshold, nn, pilot, plan.relative), v);
     // The bias the α boundary detects at power ≈ 1 − β at this look (T² ≈ noncentrality).
     v.detectable_bias = RegionRange(Eigen::VectorXd::Zero(r), S, lambda_max,
                                     std::pow(std::sqrt(fail_boundary.Threshold(n)) + power_z, 2),

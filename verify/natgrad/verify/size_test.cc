@@ -239,6 +239,12 @@ BiasRange RegionRange(const Eigen::VectorXd& error, const Eigen::MatrixXd& S, do
           .largest = ((size + radius) / delta).maxCoeff()};
 }
 
+void RecordBias(const BiasRange& bias, SizeVerdict& v) {
+  v.bias_estimate = bias.estimate;
+  v.bias_least = bias.least;
+  v.bias_bound = bias.largest;
+}
+
 Eigen::VectorXd ZScores(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance, double n,
                         const Eigen::VectorXd& target, const std::vector<Eigen::Index>& tested) {
   Eigen::VectorXd z = Eigen::VectorXd::Constant(target.size(), std::nan(""));

@@ -153,6 +153,8 @@ struct BiasRange {
 };
 BiasRange RegionRange(const Eigen::VectorXd& error, const Eigen::MatrixXd& S, double lambda_max,
                       double c, double n, const Pilot& pilot, bool relative);
+// v's bias estimate and its interval from the pass test's region.
+void RecordBias(const BiasRange& bias, SizeVerdict& v);
 
 // (mean − target)/standard error of the tested entries; NaN for the dependent ones.
 Eigen::VectorXd ZScores(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance, double n,

@@ -144,6 +144,9 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
                    [](const SizeVerdict& v) { return v.verdict == Verdict::kFail; });
   const auto open = std::find_if(report.sizes.begin(), report.sizes.end(),
                                  [](const SizeVerdict& v) { return v.verdict != Verdict::kPass; });
+  // The size the wall-clock budget stopped, if any: what the open sizes need is then unknown.
+  const auto stopped = std::find_if(report.sizes.begin(), report.sizes.end(),
+                                    [](const SizeVerdict& v) { return v.out_of_time; });
   const double beta = plan.beta;
   if (failing != report.sizes.end() && !failing->broken_relation.empty()) {
     report.verdict = Verdict::kFail;
@@ -189,12 +192,12 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
                   "batches but not in the tested ones: the pilot did not see the estimate's "
                   "variation (raise pilot_batches)",
                   open->episodes_per_batch, open->pilot_missed.c_str(), plan.pilot);
-  } else if (open->out_of_time) {
+  } else if (stopped != report.sizes.end()) {
     report.verdict = Verdict::kInconclusive;
     std::snprintf(text, sizeof text,
                   "the wall-clock budget of %.3g s ran out at %d episodes per batch, %lld batches "
                   "tested, undecided (%lld episodes drawn in all)",
-                  o.max_seconds, open->episodes_per_batch, open->batches, run.episodes());
+                  o.max_seconds, stopped->episodes_per_batch, stopped->batches, run.episodes());
   } else if (open->planned_batches < 0) {
     report.verdict = Verdict::kInconclusive;
     std::snprintf(text, sizeof text,
