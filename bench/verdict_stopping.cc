@@ -4,13 +4,17 @@
 // the table of docs/benchmarks.md ("Sequential verdicts"). Each row is the median over seeds
 // 1, 2, 3 (the cart-pole's: seed 1 alone, a fixed-size run there draws 1.2·10⁹ steps) at the
 // default options (δ = 5 %, α = 1e-4, β = 0.05, sizes 2 and 20, 4·10⁶ episodes).
-//   verdict_stopping [row-filter]   prints the table in Markdown; rows whose name contains
-//                                   row-filter only
+//   verdict_stopping [row-filter [designs]]   prints the table in Markdown; rows whose name
+//                                             contains row-filter only, the designs of the
+//                                             letters in `designs` only (f fixed size,
+//                                             s sequential, c with control variates; all
+//                                             three by default), "—" in the others
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "natgrad/estimators/likelihood_ratio.h"
@@ -70,6 +74,7 @@ Eigen::VectorXd Reinforce(const EpisodeBatch& b) {
 
 int Main(int argc, char** argv) {
   const std::string filter = argc > 1 ? argv[1] : "";
+  const std::string designs = argc > 2 ? argv[2] : "fsc";
   using testing::HandReinforce;
   const Problem integrator = testing::DoubleIntegrator();
   const Problem cart_pole = Problem::FiniteHorizonLq(CartPole(), CartPoleCentrePolicy(), 300);
@@ -100,15 +105,23 @@ int Main(int argc, char** argv) {
     if (row.name.find(filter) == std::string::npos) continue;
     std::printf("| %s |", row.name.c_str());
     std::vector<double> episodes;
-    for (const Design design :
-         {Design{Stopping::kFixedSize, false}, Design{Stopping::kSequential, false},
-          Design{Stopping::kSequential, true}}) {
+    for (const auto& [letter, design] : {std::pair{'f', Design{Stopping::kFixedSize, false}},
+                                         std::pair{'s', Design{Stopping::kSequential, false}},
+                                         std::pair{'c', Design{Stopping::kSequential, true}}}) {
+      if (designs.find(letter) == std::string::npos) {
+        std::printf(" — |");
+        continue;
+      }
       const Outcome o = Measure(row, design);
       std::printf(" %s, %.3g, %.3g |", o.verdicts.c_str(), o.episodes, o.seconds);
       std::fflush(stdout);
       episodes.push_back(o.episodes);
     }
-    std::printf(" %.3g |\n", episodes.back() / episodes.front());
+    if (designs.find('f') != std::string::npos && designs.find('c') != std::string::npos) {
+      std::printf(" %.3g |\n", episodes.back() / episodes.front());
+    } else {
+      std::printf(" — |\n");
+    }
     std::fflush(stdout);
   }
   return 0;

@@ -8,8 +8,10 @@ natgrad_library(verify ROOT "${CMAKE_CURRENT_SOURCE_DIR}"
           natgrad/verify/repeated_verdicts.cc natgrad/verify/confidence_sequence.cc
           natgrad/verify/size_test.cc natgrad/verify/fixed_size_test.cc
           natgrad/verify/sequential_test.cc natgrad/verify/sampler_check.cc
+          natgrad/verify/episode_controls.cc
   EXCEPT natgrad/verify/reaching_problem.h  # natgrad::verify_reaching's
          natgrad/verify/size_test.h  # verdict.cc's own
+         natgrad/verify/episode_controls.h  # verify_unbiased.cc's own
   PUBLIC natgrad::estimators natgrad::reference Boost::headers
   PRIVATE natgrad::io)
 

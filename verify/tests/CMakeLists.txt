@@ -94,7 +94,7 @@ natgrad_test_program(model
 natgrad_test_program(rollout UNITS episode random_stream transition_stream LINK natgrad::rollout)
 natgrad_test_program(reference
   UNITS discounted_lq_reference finite_horizon_lq_reference riccati_equation
-        average_cost_mdp_reference parameterised_lq_reference discount_near_one
+        average_cost_mdp_reference parameterised_lq_reference discount_near_one advantages
   STATISTICAL finite_mdp_reference monte_carlo_cost
   LINK natgrad::verify)
 natgrad_test_program(estimators
@@ -119,12 +119,13 @@ natgrad_test_program(arm UNITS humanoid_arm inverse_kinematics LINK natgrad::arm
 natgrad_test_program(verify
   UNITS richardson_gradient mean_tests sample_size confidence_sequence control_variates verdict
         fisher_verdict consistency repeated_verdicts problem parameterised_problem sampler_check
+        episode_controls
   STATISTICAL check_unbiased
   CALIBRATION calibration
   LARGE_SAMPLE Consistency.EnacConvergesToItsLimitAndNotToTheNaturalGradient
                Consistency.ByDefaultARegressionGetsWellMoreEpisodesThanUnknowns
                Consistency.NacsCriticConvergesToTheCompatibleWeights
-               ControlVariates.ThatExplainTheEstimateExactlyAreLeftOut
+               EpisodeControls.OnTheCartPoleACorrectEstimatorPassesAtFivePercent
                Verdict.OnAFiniteMdpReinforceIsRightAndALongGradientIsNot Verdict.RealisticBugsFail
                Verdict.TheBiasIntervalCoversTheTrueBias
                Verdict.CorrectEstimatorsPass Problem.EpisodicMdpVerdicts

@@ -1,7 +1,9 @@
 #include "natgrad/reference/episodic_mdp_reference.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "natgrad/math/fisher_solve.h"
@@ -59,6 +61,22 @@ EpisodicMdpReference::EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPoli
     episodic_fisher_ += discount * discount * F;
     p = P_pi.transpose() * p;
   }
+  // Q_{N−t} becomes A_t in place: no second (N + 1)·S·A table.
+  advantages_ = std::move(Q);
+  std::reverse(advantages_.begin(), advantages_.end());
+  for (Eigen::MatrixXd& table : advantages_) {
+    const Eigen::VectorXd V = pi.cwiseProduct(table).rowwise().sum();
+    table.colwise() -= V;
+  }
+}
+
+const Eigen::MatrixXd& EpisodicMdpReference::Advantages(int t) const {
+  if (t < 0 || t >= static_cast<int>(advantages_.size())) {
+    throw std::invalid_argument("episodic MDP advantages: t must be in [0, " +
+                                std::to_string(advantages_.size() - 1) + "], got " +
+                                std::to_string(t));
+  }
+  return advantages_[static_cast<std::size_t>(t)];
 }
 
 Eigen::VectorXd EpisodicMdpReference::NaturalGradient() const {

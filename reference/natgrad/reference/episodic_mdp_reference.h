@@ -11,6 +11,8 @@
 #ifndef NATGRAD_REFERENCE_EPISODIC_MDP_REFERENCE_H_
 #define NATGRAD_REFERENCE_EPISODIC_MDP_REFERENCE_H_
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "natgrad/model/finite_mdp.h"
@@ -19,7 +21,7 @@ namespace natgrad::reference {
 
 class EpisodicMdpReference {
  public:
-  // It holds Q_0 … Q_N, (N + 1)·S·A numbers, at most kMostEntries (8 GiB).
+  // It holds Q_0 … Q_N (then A_N … A_0), (N + 1)·S·A numbers, at most kMostEntries (8 GiB).
   // @throws std::invalid_argument if N < 0, (N + 1)·S·A > kMostEntries (naming the sizes) or
   //   the policy does not fit the MDP.
   EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon);
@@ -36,8 +38,13 @@ class EpisodicMdpReference {
   // eNAC's statistics' expectations: E[ψψᵀ] = Σ_t γ^{2t}F_t and E[ψR] = Σ_t γ^{2t}g_t.
   const Eigen::MatrixXd& EpisodicNacFisher() const { return episodic_fisher_; }
   const Eigen::VectorXd& EpisodicNacGradient() const { return episodic_gradient_; }
+  // A_t(s, a) = Q_{N−t}(s, a) − V_{N−t}(s), the advantage at time t (an S × A table, t ∈ [0, N]):
+  // Σ_a π(a|s)A_t(s, a) = 0, and ∇J_N = E[Σ_t γ^t ∇log π(a_t|s_t) A_t(s_t, a_t)] (eq. 12 less
+  // its baseline V). @throws std::invalid_argument if t is outside [0, N].
+  const Eigen::MatrixXd& Advantages(int t) const;
 
  private:
+  std::vector<Eigen::MatrixXd> advantages_;  // A_0 … A_N, the tables Q_N … Q_0 were
   double J_ = 0.0;
   Eigen::VectorXd gradient_, episodic_gradient_;
   Eigen::MatrixXd fisher_, episodic_fisher_;

@@ -78,8 +78,7 @@ FiniteHorizonLqReference::FiniteHorizonLqReference(const LinearQuadraticSystem& 
     episodic_weight_ += episodic;
     J_ += discount[t] * loop.ExpectedCost(X_t);
     const double c = loop.exploration_cost + g * (P_next.cwiseProduct(loop.W).sum() + c_next);
-    Eigen::MatrixXd P = loop.stage_cost + g * loop.A_K.transpose() * P_next * loop.A_K;
-    P_next = 0.5 * (P + P.transpose());
+    P_next = loop.CostToGo(P_next, g);
     c_next = c;
   }
   P0_ = P_next;

@@ -49,7 +49,8 @@ ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const Eigen::MatrixXd& K,
                                 " entries, got " + std::to_string(sigma.size()));
   }
   const Eigen::VectorXd variance = sigma.cwiseAbs2();
-  W = s.B() * variance.asDiagonal() * s.B().transpose() + s.SigmaT();
+  Sigma = variance.asDiagonal();
+  W = s.B() * Sigma * s.B().transpose() + s.SigmaT();
   W = 0.5 * (W + W.transpose()).eval();
   RequireNoOverflow(W, "the step noise B diag(sigma²) Bᵀ + SigmaT");
   exploration_cost = s.R().diagonal().dot(variance);
@@ -57,7 +58,7 @@ ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const Eigen::MatrixXd& K,
 
 ClosedLoop::ClosedLoop(const LinearQuadraticSystem& s, const ParameterisedGaussianPolicy& policy)
     : ClosedLoop(s, policy.K()) {
-  const Eigen::MatrixXd& Sigma = policy.Covariance();
+  Sigma = policy.Covariance();
   W = s.B() * Sigma * s.B().transpose() + s.SigmaT();
   W = 0.5 * (W + W.transpose()).eval();
   RequireNoOverflow(W, "the step noise B Sigma Bᵀ + SigmaT");

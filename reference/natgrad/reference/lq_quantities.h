@@ -29,6 +29,7 @@ struct ClosedLoop {
 
   Eigen::MatrixXd A_K;             // A + BK
   Eigen::MatrixXd stage_cost;      // Q + KᵀRK
+  Eigen::MatrixXd Sigma;           // Σ, the action noise's covariance
   Eigen::MatrixXd W;               // BΣBᵀ + Σ_T
   Eigen::MatrixXd initial_moment;  // E[x_0 x_0ᵀ] = Σ_0 + μ_0μ_0ᵀ
   double exploration_cost = 0.0;   // tr(RΣ)
@@ -36,6 +37,11 @@ struct ClosedLoop {
   // X_{t+1} = A_K X_t A_Kᵀ + W, the state's next second moment.
   Eigen::MatrixXd NextMoment(const Eigen::MatrixXd& X) const {
     return A_K * X * A_K.transpose() + W;
+  }
+  // P_t = Q + KᵀRK + γA_KᵀP_{t+1}A_K, the cost-to-go's matrix one step earlier (symmetrised).
+  Eigen::MatrixXd CostToGo(const Eigen::MatrixXd& P_next, double gamma) const {
+    const Eigen::MatrixXd P = stage_cost + gamma * A_K.transpose() * P_next * A_K;
+    return 0.5 * (P + P.transpose());
   }
   // E[c_t] = tr((Q + KᵀRK) X_t) + tr(RΣ) for X_t = E[x_t x_tᵀ].
   double ExpectedCost(const Eigen::MatrixXd& X) const {

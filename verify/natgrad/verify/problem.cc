@@ -1,5 +1,6 @@
 #include "natgrad/verify/problem.h"
 
+#include <memory>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -7,6 +8,7 @@
 #include "natgrad/estimators/score_sums.h"
 #include "natgrad/reference/discounted_lq_reference.h"
 #include "natgrad/reference/episodic_mdp_reference.h"
+#include "natgrad/reference/finite_horizon_lq_advantages.h"
 #include "natgrad/reference/finite_horizon_lq_reference.h"
 #include "natgrad/reference/finite_mdp_reference.h"
 #include "natgrad/rollout/mdp_sampler.h"
@@ -84,11 +86,12 @@ Problem::Sampler MdpEpisodeSampler(const FiniteMdp& mdp, const GibbsPolicy& poli
 }  // namespace
 
 Problem::Problem(std::string description, std::vector<std::string> labels, ProblemTargets targets,
-                 Sampler sampler)
+                 Sampler sampler, Advantages advantages)
     : description_(std::move(description)),
       labels_(std::move(labels)),
       targets_(std::move(targets)),
-      sampler_(std::move(sampler)) {
+      sampler_(std::move(sampler)),
+      advantages_(std::move(advantages)) {
   const Eigen::Index d = targets_.gradient.size();
   const auto fits = [d](Eigen::Index size) { return size == 0 || size == d; };
   if (d < 1 || static_cast<Eigen::Index>(labels_.size()) != d ||
@@ -107,6 +110,42 @@ Problem::Problem(std::string description, std::vector<std::string> labels, Probl
 
 namespace {
 
+// γ^t A_t(x_t, u_t), t = 0 … N, of an episode, from A_t(x, u) = advantage(t, x, u).
+template <class StepAdvantage>
+Problem::Advantages Discounted(double gamma, StepAdvantage advantage) {
+  return [gamma, advantage = std::move(advantage)](const Episode& episode) {
+    Eigen::VectorXd a(static_cast<Eigen::Index>(episode.actions.size()));
+    double discount = 1.0;
+    for (Eigen::Index t = 0; t < a.size(); ++t, discount *= gamma) {
+      const auto k = static_cast<std::size_t>(t);
+      a(t) = discount * advantage(static_cast<int>(t), episode.states[k], episode.actions[k]);
+    }
+    return a;
+  };
+}
+
+// The LQ families' advantages; none where the tables would not fit.
+template <class Policy>
+Problem::Advantages LqAdvantages(const LinearQuadraticSystem& system, const Policy& policy,
+                                 int horizon) {
+  using reference::FiniteHorizonLqAdvantages;
+  if (!FiniteHorizonLqAdvantages::Fits(system, horizon)) return {};
+  auto table = std::make_shared<const FiniteHorizonLqAdvantages>(system, policy, horizon);
+  return Discounted(system.gamma(),
+                    [table](int t, const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+                      return (*table)(t, x, u);
+                    });
+}
+
+// A finite MDP's, each state and action index a 1-vector of the episode.
+Problem::Advantages MdpAdvantages(std::shared_ptr<const reference::EpisodicMdpReference> ref,
+                                  double gamma) {
+  return Discounted(
+      gamma, [ref = std::move(ref)](int t, const Eigen::VectorXd& s, const Eigen::VectorXd& a) {
+        return ref->Advantages(t)(static_cast<Eigen::Index>(s(0)), static_cast<Eigen::Index>(a(0)));
+      });
+}
+
 // The LQ families for either form of the policy.
 template <class Policy>
 Problem FiniteHorizonLqProblem(const LinearQuadraticSystem& system, const Policy& policy,
@@ -118,7 +157,7 @@ Problem FiniteHorizonLqProblem(const LinearQuadraticSystem& system, const Policy
                   .natural_gradient = IfRegular([&] { return ref.NaturalGradient(); }),
                   .episodic_nac_limit = IfRegular([&] { return ref.EpisodicNacLimit(); }),
                   .truncation_bias = {}},
-                 LqSampler(system, policy, horizon));
+                 LqSampler(system, policy, horizon), LqAdvantages(system, policy, horizon));
 }
 
 template <class Policy>
@@ -132,7 +171,7 @@ Problem DiscountedLqProblem(const LinearQuadraticSystem& system, const Policy& p
                   .natural_gradient = IfRegular([&] { return infinite.NaturalGradient(); }),
                   .episodic_nac_limit = IfRegular([&] { return finite.EpisodicNacLimit(); }),
                   .truncation_bias = finite.Gradient() - infinite.Gradient()},
-                 LqSampler(system, policy, horizon));
+                 LqSampler(system, policy, horizon), LqAdvantages(system, policy, horizon));
 }
 
 }  // namespace
@@ -160,28 +199,28 @@ Problem Problem::DiscountedLq(const LinearQuadraticSystem& system,
 }
 
 Problem Problem::EpisodicMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {
-  const reference::EpisodicMdpReference ref(mdp, policy, horizon);
+  auto ref = std::make_shared<const reference::EpisodicMdpReference>(mdp, policy, horizon);
   return Problem(Description("finite MDP", horizon, false),
                  IndexLabels("theta", policy.ParameterCount()),
-                 {.gradient = ref.Gradient(),
-                  .fisher = ref.Fisher(),
-                  .natural_gradient = IfRegular([&] { return ref.NaturalGradient(); }),
-                  .episodic_nac_limit = IfRegular([&] { return ref.EpisodicNacLimit(); }),
+                 {.gradient = ref->Gradient(),
+                  .fisher = ref->Fisher(),
+                  .natural_gradient = IfRegular([&] { return ref->NaturalGradient(); }),
+                  .episodic_nac_limit = IfRegular([&] { return ref->EpisodicNacLimit(); }),
                   .truncation_bias = {}},
-                 MdpEpisodeSampler(mdp, policy, horizon));
+                 MdpEpisodeSampler(mdp, policy, horizon), MdpAdvantages(ref, mdp.gamma()));
 }
 
 Problem Problem::DiscountedMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {
   const reference::FiniteMdpReference infinite(mdp, policy);
-  const reference::EpisodicMdpReference finite(mdp, policy, horizon);
+  auto finite = std::make_shared<const reference::EpisodicMdpReference>(mdp, policy, horizon);
   return Problem(Description("finite MDP", horizon, true),
                  IndexLabels("theta", policy.ParameterCount()),
                  {.gradient = infinite.Gradient(),
                   .fisher = infinite.Fisher(),
                   .natural_gradient = IfRegular([&] { return infinite.NaturalGradient(); }),
-                  .episodic_nac_limit = IfRegular([&] { return finite.EpisodicNacLimit(); }),
-                  .truncation_bias = finite.Gradient() - infinite.Gradient()},
-                 MdpEpisodeSampler(mdp, policy, horizon));
+                  .episodic_nac_limit = IfRegular([&] { return finite->EpisodicNacLimit(); }),
+                  .truncation_bias = finite->Gradient() - infinite.Gradient()},
+                 MdpEpisodeSampler(mdp, policy, horizon), MdpAdvantages(finite, mdp.gamma()));
 }
 
 Problem Problem::WithSampler(Sampler sampler) const {

@@ -71,11 +71,16 @@ struct ProblemTargets {
 class Problem {
  public:
   using Sampler = std::function<EpisodeBatch(RandomSeed first, int episodes)>;
+  // For one of the problem's episodes, its exact discounted advantages γ^t A_t(x_t, u_t),
+  // t = 0 … N (A_t = Q_t − V_t of the finite horizon N, whatever the target's horizon): what the
+  // value control variate weighs the scores with (episode_controls.h).
+  using Advantages = std::function<Eigen::VectorXd(const Episode&)>;
 
+  // `advantages` may be empty (a family without them).
   // @throws std::invalid_argument if the labels or targets do not have one entry per
   //   parameter, or the sampler is empty.
   Problem(std::string description, std::vector<std::string> labels, ProblemTargets targets,
-          Sampler sampler);
+          Sampler sampler, Advantages advantages = {});
 
   // @throws std::invalid_argument if the horizon is < 0, the policy does not fit the system or
   //   MDP, or a reference does not exist (the messages of the references: an unstable
@@ -114,12 +119,16 @@ class Problem {
   // θ's entries by name ("K[0][1]", "eta[0]", "theta[2]", "w[3]"), in θ's order.
   const std::vector<std::string>& labels() const { return labels_; }
   const ProblemTargets& targets() const { return targets_; }
+  // Empty for the reaching task, a problem from WithSampler, and an LQ horizon whose tables
+  // exceed FiniteHorizonLqAdvantages' memory.
+  const Advantages& advantages() const { return advantages_; }
 
  private:
   std::string description_;
   std::vector<std::string> labels_;
   ProblemTargets targets_;
   Sampler sampler_;
+  Advantages advantages_;
   bool natgrads_sampler_ = true;
 };
 

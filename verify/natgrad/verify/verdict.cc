@@ -242,7 +242,8 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
 
 VerdictReport VerifyMean(const BatchDraw& draw, const Eigen::VectorXd& target,
                          std::vector<std::string> labels, const VerdictOptions& options) {
-  return Verify(draw, target, std::move(labels), options, 1, "the batch estimate", {2, 20});
+  return Verify(draw, target, std::move(labels), options, 1, "the batch estimate",
+                MeanBatchSizes());
 }
 
 VerdictReport VerifyMeanWithControls(const BatchDraw& draw, const ControlVariates& controls,
@@ -252,7 +253,7 @@ VerdictReport VerifyMeanWithControls(const BatchDraw& draw, const ControlVariate
     throw std::invalid_argument("control variates: need >= 1 finite mean, got " +
                                 FormatMatrix(controls.means));
   }
-  return Verify(draw, target, std::move(labels), options, 1, "the batch estimate", {2, 20},
+  return Verify(draw, target, std::move(labels), options, 1, "the batch estimate", MeanBatchSizes(),
                 &controls);
 }
 
@@ -289,7 +290,8 @@ std::string VerdictReport::Describe() const {
     for (const SizeVerdict& v : sizes) {
       out << " " << v.episodes_per_batch << " per batch ";
       if (v.controlled) {
-        out << 100.0 * v.variance_removed << " %";
+        // Six digits: 99.998 % is not 100 %.
+        out << FormatNumber(100.0 * v.variance_removed) << " %";
       } else {
         out << "not used";
       }

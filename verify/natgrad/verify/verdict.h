@@ -208,6 +208,13 @@ struct ControlVariates {
                                                    std::vector<std::string> labels,
                                                    const VerdictOptions& options);
 
+// VerifyMean's default batch sizes: M = 2, where a baseline fit on its own batch is most
+// biased, and M = 20.
+inline const std::vector<int>& MeanBatchSizes() {
+  static const std::vector<int> sizes{2, 20};
+  return sizes;
+}
+
 // VerifyLimit's default n for a limit of d entries: 10(d + 1), well above the d + 1 unknowns of
 // a regression with an offset (eNAC's w and baseline), whose estimate at fewer episodes than
 // unknowns is not even defined, and where its O(1/n²) remainder is small.

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/math/matrix_checks.h"
+#include "natgrad/verify/episode_controls.h"
 #include "natgrad/verify/matrix_entries.h"
 
 namespace natgrad::verify {
@@ -13,6 +13,8 @@ namespace {
 
 // The truncation's shift as a fraction of the tolerance beyond which it refuses.
 constexpr double kTruncationShare = 0.01;
+// The share of the budget that a pilot grown for the control variates may take, at most.
+constexpr long long kPilotShare = 10;
 
 BatchDraw Draw(const BatchEstimator& estimator, const Problem& problem) {
   return [&estimator, &problem](RandomSeed first, int episodes) {
@@ -20,48 +22,31 @@ BatchDraw Draw(const BatchEstimator& estimator, const Problem& problem) {
   };
 }
 
-// The control variates the harness knows for every Problem: natgrad's GPOMDP (leave-one-out
-// optimal baseline; no baseline for one episode), whose mean is ∇J_N exactly (the gradient
-// plus the truncation's shift), and the batch's mean score sum Σ_t ∇log π_t, whose mean is 0.
-// Both when the pilot has 10 batches per control and one, the GPOMDP alone when it has that
-// for it, none below: B's d × c entries are fit on the pilot, and a poorly fit B gives back
-// what the controls remove. None on a user's sampler's batches, whose means may differ.
-constexpr int kPilotBatchesPerControl = 10;
-
-ControlVariates ProblemControls(const Problem& problem, const VerdictOptions& o) {
-  const ProblemTargets& t = problem.targets();
-  const Eigen::Index d = t.gradient.size();
-  const long long pilot = std::max<long long>(o.pilot_batches, d + 2);
-  ControlVariates controls;
-  if (!problem.natgrads_sampler() || pilot < kPilotBatchesPerControl * (d + 1)) return controls;
-  controls.names.push_back("natgrad's GPOMDP (mean ∇J_N)");
-  controls.means = t.gradient + t.truncation_bias;
-  if (pilot >= kPilotBatchesPerControl * (2 * d + 1)) {
-    controls.names.push_back("the score sums Σ_t ∇log π_t (mean 0)");
-    controls.means.conservativeResize(2 * d);
-    controls.means.tail(d).setZero();
-  }
-  return controls;
-}
-
-// The draw of [ĝ; h] for those controls.
+// [ĝ; h] for the control blocks.
 BatchDraw DrawWithControls(const BatchEstimator& estimator, const Problem& problem,
-                           Eigen::Index controls) {
-  return [&estimator, &problem, controls](RandomSeed first, int episodes) {
+                           std::vector<EpisodeControl> blocks) {
+  return [&estimator, &problem, blocks = std::move(blocks)](RandomSeed first, int episodes) {
     const EpisodeBatch batch = problem.Sample(first, episodes);
     const Eigen::VectorXd g = estimator(batch);
-    const Eigen::Index d = static_cast<Eigen::Index>(problem.labels().size());
-    Eigen::VectorXd drawn(g.size() + controls);
-    drawn.head(g.size()) = g;
-    drawn.segment(g.size(), d) =
-        EstimateGpomdp(batch.scored, episodes >= 2 ? Baseline::kOptimal : Baseline::kNone).gradient;
-    if (controls == 2 * d) {
-      Eigen::VectorXd score_sum = Eigen::VectorXd::Zero(d);
-      for (const EpisodeScores& e : batch.scored) score_sum += e.scores.rowwise().sum();
-      drawn.tail(d) = score_sum / static_cast<double>(episodes);
-    }
+    const Eigen::VectorXd h = ControlValues(batch, problem, blocks);
+    Eigen::VectorXd drawn(g.size() + h.size());
+    drawn << g, h;
     return drawn;
   };
+}
+
+// The pilot grows to fit all the problem's controls while its batches, at all sizes, take at
+// most a tenth of the budget; the controls are then those that the pilot fits.
+EpisodeControlSet ProblemControls(const Problem& problem, VerdictOptions& o) {
+  const std::vector<EpisodeControl> offered = OfferedControls(problem);
+  const std::vector<int>& sizes = o.batch_sizes.empty() ? MeanBatchSizes() : o.batch_sizes;
+  long long episodes_per_pilot_batch = 0;
+  for (int M : sizes) episodes_per_pilot_batch += M;
+  const long long affordable = o.max_episodes / (kPilotShare * episodes_per_pilot_batch);
+  o.pilot_batches = static_cast<int>(std::max<long long>(
+      o.pilot_batches, std::min(PilotForControls(problem, offered), affordable)));
+  return FitControls(problem, offered,
+                     std::max<long long>(o.pilot_batches, problem.labels().size() + 2));
 }
 
 void RequireTarget(const Eigen::VectorXd& target, const Problem& problem) {
@@ -94,20 +79,32 @@ void RequireShortTruncation(const Problem& problem, const VerdictOptions& o) {
 
 VerdictReport VerifyUnbiased(const BatchEstimator& estimator, const Problem& problem,
                              const VerdictOptions& options) {
-  options.Validate(problem.targets().gradient.size());
+  const ProblemTargets& t = problem.targets();
+  options.Validate(t.gradient.size());
   RequireShortTruncation(problem, options);
-  return VerifyExpectation(estimator, problem, problem.targets().gradient, options);
+  // A correct estimator's mean on truncated episodes is ∇J_N = ∇J + shift: the test is centred
+  // there, its tolerance narrowed by the shift, so that a pass still bounds the bias from ∇J.
+  const Eigen::VectorXd mean = t.gradient + t.truncation_bias;
+  VerdictOptions o = options;
+  if (o.absolute_tolerance.size() == 0) {
+    o.relative_tolerance =
+        (o.relative_tolerance * t.gradient.norm() - t.truncation_bias.norm()) / mean.norm();
+  } else {
+    o.absolute_tolerance -= t.truncation_bias.cwiseAbs();
+  }
+  return VerifyExpectation(estimator, problem, mean, o);
 }
 
 VerdictReport VerifyExpectation(const BatchEstimator& estimator, const Problem& problem,
                                 const Eigen::VectorXd& target, const VerdictOptions& options) {
   RequireTarget(target, problem);
-  const ControlVariates controls = ProblemControls(problem, options);
-  if (!options.control_variates || controls.means.size() == 0) {
+  VerdictOptions o = options;
+  const EpisodeControlSet controls = ProblemControls(problem, o);
+  if (!options.control_variates || controls.blocks.empty()) {
     return VerifyMean(Draw(estimator, problem), target, problem.labels(), options);
   }
-  return VerifyMeanWithControls(DrawWithControls(estimator, problem, controls.means.size()),
-                                controls, target, problem.labels(), options);
+  return VerifyMeanWithControls(DrawWithControls(estimator, problem, controls.blocks),
+                                controls.variates, target, problem.labels(), o);
 }
 
 VerdictReport VerifyConsistent(const BatchEstimator& estimator, const Problem& problem,

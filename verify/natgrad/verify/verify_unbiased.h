@@ -32,7 +32,9 @@ using MatrixEstimator = std::function<Eigen::MatrixXd(const EpisodeBatch&)>;
 // The verdict on E[estimate] = targets().gradient, batches of options.batch_sizes episodes.
 // For a problem whose episodes truncate an infinite horizon, the horizon must be long enough
 // that the truncation's exact shift of an unbiased ∇J_N estimator stays within 1 % of the
-// tolerance (a larger shift would be a bias the test could see: false failures).
+// tolerance; the test is then centred on ∇J_N = ∇J + shift, what a correct estimator's mean
+// is (the control variates make even that shift visible), with the tolerance less the shift's
+// norm (per component, its size), so that a pass bounds the bias from ∇J by the tolerance.
 // @throws std::invalid_argument as VerifyMean, or for a horizon too short, naming the shift.
 [[nodiscard]] VerdictReport VerifyUnbiased(const BatchEstimator& estimator, const Problem& problem,
                                            const VerdictOptions& options);

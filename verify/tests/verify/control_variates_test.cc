@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/rollout/random_stream.h"
 #include "natgrad/verify/verify_unbiased.h"
 #include "support/double_integrator.h"
@@ -57,7 +56,7 @@ TEST(ControlVariates, RemoveTheVarianceTheyExplainAndKeepTheMean) {
   // controls more than ten times later.
   EXPECT_LT(10 * with.sizes[0].batches, without.sizes[0].batches) << with.Describe() << "\n"
                                                                   << without.Describe();
-  EXPECT_NE(with.Describe().find("(B fit on the pilot; variance removed: 1 per batch 98.81 %)"),
+  EXPECT_NE(with.Describe().find("(B fit on the pilot; variance removed: 1 per batch 98.808 %)"),
             std::string::npos)
       << with.Describe();
 }
@@ -75,25 +74,26 @@ TEST(ControlVariates, LeaveABiasAsLargeAsItWas) {
 }
 
 TEST(ControlVariates, ThatExplainTheEstimateExactlyAreLeftOut) {
-  // natgrad's GPOMDP checked against itself: ĝ − B(h − E h) would be the constant ∇J_N.
-  const Problem problem = testing::DoubleIntegrator();
-  const VerdictReport r = VerifyUnbiased(
-      [](const EpisodeBatch& b) { return EstimateGpomdp(b.scored, Baseline::kOptimal).gradient; },
-      problem, WithControls());
+  // ĝ = 1 + y against h = y: ĝ − B(h − E h) would be the constant 1, which proves nothing.
+  const BatchDraw exact = [](RandomSeed first, int) {
+    RandomEngine engine = first.Engine();
+    const double y = StandardNormalVector(1, engine)(0);
+    return Eigen::Vector2d(1.0 + y, y).eval();
+  };
+  const VerdictReport r = VerifyMeanWithControls(exact, kY, kOne, {"g"}, Options(true));
   EXPECT_EQ(r.verdict, Verdict::kPass) << r.Describe();
   for (const SizeVerdict& v : r.sizes) EXPECT_FALSE(v.controlled) << r.Describe();
-  EXPECT_TRUE(r.control_variates.empty());
 }
 
-TEST(ControlVariates, OnAProblemAreNatgradsGpomdpAndTheScoreSums) {
+TEST(ControlVariates, OnAnLqProblemLeaveTheHandWrittenReinforceLittleVariance) {
   const VerdictReport r =
       VerifyUnbiased(testing::HandReinforce{}, testing::DoubleIntegrator(), WithControls());
   EXPECT_EQ(r.verdict, Verdict::kPass) << r.Describe();
-  ASSERT_EQ(r.control_variates.size(), 2u);
-  EXPECT_EQ(r.control_variates[0], "natgrad's GPOMDP (mean ∇J_N)");
+  ASSERT_EQ(r.control_variates.size(), 7u);
+  EXPECT_NE(r.control_variates[0].find("value control"), std::string::npos);
   for (const SizeVerdict& v : r.sizes) {
     EXPECT_TRUE(v.controlled);
-    EXPECT_GT(v.variance_removed, 0.5) << r.Describe();
+    EXPECT_GT(v.variance_removed, 0.9) << r.Describe();
   }
 }
 
