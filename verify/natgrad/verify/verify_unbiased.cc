@@ -14,7 +14,7 @@ namespace {
 // The truncation's shift as a fraction of the tolerance beyond which it refuses.
 constexpr double kTruncationShare = 0.01;
 // The share of the budget that a pilot grown for the control variates may take, at most.
-constexpr long long kPilotShare = 10;
+constexpr long long kPilotShare = 40;
 
 BatchDraw Draw(const BatchEstimator& estimator, const Problem& problem) {
   return [&estimator, &problem](RandomSeed first, int episodes) {
@@ -36,7 +36,7 @@ BatchDraw DrawWithControls(const BatchEstimator& estimator, const Problem& probl
 }
 
 // The pilot grows to fit all the problem's controls while its batches, at all sizes, take at
-// most a tenth of the budget; the controls are then those that the pilot fits.
+// most 2.5 % of the budget; the controls are then those that the pilot fits.
 EpisodeControlSet ProblemControls(const Problem& problem, VerdictOptions& o) {
   const std::vector<EpisodeControl> offered = OfferedControls(problem);
   const std::vector<int>& sizes = o.batch_sizes.empty() ? MeanBatchSizes() : o.batch_sizes;

@@ -16,6 +16,7 @@
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/random_lq_problem.h"
+#include "natgrad/verify/random_mdp.h"
 #include "natgrad/verify/repeated_verdicts.h"
 #include "natgrad/verify/verify_unbiased.h"
 #include "support/double_integrator.h"
@@ -76,7 +77,8 @@ TEST(Calibration, NegativeControlPValuesOfABiasedEstimatorAreNot) {
 
 // The verdicts' error rates, in both designs (sequential and fixed size), with and without the
 // control variates (the consistency verdict has none: its two runs are alike): 300 verdicts at
-// α = β = 0.1 and δ = 30 % (to keep each verdict near 0.1 s) on the double integrator. A correct
+// α = β = 0.1 and δ = 30 % (to keep each verdict near 0.1 s) on the double integrator and on a
+// 10-state MDP. A correct
 // estimator must fail at most as often as Binomial(300, α) allows at rate 1e-3 (≤ 47 fails) and be
 // inconclusive at most 5 % of the time (the plan aims at a decisive verdict in ≥ 99.9 %); one
 // biased by exactly δ — its estimate scaled by 1 + δ, a bias of δ·‖∇J_N‖ — must pass at most as
@@ -87,9 +89,26 @@ constexpr int kMaxBinomialCount = 47;  // P(Binomial(300, 0.1) > 47) = 8.0e-4
 struct Design {
   Stopping stopping;
   bool control_variates;
+  bool mdp;  // the 10-state MDP of problem_test (N = 10) instead of the double integrator
 };
 
 class CalibratedVerdicts : public ::testing::TestWithParam<Design> {};
+
+Problem DesignProblem() {
+  if (!CalibratedVerdicts::GetParam().mdp) return testing::DoubleIntegrator();
+  // Provenance: DrawRandomMdp, 10 states, 3 actions, 4 features, seed 31.
+  RandomEngine engine = RandomStream(31, 0);
+  const RandomMdp r = DrawRandomMdp({.states = 10, .actions = 3, .features = 4}, engine);
+  return Problem::EpisodicMdp(r.mdp, r.policy, 10);
+}
+
+// The hand-written REINFORCE on the double integrator, natgrad's (optimal baseline) on the MDP.
+BatchEstimator DesignEstimator() {
+  if (!CalibratedVerdicts::GetParam().mdp) return testing::HandReinforce{};
+  return [](const EpisodeBatch& b) {
+    return EstimateReinforce(b.scored, Baseline::kOptimal).gradient;
+  };
+}
 
 VerdictOptions CalibrationOptions(std::uint64_t seed, Design design) {
   VerdictOptions o;
@@ -125,20 +144,20 @@ std::array<int, 3> VerdictCounts(const std::function<VerdictReport(const Verdict
 Eigen::VectorXd ScaledByOnePlusDelta(const Eigen::VectorXd& estimate) { return 1.3 * estimate; }
 
 TEST_P(CalibratedVerdicts, ACorrectEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {
-  const Problem problem = testing::DoubleIntegrator();
-  const std::array<int, 3> counts = VerdictCounts([&](const VerdictOptions& o) {
-    return VerifyUnbiased(testing::HandReinforce{}, problem, o);
-  });
+  const Problem problem = DesignProblem();
+  const BatchEstimator estimator = DesignEstimator();
+  const std::array<int, 3> counts =
+      VerdictCounts([&](const VerdictOptions& o) { return VerifyUnbiased(estimator, problem, o); });
   EXPECT_LE(counts[1], kMaxBinomialCount);
   EXPECT_LE(counts[2], 0.05 * kVerdicts);
 }
 
 TEST_P(CalibratedVerdicts, AnEstimatorBiasedByExactlyDeltaPassesAtMostBeta) {
-  const Problem problem = testing::DoubleIntegrator();
+  const Problem problem = DesignProblem();
+  const BatchEstimator estimator = DesignEstimator();
   const std::array<int, 3> counts = VerdictCounts([&](const VerdictOptions& o) {
-    return VerifyUnbiased(
-        [](const EpisodeBatch& b) { return ScaledByOnePlusDelta(testing::HandReinforce{}(b)); },
-        problem, o);
+    return VerifyUnbiased([&](const EpisodeBatch& b) { return ScaledByOnePlusDelta(estimator(b)); },
+                          problem, o);
   });
   EXPECT_LE(counts[0], kMaxBinomialCount);
 }
@@ -150,7 +169,7 @@ Eigen::VectorXd Enac(const EpisodeBatch& batch) {
 }
 
 TEST_P(CalibratedVerdicts, AConsistentEstimatorFailsAtMostAlphaAndOtherwiseUsuallyPasses) {
-  const Problem problem = testing::DoubleIntegrator();
+  const Problem problem = DesignProblem();
   const std::array<int, 3> counts = VerdictCounts(
       [&](const VerdictOptions& o) {
         return VerifyConsistent(&Enac, problem, problem.targets().episodic_nac_limit, o);
@@ -161,7 +180,7 @@ TEST_P(CalibratedVerdicts, AConsistentEstimatorFailsAtMostAlphaAndOtherwiseUsual
 }
 
 TEST_P(CalibratedVerdicts, AnEstimatorConvergingDeltaAwayPassesAtMostBeta) {
-  const Problem problem = testing::DoubleIntegrator();
+  const Problem problem = DesignProblem();
   const std::array<int, 3> counts = VerdictCounts(
       [&](const VerdictOptions& o) {
         return VerifyConsistent([](const EpisodeBatch& b) { return ScaledByOnePlusDelta(Enac(b)); },
@@ -171,15 +190,22 @@ TEST_P(CalibratedVerdicts, AnEstimatorConvergingDeltaAwayPassesAtMostBeta) {
   EXPECT_LE(counts[0], kMaxBinomialCount);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    EveryDesign, CalibratedVerdicts,
-    ::testing::Values(Design{Stopping::kSequential, false}, Design{Stopping::kFixedSize, false},
-                      Design{Stopping::kSequential, true}, Design{Stopping::kFixedSize, true}),
-    [](const ::testing::TestParamInfo<Design>& info) {
-      return std::string(info.param.stopping == Stopping::kSequential ? "Sequential"
-                                                                      : "FixedSize") +
-             (info.param.control_variates ? "WithControlVariates" : "");
-    });
+INSTANTIATE_TEST_SUITE_P(EveryDesign, CalibratedVerdicts,
+                         ::testing::Values(Design{Stopping::kSequential, false, false},
+                                           Design{Stopping::kFixedSize, false, false},
+                                           Design{Stopping::kSequential, true, false},
+                                           Design{Stopping::kFixedSize, true, false},
+                                           Design{Stopping::kSequential, false, true},
+                                           Design{Stopping::kFixedSize, false, true},
+                                           Design{Stopping::kSequential, true, true},
+                                           Design{Stopping::kFixedSize, true, true}),
+                         [](const ::testing::TestParamInfo<Design>& info) {
+                           return std::string(info.param.stopping == Stopping::kSequential
+                                                  ? "Sequential"
+                                                  : "FixedSize") +
+                                  (info.param.control_variates ? "WithControlVariates" : "") +
+                                  (info.param.mdp ? "OnAFiniteMdp" : "");
+                         });
 
 }  // namespace calibration_test
 }  // namespace natgrad::verify
