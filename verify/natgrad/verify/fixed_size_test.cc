@@ -85,11 +85,15 @@ SizeVerdict TestFixedSize(Run& run, std::size_t size_index, int M, const Eigen::
                                     (pilot.per_component(k) * pilot.per_component(k)));
     }
   }
-  // In double until it is known to fit: a plan past any budget must not wrap round.
+  // In double until it is known to fit: a plan past any budget must not wrap round. At least
+  // the pilot's batches: the plan's quantiles are large-sample ones, and a plan of a few
+  // batches (a variance the control variates have all but removed) would meet T²'s small-n
+  // quantiles instead and be inconclusive.
   const double needed = std::ceil(NeededNoncentrality(plan, r) * spread);
-  v.planned_batches = needed > static_cast<double>(kMostEpisodes)
-                          ? kMostEpisodes
-                          : std::max<long long>(d + 2, static_cast<long long>(needed));
+  v.planned_batches =
+      needed > static_cast<double>(kMostEpisodes)
+          ? kMostEpisodes
+          : std::max({static_cast<long long>(d) + 2, plan.pilot, static_cast<long long>(needed)});
   v.batches = std::min(v.planned_batches, pilot.available);
 
   const Sample t = MakeSample(pilot.Tested(run.Estimates(size_index, 1, 0, v.batches, M)));

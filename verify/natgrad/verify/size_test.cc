@@ -73,13 +73,29 @@ double EmbeddingNorm(const EntryDependence& dependence) {
   return Eigen::JacobiSVD<Eigen::MatrixXd>(L).singularValues()(0);
 }
 
+// How much more ill-conditioned than ĝ's the adjusted statistic's covariance may be. Controls
+// that all but explain one direction of ĝ leave there a variance made of the pilot's misfit of
+// B, rare and heavy-tailed, which a few hundred batches underestimate: measured on a 2-state
+// MDP case, natgrad's GPOMDP with its residual's condition 5.7·10⁵ against ĝ's 25 failed at
+// p = 1e-35; the cart-pole's controls raise it 4.6 times, the double integrator's not at all.
+constexpr double kMostConditionGrowth = 1e3;
+
+// λ_max/λ_min of a covariance (of entries that vary independently: λ_min > 0).
+double Condition(const Eigen::MatrixXd& covariance) {
+  const Eigen::VectorXd lambda =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(covariance, Eigen::EigenvaluesOnly)
+          .eigenvalues();
+  return lambda.maxCoeff() / lambda.minCoeff();
+}
+
 // B = Cov(ĝ, h)·Cov(h)⁻¹ from the pilot's rows [ĝ; h] (least squares of the centred ĝ on the
 // centred h), on the entries of h that vary independently in the pilot (FindEntryDependence):
 // an entry of h fixed by others adds nothing, and one that is zero but for round-off (the
 // score along a feature every action shares) would let B scale that round-off, whose mean is
 // not exactly E h, up to a bias. Unless the adjusted statistic has fewer varying entries than
 // ĝ: controls that explain an entry exactly (natgrad's own estimator checked against itself)
-// would leave it constant, and a constant proves nothing; then the size goes without.
+// would leave it constant, and a constant proves nothing; nor if they all but explain one
+// direction (kMostConditionGrowth). Then the size goes without.
 void UseControls(const Eigen::MatrixXd& raw, const ControlVariates& controls, Pilot& pilot,
                  SizeVerdict& v) {
   const Eigen::Index c = controls.means.size();
@@ -94,6 +110,12 @@ void UseControls(const Eigen::MatrixXd& raw, const ControlVariates& controls, Pi
   Sample sample = MakeSample(adjustment.Tested(raw));
   EntryDependence dependence = FindEntryDependence(sample.estimates);
   if (dependence.independent.size() < pilot.dependence.independent.size()) return;
+  const std::vector<Eigen::Index>& kept = pilot.dependence.independent;
+  if (!kept.empty() &&
+      Condition(sample.covariance(dependence.independent, dependence.independent)) >
+          kMostConditionGrowth * Condition(pilot.sample.covariance(kept, kept))) {
+    return;
+  }
   v.controlled = true;
   v.variance_removed = 1.0 - sample.covariance.trace() / pilot.sample.covariance.trace();
   pilot.adjustment = std::move(adjustment);
