@@ -92,8 +92,9 @@ identical() {
     --theta -1,-0.5,-2 --tolerance 0.2 --seed 4 --max-episodes 400000
   check enac_consistent 0 --estimator enac --horizon 5 --system "$repo/verify/tests/mpi/double_integrator.json" \
     --theta -1,-0.5,-2 --tolerance 0.2 --batch-sizes 10,20 --seed 5 --max-episodes 1000000
+  # Without the control variates (with them this budget decides it).
   check reinforce_mdp_inconclusive 4 --estimator reinforce --horizon 4 --model "$repo/docs/examples/two_state_mdp.json" \
-    --tolerance 0.01 --seed 6 --max-episodes 100000
+    --tolerance 0.01 --seed 6 --max-episodes 100000 --control-variates off
 
   # A calibration run: the same counts and seeds without MPI and on 1, 2, 3 ranks; the planted
   # bias (estimates scaled by 1 + δ) fails every time.
@@ -200,9 +201,10 @@ faults() {
     fail "SIGINT to mpirun: exit $rc after $((SECONDS - started)) s, stdout $(wc -c < "$work/out") bytes"
   # A stopped rank (SIGSTOP, a debugger): MPI has no timeout, so the others wait in the next
   # exchange for as long as it stays stopped; the launcher's time limit ends the job. A check
-  # that takes T s on 2 ranks is still running T + 2 s after rank 1 stopped, and --timeout ends it.
+  # that takes T s on 2 ranks is still running T + 2 s after rank 1 stopped, and --timeout ends it
+  # (without the control variates, which would decide it within a second).
   short_check=(check --estimator gpomdp --horizon 5 --system "$repo/verify/tests/mpi/double_integrator.json"
-    --theta -1,-0.5,-2 --tolerance 0.03 --max-episodes 1000000000000 --json)
+    --theta -1,-0.5,-2 --tolerance 0.03 --max-episodes 1000000000000 --json --control-variates off)
   started=$SECONDS
   "$mpiexec" --oversubscribe -n 2 "$natgrad" "${short_check[@]}" > /dev/null 2>&1 || fail "the short check failed"
   control=$((SECONDS - started + 1))
