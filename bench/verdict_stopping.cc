@@ -22,6 +22,7 @@
 #include "natgrad/verify/random_mdp.h"
 #include "natgrad/verify/verify_unbiased.h"
 #include "support/double_integrator.h"
+#include "support/ten_state_mdp.h"
 
 namespace natgrad::verify {
 namespace {
@@ -78,8 +79,7 @@ int Main(int argc, char** argv) {
   using testing::HandReinforce;
   const Problem integrator = testing::DoubleIntegrator();
   const Problem cart_pole = Problem::FiniteHorizonLq(CartPole(), CartPoleCentrePolicy(), 300);
-  RandomEngine engine = RandomStream(31, 0);
-  const RandomMdp random = DrawRandomMdp({.states = 10, .actions = 3, .features = 4}, engine);
+  const RandomMdp random = testing::TenStateMdp();
   const Problem mdp = Problem::EpisodicMdp(random.mdp, random.policy, 10);
   const auto scaled = [](double c) {
     return [c](const EpisodeBatch& b) { return Eigen::VectorXd(c * Reinforce(b)); };

@@ -16,10 +16,10 @@
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/check_unbiased.h"
 #include "natgrad/verify/random_lq_problem.h"
-#include "natgrad/verify/random_mdp.h"
 #include "natgrad/verify/repeated_verdicts.h"
 #include "natgrad/verify/verify_unbiased.h"
 #include "support/double_integrator.h"
+#include "support/ten_state_mdp.h"
 
 namespace natgrad::verify {
 namespace calibration_test {
@@ -96,9 +96,7 @@ class CalibratedVerdicts : public ::testing::TestWithParam<Design> {};
 
 Problem DesignProblem() {
   if (!CalibratedVerdicts::GetParam().mdp) return testing::DoubleIntegrator();
-  // Provenance: DrawRandomMdp, 10 states, 3 actions, 4 features, seed 31.
-  RandomEngine engine = RandomStream(31, 0);
-  const RandomMdp r = DrawRandomMdp({.states = 10, .actions = 3, .features = 4}, engine);
+  const RandomMdp r = testing::TenStateMdp();
   return Problem::EpisodicMdp(r.mdp, r.policy, 10);
 }
 

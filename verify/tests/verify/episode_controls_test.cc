@@ -12,24 +12,17 @@
 
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/model/cart_pole.h"
-#include "natgrad/verify/random_mdp.h"
 #include "natgrad/verify/reaching_problem.h"
 #include "natgrad/verify/seed.h"
 #include "natgrad/verify/verify_unbiased.h"
 #include "support/double_integrator.h"
 #include "support/matrix_expect.h"
+#include "support/ten_state_mdp.h"
 
 namespace natgrad::verify {
 namespace episode_controls_test {
 
 constexpr double kRoundOff = 1e-9;  // sums of O(N·M) products, relative to the terms' size
-
-RandomMdp TenStateMdp(double gamma) {
-  // Provenance: DrawRandomMdp, 10 states, 3 actions, 4 features, seed 31 (problem_test's).
-  RandomEngine engine = RandomStream(31, 0);
-  return DrawRandomMdp({.states = 10, .actions = 3, .features = 4, .branching = 3, .gamma = gamma},
-                       engine);
-}
 
 // (1/M) Σ_e Σ_t γ^t A_t ∇log π_t, the advantages `lag` steps late (0: the statistic itself).
 BatchDraw AdvantageWeightedScores(const Problem& problem, int lag) {
@@ -47,7 +40,7 @@ BatchDraw AdvantageWeightedScores(const Problem& problem, int lag) {
 }
 
 std::vector<Problem> Families() {
-  const RandomMdp episodic = TenStateMdp(0.9), discounted = TenStateMdp(0.6);
+  const RandomMdp episodic = testing::TenStateMdp(0.9), discounted = testing::TenStateMdp(0.6);
   return {testing::DoubleIntegrator(),
           Problem::DiscountedLq(testing::DoubleIntegratorSystem(0.6),
                                 testing::DoubleIntegratorPolicy(), 20),

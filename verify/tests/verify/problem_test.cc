@@ -24,12 +24,14 @@
 #include "support/double_integrator.h"
 #include "support/matrix_expect.h"
 #include "support/refusal.h"
+#include "support/ten_state_mdp.h"
 
 namespace natgrad::verify {
 namespace problem_test {
 
 using testing::DoubleIntegratorPolicy;
 using testing::DoubleIntegratorSystem;
+using testing::TenStateMdp;
 
 VerdictOptions Options() {
   VerdictOptions o;
@@ -49,13 +51,6 @@ void ExpectVerdicts(const Problem& problem, const VerdictOptions& o) {
   const VerdictReport longer = VerifyUnbiased(
       [](const EpisodeBatch& b) { return Eigen::VectorXd(1.5 * Gpomdp(b)); }, problem, o);
   EXPECT_EQ(longer.verdict, Verdict::kFail) << problem.description() << "\n" << longer.Describe();
-}
-
-RandomMdp TenStateMdp(double gamma = 0.9) {
-  // Provenance: DrawRandomMdp, 10 states, 3 actions, 4 features, seed 31.
-  RandomEngine engine = RandomStream(31, 0);
-  return DrawRandomMdp({.states = 10, .actions = 3, .features = 4, .branching = 3, .gamma = gamma},
-                       engine);
 }
 
 TEST(Problem, LqBatchesAreTheEpisodeSamplersEpisodesScored) {

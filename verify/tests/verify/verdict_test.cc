@@ -22,6 +22,7 @@
 #include "natgrad/verify/verify_unbiased.h"
 #include "support/double_integrator.h"
 #include "support/refusal.h"
+#include "support/ten_state_mdp.h"
 
 namespace natgrad::verify {
 namespace verdict_test {
@@ -60,11 +61,9 @@ TEST(Verdict, RealisticBugsFail) {
 }
 
 TEST(Verdict, OnAFiniteMdpReinforceIsRightAndALongGradientIsNot) {
-  // Provenance: verify::DrawRandomMdp, 10 states, 3 actions, 4 features, γ = 0.9, seed 31;
-  // episodes of N = 10. REINFORCE is noisier here: δ = 25 % keeps the verdict to seconds, and
-  // the planted bias, a gradient 50 % too long, is twice that.
-  RandomEngine engine = RandomStream(31, 0);
-  RandomMdp random = DrawRandomMdp({.states = 10, .actions = 3, .features = 4}, engine);
+  // Episodes of N = 10 on support/ten_state_mdp.h's MDP. REINFORCE is noisier here: δ = 25 %
+  // keeps the verdict to seconds, and the planted bias, a gradient 50 % too long, is twice that.
+  const RandomMdp random = testing::TenStateMdp();
   const Problem problem = Problem::EpisodicMdp(random.mdp, random.policy, 10);
   const auto reinforce = [](const EpisodeBatch& batch) {
     return EstimateReinforce(batch.scored, Baseline::kOptimal).gradient;
