@@ -65,7 +65,6 @@ double NeededNoncentrality(const Plan& plan, Eigen::Index r) {
 SizeVerdict TestFixedSize(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& target,
                           const std::vector<std::string>& labels, const Plan& plan) {
   SizeVerdict v;
-  const Eigen::Index d = target.size();
   const Pilot pilot = RunPilot(run, size_index, M, target, labels, plan, true, v);
   if (pilot.settled) return v;
   const std::vector<Eigen::Index>& tested = pilot.dependence.independent;
@@ -93,7 +92,7 @@ SizeVerdict TestFixedSize(Run& run, std::size_t size_index, int M, const Eigen::
   v.planned_batches =
       needed > static_cast<double>(kMostEpisodes)
           ? kMostEpisodes
-          : std::max({static_cast<long long>(d) + 2, plan.pilot, static_cast<long long>(needed)});
+          : std::max(plan.pilot, static_cast<long long>(needed));  // plan.pilot ≥ d + 2
   v.batches = std::min(v.planned_batches, pilot.available);
 
   const Sample t = MakeSample(pilot.Tested(run.Estimates(size_index, 1, 0, v.batches, M)));

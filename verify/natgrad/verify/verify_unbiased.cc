@@ -45,8 +45,7 @@ EpisodeControlSet ProblemControls(const Problem& problem, VerdictOptions& o) {
   const long long affordable = o.max_episodes / (kPilotShare * episodes_per_pilot_batch);
   o.pilot_batches = static_cast<int>(std::max<long long>(
       o.pilot_batches, std::min(PilotForControls(problem, offered), affordable)));
-  return FitControls(problem, offered,
-                     std::max<long long>(o.pilot_batches, problem.labels().size() + 2));
+  return FitControls(problem, offered, o.pilot_batches);
 }
 
 void RequireTarget(const Eigen::VectorXd& target, const Problem& problem) {
