@@ -37,7 +37,8 @@ function(natgrad_python_test name label)
                        ENVIRONMENT "${NATGRAD_PYTHON_TEST_ENVIRONMENT}")
 endfunction()
 set(files)
-foreach(file misuse parameterisations references sampler_check samplers strategies stubs)
+foreach(file mdp_policies misuse parameterisations references sampler_check samplers strategies
+             stubs)
   natgrad_python_test(${file} fast "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py"
                       ${NATGRAD_PYTHON_SIZES})
   list(APPEND files "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py")

@@ -90,11 +90,13 @@ natgrad_test_program(math
   LINK natgrad::rollout natgrad::verify)
 natgrad_test_program(model
   UNITS cart_pole linear_quadratic_system gaussian_linear_policy parameterised_gaussian_policy
+        tabular_mdp_policy
   LINK natgrad::verify)
 natgrad_test_program(rollout UNITS episode random_stream transition_stream LINK natgrad::rollout)
 natgrad_test_program(reference
   UNITS discounted_lq_reference finite_horizon_lq_reference riccati_equation
         average_cost_mdp_reference parameterised_lq_reference discount_near_one advantages
+        any_mdp_policy
   STATISTICAL finite_mdp_reference monte_carlo_cost
   LINK natgrad::verify)
 natgrad_test_program(estimators
@@ -119,7 +121,7 @@ natgrad_test_program(arm UNITS humanoid_arm inverse_kinematics LINK natgrad::arm
 natgrad_test_program(verify
   UNITS richardson_gradient mean_tests sample_size confidence_sequence control_variates verdict
         fisher_verdict consistency repeated_verdicts problem parameterised_problem sampler_check
-        episode_controls
+        episode_controls mdp_policy_problem
   STATISTICAL check_unbiased
   CALIBRATION calibration
   LARGE_SAMPLE Consistency.EnacConvergesToItsLimitAndNotToTheNaturalGradient
@@ -134,6 +136,8 @@ natgrad_test_program(verify
                ParameterisedProblem.VerdictsInAFullCovarianceAndOnASubsetOfTheParameters
                SamplerCheck.RealisticSimulatorBugsFail SamplerCheck.TheModelsOwnEpisodesPass
                OwnSampler.EstimatorVerdictsOnTheUsersEpisodesAgainstTheModelsTargets
+               MdpPolicyProblem.AGibbsPolicyTabulatedGetsTheSameVerdicts
+               MdpPolicyProblem.ANeuralPolicysEstimatorsAreJudgedAgainstItsExactGradient
   LINK natgrad::verify_reaching)
 natgrad_test_program(experiments
   UNITS angle_sweep arm_reaching learners reaching_learner critic_information options

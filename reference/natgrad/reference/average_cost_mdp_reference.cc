@@ -9,8 +9,8 @@
 
 namespace natgrad::reference {
 
-AverageCostMdpReference::AverageCostMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy)
-    : mdp_(mdp), policy_(policy), chain_(MakePolicyChain(mdp, policy)) {
+AverageCostMdpReference::AverageCostMdpReference(const FiniteMdp& mdp, const MdpPolicy& policy)
+    : mdp_(mdp), chain_(MakePolicyChain(mdp, policy)) {
   const Eigen::Index S = mdp.state_count(), A = mdp.action_count(), k = policy.ParameterCount();
 
   // M = I − P_π + 1e₀ᵀ: the identity, minus P_π, plus a column of ones at state 0.
@@ -34,21 +34,24 @@ AverageCostMdpReference::AverageCostMdpReference(const FiniteMdp& mdp, const Gib
   for (Eigen::Index a = 0; a < A; ++a) {
     Q_.col(a) = mdp.costs().col(a) - Eigen::VectorXd::Constant(S, eta_) + mdp.P(a) * h_;
   }
-  gradient_ = ScoreWeighted(Q_);
+  scores_ = Eigen::MatrixXd::Zero(k, S * A);
   fisher_ = Eigen::MatrixXd::Zero(k, k);
   for (Eigen::Index s = 0; s < S; ++s) {
     if (d_(s) == 0.0) continue;
     const Eigen::MatrixXd scores = policy.Scores(s);
+    scores_.middleCols(s * A, A) = scores;
     fisher_.noalias() += d_(s) * scores * chain_.pi.row(s).asDiagonal() * scores.transpose();
   }
+  gradient_ = ScoreWeighted(Q_);
 }
 
 Eigen::VectorXd AverageCostMdpReference::ScoreWeighted(const Eigen::MatrixXd& q) const {
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(policy_.ParameterCount());
+  const Eigen::Index A = q.cols();
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(scores_.rows());
   for (Eigen::Index s = 0; s < q.rows(); ++s) {
     if (d_(s) == 0.0) continue;
-    sum.noalias() +=
-        d_(s) * policy_.Scores(s) * chain_.pi.row(s).transpose().cwiseProduct(q.row(s).transpose());
+    sum.noalias() += d_(s) * scores_.middleCols(s * A, A) *
+                     chain_.pi.row(s).transpose().cwiseProduct(q.row(s).transpose());
   }
   return sum;
 }

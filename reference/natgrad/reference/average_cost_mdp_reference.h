@@ -1,5 +1,5 @@
-// Exact ground truth of a Gibbs policy on a finite MDP under the average-cost criterion, the
-// criterion of the paper's footnote 2 (Baxter & Bartlett 2001; docs/derivations.md, "Average
+// Exact ground truth of a policy (any MdpPolicy) on a finite MDP under the average-cost criterion,
+// the criterion of the paper's footnote 2 (Baxter & Bartlett 2001; docs/derivations.md, "Average
 // cost"), by sparse LU (UMFPACK), never densely. With P_π and c_π as in finite_mdp_reference.h
 // and a policy whose chain has one recurrent class:
 //
@@ -31,9 +31,10 @@ namespace natgrad::reference {
 
 class AverageCostMdpReference {
  public:
-  // The MDP's γ is not used. @throws std::invalid_argument if the policy does not fit the MDP,
-  //   or P_π has more than one recurrent class (no unique η: M is singular).
-  AverageCostMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy);
+  // It keeps the scores ∇log π(a|s) of the states d visits, d·S·A numbers, for the gradients
+  // of any Q. The MDP's γ is not used. @throws std::invalid_argument if the policy does not fit
+  //   the MDP, or P_π has more than one recurrent class (no unique η: M is singular).
+  AverageCostMdpReference(const FiniteMdp& mdp, const MdpPolicy& policy);
 
   double eta() const { return eta_; }
   const Eigen::VectorXd& StationaryDistribution() const { return d_; }
@@ -50,8 +51,8 @@ class AverageCostMdpReference {
 
  private:
   FiniteMdp mdp_;
-  GibbsPolicy policy_;
   PolicyChain chain_;
+  Eigen::MatrixXd scores_;  // d×(S·A), column s·A + a = ∇log π(a|s) where d(s) > 0, else 0
   double eta_ = 0.0;
   Eigen::VectorXd d_, h_, gradient_;
   Eigen::MatrixXd Q_, fisher_;

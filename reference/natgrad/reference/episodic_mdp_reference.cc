@@ -12,7 +12,7 @@
 
 namespace natgrad::reference {
 
-EpisodicMdpReference::EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy,
+EpisodicMdpReference::EpisodicMdpReference(const FiniteMdp& mdp, const MdpPolicy& policy,
                                            int horizon) {
   const Eigen::Index S = mdp.state_count(), A = mdp.action_count(), k = policy.ParameterCount();
   if (horizon < 0) {

@@ -1,4 +1,4 @@
-// Closed-form ground truth of a Gibbs policy on a finite MDP over a finite horizon: the
+// Closed-form ground truth of a policy (any MdpPolicy) on a finite MDP over a finite horizon: the
 // episodic counterpart of FiniteMdpReference, for episodes of costs c_0 … c_N (the episodic
 // estimators' target). Dense recursions, O(N·S²·A): for small MDPs (footnote 2's three
 // states), not for gridworlds. With p_t = Pr(s_t = ·) (p_0 = p(s_0), p_{t+1} = P_πᵀp_t) and the
@@ -24,7 +24,7 @@ class EpisodicMdpReference {
   // It holds Q_0 … Q_N (then A_N … A_0), (N + 1)·S·A numbers, at most kMostEntries (8 GiB).
   // @throws std::invalid_argument if N < 0, (N + 1)·S·A > kMostEntries (naming the sizes) or
   //   the policy does not fit the MDP.
-  EpisodicMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon);
+  EpisodicMdpReference(const FiniteMdp& mdp, const MdpPolicy& policy, int horizon);
   static constexpr double kMostEntries = 1024.0 * 1024 * 1024;
 
   double J() const { return J_; }

@@ -65,7 +65,7 @@ Eigen::Index MostLikely(const Eigen::VectorXd& p) {
 
 }  // namespace
 
-FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy,
+FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const MdpPolicy& policy,
                                        const SparseSystemFactory& solver)
     : gamma_(mdp.gamma()) {
   const Eigen::Index S = mdp.state_count(), A = mdp.action_count(), k = policy.ParameterCount();

@@ -1,6 +1,6 @@
-// Exact ground truth of a Gibbs policy on a finite MDP (docs/derivations.md, "Finite MDPs"),
-// by one sparse solver of M = I − γP_π + e_r e_rᵀ and its transpose (UMFPACK's LU by default,
-// or any SparseSystemFactory: PETSc's Krylov solves with algebraic multigrid in
+// Exact ground truth of a policy (any MdpPolicy) on a finite MDP (docs/derivations.md, "Finite
+// MDPs"), by one sparse solver of M = I − γP_π + e_r e_rᵀ and its transpose (UMFPACK's LU by
+// default, or any SparseSystemFactory: PETSc's Krylov solves with algebraic multigrid in
 // natgrad::petsc), never densely. M, pinned at a recurrent state r, stays well conditioned as
 // γ → 1 where I − γP_π does not, and gives V as V(r)·1 plus an O(1) relative value h, so that
 // the advantages in ∇J are not differences of numbers of size 1/(1 − γ):
@@ -31,7 +31,7 @@ class FiniteMdpReference {
   //   factorisation fails (M is always invertible for γ < 1, so this means bad input), or
   //   κ∞(M) > kMaxCondition (a chain of several recurrent classes, or mixing too slowly for γ:
   //   the message names γ and κ); what `solver` throws.
-  FiniteMdpReference(const FiniteMdp& mdp, const GibbsPolicy& policy,
+  FiniteMdpReference(const FiniteMdp& mdp, const MdpPolicy& policy,
                      const SparseSystemFactory& solver = FactoriseByUmfpack);
 
   double J() const { return J_; }

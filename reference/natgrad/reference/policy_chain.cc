@@ -2,7 +2,7 @@
 
 namespace natgrad::reference {
 
-PolicyChain MakePolicyChain(const FiniteMdp& mdp, const GibbsPolicy& policy) {
+PolicyChain MakePolicyChain(const FiniteMdp& mdp, const MdpPolicy& policy) {
   RequirePolicyFits(mdp, policy);
   const Eigen::Index S = mdp.state_count(), A = mdp.action_count();
   PolicyChain chain;

@@ -1,4 +1,4 @@
-// The Markov chain a Gibbs policy induces on a finite MDP, shared by the discounted, episodic
+// The Markov chain a policy induces on a finite MDP, shared by the discounted, episodic
 // and average-cost references: π(a|s) as an S×A matrix, P_π = Σ_a diag(π(a|·)) P_a (sparse)
 // and c_π(s) = Σ_a π(a|s) c(s, a).
 #ifndef NATGRAD_REFERENCE_POLICY_CHAIN_H_
@@ -18,7 +18,7 @@ struct PolicyChain {
 };
 
 // @throws std::invalid_argument as RequirePolicyFits.
-PolicyChain MakePolicyChain(const FiniteMdp& mdp, const GibbsPolicy& policy);
+PolicyChain MakePolicyChain(const FiniteMdp& mdp, const MdpPolicy& policy);
 
 }  // namespace natgrad::reference
 

@@ -214,6 +214,7 @@ void BindReport(py::module_& m) {
       .def_readonly("relation_gap", &SizeVerdict::relation_gap)
       .def_readonly("rare_deviation_bound", &SizeVerdict::rare_deviation_bound)
       .def_readonly("pilot_missed", &SizeVerdict::pilot_missed)
+      .def_readonly("untestable_condition", &SizeVerdict::untestable_condition)
       .def_readonly("constant_gap", &SizeVerdict::constant_gap)
       .def_readonly("false_failure_rate", &SizeVerdict::false_failure_rate)
       .def_readonly("controlled", &SizeVerdict::controlled)

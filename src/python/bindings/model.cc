@@ -1,5 +1,6 @@
-// The model layer in Python: LQ systems and the Gaussian linear policy (eq. 19), finite MDPs and
-// the Gibbs policy, and their JSON files (docs/system-file.md, docs/mdp-file.md).
+// The model layer in Python: LQ systems and the Gaussian linear policy (eq. 19), finite MDPs,
+// their policies (the Gibbs policy, any policy as a table of π and its Jacobian), and their
+// JSON files (docs/system-file.md, docs/mdp-file.md).
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -20,6 +21,7 @@
 #include "natgrad/model/gaussian_parameterisation.h"
 #include "natgrad/model/linear_quadratic_system.h"
 #include "natgrad/model/parameterised_gaussian_policy.h"
+#include "natgrad/model/tabular_mdp_policy.h"
 #include "real_arrays.h"
 
 namespace py = pybind11;
@@ -29,10 +31,11 @@ namespace {
 
 using Matrix = Eigen::MatrixXd;
 using Vector = Eigen::VectorXd;
-using DenseTransitions = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using CArray =
+    py::array_t<double, py::array::c_style | py::array::forcecast>;  // C order, as doubles
 
 // P[a, s, s'] = P(s'|s, a) as FiniteMdp's sparse rows (the exact zeros dropped).
-std::vector<FiniteMdp::Transitions> SparseTransitions(const DenseTransitions& P) {
+std::vector<FiniteMdp::Transitions> SparseTransitions(const CArray& P) {
   if (P.ndim() != 3 || P.shape(1) != P.shape(2)) {
     throw std::invalid_argument(
         "transitions: must be an array of shape (A, S, S) with P[a, s, s'] = P(s'|s, a), got " +
@@ -73,15 +76,40 @@ Matrix DenseTransition(const FiniteMdp& mdp, Eigen::Index action) {
   return Matrix(mdp.P(action));
 }
 
-Vector GibbsProbabilities(const GibbsPolicy& policy, Eigen::Index state) {
+Vector PolicyProbabilities(const MdpPolicy& policy, Eigen::Index state) {
   RequireIndex("state", state, policy.state_count());
   return policy.Probabilities(state);
 }
 
-Vector GibbsScore(const GibbsPolicy& policy, Eigen::Index state, Eigen::Index action) {
+Matrix PolicyScores(const MdpPolicy& policy, Eigen::Index state) {
+  RequireIndex("state", state, policy.state_count());
+  return policy.Scores(state);
+}
+
+Vector PolicyScore(const MdpPolicy& policy, Eigen::Index state, Eigen::Index action) {
   RequireIndex("state", state, policy.state_count());
   RequireIndex("action", action, policy.action_count());
   return policy.Score(state, action);
+}
+
+// jacobian[s, a, p] = ∂π(a|s)/∂θ_p as TabularMdpPolicy's rows s·A + a.
+TabularMdpPolicy TabularPolicy(Matrix probabilities, const CArray& jacobian) {
+  if (jacobian.ndim() != 3 || jacobian.shape(0) != probabilities.rows() ||
+      jacobian.shape(1) != probabilities.cols()) {
+    throw std::invalid_argument(
+        "jacobian: must be an array of shape (S, A, d) = (" + std::to_string(probabilities.rows()) +
+        ", " + std::to_string(probabilities.cols()) +
+        ", d) with jacobian[s, a, p] = d pi(a|s) / d theta_p, got " +
+        std::to_string(jacobian.ndim()) + " dimensions" +
+        (jacobian.ndim() == 3 ? " of shape (" + std::to_string(jacobian.shape(0)) + ", " +
+                                    std::to_string(jacobian.shape(1)) + ", " +
+                                    std::to_string(jacobian.shape(2)) + ")"
+                              : std::string()));
+  }
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Map<const RowMajor> rows(jacobian.data(), jacobian.shape(0) * jacobian.shape(1),
+                                        jacobian.shape(2));
+  return TabularMdpPolicy(std::move(probabilities), Matrix(rows));
 }
 
 std::string SystemFileText(const LinearQuadraticSystem& system, double sigma_min) {
@@ -238,11 +266,10 @@ void BindMdpModel(py::module_& m) {
   py::class_<FiniteMdp>(m, "FiniteMdp",
                         "States s < S, actions a < A, P(s'|s, a), costs c(s, a), start "
                         "distribution p(s_0), discount gamma in (0, 1). Immutable.")
-      .def(py::init(
-               [](const DenseTransitions& transitions, Matrix costs, Vector start, double gamma) {
-                 return FiniteMdp(SparseTransitions(transitions), std::move(costs),
-                                  std::move(start), gamma);
-               }),
+      .def(py::init([](const CArray& transitions, Matrix costs, Vector start, double gamma) {
+             return FiniteMdp(SparseTransitions(transitions), std::move(costs), std::move(start),
+                              gamma);
+           }),
            py::arg("transitions"), py::arg("costs"), py::arg("start"), py::arg("gamma"),
            "transitions[a, s, s'] = P(s'|s, a) (stored sparse), costs of shape (S, A).\n"
            "Raises ValueError naming the field and the rule (rows summing to 1, sizes, gamma).")
@@ -253,19 +280,40 @@ void BindMdpModel(py::module_& m) {
       .def_property_readonly("gamma", &FiniteMdp::gamma)
       .def("transition", &DenseTransition, py::arg("action"), "P(.|., a) as a dense S x S array.");
 
-  py::class_<GibbsPolicy>(m, "GibbsPolicy",
-                          "pi(a|s) proportional to exp(theta' phi(s, a)); row s*A + a of features "
-                          "is phi(s, a). Score: phi(s, a) - sum_b pi(b|s) phi(s, b).")
+  py::class_<MdpPolicy, std::shared_ptr<MdpPolicy>>(
+      m, "MdpPolicy",
+      "A differentiable policy pi_theta(a|s) on a finite MDP, in any parameterisation: what the "
+      "references, the sampler and the verdicts ask of it.")
+      .def_property_readonly("parameter_count", &MdpPolicy::ParameterCount)
+      .def_property_readonly("state_count", &MdpPolicy::state_count)
+      .def_property_readonly("action_count", &MdpPolicy::action_count)
+      .def("probabilities", &PolicyProbabilities, py::arg("state"), "pi(.|s).")
+      .def("scores", &PolicyScores, py::arg("state"), "d x A: column a = grad_theta log pi(a|s).")
+      .def("score", &PolicyScore, py::arg("state"), py::arg("action"));
+
+  py::class_<GibbsPolicy, MdpPolicy, std::shared_ptr<GibbsPolicy>>(
+      m, "GibbsPolicy",
+      "pi(a|s) proportional to exp(theta' phi(s, a)); row s*A + a of features "
+      "is phi(s, a). Score: phi(s, a) - sum_b pi(b|s) phi(s, b).")
       .def(py::init<Eigen::Index, Eigen::Index, Matrix, Vector>(), py::arg("states"),
            py::arg("actions"), py::arg("features"), py::arg("theta"))
       .def_property_readonly("theta", &GibbsPolicy::theta)
       .def_property_readonly("features", &GibbsPolicy::features)
-      .def_property_readonly("parameter_count", &GibbsPolicy::ParameterCount)
-      .def_property_readonly("state_count", &GibbsPolicy::state_count)
-      .def_property_readonly("action_count", &GibbsPolicy::action_count)
-      .def("with_theta", &GibbsPolicy::WithTheta, py::arg("theta"))
-      .def("probabilities", &GibbsProbabilities, py::arg("state"))
-      .def("score", &GibbsScore, py::arg("state"), py::arg("action"));
+      .def("with_theta", &GibbsPolicy::WithTheta, py::arg("theta"));
+
+  py::class_<TabularMdpPolicy, MdpPolicy, std::shared_ptr<TabularMdpPolicy>>(
+      m, "TabularMdpPolicy",
+      "Any policy by its numbers at one theta: probabilities[s, a] = pi(a|s) and "
+      "jacobian[s, a, p] = d pi(a|s) / d theta_p (a table, a neural network: "
+      "natgrad.autograd.mdp_policy reads a PyTorch module). Scores: grad pi / pi.")
+      .def(py::init(&TabularPolicy), py::arg("probabilities"), py::arg("jacobian"),
+           "Raises ValueError naming the entry and the rule: rows of pi >= 0 summing to 1, "
+           "gradients summing to 0 over the actions, zero gradient where pi = 0.")
+      .def_property_readonly("probabilities_table", &TabularMdpPolicy::probabilities)
+      .def_property_readonly("jacobian_rows", &TabularMdpPolicy::jacobian,
+                             "(S*A) x d: row s*A + a = grad_theta pi(a|s).");
+  m.def("tabulate", &Tabulate, py::arg("policy"),
+        "The numbers of any MdpPolicy at its theta, as a TabularMdpPolicy.");
 
   m.def(
       "read_mdp_file",

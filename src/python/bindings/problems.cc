@@ -140,10 +140,21 @@ void BindProblems(py::module_& m) {
               &verify::Problem::DiscountedLq),
           py::arg("system"), py::arg("policy"), py::arg("horizon"),
           "The same in the policy's own theta (labels 'theta[p]').")
-      .def_static("episodic_mdp", &verify::Problem::EpisodicMdp, py::arg("mdp"), py::arg("policy"),
-                  py::arg("horizon"))
-      .def_static("discounted_mdp", &verify::Problem::DiscountedMdp, py::arg("mdp"),
-                  py::arg("policy"), py::arg("horizon"))
+      .def_static(
+          "episodic_mdp",
+          [](const FiniteMdp& mdp, std::shared_ptr<MdpPolicy> policy, int horizon) {
+            return verify::Problem::EpisodicMdp(mdp, std::move(policy), horizon);
+          },
+          py::arg("mdp"), py::arg("policy"), py::arg("horizon"),
+          "Episodes of costs c_0 ... c_N of any MdpPolicy (GibbsPolicy, TabularMdpPolicy): "
+          "grad J_N, F_N, eNAC's limit.")
+      .def_static(
+          "discounted_mdp",
+          [](const FiniteMdp& mdp, std::shared_ptr<MdpPolicy> policy, int horizon) {
+            return verify::Problem::DiscountedMdp(mdp, std::move(policy), horizon);
+          },
+          py::arg("mdp"), py::arg("policy"), py::arg("horizon"),
+          "The same episodes against the infinite horizon: grad J, F (eq. 18).")
       .def_property_readonly("description", &verify::Problem::description)
       .def_property_readonly("labels", &verify::Problem::labels,
                              "theta's entries by name ('K[0][1]', 'eta[0]', 'theta[2]', 'w[3]').")

@@ -117,7 +117,7 @@ void BindMdpReferences(py::module_& m) {
       "Discounted, by sparse LU: V = (I - gamma P_pi)^-1 c_pi, Q(s, a) = c(s, a) + gamma (P_a "
       "V)(s), J = p0'V,\ngrad J (eq. 12), F over the normalised d^pi (eq. 18), F^-1 grad J, w = "
       "(1 - gamma) F^-1 grad J.")
-      .def(py::init<const FiniteMdp&, const GibbsPolicy&>(), py::arg("mdp"), py::arg("policy"))
+      .def(py::init<const FiniteMdp&, const MdpPolicy&>(), py::arg("mdp"), py::arg("policy"))
       .def_property_readonly("J", &FiniteMdpReference::J)
       .def_property_readonly("V", &FiniteMdpReference::V)
       .def_property_readonly("Q", &FiniteMdpReference::Q)
@@ -137,7 +137,7 @@ void BindMdpReferences(py::module_& m) {
       m, "EpisodicMdpReference",
       "Episodes of costs c_0 ... c_N on a finite MDP: J_N, grad J_N, F_N, F_N^-1 grad J_N and "
       "eNAC's limit.")
-      .def(py::init<const FiniteMdp&, const GibbsPolicy&, int>(), py::arg("mdp"), py::arg("policy"),
+      .def(py::init<const FiniteMdp&, const MdpPolicy&, int>(), py::arg("mdp"), py::arg("policy"),
            py::arg("horizon"))
       .def_property_readonly("J", &EpisodicMdpReference::J)
       .def_property_readonly("gradient", &EpisodicMdpReference::Gradient)

@@ -1,4 +1,6 @@
-"""A Gaussian linear policy of your own PyTorch code as natgrad's ParameterisedGaussianPolicy.
+"""Policies of your own PyTorch code as natgrad's policies, their derivatives by autograd.
+
+A Gaussian linear policy as natgrad's ParameterisedGaussianPolicy:
 
 ``policy_map(theta)`` returns ``(K, Sigma)``: the gain (m x n) and the covariance (m x m,
 symmetric positive definite) of u ~ N(K x, Sigma), as differentiable functions of a 1-D
@@ -6,6 +8,12 @@ tensor ``theta``: ``torch.diag(torch.exp(2 * log_std))``, ``L @ L.T``, a softplu
 part. natgrad takes the gain Jacobian dvecK/dtheta and the covariance derivatives
 dSigma/dtheta_p from ``torch.autograd.functional.jacobian`` in float64, so the references and
 verdicts are exact in *your* theta (docs/python.md, "Your own parameterisation").
+
+A policy on a finite MDP as natgrad's TabularMdpPolicy: ``module(features)`` returns the
+logits (S x A) of pi(.|s) = softmax for the states' features (S x f), theta is the module's
+parameters in the order of ``module.parameters()`` (``parameters_to_vector``), and the
+Jacobian d pi(a|s)/d theta comes from ``torch.autograd.functional.jacobian`` in float64
+(docs/python.md, "Your own MDP policy").
 """
 
 
@@ -39,3 +47,44 @@ def gaussian_policy_from_torch(policy_map, theta):
     return ParameterisedGaussianPolicy(K.detach().numpy(), Sigma.detach().numpy(),
                                        gain_jacobian.detach().numpy(),
                                        covariance_derivatives.detach().contiguous().numpy())
+
+
+def mdp_policy_from_torch(module, features):
+    """The TabularMdpPolicy of a PyTorch module of logits at its current parameters.
+
+    ``features`` is an array (S, f) of the states' inputs; ``module`` (a ``torch.nn.Module``)
+    maps it to logits (S, A). Evaluated on a float64 copy: the module itself is not changed.
+    Raises ValueError if features is not 2-D, the module has no parameters or its logits are
+    not (S, A), and as TabularMdpPolicy.
+    """
+    import copy
+
+    import torch
+    from torch.nn.utils import parameters_to_vector, stateless
+
+    from ._natgrad import TabularMdpPolicy
+
+    x = torch.as_tensor(features, dtype=torch.float64)
+    if x.dim() != 2:
+        raise ValueError(f"features must be 2-D (S, f), got shape {tuple(x.shape)}")
+    network = copy.deepcopy(module).double()
+    shapes = [(name, p.shape) for name, p in network.named_parameters()]
+    if not shapes:
+        raise ValueError("the module has no parameters: theta would be empty")
+    theta = parameters_to_vector(network.parameters()).detach()
+
+    def probabilities(t):
+        parameters, at = {}, 0
+        for name, shape in shapes:
+            count = shape.numel()
+            parameters[name] = t[at:at + count].reshape(shape)
+            at += count
+        logits = stateless.functional_call(network, parameters, (x,))
+        if logits.dim() != 2 or logits.shape[0] != x.shape[0]:
+            raise ValueError(f"module(features) must return logits of shape (S, A) = "
+                             f"({x.shape[0]}, A), got {tuple(logits.shape)}")
+        return torch.softmax(logits, dim=1)
+
+    pi = probabilities(theta)
+    jacobian = torch.autograd.functional.jacobian(probabilities, theta, vectorize=True)
+    return TabularMdpPolicy(pi.detach().numpy(), jacobian.detach().contiguous().numpy())

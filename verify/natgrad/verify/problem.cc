@@ -62,16 +62,17 @@ Problem::Sampler LqSampler(const LinearQuadraticSystem& system, const Policy& po
   };
 }
 
+void RequirePolicy(const std::shared_ptr<const MdpPolicy>& policy) {
+  if (!policy) throw std::invalid_argument("a finite-MDP problem needs a policy, got null");
+}
+
 // MdpSampler's episodes, scored and as paths.
-Problem::Sampler MdpEpisodeSampler(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {
-  struct Model {
-    FiniteMdp mdp;
-    GibbsPolicy policy;
-  };
-  auto model = std::make_shared<const Model>(Model{mdp, policy});
-  return [model, horizon](RandomSeed first, int count) {
-    const MdpSampler sampler(model->mdp, model->policy);
-    const double gamma = model->mdp.gamma();
+Problem::Sampler MdpEpisodeSampler(const FiniteMdp& mdp, std::shared_ptr<const MdpPolicy> policy,
+                                   int horizon) {
+  auto shared = std::make_shared<const FiniteMdp>(mdp);
+  return [shared, policy = std::move(policy), horizon](RandomSeed first, int count) {
+    const MdpSampler sampler(*shared, *policy);
+    const double gamma = shared->gamma();
     EpisodeBatch batch;
     batch.gamma = gamma;
     for (int e = 0; e < count; ++e) {
@@ -199,9 +200,19 @@ Problem Problem::DiscountedLq(const LinearQuadraticSystem& system,
 }
 
 Problem Problem::EpisodicMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {
-  auto ref = std::make_shared<const reference::EpisodicMdpReference>(mdp, policy, horizon);
+  return EpisodicMdp(mdp, std::make_shared<const GibbsPolicy>(policy), horizon);
+}
+
+Problem Problem::DiscountedMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {
+  return DiscountedMdp(mdp, std::make_shared<const GibbsPolicy>(policy), horizon);
+}
+
+Problem Problem::EpisodicMdp(const FiniteMdp& mdp, std::shared_ptr<const MdpPolicy> policy,
+                             int horizon) {
+  RequirePolicy(policy);
+  auto ref = std::make_shared<const reference::EpisodicMdpReference>(mdp, *policy, horizon);
   return Problem(Description("finite MDP", horizon, false),
-                 IndexLabels("theta", policy.ParameterCount()),
+                 IndexLabels("theta", policy->ParameterCount()),
                  {.gradient = ref->Gradient(),
                   .fisher = ref->Fisher(),
                   .natural_gradient = IfRegular([&] { return ref->NaturalGradient(); }),
@@ -210,11 +221,13 @@ Problem Problem::EpisodicMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, in
                  MdpEpisodeSampler(mdp, policy, horizon), MdpAdvantages(ref, mdp.gamma()));
 }
 
-Problem Problem::DiscountedMdp(const FiniteMdp& mdp, const GibbsPolicy& policy, int horizon) {
-  const reference::FiniteMdpReference infinite(mdp, policy);
-  auto finite = std::make_shared<const reference::EpisodicMdpReference>(mdp, policy, horizon);
+Problem Problem::DiscountedMdp(const FiniteMdp& mdp, std::shared_ptr<const MdpPolicy> policy,
+                               int horizon) {
+  RequirePolicy(policy);
+  const reference::FiniteMdpReference infinite(mdp, *policy);
+  auto finite = std::make_shared<const reference::EpisodicMdpReference>(mdp, *policy, horizon);
   return Problem(Description("finite MDP", horizon, true),
-                 IndexLabels("theta", policy.ParameterCount()),
+                 IndexLabels("theta", policy->ParameterCount()),
                  {.gradient = infinite.Gradient(),
                   .fisher = infinite.Fisher(),
                   .natural_gradient = IfRegular([&] { return infinite.NaturalGradient(); }),

@@ -9,7 +9,8 @@
 //                     d^π normalised), F⁻¹∇J (DiscountedLqReference); the truncation at N
 //                     shifts an unbiased ∇J_N estimator by the exact ∇J_N − ∇J, which the
 //                     targets carry (truncation_bias) so a check can refuse a horizon too short
-//   EpisodicMdp       finite MDP, Gibbs policy, episodes of c_0 … c_N (EpisodicMdpReference)
+//   EpisodicMdp       finite MDP, natgrad's Gibbs policy or any MdpPolicy (a table of π and
+//                     its Jacobian, a user's class), episodes of c_0 … c_N (EpisodicMdpReference)
 //   DiscountedMdp     the same episodes against the infinite horizon (FiniteMdpReference)
 //   ReachingProblem   the movement-primitive task (reaching_problem.h, with the dmp component)
 //
@@ -100,6 +101,13 @@ class Problem {
                                            int horizon);
   [[nodiscard]] static Problem DiscountedMdp(const FiniteMdp& mdp, const GibbsPolicy& policy,
                                              int horizon);
+  // The same two families for any policy (labels "theta[p]"): the problem keeps the policy,
+  // which its sampler evaluates at every step. @throws std::invalid_argument also if the
+  //   policy is null.
+  [[nodiscard]] static Problem EpisodicMdp(const FiniteMdp& mdp,
+                                           std::shared_ptr<const MdpPolicy> policy, int horizon);
+  [[nodiscard]] static Problem DiscountedMdp(const FiniteMdp& mdp,
+                                             std::shared_ptr<const MdpPolicy> policy, int horizon);
 
   // Bring your own sampler: the same targets, batches from `sampler` (your simulator's
   // episodes in EpisodeBatch's layout, drawn from the randomness of `first` alone so that a

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -79,13 +80,17 @@ double EmbeddingNorm(const EntryDependence& dependence) {
 // MDP case, natgrad's GPOMDP with its residual's condition 5.7·10⁵ against ĝ's 25 failed at
 // p = 1e-35; the cart-pole's controls raise it 4.6 times, the double integrator's not at all.
 constexpr double kMostConditionGrowth = 1e3;
+// The largest λ_max/λ_min of a covariance that T² inverts (its relative accuracy is then about
+// 1e12·2⁻⁵³ ≈ 1e-4); controls that would take it past this go unused.
+constexpr double kMostTestableCondition = 1e12;
 
-// λ_max/λ_min of a covariance (of entries that vary independently: λ_min > 0).
+// λ_max/λ_min of a covariance; +∞ if λ_min ≤ 0 (round-off of a singular one).
 double Condition(const Eigen::MatrixXd& covariance) {
   const Eigen::VectorXd lambda =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(covariance, Eigen::EigenvaluesOnly)
           .eigenvalues();
-  return lambda.maxCoeff() / lambda.minCoeff();
+  return lambda.minCoeff() > 0.0 ? lambda.maxCoeff() / lambda.minCoeff()
+                                 : std::numeric_limits<double>::infinity();
 }
 
 // B = Cov(ĝ, h)·Cov(h)⁻¹ from the pilot's rows [ĝ; h] (least squares of the centred ĝ on the
@@ -95,7 +100,8 @@ double Condition(const Eigen::MatrixXd& covariance) {
 // not exactly E h, up to a bias. Unless the adjusted statistic has fewer varying entries than
 // ĝ: controls that explain an entry exactly (natgrad's own estimator checked against itself)
 // would leave it constant, and a constant proves nothing; nor if they all but explain one
-// direction (kMostConditionGrowth). Then the size goes without.
+// direction (kMostConditionGrowth), or leave a covariance T² cannot invert
+// (kMostTestableCondition). Then the size goes without.
 void UseControls(const Eigen::MatrixXd& raw, const ControlVariates& controls, Pilot& pilot,
                  SizeVerdict& v) {
   const Eigen::Index c = controls.means.size();
@@ -113,7 +119,8 @@ void UseControls(const Eigen::MatrixXd& raw, const ControlVariates& controls, Pi
   const std::vector<Eigen::Index>& kept = pilot.dependence.independent;
   if (!kept.empty() &&
       Condition(sample.covariance(dependence.independent, dependence.independent)) >
-          kMostConditionGrowth * Condition(pilot.sample.covariance(kept, kept))) {
+          std::min(kMostConditionGrowth * Condition(pilot.sample.covariance(kept, kept)),
+                   kMostTestableCondition)) {
     return;
   }
   v.controlled = true;
@@ -223,6 +230,14 @@ Pilot RunPilot(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& t
     pilot.settled = true;
     return pilot;
   }
+  // A relation that holds in all but a few batches, or a direction whose variance is below
+  // T²'s numerical reach: untested, inconclusive (not a pass the sample could not earn).
+  const double condition = Condition(pilot.sample.covariance(tested, tested));
+  if (!(condition <= kMostTestableCondition)) {
+    v.untestable_condition = condition;
+    pilot.settled = true;
+    return pilot;
+  }
   for (const Eigen::Index k : tested) {
     pilot.tested_labels.push_back(labels[static_cast<std::size_t>(k)]);
   }
@@ -235,7 +250,7 @@ Eigenpair LeadingEigenpair(const Eigen::MatrixXd& S, const std::vector<std::stri
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
   const Eigen::Index d = S.rows();
   const double largest = eig.eigenvalues()(d - 1);  // ascending
-  if (!(eig.eigenvalues()(0) > 1e-12 * largest)) {
+  if (!(eig.eigenvalues()(0) * kMostTestableCondition > largest)) {
     Eigen::Index k = 0;
     S.diagonal().minCoeff(&k);
     throw std::invalid_argument(

@@ -192,6 +192,14 @@ VerdictReport Verify(const BatchDraw& draw, const Eigen::VectorXd& target,
                   "batches but not in the tested ones: the pilot did not see the estimate's "
                   "variation (raise pilot_batches)",
                   open->episodes_per_batch, open->pilot_missed.c_str(), plan.pilot);
+  } else if (open->untestable_condition > 0.0) {
+    report.verdict = Verdict::kInconclusive;
+    std::snprintf(text, sizeof text,
+                  "at %d episodes per batch the pilot's covariance of the estimate has condition "
+                  "number %.3g > 1e12: a relation among its entries that holds in all but a few "
+                  "batches, or a direction with almost no variance, which T² cannot invert "
+                  "(test a reparameterised or reduced estimate)",
+                  open->episodes_per_batch, open->untestable_condition);
   } else if (stopped != report.sizes.end()) {
     report.verdict = Verdict::kInconclusive;
     std::snprintf(text, sizeof text,
@@ -322,6 +330,11 @@ std::string VerdictReport::Describe() const {
     if (!v.pilot_missed.empty()) {
       out << "inconclusive: " << v.pilot_missed
           << " was fixed by the others in the pilot batches but varies in the tested ones\n";
+      continue;
+    }
+    if (v.untestable_condition > 0.0) {
+      out << "inconclusive: the pilot's covariance has condition number "
+          << FormatNumber(v.untestable_condition) << " > 1e12, beyond T²\n";
       continue;
     }
     out << VerdictName(v.verdict) << ", " << v.batches << " batches (";

@@ -128,6 +128,11 @@ struct SizeVerdict {
   // An entry the pilot saw as such a function of others but the tested batches did not (an
   // event too rare for the pilot): the size is inconclusive, untested.
   std::string pilot_missed;
+  // The condition number of the pilot's covariance of the tested entries where it exceeds the
+  // 1e12 that T² inverts to accuracy (a relation that holds in all but a few batches, or a
+  // direction of the estimate with almost no variance): the size is inconclusive, untested;
+  // 0 otherwise.
+  double untestable_condition = 0.0;
   // ‖pilot mean − target‖/‖target‖ if every entry was the same in all pilot batches (the size
   // fails as a broken relation if an entry is off its target, else is inconclusive, untested);
   // −1 otherwise.

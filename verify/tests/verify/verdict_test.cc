@@ -228,6 +228,23 @@ TEST(Verdict, ARelationOnlyThePilotSawIsInconclusiveNotAnError) {
       << r.reason;
 }
 
+TEST(Verdict, ADirectionAlmostWithoutVarianceIsInconclusiveNotAnError) {
+  // x_1 = x_0 + 1e-7·z: independent in the pilot (its QR pivot is 1e-7 of the largest, above
+  // the 1e-9 of a relation), but Cov's condition number is about 2e14, past the 1e12 that T²
+  // inverts to accuracy. A softmax network's scores along a nearly redundant unit do this.
+  const BatchDraw draw = [](RandomSeed first, int) {
+    RandomEngine engine = first.Engine();
+    const Eigen::VectorXd z = StandardNormalVector(2, engine);
+    return Eigen::Vector2d(1.0 + z(0), 1.0 + z(0) + 1e-7 * z(1)).eval();
+  };
+  VerdictOptions o;
+  o.batch_sizes = {1};
+  const VerdictReport r = VerifyMean(draw, Eigen::Vector2d(1.0, 1.0), {"x0", "x1"}, o);
+  EXPECT_EQ(r.verdict, Verdict::kInconclusive) << r.Describe();
+  EXPECT_GT(r.sizes[0].untestable_condition, 1e12);
+  EXPECT_NE(r.reason.find("which T² cannot invert"), std::string::npos) << r.reason;
+}
+
 TEST(Verdict, AnEstimateThatNeverVariesFailsOffItsTargetAndIsInconclusiveOnIt) {
   // Off the target by 0.2 in [1]: an estimator with the target's mean would deviate in fewer
   // than ln(1/α)/200 of its batches, by more than 0.2·200/ln(1/α) each time. α = 1e-4 over two

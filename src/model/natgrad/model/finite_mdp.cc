@@ -98,22 +98,9 @@ Eigen::VectorXd GibbsPolicy::Probabilities(Eigen::Index s) const {
   return weights / weights.sum();
 }
 
-Eigen::VectorXd GibbsPolicy::Score(Eigen::Index s, Eigen::Index a) const {
-  return Scores(s).col(a);
-}
-
 Eigen::MatrixXd GibbsPolicy::Scores(Eigen::Index s) const {
   const auto phi = features_.middleRows(s * actions_, actions_);
   return (phi.rowwise() - (phi.transpose() * Probabilities(s)).transpose()).transpose();
-}
-
-void RequirePolicyFits(const FiniteMdp& mdp, const GibbsPolicy& policy) {
-  if (policy.state_count() != mdp.state_count() || policy.action_count() != mdp.action_count()) {
-    throw std::invalid_argument("policy has " + std::to_string(policy.state_count()) +
-                                " states and " + std::to_string(policy.action_count()) +
-                                " actions, the MDP " + std::to_string(mdp.state_count()) + " and " +
-                                std::to_string(mdp.action_count()));
-  }
 }
 
 }  // namespace natgrad

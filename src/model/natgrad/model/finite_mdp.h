@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "natgrad/model/mdp_policy.h"
+
 namespace natgrad {
 
 class FiniteMdp {
@@ -38,7 +40,7 @@ class FiniteMdp {
 
 // The Gibbs (softmax) policy π(a|s) ∝ exp(θᵀφ(s, a)) over state-action features; row
 // s·A + a of `features` is φ(s, a)ᵀ. Score: ∇log π(a|s) = φ(s, a) − Σ_b π(b|s) φ(s, b).
-class GibbsPolicy {
+class GibbsPolicy final : public MdpPolicy {
  public:
   // @throws std::invalid_argument if S or A < 1, S·A overflows, features is not (S·A)×k for θ
   //   of size k ≥ 1, or an entry is not finite.
@@ -47,26 +49,21 @@ class GibbsPolicy {
 
   const Eigen::VectorXd& theta() const { return theta_; }
   const Eigen::MatrixXd& features() const { return features_; }  // row s·A + a is φ(s, a)ᵀ
-  Eigen::Index ParameterCount() const { return theta_.size(); }
-  Eigen::Index state_count() const { return states_; }
-  Eigen::Index action_count() const { return actions_; }
+  Eigen::Index ParameterCount() const override { return theta_.size(); }
+  Eigen::Index state_count() const override { return states_; }
+  Eigen::Index action_count() const override { return actions_; }
   GibbsPolicy WithTheta(Eigen::VectorXd theta) const;
 
   // π(·|s), computed with the log-sum-exp shift (no overflow for any finite θ).
-  Eigen::VectorXd Probabilities(Eigen::Index state) const;
-  Eigen::VectorXd Score(Eigen::Index state, Eigen::Index action) const;
+  Eigen::VectorXd Probabilities(Eigen::Index state) const override;
   // All of a state's scores at once, column a = ∇log π(a|s) (one softmax instead of A).
-  Eigen::MatrixXd Scores(Eigen::Index state) const;
+  Eigen::MatrixXd Scores(Eigen::Index state) const override;
 
  private:
   Eigen::Index states_, actions_;
   Eigen::MatrixXd features_;
   Eigen::VectorXd theta_;
 };
-
-// @throws std::invalid_argument naming both counts unless the policy has the MDP's states and
-//   actions.
-void RequirePolicyFits(const FiniteMdp& mdp, const GibbsPolicy& policy);
 
 }  // namespace natgrad
 

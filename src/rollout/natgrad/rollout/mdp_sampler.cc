@@ -24,8 +24,7 @@ Eigen::Index Categorical(const Weights& weights, double u) {
 
 }  // namespace
 
-MdpSampler::MdpSampler(const FiniteMdp& mdp, const GibbsPolicy& policy)
-    : mdp_(mdp), policy_(policy) {
+MdpSampler::MdpSampler(const FiniteMdp& mdp, const MdpPolicy& policy) : mdp_(mdp), policy_(policy) {
   RequirePolicyFits(mdp, policy);
 }
 

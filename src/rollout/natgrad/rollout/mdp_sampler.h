@@ -1,6 +1,6 @@
-// Sampling a Gibbs policy on a finite MDP: s_0 ~ p(s_0), a_t ~ π(·|s_t), s_{t+1} ~ P(·|s_t, a_t),
-// cost c(s_t, a_t). Episodes come scored (∇log π(a_t|s_t) per step, γ^t c_t), ready for the
-// estimators; the continuing stream feeds NAC's LSTD-Q critic. Draws use Boost.Random's
+// Sampling a policy (any MdpPolicy) on a finite MDP: s_0 ~ p(s_0), a_t ~ π(·|s_t), s_{t+1} ~
+// P(·|s_t, a_t), cost c(s_t, a_t). Episodes come scored (∇log π(a_t|s_t) per step, γ^t c_t), ready
+// for the estimators; the continuing stream feeds NAC's LSTD-Q critic. Draws use Boost.Random's
 // uniform_01 on the run's engine (RandomStream), so one seed gives one sample path.
 #ifndef NATGRAD_ROLLOUT_MDP_SAMPLER_H_
 #define NATGRAD_ROLLOUT_MDP_SAMPLER_H_
@@ -24,7 +24,7 @@ class MdpSampler {
  public:
   // Keeps references: the MDP and the policy must outlive the sampler.
   // @throws std::invalid_argument if the policy's state or action count differs from the MDP's.
-  MdpSampler(const FiniteMdp& mdp, const GibbsPolicy& policy);
+  MdpSampler(const FiniteMdp& mdp, const MdpPolicy& policy);
 
   Eigen::Index StartState(RandomEngine& engine) const;
   MdpTransition Step(Eigen::Index state, RandomEngine& engine) const;
@@ -36,7 +36,7 @@ class MdpSampler {
 
  private:
   const FiniteMdp& mdp_;
-  const GibbsPolicy& policy_;
+  const MdpPolicy& policy_;
 };
 
 }  // namespace natgrad

@@ -1,0 +1,114 @@
+"""Finite-MDP references and problems for a policy of the user's own: a TabularMdpPolicy of
+natgrad's Gibbs policy has the Gibbs policy's references; a PyTorch network read by autograd
+(natgrad.mdp_policy_from_torch) has the gradient that central differences of its own J give
+(its parameters moved in the module itself, an independent route); bad tables are refused
+with the rule they broke."""
+import numpy as np
+import pytest
+
+import natgrad
+
+# Both sides run one C++ code on the same numbers but for grad pi / pi after pi * score (two
+# roundings an entry).
+TABULATED_TOLERANCE = 1e-12
+# Central differences at h = 1e-5 of a smooth J: O(h^2) truncation, O(eps/h) round-off.
+DIFFERENCE_TOLERANCE = 1e-7
+
+
+def assert_close(actual, expected, tolerance):
+    actual, expected = np.asarray(actual, dtype=float), np.asarray(expected, dtype=float)
+    assert actual.shape == expected.shape
+    scale = max(1.0, np.max(np.abs(expected), initial=0.0))
+    assert np.max(np.abs(actual - expected), initial=0.0) <= tolerance * scale
+
+
+def random_mdp(states=6, actions=3, gamma=0.9, seed=3):
+    """Provenance: NumPy's default_rng(seed); dense transitions, costs in [0, 1)."""
+    rng = np.random.default_rng(seed)
+    P = rng.random((actions, states, states)) + 0.1
+    P /= P.sum(axis=2, keepdims=True)
+    start = np.full(states, 1.0 / states)
+    return natgrad.FiniteMdp(P, rng.random((states, actions)), start, gamma), rng
+
+
+def test_a_tabulated_gibbs_policy_has_the_gibbs_policys_references():
+    mdp, rng = random_mdp()
+    gibbs = natgrad.GibbsPolicy(6, 3, rng.standard_normal((18, 4)), rng.standard_normal(4))
+    table = natgrad.tabulate(gibbs)
+    assert isinstance(table, natgrad.MdpPolicy)
+    for s in range(6):
+        assert_close(table.probabilities(s), gibbs.probabilities(s), 0.0)
+        assert_close(table.scores(s), gibbs.scores(s), TABULATED_TOLERANCE)
+    for make in (lambda p: natgrad.FiniteMdpReference(mdp, p),
+                 lambda p: natgrad.EpisodicMdpReference(mdp, p, 5)):
+        assert_close(make(table).gradient, make(gibbs).gradient, TABULATED_TOLERANCE)
+        assert_close(make(table).fisher, make(gibbs).fisher, TABULATED_TOLERANCE)
+    problem = natgrad.Problem.episodic_mdp(mdp, table, 5)
+    assert_close(problem.targets.gradient, natgrad.EpisodicMdpReference(mdp, gibbs, 5).gradient,
+                 TABULATED_TOLERANCE)
+    assert problem.labels[0] == "theta[0]"
+
+
+def network(torch, seed=4):
+    """Provenance: torch.manual_seed(seed); 2 features -> 3 tanh units -> 3 logits."""
+    torch.manual_seed(seed)
+    return torch.nn.Sequential(torch.nn.Linear(2, 3), torch.nn.Tanh(), torch.nn.Linear(3, 3))
+
+
+def test_a_torch_policys_gradient_is_the_derivative_of_its_cost():
+    torch = pytest.importorskip("torch")
+    from torch.nn.utils import parameters_to_vector, vector_to_parameters
+
+    mdp, rng = random_mdp()
+    features = rng.standard_normal((6, 2))
+    net = network(torch).double()
+    policy = natgrad.mdp_policy_from_torch(net, features)
+    theta = parameters_to_vector(net.parameters()).detach().clone()
+    assert policy.parameter_count == theta.numel() == 21
+
+    def cost(t):
+        vector_to_parameters(t, net.parameters())
+        with torch.no_grad():
+            pi = torch.softmax(net(torch.as_tensor(features)), dim=1).numpy()
+        # The policy's own chain, densely: J = p0' (I - gamma P_pi)^-1 c_pi.
+        P = sum(pi[:, a, None] * mdp.transition(a) for a in range(3))
+        c = (pi * mdp.costs).sum(axis=1)
+        return mdp.start @ np.linalg.solve(np.eye(6) - mdp.gamma * P, c)
+
+    h = 1e-5
+    differences = np.array([(cost(theta + h * e) - cost(theta - h * e)) / (2 * h)
+                            for e in torch.eye(theta.numel(), dtype=torch.float64)])
+    vector_to_parameters(theta, net.parameters())
+    ref = natgrad.FiniteMdpReference(mdp, policy)
+    assert_close(ref.J, cost(theta), 1e-12)
+    assert_close(ref.gradient, differences, DIFFERENCE_TOLERANCE)
+
+
+def test_the_torch_reader_leaves_the_module_as_it_was():
+    torch = pytest.importorskip("torch")
+    net = network(torch)
+    before = [p.detach().clone() for p in net.parameters()]
+    natgrad.mdp_policy_from_torch(net, np.zeros((4, 2)))
+    assert all(p.dtype == torch.float32 and torch.equal(p, q)
+               for p, q in zip(net.parameters(), before))
+    with pytest.raises(ValueError, match="features must be 2-D"):
+        natgrad.mdp_policy_from_torch(net, np.zeros(2))
+    with pytest.raises(ValueError, match=r"must return logits of shape \(S, A\)"):
+        natgrad.mdp_policy_from_torch(torch.nn.Sequential(torch.nn.Linear(2, 3),
+                                                          torch.nn.Flatten(0)), np.zeros((4, 2)))
+    with pytest.raises(ValueError, match="the module has no parameters"):
+        natgrad.mdp_policy_from_torch(torch.nn.Flatten(0), np.zeros((4, 2)))
+
+
+def test_tables_that_no_policy_could_be_are_refused():
+    pi = np.array([[0.5, 0.5], [1.0, 0.0]])
+    jacobian = np.array([[[0.1], [-0.1]], [[0.0], [0.0]]])
+    assert natgrad.TabularMdpPolicy(pi, jacobian).parameter_count == 1
+    with pytest.raises(ValueError, match=r"pi\(\.\|s\) at state 1 must be >= 0 and sum to 1"):
+        natgrad.TabularMdpPolicy(np.array([[0.5, 0.5], [0.9, 0.0]]), jacobian)
+    with pytest.raises(ValueError, match="must sum to 0 over the actions"):
+        natgrad.TabularMdpPolicy(pi, np.array([[[0.1], [0.1]], [[0.0], [0.0]]]))
+    with pytest.raises(ValueError, match=r"pi\(a\|s\) = 0 at \(s, a\) = \(1, 1\)"):
+        natgrad.TabularMdpPolicy(pi, np.array([[[0.1], [-0.1]], [[-0.2], [0.2]]]))
+    with pytest.raises(ValueError, match=r"jacobian: must be an array of shape \(S, A, d\)"):
+        natgrad.TabularMdpPolicy(pi, np.zeros((2, 2)))
