@@ -1,6 +1,6 @@
 """The sampler check on a NumPy simulator of the model (the user's own, not natgrad's sampler):
 its episodes pass, with the policy in either form; a transition noise 20 % too large and costs
-reported one step late fail. The same simulator as a problem's own sampler: a NumPy GPOMDP on
+reported one step late fail; on a finite MDP, costs one step late and a wrong start fail. The same simulator as a problem's own sampler: a NumPy GPOMDP on
 its episodes passes, and fails on the late costs. delta = 10 % (25 % for the estimator),
 alpha = 1e-4 each."""
 import numpy as np
@@ -99,3 +99,54 @@ def test_an_estimator_on_the_users_own_episodes():
     assert good.control_variates == []
     late = problem.with_sampler(simulator(late_cost=True, with_actions=True))
     assert natgrad.verify_unbiased(gpomdp, late, options).verdict == natgrad.Verdict.FAIL
+
+
+def mdp_model():
+    """Provenance: a 5-state chain moving forward with probability 0.8 (action 0) or 0.5
+    (action 1), else staying (the last state absorbs), costs c(s, a) = s + 0.1 a, starts
+    uniform on states 0 and 1, gamma 0.9; a Gibbs policy of default_rng(8)'s features."""
+    P = np.zeros((2, 5, 5))
+    for a, forward in enumerate((0.8, 0.5)):
+        for s in range(5):
+            P[a, s, min(s + 1, 4)] += forward
+            P[a, s, s] += 1.0 - forward
+    costs = np.arange(5.0)[:, None] + 0.1 * np.arange(2.0)[None, :]
+    mdp = natgrad.FiniteMdp(P, costs, np.array([0.5, 0.5, 0.0, 0.0, 0.0]), 0.9)
+    rng = np.random.default_rng(8)
+    return mdp, natgrad.GibbsPolicy(5, 2, rng.standard_normal((10, 3)), rng.standard_normal(3))
+
+
+def mdp_simulator(late_cost=False, start_in_zero=False):
+    mdp, gibbs = mdp_model()
+    pi = np.array([gibbs.probabilities(s) for s in range(5)])
+    P = np.stack([mdp.transition(a) for a in range(2)])
+
+    def draw(episodes, seed):
+        rng = np.random.default_rng(seed)
+        s = rng.choice(5, size=episodes, p=mdp.start)
+        if start_in_zero:  # bug: every episode starts in state 0, not in 0 or 1
+            s = np.zeros(episodes, dtype=int)
+        states, costs = [], []
+        for _ in range(HORIZON + 2):
+            a = (rng.random(episodes) > pi[s, 0]).astype(int)
+            states.append(s)
+            costs.append(mdp.costs[s, a])
+            u = rng.random(episodes)[:, None]
+            s = (u > np.cumsum(P[a, s], axis=1)).sum(axis=1).clip(max=4)
+        first = 1 if late_cost else 0
+        return (np.stack(states[:HORIZON + 1], axis=1),
+                np.stack(costs, axis=1)[:, first:first + HORIZON + 1])
+    return draw
+
+
+def test_an_mdp_simulators_own_episodes_pass_and_its_bugs_fail():
+    mdp, gibbs = mdp_model()
+    report = natgrad.verify_mdp_sampler(mdp_simulator(), mdp, gibbs, HORIZON, OPTIONS)
+    assert report.verdict == natgrad.Verdict.PASS, str(report)
+    assert report.labels[-1] == "E[c_6]"
+    for bug in (mdp_simulator(late_cost=True), mdp_simulator(start_in_zero=True)):
+        report = natgrad.verify_mdp_sampler(bug, mdp, gibbs, HORIZON, OPTIONS)
+        assert report.verdict == natgrad.Verdict.FAIL, str(report)
+    with pytest.raises(ValueError, match=r"states of shape \(M, N \+ 1\)"):
+        natgrad.verify_mdp_sampler(lambda m, seed: (np.zeros((m, 7, 1)), np.zeros((m, 7))), mdp,
+                                   gibbs, HORIZON, OPTIONS)

@@ -121,7 +121,7 @@ natgrad_test_program(arm UNITS humanoid_arm inverse_kinematics LINK natgrad::arm
 natgrad_test_program(verify
   UNITS richardson_gradient mean_tests sample_size confidence_sequence control_variates verdict
         fisher_verdict consistency repeated_verdicts problem parameterised_problem sampler_check
-        episode_controls mdp_policy_problem
+        episode_controls mdp_policy_problem mdp_sampler_check
   STATISTICAL check_unbiased
   CALIBRATION calibration
   LARGE_SAMPLE Consistency.EnacConvergesToItsLimitAndNotToTheNaturalGradient
@@ -138,6 +138,7 @@ natgrad_test_program(verify
                OwnSampler.EstimatorVerdictsOnTheUsersEpisodesAgainstTheModelsTargets
                MdpPolicyProblem.AGibbsPolicyTabulatedGetsTheSameVerdicts
                MdpPolicyProblem.ANeuralPolicysEstimatorsAreJudgedAgainstItsExactGradient
+               MdpSamplerCheck.TheModelsOwnEpisodesPass MdpSamplerCheck.RealisticSimulatorBugsFail
   LINK natgrad::verify_reaching)
 natgrad_test_program(experiments
   UNITS angle_sweep arm_reaching learners reaching_learner critic_information options

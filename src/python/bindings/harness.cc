@@ -87,20 +87,20 @@ verify::MatrixEstimator MatrixEstimator(const py::function& estimator) {
 }
 
 // The user's sampler draw(episodes, seed) -> (states [M, >= N + 1, n], costs [M, N + 1]) as
-// the sampler check's EpisodeDraw; seed is the first 64-bit draw of natgrad's stream of the
-// batch (distinct for every batch, the same at every replay). `draw` must outlive it.
-verify::EpisodeDraw UserEpisodes(const py::function& draw) {
-  return [&draw](RandomSeed first, int count) {
+// the sampler check's EpisodeDraw (index_states: states [M, >= N + 1] of a finite MDP's
+// indices, each a 1-vector); seed is the first 64-bit draw of natgrad's stream of the batch
+// (distinct for every batch, the same at every replay). `draw` must outlive it.
+verify::EpisodeDraw UserEpisodes(const py::function& draw, bool index_states) {
+  const std::string states_shape = index_states ? "(M, N + 1)" : "(M, N + 1, n)";
+  return [&draw, index_states, states_shape](RandomSeed first, int count) {
     py::gil_scoped_acquire gil;
     const py::object result = draw(count, first.Engine()());
     if (!py::isinstance<py::tuple>(result) || py::len(result) != 2) {
-      throw std::invalid_argument(
-          "the sampler must return (states, costs), arrays of shapes (M, N + 1, n) and "
-          "(M, N + 1), got a " +
-          TypeName(result));
+      throw std::invalid_argument("the sampler must return (states, costs), arrays of shapes " +
+                                  states_shape + " and (M, N + 1), got a " + TypeName(result));
     }
-    const Array states = ReturnedArray(result[py::int_(0)], 3,
-                                       "the sampler must return states of shape (M, N + 1, n)");
+    const Array states = ReturnedArray(result[py::int_(0)], index_states ? 2 : 3,
+                                       "the sampler must return states of shape " + states_shape);
     const Array costs =
         ReturnedArray(result[py::int_(1)], 2, "the sampler must return costs of shape (M, N + 1)");
     if (states.shape(0) != count || costs.shape(0) != count) {
@@ -108,12 +108,13 @@ verify::EpisodeDraw UserEpisodes(const py::function& draw) {
                                   " episodes, got states " + ShapeText(states) + " and costs " +
                                   ShapeText(costs));
     }
+    const py::ssize_t n = index_states ? 1 : states.shape(2);
     std::vector<Episode> episodes(static_cast<std::size_t>(count));
     for (py::ssize_t e = 0; e < count; ++e) {
       Episode& episode = episodes[static_cast<std::size_t>(e)];
       for (py::ssize_t t = 0; t < states.shape(1); ++t) {
-        episode.states.emplace_back(
-            Eigen::Map<const Eigen::VectorXd>(states.data(e, t, 0), states.shape(2)));
+        const double* x = index_states ? states.data(e, t) : states.data(e, t, 0);
+        episode.states.emplace_back(Eigen::Map<const Eigen::VectorXd>(x, n));
       }
       episode.costs.assign(costs.data(e, 0), costs.data(e, 0) + costs.shape(1));
     }
@@ -297,8 +298,8 @@ void BindChecks(py::module_& m) {
         [](const py::function& draw, const LinearQuadraticSystem& system, const Policy& policy,
            int horizon, const VerdictOptions& options, std::vector<int> steps) {
           return WithoutGil([&] {
-            return verify::VerifyLqSampler(UserEpisodes(draw), system, policy, horizon, options,
-                                           std::move(steps));
+            return verify::VerifyLqSampler(UserEpisodes(draw, false), system, policy, horizon,
+                                           options, std::move(steps));
           });
         },
         py::arg("draw"), py::arg("system"), py::arg("policy"), py::arg("horizon"),
@@ -309,6 +310,20 @@ void BindChecks(py::module_& m) {
   };
   bind_sampler_check(std::type_identity<GaussianLinearPolicy>{});
   bind_sampler_check(std::type_identity<ParameterisedGaussianPolicy>{});
+  m.def(
+      "verify_mdp_sampler",
+      [](const py::function& draw, const FiniteMdp& mdp, const MdpPolicy& policy, int horizon,
+         const VerdictOptions& options, std::vector<int> steps) {
+        return WithoutGil([&] {
+          return verify::VerifyMdpSampler(UserEpisodes(draw, true), mdp, policy, horizon, options,
+                                          std::move(steps));
+        });
+      },
+      py::arg("draw"), py::arg("mdp"), py::arg("policy"), py::arg("horizon"),
+      py::arg("options") = VerdictOptions(), py::arg("steps") = std::vector<int>(),
+      "The sampler check on a finite MDP: are draw(M, seed) -> (states (M, N + 1) of indices, "
+      "costs (M, N + 1)) the model's episodes?\nPr[s_t = s] and E[c_t] at the checked steps "
+      "against the exact ones (docs/verification.md).");
 }
 
 // A calibration run from Python: the user's verdict(seed) at consecutive seeds, in order, with

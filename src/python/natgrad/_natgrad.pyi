@@ -477,6 +477,9 @@ def verify_fisher(estimator: Callable[[Batch], ArrayLike], problem: Problem,
 def verify_lq_sampler(draw: Callable[[int, int], Tuple[ArrayLike, ArrayLike]], system: LqSystem,
                       policy: AnyLqPolicy, horizon: int, options: VerdictOptions = ...,
                       steps: Sequence[int] = ...) -> VerdictReport: ...
+def verify_mdp_sampler(draw: Callable[[int, int], Tuple[ArrayLike, ArrayLike]], mdp: FiniteMdp,
+                       policy: MdpPolicy, horizon: int, options: VerdictOptions = ...,
+                       steps: Sequence[int] = ...) -> VerdictReport: ...
 
 # With the dmp component:
 class ForcingExploration(enum.Enum):

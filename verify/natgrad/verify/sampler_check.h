@@ -12,6 +12,21 @@
 // moment off at the false-failure rate α; inconclusive: the sample could not tell). What it
 // can detect: a difference in the first two moments of the states or in the mean cost at a
 // checked step; not one in higher moments (a non-Gaussian noise of the right covariance).
+//
+// On a finite MDP (VerifyMdpSampler) it tests per checked step the frequencies of the states
+// and the mean cost,
+//
+//   Pr(s_t = s) for the kMostStatesPerStep likeliest states but the likeliest (1 − the sum of
+//   the rest, a relation), Pr(s_t among the unlisted others),   E[c_t]
+//
+// against the exact step distributions (reference/mdp_step_distributions.h), a frequency to
+// within δ·max(p, 1/S) of its probability p, the mean cost to within δ of the cost's root mean
+// square √E[c_t²]. A frequency is listed only where its probability p (the others' too) lies
+// in [q, 1 − q], q = 20/(pilot batches × the smallest batch size), so that the pilot sees it
+// vary. What it can detect: a shift of probability between the listed states (or to the
+// others) or in the mean cost at a checked step — a wrong transition, start distribution or
+// policy, a cost reported a step late; not a change within the others, nor at a step whose
+// states are all but certain (a fixed start: the later steps see a wrong one).
 #ifndef NATGRAD_VERIFY_SAMPLER_CHECK_H_
 #define NATGRAD_VERIFY_SAMPLER_CHECK_H_
 
@@ -19,6 +34,7 @@
 #include <vector>
 
 #include "natgrad/model/any_gaussian_linear_policy.h"
+#include "natgrad/model/finite_mdp.h"
 #include "natgrad/model/linear_quadratic_system.h"
 #include "natgrad/rollout/episode.h"
 #include "natgrad/rollout/random_stream.h"
@@ -48,6 +64,22 @@ inline constexpr int kMostCheckedEntries = 128;
                                             const AnyGaussianLinearPolicy& policy, int horizon,
                                             const VerdictOptions& options,
                                             std::vector<int> steps = {});
+
+// The states listed a step (the rest are one entry), and the default steps of a finite MDP:
+// as DefaultCheckedSteps, for its entries a step.
+inline constexpr Eigen::Index kMostStatesPerStep = 15;
+[[nodiscard]] std::vector<int> DefaultMdpCheckedSteps(int horizon, Eigen::Index states);
+
+// The verdict on the user's episodes of `policy` on `mdp`: each state s_t an index as a
+// 1-vector (natgrad's own MDP episodes), N + 1 costs c_t. Labels "Pr[s_3 = 7]",
+// "Pr[s_3 other]", "E[c_3]"; otherwise as VerifyLqSampler.
+// @throws std::invalid_argument for a step outside [0, N] or repeated, an episode with fewer
+//   than N + 1 costs or states or a state that is not an index in [0, S) (naming the batch,
+//   the episode and the rule), the policy not fitting the MDP, or as VerifyMean.
+[[nodiscard]] VerdictReport VerifyMdpSampler(const EpisodeDraw& draw, const FiniteMdp& mdp,
+                                             const MdpPolicy& policy, int horizon,
+                                             const VerdictOptions& options,
+                                             std::vector<int> steps = {});
 
 }  // namespace natgrad::verify
 

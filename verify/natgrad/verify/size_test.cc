@@ -74,6 +74,21 @@ double EmbeddingNorm(const EntryDependence& dependence) {
   return Eigen::JacobiSVD<Eigen::MatrixXd>(L).singularValues()(0);
 }
 
+// λ = min(1, min_j δ_j / Σ_k |c_jk| δ_k) over the dependent entries j (c their relations to
+// the tested k): tested biases within λδ_k keep every dependent one within its δ_j, and a
+// dependent bias of δ_j puts some tested one at λδ_k or more, so per-component tolerances of
+// λδ_k on the tested entries keep both the pass and the power of the whole estimate's.
+double PerComponentShrink(const EntryDependence& dependence, const Eigen::VectorXd& delta) {
+  const Eigen::VectorXd tested = SelectEntries(delta, dependence.independent);
+  double shrink = 1.0;
+  for (std::size_t j = 0; j < dependence.dependent.size(); ++j) {
+    const double reach =
+        dependence.coefficients.row(static_cast<Eigen::Index>(j)).cwiseAbs().dot(tested);
+    if (reach > 0.0) shrink = std::min(shrink, delta(dependence.dependent[j]) / reach);
+  }
+  return shrink;
+}
+
 // How much more ill-conditioned than ĝ's the adjusted statistic's covariance may be. Controls
 // that all but explain one direction of ĝ leave there a variance made of the pilot's misfit of
 // B, rare and heavy-tailed, which a few hundred batches underestimate: measured on a 2-state
@@ -199,12 +214,6 @@ Pilot RunPilot(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& t
   pilot.dependence = FindEntryDependence(pilot.sample.estimates);
   if (plan.controls != nullptr) UseControls(raw, *plan.controls, pilot, v);
   const std::vector<Eigen::Index>& tested = pilot.dependence.independent;
-  if (!pilot.dependence.dependent.empty() && !plan.relative) {
-    throw std::invalid_argument(
-        "entry " + labels[static_cast<std::size_t>(pilot.dependence.dependent.front())] +
-        " is an exact function of the others: give relative_tolerance, not absolute_tolerance, "
-        "for an estimate with dependent entries");
-  }
   if (tested.empty()) v.constant_gap = (pilot.sample.mean - target).norm() / target.norm();
   // An entry fixed by the others in every pilot batch whose target breaks that relation (a
   // constant entry off its target among them): an estimator with the target's mean would vary
@@ -242,7 +251,9 @@ Pilot RunPilot(Run& run, std::size_t size_index, int M, const Eigen::VectorXd& t
     pilot.tested_labels.push_back(labels[static_cast<std::size_t>(k)]);
   }
   pilot.tolerance = plan.tolerance / EmbeddingNorm(pilot.dependence);
-  pilot.per_component = SelectEntries(plan.per_component, tested);
+  pilot.per_component =
+      SelectEntries(plan.per_component, tested) *
+      (plan.relative ? 1.0 : PerComponentShrink(pilot.dependence, plan.per_component));
   return pilot;
 }
 

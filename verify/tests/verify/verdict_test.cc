@@ -18,6 +18,7 @@
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/verify/mean_tests.h"
 #include "natgrad/verify/random_mdp.h"
+#include "natgrad/verify/repeated_verdicts.h"
 #include "natgrad/verify/seed.h"
 #include "natgrad/verify/verify_unbiased.h"
 #include "support/double_integrator.h"
@@ -226,6 +227,35 @@ TEST(Verdict, ARelationOnlyThePilotSawIsInconclusiveNotAnError) {
   EXPECT_EQ(r.sizes[0].pilot_missed, "x1");
   EXPECT_NE(r.reason.find("the pilot did not see the estimate's variation"), std::string::npos)
       << r.reason;
+}
+
+TEST(Verdict, PerEntryTolerancesHoldThroughRelations) {
+  // x_1 = 1 − x_0 in every batch, tolerances 0.1 and 0.05: x_0 is tested at 0.05 (x_1's
+  // tolerance through the relation, λ = 0.05/0.1). A bias of 0.05 in x_0 — half its own
+  // tolerance, all of x_1's — must pass at most at β = 0.05: ≤ 8 of 40 seeds
+  // (P(Binomial(40, 0.05) > 8) = 1e-4); tested at x_0's own 0.1 it would pass most of them.
+  // Without bias the estimate passes.
+  const auto draw_with = [](double bias) -> BatchDraw {
+    return [bias](RandomSeed first, int) {
+      RandomEngine engine = first.Engine();
+      const double x0 = 0.5 + bias + 0.2 * StandardNormalVector(1, engine)(0);
+      return Eigen::Vector2d(x0, 1.0 - x0).eval();
+    };
+  };
+  VerdictOptions o;
+  o.batch_sizes = {1};
+  o.absolute_tolerance = Eigen::Vector2d(0.1, 0.05);
+  o.seed = 4;
+  const VerdictReport right = VerifyMean(draw_with(0.0), Eigen::Vector2d(0.5, 0.5), {}, o);
+  EXPECT_EQ(right.verdict, Verdict::kPass) << right.Describe();
+  const RepeatedVerdicts biased = RepeatVerdict(
+      [&](std::uint64_t seed) {
+        VerdictOptions at = o;
+        at.seed = seed;
+        return VerifyMean(draw_with(0.05), Eigen::Vector2d(0.5, 0.5), {}, at).verdict;
+      },
+      1, 40);
+  EXPECT_LE(biased.Count(Verdict::kPass), 8);
 }
 
 TEST(Verdict, ADirectionAlmostWithoutVarianceIsInconclusiveNotAnError) {
