@@ -79,3 +79,11 @@ if(NOT NATGRAD_SANITIZED)
   set_tests_properties(python_memcheck PROPERTIES LABELS "memcheck;python" ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONMALLOC=malloc;PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# The MushroomRL case study (docs/case-studies/mushroomrl.md): MushroomRL's own estimators
+# through natgrad's Python API, when MUSHROOM_RL_SOURCE names its checkout in the test's
+# environment; skipped, saying so, otherwise.
+add_test(NAME case_study_mushroomrl
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/docs/case-studies/verify_mushroomrl.py")
+set_tests_properties(case_study_mushroomrl PROPERTIES LABELS "fast;python" SKIP_RETURN_CODE 77
+                     ENVIRONMENT "${NATGRAD_PYTHON_TEST_ENVIRONMENT}")
