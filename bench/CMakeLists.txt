@@ -5,6 +5,8 @@ foreach(program reference_benchmark sampling_benchmark mdp_benchmark io_benchmar
   target_link_libraries(${program} PRIVATE natgrad::verify benchmark::benchmark_main natgrad_warnings)
 endforeach()
 target_link_libraries(mdp_benchmark PRIVATE SuiteSparse::UMFPACK)  # the sparse-vs-dense solve
+# the network policy of the tests (verify/tests/support/neural_mdp_policy.h)
+target_include_directories(mdp_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/verify/tests")
 target_link_libraries(io_benchmark PRIVATE natgrad::io)
 if(TARGET natgrad_app_experiments)  # the arm at the experiment's rest posture
   add_executable(arm_benchmark arm_benchmark.cc)

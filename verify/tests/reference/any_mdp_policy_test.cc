@@ -2,9 +2,12 @@
 // support/neural_mdp_policy.h), against independent routes: Richardson differences of J for
 // ∇J (episodic, discounted and average-cost), the information equality F = −E[∇ψ] for the
 // Fisher matrix (∇ψ by Richardson differences of the scores), and natgrad's Gibbs policy
-// tabulated (TabularMdpPolicy) against the Gibbs policy itself.
+// tabulated (TabularMdpPolicy) against the Gibbs policy itself; a user's class whose
+// probabilities do not sum to 1 is refused, naming the state.
 #include <cmath>
 #include <cstdint>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -17,6 +20,7 @@
 #include "natgrad/verify/richardson_gradient.h"
 #include "support/matrix_expect.h"
 #include "support/neural_mdp_policy.h"
+#include "support/refusal.h"
 
 namespace natgrad::reference {
 namespace any_mdp_policy_test {
@@ -110,6 +114,34 @@ TEST(AnyMdpPolicy, AGibbsPolicyTabulatedHasTheGibbsPolicysReferences) {
   EXPECT_EQ(table_average.eta(), gibbs_average.eta());
   EXPECT_MATRICES_NEAR(table_average.DiscountedTraceGradient(0.5),
                        gibbs_average.DiscountedTraceGradient(0.5), kTabulatedTolerance);
+}
+
+// A user's class whose probabilities at state 2 sum to 1.01.
+class OffByOnePercent final : public MdpPolicy {
+ public:
+  explicit OffByOnePercent(NeuralMdpPolicy policy) : policy_(std::move(policy)) {}
+  Eigen::Index state_count() const override { return policy_.state_count(); }
+  Eigen::Index action_count() const override { return policy_.action_count(); }
+  Eigen::Index ParameterCount() const override { return policy_.ParameterCount(); }
+  Eigen::VectorXd Probabilities(Eigen::Index s) const override {
+    return (s == 2 ? 1.01 : 1.0) * policy_.Probabilities(s);
+  }
+  Eigen::MatrixXd Scores(Eigen::Index s) const override { return policy_.Scores(s); }
+
+ private:
+  NeuralMdpPolicy policy_;
+};
+
+TEST(AnyMdpPolicy, AUsersPolicyWhoseProbabilitiesDoNotSumToOneIsRefused) {
+  const Case c = NeuralCase();
+  const OffByOnePercent broken(c.policy);
+  const std::string refusal = testing::RefusalOf([&] { FiniteMdpReference(c.mdp, broken); });
+  EXPECT_EQ(refusal.rfind("the policy's pi(.|s) at state 2 must be A = 3 numbers >= 0 that sum "
+                          "to 1, got [",
+                          0),
+            0U)
+      << refusal;
+  EXPECT_NE(testing::RefusalOf([&] { EpisodicMdpReference(c.mdp, broken, 3); }), "");
 }
 
 }  // namespace any_mdp_policy_test
