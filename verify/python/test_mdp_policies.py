@@ -49,6 +49,19 @@ def test_a_tabulated_gibbs_policy_has_the_gibbs_policys_references():
     assert problem.labels[0] == "theta[0]"
 
 
+def test_a_restricted_policy_has_the_selected_entries_of_the_full_gradient():
+    mdp, rng = random_mdp()
+    gibbs = natgrad.GibbsPolicy(6, 3, rng.standard_normal((18, 4)), rng.standard_normal(4))
+    part = natgrad.restricted_mdp_policy(gibbs, [3, 1])
+    assert part.parameter_count == 2
+    full = natgrad.FiniteMdpReference(mdp, gibbs)
+    assert_close(natgrad.FiniteMdpReference(mdp, part).gradient, full.gradient[[3, 1]],
+                 TABULATED_TOLERANCE)
+    assert natgrad.Problem.episodic_mdp(mdp, part, 4).labels == ["theta[0]", "theta[1]"]
+    with pytest.raises(ValueError, match=r"free parameter index 4 must lie in \[0, 4\)"):
+        natgrad.restricted_mdp_policy(gibbs, [4])
+
+
 def network(torch, seed=4):
     """Provenance: torch.manual_seed(seed); 2 features -> 3 tanh units -> 3 logits."""
     torch.manual_seed(seed)

@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -314,6 +315,13 @@ void BindMdpModel(py::module_& m) {
                              "(S*A) x d: row s*A + a = grad_theta pi(a|s).");
   m.def("tabulate", &Tabulate, py::arg("policy"),
         "The numbers of any MdpPolicy at its theta, as a TabularMdpPolicy.");
+  m.def(
+      "restricted_mdp_policy",
+      [](std::shared_ptr<MdpPolicy> policy, std::vector<Eigen::Index> free) {
+        return std::const_pointer_cast<MdpPolicy>(Restricted(std::move(policy), std::move(free)));
+      },
+      py::arg("policy"), py::arg("free"),
+      "The same policy with only theta[free] (in that order) left to vary, the rest frozen.");
 
   m.def(
       "read_mdp_file",

@@ -3,11 +3,14 @@
 // ∇J (episodic, discounted and average-cost), the information equality F = −E[∇ψ] for the
 // Fisher matrix (∇ψ by Richardson differences of the scores), and natgrad's Gibbs policy
 // tabulated (TabularMdpPolicy) against the Gibbs policy itself; a user's class whose
-// probabilities do not sum to 1 is refused, naming the state.
+// probabilities do not sum to 1 is refused, naming the state; a parameter subset (Restricted)
+// has the selected entries of the full references.
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -114,6 +117,30 @@ TEST(AnyMdpPolicy, AGibbsPolicyTabulatedHasTheGibbsPolicysReferences) {
   EXPECT_EQ(table_average.eta(), gibbs_average.eta());
   EXPECT_MATRICES_NEAR(table_average.DiscountedTraceGradient(0.5),
                        gibbs_average.DiscountedTraceGradient(0.5), kTabulatedTolerance);
+}
+
+TEST(AnyMdpPolicy, ARestrictedPolicyHasTheSelectedEntriesOfTheFullReferences) {
+  const Case c = NeuralCase();
+  const auto full = std::make_shared<const NeuralMdpPolicy>(c.policy);
+  const std::vector<Eigen::Index> free = {7, 0, 30};
+  const std::shared_ptr<const MdpPolicy> part = Restricted(full, free);
+  EXPECT_EQ(part->ParameterCount(), 3);
+  const FiniteMdpReference whole(c.mdp, *full), restricted(c.mdp, *part);
+  EXPECT_EQ(restricted.J(), whole.J());
+  EXPECT_MATRICES_NEAR(restricted.Gradient(), Eigen::VectorXd(whole.Gradient()(free)),
+                       kTabulatedTolerance);
+  EXPECT_MATRICES_NEAR(restricted.Fisher(), Eigen::MatrixXd(whole.Fisher()(free, free)),
+                       kTabulatedTolerance);
+  EXPECT_EQ(testing::RefusalOf([&] {
+              (void)Restricted(full, {3, 31});
+            }),
+            "free parameter index 31 must lie in [0, 31)");
+  EXPECT_EQ(testing::RefusalOf([&] {
+              (void)Restricted(full, {3, 3});
+            }),
+            "free parameter index 3 is given twice");
+  EXPECT_EQ(testing::RefusalOf([&] { (void)Restricted(full, {}); }),
+            "a restricted policy needs >= 1 free parameter");
 }
 
 // A user's class whose probabilities at state 2 sum to 1.01.

@@ -84,6 +84,19 @@ Eigen::Index CheckedSize(const std::string& what, Eigen::Index a, Eigen::Index b
   return sum;
 }
 
+void RequireFreeIndices(const std::vector<Eigen::Index>& free, Eigen::Index count) {
+  std::vector<bool> taken(static_cast<std::size_t>(count), false);
+  for (const Eigen::Index p : free) {
+    if (p < 0 || p >= count || taken[static_cast<std::size_t>(p)]) {
+      throw std::invalid_argument("free parameter index " + std::to_string(p) +
+                                  (p < 0 || p >= count
+                                       ? " must lie in [0, " + std::to_string(count) + ")"
+                                       : " is given twice"));
+    }
+    taken[static_cast<std::size_t>(p)] = true;
+  }
+}
+
 void RequireLength(const std::string& field, Eigen::Index length, Eigen::Index want) {
   if (length != want) {
     throw std::invalid_argument(field + " must have length " + std::to_string(want) + ", got " +

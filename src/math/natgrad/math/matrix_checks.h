@@ -4,6 +4,7 @@
 #define NATGRAD_MATH_MATRIX_CHECKS_H_
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -26,6 +27,9 @@ void RequireCount(const std::string& field, Eigen::Index value, Eigen::Index lea
 // so that a product that would wrap round is refused instead of matching a small size.
 Eigen::Index CheckedSize(const std::string& what, Eigen::Index a, Eigen::Index b,
                          Eigen::Index c = 0);
+// Indices into θ of `count` entries, each once: @throws std::invalid_argument "free parameter
+// index <i> must lie in [0, count)" or "… is given twice" otherwise.
+void RequireFreeIndices(const std::vector<Eigen::Index>& free, Eigen::Index count);
 // @throws std::invalid_argument "<field> must have length <want>, got <length>" otherwise.
 void RequireLength(const std::string& field, Eigen::Index length, Eigen::Index want);
 // @throws std::invalid_argument unless M is rows×cols.

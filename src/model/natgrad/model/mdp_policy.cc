@@ -2,13 +2,47 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
+#include "natgrad/math/matrix_checks.h"
 #include "natgrad/model/finite_mdp.h"
 
 namespace natgrad {
 
 Eigen::VectorXd MdpPolicy::Score(Eigen::Index state, Eigen::Index action) const {
   return Scores(state).col(action);
+}
+
+namespace {
+
+class RestrictedMdpPolicy final : public MdpPolicy {
+ public:
+  RestrictedMdpPolicy(std::shared_ptr<const MdpPolicy> policy, std::vector<Eigen::Index> free)
+      : policy_(std::move(policy)), free_(std::move(free)) {}
+
+  Eigen::Index state_count() const override { return policy_->state_count(); }
+  Eigen::Index action_count() const override { return policy_->action_count(); }
+  Eigen::Index ParameterCount() const override { return static_cast<Eigen::Index>(free_.size()); }
+  Eigen::VectorXd Probabilities(Eigen::Index state) const override {
+    return policy_->Probabilities(state);
+  }
+  Eigen::MatrixXd Scores(Eigen::Index state) const override {
+    return policy_->Scores(state)(free_, Eigen::placeholders::all);
+  }
+
+ private:
+  std::shared_ptr<const MdpPolicy> policy_;
+  std::vector<Eigen::Index> free_;
+};
+
+}  // namespace
+
+std::shared_ptr<const MdpPolicy> Restricted(std::shared_ptr<const MdpPolicy> policy,
+                                            std::vector<Eigen::Index> free) {
+  if (!policy) throw std::invalid_argument("restricting a policy needs a policy, got null");
+  if (free.empty()) throw std::invalid_argument("a restricted policy needs >= 1 free parameter");
+  RequireFreeIndices(free, policy->ParameterCount());
+  return std::make_shared<const RestrictedMdpPolicy>(std::move(policy), std::move(free));
 }
 
 void RequirePolicyFits(const FiniteMdp& mdp, const MdpPolicy& policy) {

@@ -7,6 +7,9 @@
 #ifndef NATGRAD_MODEL_MDP_POLICY_H_
 #define NATGRAD_MODEL_MDP_POLICY_H_
 
+#include <memory>
+#include <vector>
+
 #include <Eigen/Core>
 
 namespace natgrad {
@@ -39,6 +42,12 @@ class MdpPolicy {
 // @throws std::invalid_argument naming both counts unless the policy has the MDP's states and
 //   actions.
 void RequirePolicyFits(const FiniteMdp& mdp, const MdpPolicy& policy);
+
+// The same policy with only the parameters `free` (indices into θ, in the order given) left to
+// vary, the rest frozen: the rows of its scores at those indices. @throws std::invalid_argument
+// if the policy is null, `free` is empty, or an index is outside [0, d) or repeated.
+std::shared_ptr<const MdpPolicy> Restricted(std::shared_ptr<const MdpPolicy> policy,
+                                            std::vector<Eigen::Index> free);
 
 }  // namespace natgrad
 

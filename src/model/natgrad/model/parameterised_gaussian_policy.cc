@@ -56,19 +56,11 @@ ParameterisedGaussianPolicy::ParameterisedGaussianPolicy(
 
 ParameterisedGaussianPolicy ParameterisedGaussianPolicy::Restricted(
     const std::vector<Eigen::Index>& free) const {
-  std::vector<bool> taken(static_cast<std::size_t>(ParameterCount()), false);
+  RequireFreeIndices(free, ParameterCount());
   Eigen::MatrixXd jacobian(state_->gain_jacobian.rows(), static_cast<Eigen::Index>(free.size()));
   std::vector<Eigen::MatrixXd> derivatives;
   for (std::size_t k = 0; k < free.size(); ++k) {
     const Eigen::Index p = free[k];
-    if (p < 0 || p >= ParameterCount() || taken[static_cast<std::size_t>(p)]) {
-      throw std::invalid_argument(
-          "free parameter index " + std::to_string(p) +
-          (p < 0 || p >= ParameterCount()
-               ? " must lie in [0, " + std::to_string(ParameterCount()) + ")"
-               : " is given twice"));
-    }
-    taken[static_cast<std::size_t>(p)] = true;
     jacobian.col(static_cast<Eigen::Index>(k)) = state_->gain_jacobian.col(p);
     derivatives.push_back(state_->derivatives[static_cast<std::size_t>(p)]);
   }
