@@ -97,7 +97,7 @@ natgrad_test_program(reference
   UNITS discounted_lq_reference finite_horizon_lq_reference riccati_equation
         average_cost_mdp_reference parameterised_lq_reference discount_near_one advantages
         any_mdp_policy
-  STATISTICAL finite_mdp_reference monte_carlo_cost
+  STATISTICAL finite_mdp_reference monte_carlo_cost terminal_states
   LINK natgrad::verify)
 natgrad_test_program(estimators
   UNITS all_action episodic_nac finite_difference gpomdp_stream lstdq_critic

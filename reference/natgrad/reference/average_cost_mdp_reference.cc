@@ -1,6 +1,7 @@
 #include "natgrad/reference/average_cost_mdp_reference.h"
 
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "natgrad/math/fisher_solve.h"
@@ -11,6 +12,12 @@ namespace natgrad::reference {
 
 AverageCostMdpReference::AverageCostMdpReference(const FiniteMdp& mdp, const MdpPolicy& policy)
     : mdp_(mdp), chain_(MakePolicyChain(mdp, policy)) {
+  if (!mdp.terminal_states().empty()) {
+    throw std::invalid_argument(
+        "the average-cost reference needs a continuing MDP: state " +
+        std::to_string(mdp.terminal_states().front()) +
+        " is terminal (an absorbing state of zero cost makes every long-run average 0)");
+  }
   const Eigen::Index S = mdp.state_count(), A = mdp.action_count(), k = policy.ParameterCount();
 
   // M = I − P_π + 1e₀ᵀ: the identity, minus P_π, plus a column of ones at state 0.

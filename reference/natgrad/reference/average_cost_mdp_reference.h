@@ -33,7 +33,8 @@ class AverageCostMdpReference {
  public:
   // It keeps the scores ∇log π(a|s) of the states d visits, d·S·A numbers, for the gradients
   // of any Q. The MDP's γ is not used. @throws std::invalid_argument if the policy does not fit
-  //   the MDP, or P_π has more than one recurrent class (no unique η: M is singular).
+  //   the MDP, it has a terminal state, or P_π has more than one recurrent class (no unique η: M
+  //   is singular).
   AverageCostMdpReference(const FiniteMdp& mdp, const MdpPolicy& policy);
 
   double eta() const { return eta_; }

@@ -49,7 +49,7 @@ EpisodicMdpReference::EpisodicMdpReference(const FiniteMdp& mdp, const MdpPolicy
     Eigen::VectorXd g = Eigen::VectorXd::Zero(k);
     Eigen::MatrixXd F = Eigen::MatrixXd::Zero(k, k);
     for (Eigen::Index s = 0; s < S; ++s) {
-      if (p(s) == 0.0) continue;
+      if (p(s) == 0.0 || mdp.terminal(s)) continue;  // no action is taken at a terminal state
       const Eigen::MatrixXd scores = policy.Scores(s);
       const Eigen::VectorXd weights = pi.row(s).transpose();
       g += p(s) * scores * weights.cwiseProduct(Q[horizon - t].row(s).transpose());

@@ -8,6 +8,8 @@
 //
 // and eNAC's limit for γ < 1 (docs/estimators.md): w = (Σ_t γ^{2t}F_t)⁻¹ Σ_t γ^{2t}g_t, with
 // F_t = Σ_s p_t(s) Σ_a π ∇log π∇log πᵀ and g_t the t-th term of ∇J_N without its γ^t.
+// Terminal states (finite_mdp.h) stay in p_t as absorbing, where Q = 0, and are left out of the
+// sums over s: the episode takes no action there.
 #ifndef NATGRAD_REFERENCE_EPISODIC_MDP_REFERENCE_H_
 #define NATGRAD_REFERENCE_EPISODIC_MDP_REFERENCE_H_
 

@@ -101,7 +101,7 @@ FiniteMdpReference::FiniteMdpReference(const FiniteMdp& mdp, const MdpPolicy& po
   gradient_ = Eigen::VectorXd::Zero(k);
   fisher_ = Eigen::MatrixXd::Zero(k, k);
   for (Eigen::Index s = 0; s < S; ++s) {
-    if (d_(s) == 0.0) continue;
+    if (d_(s) == 0.0 || mdp.terminal(s)) continue;    // no action is taken at a terminal state
     const Eigen::MatrixXd scores = policy.Scores(s);  // k×A
     const Eigen::VectorXd weights = pi.row(s).transpose();
     gradient_.noalias() += d_(s) * scores * weights.cwiseProduct(relative_q.row(s).transpose());

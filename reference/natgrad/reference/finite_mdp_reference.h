@@ -11,6 +11,9 @@
 //   ∇J = Σ_s η(s) Σ_a π(a|s) ∇log π(a|s) Q(s, a)                          (eq. 12)
 //   F = Σ_s d^π(s) Σ_a π(a|s) ∇log π ∇log πᵀ (eq. 18),  natural gradient F⁻¹∇J,
 //   compatible weights w = (1 − γ)F⁻¹∇J — the conventions of the LQ references.
+// A terminal state (finite_mdp.h) is one of P_π's absorbing states, of V = 0; the sums over s
+// leave it out, as the episode takes no action there (d^π keeps the time spent in it, so F's
+// weights sum to the discounted share of the steps taken, 1 − E[γ^T]).
 #ifndef NATGRAD_REFERENCE_FINITE_MDP_REFERENCE_H_
 #define NATGRAD_REFERENCE_FINITE_MDP_REFERENCE_H_
 

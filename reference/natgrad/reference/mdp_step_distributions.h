@@ -4,7 +4,9 @@
 //   p_0 = p(s_0),  p_{t+1} = P_πᵀ p_t;   E[c_t] = p_tᵀ c_π   (undiscounted)
 //
 // what a sampler of the model must reproduce step by step (the sampler check,
-// natgrad/verify/sampler_check.h). Σ_t γ^t E[c_t] is EpisodicMdpReference's J_N.
+// natgrad/verify/sampler_check.h). Σ_t γ^t E[c_t] is EpisodicMdpReference's J_N. A terminal
+// state is absorbing at zero cost: Pr(s_t = τ) is the chance the episode has ended at τ by step
+// t, and such an episode's cost at t is 0.
 #ifndef NATGRAD_REFERENCE_MDP_STEP_DISTRIBUTIONS_H_
 #define NATGRAD_REFERENCE_MDP_STEP_DISTRIBUTIONS_H_
 

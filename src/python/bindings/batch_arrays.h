@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <cstdint>
 #include <memory>
 
 #include "natgrad/verify/problem.h"
@@ -17,16 +18,21 @@ namespace natgrad::python {
 // and [M]; the reaching task: None (its policy acts open loop). Every family: costs c_t [M, N+1]
 // (None for the reaching task), scores ∇log π(u_t|x_t) [M, N+1, d], discounted_costs γ^t c_t
 // [M, N+1], start_features φ(x_0) [M, f] (None if the family has none), gamma, and the LQ
-// families' policy (None otherwise).
+// families' policy (None otherwise). Finite-MDP episodes that reached a terminal state s_T are
+// padded to the batch's longest: lengths[e] = T_e, and past it the state stays s_T, the action
+// is −1, costs, discounted costs and scores are 0 (the absorbing chain, which sums over all
+// steps read correctly); final_states holds each episode's last state.
 struct BatchArrays {
   pybind11::object states, final_states, actions, costs;
   pybind11::array_t<double> scores, discounted_costs;
+  pybind11::array_t<std::int64_t> lengths;
   pybind11::object start_features;
   double gamma = 1.0;
   pybind11::object policy;
 };
 
-// Needs the GIL. @throws std::invalid_argument if the episodes differ in length or shape.
+// Needs the GIL. @throws std::invalid_argument if the episodes differ in shape (other than
+//   their length).
 [[nodiscard]] BatchArrays ToArrays(const verify::EpisodeBatch& batch);
 
 // What a Python estimator receives for the batch: the object a user's sampler returned

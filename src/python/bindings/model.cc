@@ -267,18 +267,24 @@ void BindMdpModel(py::module_& m) {
   py::class_<FiniteMdp>(m, "FiniteMdp",
                         "States s < S, actions a < A, P(s'|s, a), costs c(s, a), start "
                         "distribution p(s_0), discount gamma in (0, 1). Immutable.")
-      .def(py::init([](const CArray& transitions, Matrix costs, Vector start, double gamma) {
+      .def(py::init([](const CArray& transitions, Matrix costs, Vector start, double gamma,
+                       std::vector<Eigen::Index> terminal) {
              return FiniteMdp(SparseTransitions(transitions), std::move(costs), std::move(start),
-                              gamma);
+                              gamma, std::move(terminal));
            }),
            py::arg("transitions"), py::arg("costs"), py::arg("start"), py::arg("gamma"),
+           py::arg("terminal") = std::vector<Eigen::Index>{},
            "transitions[a, s, s'] = P(s'|s, a) (stored sparse), costs of shape (S, A).\n"
-           "Raises ValueError naming the field and the rule (rows summing to 1, sizes, gamma).")
+           "terminal: states that end an episode on arrival (absorbing at zero cost: "
+           "P(s|s, a) = 1, c(s, a) = 0).\n"
+           "Raises ValueError naming the field and the rule (rows summing to 1, sizes, gamma, "
+           "terminal states).")
       .def_property_readonly("state_count", &FiniteMdp::state_count)
       .def_property_readonly("action_count", &FiniteMdp::action_count)
       .def_property_readonly("costs", &FiniteMdp::costs)
       .def_property_readonly("start", &FiniteMdp::start)
       .def_property_readonly("gamma", &FiniteMdp::gamma)
+      .def_property_readonly("terminal_states", &FiniteMdp::terminal_states)
       .def("transition", &DenseTransition, py::arg("action"), "P(.|., a) as a dense S x S array.");
 
   py::class_<MdpPolicy, std::shared_ptr<MdpPolicy>>(

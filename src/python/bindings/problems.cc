@@ -83,13 +83,18 @@ void BindProblems(py::module_& m) {
       "final_states x_{N+1} [M, n],\nactions [M, N+1, m] (float64); finite MDPs: int64 indices "
       "[M, N+1] and [M]; the reaching task: None.\ncosts c_t [M, N+1] (undiscounted; None for "
       "the reaching task), scores grad log pi(u_t|x_t) [M, N+1, d],\ndiscounted_costs gamma^t "
-      "c_t [M, N+1], start_features phi(x_0) [M, f] or None, gamma, and the LQ policy or None.")
+      "c_t [M, N+1], start_features phi(x_0) [M, f] or None, gamma, and the LQ policy or None.\n"
+      "lengths [M]: each episode's steps T_e. A finite-MDP episode that reached a terminal "
+      "state s_T ends early;\nthe arrays are padded to the longest: past T_e the state stays "
+      "s_T, the action is -1, costs and scores 0\n(sums over all steps then read the episode "
+      "correctly).")
       .def_readonly("states", &BatchArrays::states)
       .def_readonly("final_states", &BatchArrays::final_states)
       .def_readonly("actions", &BatchArrays::actions)
       .def_readonly("costs", &BatchArrays::costs)
       .def_readonly("scores", &BatchArrays::scores)
       .def_readonly("discounted_costs", &BatchArrays::discounted_costs)
+      .def_readonly("lengths", &BatchArrays::lengths)
       .def_readonly("start_features", &BatchArrays::start_features)
       .def_readonly("gamma", &BatchArrays::gamma)
       .def_readonly("policy", &BatchArrays::policy)

@@ -1,7 +1,9 @@
 // Random finite MDPs valid by construction, for tests and property tests: `branching`
 // successors per (s, a) with weights 0.1 + U(0, 1) normalised (rows sum to one), costs U(0, 1),
 // a start distribution spread over all states, and a Gibbs policy with standard-normal
-// features and parameters.
+// features and parameters. With `terminal` > 0 the last `terminal` states are made terminal
+// (absorbing at zero cost, finite_mdp.h) after the same draws: every other state's transitions
+// and costs are those of the MDP drawn without them.
 #ifndef NATGRAD_VERIFY_RANDOM_MDP_H_
 #define NATGRAD_VERIFY_RANDOM_MDP_H_
 
@@ -21,8 +23,10 @@ struct RandomMdpOptions {
   Eigen::Index states = 10, actions = 3, features = 4;
   int branching = 3;
   double gamma = 0.9;
+  Eigen::Index terminal = 0;
 
-  // @throws std::invalid_argument naming the field: sizes and branching ≥ 1, γ ∈ (0, 1).
+  // @throws std::invalid_argument naming the field: sizes and branching ≥ 1, γ ∈ (0, 1),
+  //   0 ≤ terminal < states.
   void Validate() const;
 };
 

@@ -50,19 +50,30 @@ std::string EpisodeName(RandomSeed first, std::size_t index) {
 }
 
 // N + 1 costs and at least N + 1 states, each of which `state_rule` accepts (else it names
-// the rule the state broke).
+// the rule the state broke); or, where `terminal` is given, T ≤ N costs and T + 1 states, the
+// last one terminal (an episode that ended early).
 void RequireEpisode(const Episode& e, int horizon, RandomSeed first, std::size_t index,
-                    const std::function<std::string(const Eigen::VectorXd&)>& state_rule) {
-  if (e.costs.size() != static_cast<std::size_t>(horizon) + 1 ||
-      e.states.size() < static_cast<std::size_t>(horizon) + 1) {
+                    const std::function<std::string(const Eigen::VectorXd&)>& state_rule,
+                    const std::function<bool(const Eigen::VectorXd&)>& terminal = {}) {
+  const std::size_t T = e.costs.size(), full = static_cast<std::size_t>(horizon) + 1;
+  const bool complete = T == full && e.states.size() >= full;
+  const bool ended = terminal && T < full && e.states.size() == T + 1;
+  if (!complete && !ended) {
     throw std::invalid_argument(
-        EpisodeName(first, index) + " must have N + 1 = " + std::to_string(horizon + 1) +
-        " costs and at least as many states, got " + std::to_string(e.costs.size()) + " and " +
-        std::to_string(e.states.size()));
+        EpisodeName(first, index) + " must have N + 1 = " + std::to_string(full) +
+        " costs and at least as many states" +
+        (terminal ? ", or T <= N costs and T + 1 states ending at a terminal state" : "") +
+        ", got " + std::to_string(T) + " and " + std::to_string(e.states.size()));
   }
   for (const Eigen::VectorXd& x : e.states) {
     const std::string broken = state_rule(x);
     if (!broken.empty()) throw std::invalid_argument(EpisodeName(first, index) + ": " + broken);
+  }
+  if (ended && !terminal(e.states.back())) {
+    throw std::invalid_argument(EpisodeName(first, index) + " has " + std::to_string(T) +
+                                " costs, fewer than N + 1 = " + std::to_string(full) +
+                                ", but ends at state " + FormatNumber(e.states.back()(0)) +
+                                ", which is not terminal");
   }
 }
 
@@ -260,21 +271,28 @@ VerdictReport VerifyMdpSampler(const EpisodeDraw& draw, const FiniteMdp& mdp,
     checked.push_back(std::move(step));
   }
   const auto check = [&](const Episode& e, RandomSeed first, std::size_t index) {
-    RequireEpisode(e, horizon, first, index, [S](const Eigen::VectorXd& x) {
-      const bool index_state =
-          x.size() == 1 && x(0) >= 0.0 && x(0) < static_cast<double>(S) && x(0) == std::floor(x(0));
-      return index_state ? std::string()
-                         : "a state must be one index in [0, " + std::to_string(S - 1) +
-                               "] (a 1-vector), got " + FormatMatrix(x.transpose());
-    });
+    RequireEpisode(
+        e, horizon, first, index,
+        [S](const Eigen::VectorXd& x) {
+          const bool index_state = x.size() == 1 && x(0) >= 0.0 && x(0) < static_cast<double>(S) &&
+                                   x(0) == std::floor(x(0));
+          return index_state ? std::string()
+                             : "a state must be one index in [0, " + std::to_string(S - 1) +
+                                   "] (a 1-vector), got " + FormatMatrix(x.transpose());
+        },
+        [&mdp](const Eigen::VectorXd& x) { return mdp.terminal(static_cast<Eigen::Index>(x(0))); });
   };
+  // An episode that ended at s_T stays there at no cost (the absorbing chain the exact step
+  // distributions describe).
   return VerifyEpisodeMeans(
       draw, std::move(entries), options, check, [&](const Episode& e, Eigen::VectorXd& sum) {
         for (const Step& step : checked) {
           const auto t = static_cast<std::size_t>(step.t);
-          const Eigen::Index entry = step.entry[static_cast<std::size_t>(e.states[t](0))];
+          const bool running = t < e.costs.size();
+          const Eigen::VectorXd& state = running ? e.states[t] : e.states.back();
+          const Eigen::Index entry = step.entry[static_cast<std::size_t>(state(0))];
           if (entry >= 0) sum(entry) += 1.0;
-          sum(step.cost) += e.costs[t];
+          if (running) sum(step.cost) += e.costs[t];
         }
       });
 }

@@ -71,11 +71,13 @@ inline constexpr Eigen::Index kMostStatesPerStep = 15;
 [[nodiscard]] std::vector<int> DefaultMdpCheckedSteps(int horizon, Eigen::Index states);
 
 // The verdict on the user's episodes of `policy` on `mdp`: each state s_t an index as a
-// 1-vector (natgrad's own MDP episodes), N + 1 costs c_t. Labels "Pr[s_3 = 7]",
-// "Pr[s_3 other]", "E[c_3]"; otherwise as VerifyLqSampler.
+// 1-vector (natgrad's own MDP episodes), N + 1 costs c_t — or, for an episode that reached a
+// terminal state s_T first, T costs and the states s_0 … s_T (it counts as staying at s_T at no
+// cost). Labels "Pr[s_3 = 7]", "Pr[s_3 other]", "E[c_3]"; otherwise as VerifyLqSampler.
 // @throws std::invalid_argument for a step outside [0, N] or repeated, an episode with fewer
-//   than N + 1 costs or states or a state that is not an index in [0, S) (naming the batch,
-//   the episode and the rule), the policy not fitting the MDP, or as VerifyMean.
+//   than N + 1 costs or states that does not end at a terminal state, a state that is not an
+//   index in [0, S) (naming the batch, the episode and the rule), the policy not fitting the
+//   MDP, or as VerifyMean.
 [[nodiscard]] VerdictReport VerifyMdpSampler(const EpisodeDraw& draw, const FiniteMdp& mdp,
                                              const MdpPolicy& policy, int horizon,
                                              const VerdictOptions& options,

@@ -10,6 +10,7 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include "natgrad/estimators/episodic_nac.h"
 #include "natgrad/estimators/likelihood_ratio.h"
 #include "natgrad/estimators/lstdq_critic.h"
 #include "natgrad/model/three_state_chain.h"
@@ -21,6 +22,7 @@
 #include "natgrad/verify/seed.h"
 #include "support/matrix_expect.h"
 #include "support/tabular_critic.h"
+#include "support/ten_state_mdp.h"
 
 namespace natgrad {
 namespace mdp_estimators_test {
@@ -232,6 +234,35 @@ TEST_F(MdpEstimators, LstdqStatisticsHaveTheirClosedFormMeansWhoseSolutionIsTheE
       target(ClosedFormLstdqMeans(mdp, policy, mu, mdp.gamma() * kLambda, kTransitions)), kBatches,
       kRate);
   EXPECT_TRUE(control.rejected) << control.Describe();
+}
+
+TEST(TerminalStates, EpisodesThatEndEarlyCountAsStayingPutWithoutScoreOrCost) {
+  // The ten-state MDP with 8 and 9 terminal: 20 episodes of lengths 0 … N + 1 against the same
+  // episodes padded to N + 1 steps by zero scores and costs (the absorbing chain's reading).
+  const verify::RandomMdp r = testing::TenStateMdp(0.9, 2);
+  const MdpSampler sampler(r.mdp, r.policy);
+  std::vector<EpisodeScores> ended, padded;
+  for (std::uint64_t e = 0; e < 20; ++e) {
+    RandomEngine engine = RandomStream(Seed(), e);
+    ended.push_back(sampler.SampleEpisode(kHorizon, 0.9, engine));
+    EpisodeScores full{
+        Eigen::MatrixXd::Zero(4, kHorizon + 1), Eigen::VectorXd::Zero(kHorizon + 1), {}};
+    full.scores.leftCols(ended.back().scores.cols()) = ended.back().scores;
+    full.discounted_costs.head(ended.back().discounted_costs.size()) =
+        ended.back().discounted_costs;
+    padded.push_back(std::move(full));
+  }
+  ASSERT_LT(ended[0].scores.cols(), kHorizon + 1);
+  for (const Baseline b : {Baseline::kNone, Baseline::kOptimal}) {
+    // Eigen's sums pair their terms by the sum's length: equal to round-off only.
+    EXPECT_MATRICES_NEAR(EstimateReinforce(ended, b).gradient,
+                         EstimateReinforce(padded, b).gradient, 1e-13);
+    EXPECT_EQ(EstimateGpomdp(ended, b).gradient, EstimateGpomdp(padded, b).gradient);
+  }
+  for (const EnacBaseline b : {EnacBaseline::kNone, EnacBaseline::kConstant}) {
+    EXPECT_MATRICES_NEAR(EstimateEpisodicNac(ended, 0.9, b).w,
+                         EstimateEpisodicNac(padded, 0.9, b).w, 1e-13);
+  }
 }
 
 }  // namespace mdp_estimators_test

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -63,6 +64,31 @@ TEST(MdpFile, WhatIsWrittenReadsBackBitForBit) {
   EXPECT_THROW(WriteMdpFile(out, mdp, other), std::invalid_argument);
 }
 
+TEST(MdpFile, TerminalStatesAreReadAndWrittenAndMustBeAbsorbingAtZeroCost) {
+  // State 1 under both actions of the example made a self-loop at zero cost: terminal.
+  std::string valid = kValid;
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"[1, 1, 0, 1.0]", "[1, 1, 1, 1.0]"},
+        {"[0, 3]", "[0, 0]"},
+        {"\"theta\": [0.5, -0.5]", "\"theta\": [0.5, -0.5], \"terminal\": [1]"}}) {
+    valid.replace(valid.find(from), from.size(), to);
+  }
+  std::istringstream in(valid);
+  const MdpFile file = ParseMdpFile(in, "mdp.json");
+  EXPECT_EQ(file.mdp.terminal_states(), std::vector<Eigen::Index>{1});
+  std::ostringstream out;
+  WriteMdpFile(out, file.mdp, file.policy);
+  std::istringstream written(out.str());
+  EXPECT_EQ(ParseMdpFile(written, "written.json").mdp.terminal_states(),
+            std::vector<Eigen::Index>{1});
+  ExpectRefusals(&ParseMdpFile, valid, "mdp.json",
+                 {{"\"terminal\": [1]", "\"terminal\": [2]",
+                   "mdp.json: terminal[0]: must be a whole number in [0, 2), got 2"},
+                  {"\"terminal\": [1]", "\"terminal\": [0]",
+                   "mdp.json: terminal state 0 must be absorbing: transitions[0] row 0 needs "
+                   "P(s|s, a) = 1, got 0.9"}});
+}
+
 TEST(MdpFile, CountsMustBeBackedByTheDataBeforeAnythingIsAllocated) {
   // Provenance: a 130-byte file declaring 99 999 999 actions made the earlier reader allocate
   // 2.35 GB before it failed.
@@ -94,7 +120,7 @@ TEST(MdpFile, ErrorsNameTheEntryAndTheRule) {
         "mdp.json: start: key given twice (each key once)"},
        {"\"transitions\": [", "\"transitions\": {\"a\": 1}, \"unused\": [",
         "mdp.json: unused: unknown key (the keys are states, actions, gamma, transitions, "
-        "costs, start, features, theta)"}});
+        "costs, start, features, theta, terminal)"}});
   EXPECT_EQ(ErrorOf(R"({"states": 1, "actions": 1, "gamma": 0.5, "transitions": {"a": 1},
                         "costs": [[1]], "start": [1], "features": [[1]]})"),
             "mdp.json: transitions: must be an array, got an object");

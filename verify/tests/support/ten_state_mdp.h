@@ -8,11 +8,17 @@
 
 namespace natgrad::testing {
 
-// Provenance: verify::DrawRandomMdp, 10 states, 3 actions, 4 features, branching 3, seed 31.
-inline verify::RandomMdp TenStateMdp(double gamma = 0.9) {
+// Provenance: verify::DrawRandomMdp, 10 states, 3 actions, 4 features, branching 3, seed 31;
+// with `terminal` > 0 its last states made terminal (the same draws for the others).
+inline verify::RandomMdp TenStateMdp(double gamma = 0.9, Eigen::Index terminal = 0) {
   RandomEngine engine = RandomStream(31, 0);
-  return verify::DrawRandomMdp(
-      {.states = 10, .actions = 3, .features = 4, .branching = 3, .gamma = gamma}, engine);
+  return verify::DrawRandomMdp({.states = 10,
+                                .actions = 3,
+                                .features = 4,
+                                .branching = 3,
+                                .gamma = gamma,
+                                .terminal = terminal},
+                               engine);
 }
 
 }  // namespace natgrad::testing

@@ -6,9 +6,16 @@
 // among them: at 2 episodes a batch the softmax's relations among its entries hold in exact
 // arithmetic, but its leave-one-out baseline, a difference of sums, breaks them by round-off
 // in batches where one episode's score entry is far below the other's, and the verdict is
-// inconclusive, saying so.) Verdicts at δ = 25 % (false-failure rate 1e-4 each, as the
-// other verdict tests).
+// inconclusive, saying so.) On episodes that end at terminal states (the ten-state MDP with
+// states 8 and 9 terminal; most episodes end before N + 1) natgrad's REINFORCE and GPOMDP
+// with their optimal baselines pass, episodic and discounted. Negative control: a GPOMDP that
+// lets an ended episode drop out of the per-step baseline term fails — past its end the
+// episode's frozen score sum still meets −b_t, and without it E[ψ_t 1{t < T}]b_t ≠ 0 (whether
+// the episode is still running depends on its actions). Verdicts at δ = 25 % (false-failure
+// rate 1e-4 each, as the other verdict tests).
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -47,6 +54,30 @@ Eigen::VectorXd Gpomdp(const EpisodeBatch& batch) {
   return EstimateGpomdp(batch.scored, Baseline::kOptimal).gradient;
 }
 Eigen::VectorXd LongerGpomdp(const EpisodeBatch& batch) { return 1.5 * Gpomdp(batch); }
+
+// GPOMDP summed over the running episodes only: at step t an ended episode's ψ_t is taken as 0
+// (it neither sets nor meets the baseline b_t). Each step is a one-step REINFORCE of ψ_t and
+// γ^t c_t, whose leave-one-out baseline is GPOMDP's b_t.
+Eigen::VectorXd GpomdpOfTheRunningEpisodes(const EpisodeBatch& batch) {
+  Eigen::Index steps = 0;
+  for (const EpisodeScores& e : batch.scored) steps = std::max(steps, e.scores.cols());
+  const Eigen::Index d = batch.scored.front().scores.rows();
+  std::vector<Eigen::VectorXd> psi(batch.scored.size(), Eigen::VectorXd::Zero(d));
+  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(d);
+  for (Eigen::Index t = 0; t < steps; ++t) {
+    std::vector<EpisodeScores> step;
+    for (std::size_t e = 0; e < batch.scored.size(); ++e) {
+      const EpisodeScores& episode = batch.scored[e];
+      const bool running = t < episode.scores.cols();
+      if (running) psi[e] += episode.scores.col(t);
+      step.push_back({running ? Eigen::MatrixXd(psi[e]) : Eigen::MatrixXd::Zero(d, 1),
+                      Eigen::VectorXd::Constant(1, running ? episode.discounted_costs(t) : 0.0),
+                      {}});
+    }
+    gradient += EstimateReinforce(step, Baseline::kOptimal).gradient;
+  }
+  return gradient;
+}
 
 Problem TabulatedProblem(const RandomMdp& r) {
   return Problem::EpisodicMdp(r.mdp, std::make_shared<TabularMdpPolicy>(Tabulate(r.policy)), 10);
@@ -101,6 +132,25 @@ TEST(MdpPolicyProblem, ANeuralPolicysEstimatorsAreJudgedAgainstItsExactGradient)
     const VerdictReport longer = VerifyUnbiased(&LongerGpomdp, problem, Options());
     EXPECT_EQ(longer.verdict, Verdict::kFail) << longer.Describe();
   }
+}
+
+TEST(TerminalStates, EstimatorsOnEpisodesThatEndEarlyAreJudgedAgainstTheExactGradient) {
+  for (const Problem& problem : {Problem::EpisodicMdp(testing::TenStateMdp(0.9, 2).mdp,
+                                                      testing::TenStateMdp(0.9, 2).policy, 10),
+                                 Problem::DiscountedMdp(testing::TenStateMdp(0.6, 2).mdp,
+                                                        testing::TenStateMdp(0.6, 2).policy, 20)}) {
+    for (const BatchEstimator& estimator : {BatchEstimator(&Reinforce), BatchEstimator(&Gpomdp)}) {
+      const VerdictReport report = VerifyUnbiased(estimator, problem, Options());
+      EXPECT_EQ(report.verdict, Verdict::kPass) << report.Describe();
+    }
+  }
+}
+
+TEST(TerminalStates, AGpomdpWhoseEndedEpisodesLeaveTheBaselineTermFails) {
+  const verify::RandomMdp r = testing::TenStateMdp(0.9, 2);
+  const Problem problem = Problem::EpisodicMdp(r.mdp, r.policy, 10);
+  const VerdictReport report = VerifyUnbiased(&GpomdpOfTheRunningEpisodes, problem, Options());
+  EXPECT_EQ(report.verdict, Verdict::kFail) << report.Describe();
 }
 
 }  // namespace mdp_policy_problem_test

@@ -3,6 +3,7 @@
 // one step late, transitions that slip (stay put a fifth of the time) and the policy at another
 // θ fail. The exact step distributions agree with the episodic reference. Verdicts at δ = 10 %,
 // α = 1e-4 each (as the other verdict tests).
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -33,13 +34,15 @@ Eigen::Index Draw(const Eigen::VectorXd& weights, double u) {
   return weights.size() - 1;
 }
 
-// A user's simulator of the model, with the bugs as switches.
+// A user's simulator of the model, with the bugs as switches. An episode ends at a terminal
+// state (T costs, the states s_0 … s_T).
 struct HandMdpSimulator {
   FiniteMdp mdp;
   GibbsPolicy policy;
   bool uniform_start = false;  // bug: s_0 uniform instead of p(s_0)
   bool late_cost = false;      // bug: c_t reported as the cost of step t + 1
   double slip = 0.0;           // bug: with this probability the state stays put
+  bool reset = false;          // bug: at a terminal state the episode restarts from p(s_0)
 
   std::vector<Episode> operator()(RandomSeed first, int count) const {
     const Eigen::Index S = mdp.state_count();
@@ -52,6 +55,8 @@ struct HandMdpSimulator {
       Episode episode;
       std::vector<double> costs;
       for (int t = 0; t <= kHorizon + 1; ++t) {
+        if (mdp.terminal(s) && !reset) break;
+        if (mdp.terminal(s)) s = Draw(mdp.start(), uniform(engine));
         const Eigen::Index a = Draw(policy.Probabilities(s), uniform(engine));
         episode.states.push_back(Eigen::VectorXd::Constant(1, static_cast<double>(s)));
         episode.actions.push_back(Eigen::VectorXd::Constant(1, static_cast<double>(a)));
@@ -60,8 +65,12 @@ struct HandMdpSimulator {
         const Eigen::Index next = Draw(row, uniform(engine));
         s = uniform(engine) < slip ? s : next;
       }
-      episode.costs.assign(costs.begin() + (late_cost ? 1 : 0),
-                           costs.begin() + (late_cost ? 1 : 0) + kHorizon + 1);
+      const std::size_t first_cost = late_cost ? 1 : 0;
+      const std::size_t count = std::min<std::size_t>(kHorizon + 1, costs.size() - first_cost);
+      if (count < kHorizon + 1) {  // ended at s_T
+        episode.states.push_back(Eigen::VectorXd::Constant(1, static_cast<double>(s)));
+      }
+      episode.costs.assign(costs.begin() + first_cost, costs.begin() + first_cost + count);
       episodes.push_back(std::move(episode));
     }
     return episodes;
@@ -166,6 +175,28 @@ TEST(MdpSamplerCheck, RefusesEpisodesThatDoNotFitNamingTheRule) {
             }),
             "the sampler's episode 1 of the batch at stream 0: a state must be one index in "
             "[0, 9] (a 1-vector), got [2.5]");
+}
+
+TEST(MdpSamplerCheck, EpisodesThatEndAtTerminalStatesPassAndOnesThatRestartFail) {
+  // The ten-state MDP with 8 and 9 terminal: an ended episode counts as staying at s_T at no
+  // cost. The bug: a simulator that restarts at a terminal state (an automatic reset) pays on.
+  const RandomMdp r = testing::TenStateMdp(0.9, 2);
+  HandMdpSimulator ending{r.mdp, r.policy}, restarting{r.mdp, r.policy};
+  restarting.reset = true;
+  const VerdictReport own = Check(ending);
+  EXPECT_EQ(own.verdict, Verdict::kPass) << own.Describe();
+  const VerdictReport bug = Check(restarting);
+  EXPECT_EQ(bug.verdict, Verdict::kFail) << bug.Describe();
+  const EpisodeDraw cut_short = [&](RandomSeed first, int count) {
+    std::vector<Episode> episodes = ending(first, count);
+    const auto index = [](double s) { return Eigen::VectorXd::Constant(1, s); };
+    episodes[0] = {{index(0), index(1), index(4)}, {index(0), index(0)}, {0.5, 0.5}};
+    return episodes;
+  };
+  EXPECT_EQ(testing::RefusalOf(
+                [&] { (void)VerifyMdpSampler(cut_short, r.mdp, r.policy, kHorizon, Options()); }),
+            "the sampler's episode 0 of the batch at stream 0 has 2 costs, fewer than N + 1 = 7, "
+            "but ends at state 4, which is not terminal");
 }
 
 }  // namespace mdp_sampler_check_test

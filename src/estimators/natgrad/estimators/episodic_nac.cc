@@ -83,7 +83,7 @@ EpisodicNacSolution EstimateEpisodicNac(const std::vector<Episode>& episodes,
 
 EpisodicNacSolution EstimateEpisodicNac(const std::vector<EpisodeScores>& scored, double gamma,
                                         EnacBaseline baseline) {
-  RequireCommonShape(scored);
+  RequireScoredEpisodes(scored);
   EpisodicNacCritic critic(scored.front().scores.rows(), baseline);
   for (const EpisodeScores& s : scored) critic.Add(s, gamma);
   return critic.Solve();

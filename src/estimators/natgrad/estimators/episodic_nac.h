@@ -73,7 +73,7 @@ class EpisodicNacCritic {
 EpisodicNacSolution EstimateEpisodicNac(const std::vector<Episode>& episodes,
                                         const GaussianLinearPolicy& policy, double gamma,
                                         EnacBaseline baseline);
-// @throws std::invalid_argument as RequireCommonShape.
+// @throws std::invalid_argument as RequireScoredEpisodes.
 EpisodicNacSolution EstimateEpisodicNac(const std::vector<EpisodeScores>& scored, double gamma,
                                         EnacBaseline baseline);
 

@@ -1,5 +1,6 @@
 #include "natgrad/estimators/likelihood_ratio.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -36,7 +37,7 @@ Eigen::VectorXd BaselinedAverage(const Eigen::MatrixXd& psi, const Eigen::Vector
 }  // namespace
 
 GradientEstimate EstimateReinforce(const std::vector<EpisodeScores>& scored, Baseline baseline) {
-  RequireCommonShape(scored);
+  RequireScoredEpisodes(scored);
   const Eigen::Index M = static_cast<Eigen::Index>(scored.size());
   Eigen::MatrixXd psi(scored.front().scores.rows(), M);
   Eigen::VectorXd returns(M);
@@ -48,17 +49,21 @@ GradientEstimate EstimateReinforce(const std::vector<EpisodeScores>& scored, Bas
 }
 
 GradientEstimate EstimateGpomdp(const std::vector<EpisodeScores>& scored, Baseline baseline) {
-  RequireCommonShape(scored);
+  RequireScoredEpisodes(scored);
   const Eigen::Index M = static_cast<Eigen::Index>(scored.size());
   const Eigen::Index p = scored.front().scores.rows();
-  const Eigen::Index steps = scored.front().discounted_costs.size();
+  Eigen::Index steps = 0;
+  for (const EpisodeScores& e : scored) steps = std::max(steps, e.scores.cols());
   Eigen::MatrixXd running = Eigen::MatrixXd::Zero(p, M);  // ψ_{e,t}
   Eigen::VectorXd costs(M);
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(p);
   for (Eigen::Index t = 0; t < steps; ++t) {
     for (Eigen::Index e = 0; e < M; ++e) {
-      running.col(e) += scored[e].scores.col(t);
-      costs(e) = scored[e].discounted_costs(t);
+      // Past its end an episode keeps ψ_{e,T−1} at cost 0, so the baseline term −ψ_{e,t}b_t
+      // stays: dropped, it would leave E[ψ_t 1{t < T}]b_t ≠ 0 (ending depends on the actions).
+      const bool alive = t < scored[e].scores.cols();
+      if (alive) running.col(e) += scored[e].scores.col(t);
+      costs(e) = alive ? scored[e].discounted_costs(t) : 0.0;
     }
     gradient += BaselinedAverage(running, costs, baseline);
   }

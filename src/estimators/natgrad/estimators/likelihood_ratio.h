@@ -41,8 +41,10 @@ GradientEstimate EstimateGpomdp(const std::vector<Episode>& episodes,
                                 Baseline baseline);
 
 // The same from episodes already scored, for any policy whose score the caller computes (the
-// movement primitives of natgrad/dmp/ among them). @throws std::invalid_argument if
-// `scored` is empty or its episodes differ in length or parameter count, or as above.
+// movement primitives of natgrad/dmp/ among them). Episodes may differ in length (a finite
+// MDP's that reached a terminal state): past its end an episode counts as staying put at no cost
+// with no further score, the absorbing chain of the same J. @throws std::invalid_argument if
+// `scored` is empty, its episodes differ in parameter count, or as above.
 GradientEstimate EstimateReinforce(const std::vector<EpisodeScores>& scored, Baseline baseline);
 GradientEstimate EstimateGpomdp(const std::vector<EpisodeScores>& scored, Baseline baseline);
 

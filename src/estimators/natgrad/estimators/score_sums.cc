@@ -59,16 +59,17 @@ Eigen::VectorXd DiscountedScoreSum(const EpisodeScores& scored, double gamma) {
   return psi;
 }
 
-void RequireCommonShape(const std::vector<EpisodeScores>& scored) {
+void RequireScoredEpisodes(const std::vector<EpisodeScores>& scored) {
   if (scored.empty()) throw std::invalid_argument("an estimator needs at least one episode");
-  const Eigen::Index p = scored.front().scores.rows(), steps = scored.front().scores.cols();
-  for (const EpisodeScores& s : scored) {
-    if (s.scores.rows() != p || s.scores.cols() != steps || s.discounted_costs.size() != steps) {
-      throw std::invalid_argument("scored episodes must share one shape: " + std::to_string(p) +
-                                  " parameters × " + std::to_string(steps) + " steps, got " +
-                                  std::to_string(s.scores.rows()) + " × " +
-                                  std::to_string(s.scores.cols()) + " with " +
-                                  std::to_string(s.discounted_costs.size()) + " costs");
+  const Eigen::Index p = scored.front().scores.rows();
+  for (std::size_t e = 0; e < scored.size(); ++e) {
+    const EpisodeScores& s = scored[e];
+    if (s.scores.rows() != p || s.discounted_costs.size() != s.scores.cols()) {
+      throw std::invalid_argument(
+          "scored episode " + std::to_string(e) + " must have " + std::to_string(p) +
+          " parameters and one score column per cost, got " + std::to_string(s.scores.rows()) +
+          " × " + std::to_string(s.scores.cols()) + " scores with " +
+          std::to_string(s.discounted_costs.size()) + " costs");
     }
   }
 }

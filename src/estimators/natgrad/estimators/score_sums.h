@@ -29,8 +29,9 @@ std::vector<EpisodeScores> ScoreEpisodes(const std::vector<Episode>& episodes,
 Eigen::VectorXd DiscountedScoreSum(const EpisodeScores& scored, double gamma);
 
 // @throws std::invalid_argument unless `scored` is non-empty, every episode has as many score
-//   columns as discounted costs, and all share one length and one parameter count.
-void RequireCommonShape(const std::vector<EpisodeScores>& scored);
+//   columns as discounted costs, and all share one parameter count. Lengths may differ: an
+//   episode that reached a terminal state has fewer steps.
+void RequireScoredEpisodes(const std::vector<EpisodeScores>& scored);
 
 }  // namespace natgrad
 

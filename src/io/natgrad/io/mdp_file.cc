@@ -59,8 +59,8 @@ std::vector<FiniteMdp::Transitions> ParseTransitions(const JsonValue& transition
 }
 
 MdpFile MdpFileFromJson(const JsonValue& document) {
-  const JsonObject root = document.Object(
-      {"states", "actions", "gamma", "transitions", "costs", "start", "features", "theta"});
+  const JsonObject root = document.Object({"states", "actions", "gamma", "transitions", "costs",
+                                           "start", "features", "theta", "terminal"});
   const Eigen::Index S = ParseCount(root.Require("states"));
   const Eigen::Index A = ParseCount(root.Require("actions"));
   const JsonValue costs = root.Require("costs"), features = root.Require("features");
@@ -74,9 +74,13 @@ MdpFile MdpFileFromJson(const JsonValue& document) {
     costs.Fail("rows must have A = " + std::to_string(A) + " entries (one per action), got " +
                std::to_string(cost_matrix.cols()));
   }
+  std::vector<Eigen::Index> terminal;
+  if (const auto given = root.Find("terminal")) {
+    given->ForEachEntry([&](const JsonValue& v) { terminal.push_back(v.Index(S)); });
+  }
   FiniteMdp mdp(std::move(P), std::move(cost_matrix),
                 Eigen::Map<const Eigen::VectorXd>(start.data(), start.size()),
-                root.Require("gamma").Number());
+                root.Require("gamma").Number(), std::move(terminal));
   Eigen::MatrixXd phi = features.Matrix();
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(phi.cols());
   if (const auto given = root.Find("theta")) {
@@ -120,6 +124,11 @@ void WriteMdpFile(std::ostream& out, const FiniteMdp& mdp, const GibbsPolicy& po
   json.EndArray();
   json.Key("costs").Value(mdp.costs()).Key("start").Value(mdp.start());
   json.Key("features").Value(policy.features()).Key("theta").Value(policy.theta());
+  if (!mdp.terminal_states().empty()) {
+    json.Key("terminal").BeginArray();
+    for (const Eigen::Index s : mdp.terminal_states()) json.Value(static_cast<long long>(s));
+    json.EndArray();
+  }
   json.EndObject();
 }
 

@@ -1,7 +1,8 @@
 // Reads and writes a finite-MDP file (docs/mdp-file.md): a JSON object with "states" S, "actions"
 // A, "gamma", "transitions" (an array of [s, a, s', P(s'|s, a)] quadruples; repeated entries add
 // up), "costs" (S rows of A numbers), "start" (S numbers), "features" (S·A rows of k numbers,
-// row s·A + a is φ(s, a)) and optionally "theta" (k numbers, default 0). No other key.
+// row s·A + a is φ(s, a)), optionally "theta" (k numbers, default 0) and "terminal" (the indices
+// of the terminal states, default none). No other key.
 #ifndef NATGRAD_IO_MDP_FILE_H_
 #define NATGRAD_IO_MDP_FILE_H_
 

@@ -1,5 +1,6 @@
 #include "natgrad/model/finite_mdp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -15,11 +16,12 @@ constexpr double kStochasticTolerance = 1e-10;  // |row sum − 1|
 }  // namespace
 
 FiniteMdp::FiniteMdp(std::vector<Transitions> transitions, Eigen::MatrixXd costs,
-                     Eigen::VectorXd start, double gamma)
+                     Eigen::VectorXd start, double gamma, std::vector<Eigen::Index> terminal)
     : transitions_(std::move(transitions)),
       costs_(std::move(costs)),
       start_(std::move(start)),
-      gamma_(gamma) {
+      gamma_(gamma),
+      terminal_states_(std::move(terminal)) {
   const Eigen::Index S = costs_.rows(), A = costs_.cols();
   if (S < 1 || A < 1) throw std::invalid_argument("costs must be S×A with S, A >= 1");
   if (static_cast<Eigen::Index>(transitions_.size()) != A) {
@@ -64,6 +66,36 @@ FiniteMdp::FiniteMdp(std::vector<Transitions> transitions, Eigen::MatrixXd costs
   }
   if (!(gamma_ > 0.0 && gamma_ < 1.0)) {
     throw std::invalid_argument("gamma must lie in (0, 1), got " + FormatNumber(gamma_));
+  }
+  RequireTerminalStates();
+}
+
+void FiniteMdp::RequireTerminalStates() {
+  const Eigen::Index S = state_count();
+  is_terminal_.assign(static_cast<std::size_t>(S), false);
+  std::sort(terminal_states_.begin(), terminal_states_.end());
+  for (const Eigen::Index s : terminal_states_) {
+    const std::string name = "terminal state " + std::to_string(s);
+    if (s < 0 || s >= S) {
+      throw std::invalid_argument(name + " must be a state in [0, " + std::to_string(S) + ")");
+    }
+    if (is_terminal_[static_cast<std::size_t>(s)]) {
+      throw std::invalid_argument(name + " is listed twice");
+    }
+    is_terminal_[static_cast<std::size_t>(s)] = true;
+    for (Eigen::Index a = 0; a < action_count(); ++a) {
+      // Rows are stochastic already: P(s|s, a) = 1 leaves no mass elsewhere.
+      if (std::abs(transitions_[a].coeff(s, s) - 1.0) > kStochasticTolerance) {
+        throw std::invalid_argument(name + " must be absorbing: transitions[" + std::to_string(a) +
+                                    "] row " + std::to_string(s) + " needs P(s|s, a) = 1, got " +
+                                    FormatNumber(transitions_[a].coeff(s, s)));
+      }
+      if (costs_(s, a) != 0.0) {
+        throw std::invalid_argument(name + " must cost nothing: costs[" + std::to_string(s) + "][" +
+                                    std::to_string(a) + "] = " + FormatNumber(costs_(s, a)) +
+                                    ", need 0");
+      }
+    }
   }
 }
 

@@ -1,6 +1,13 @@
 // A finite MDP with sparse transitions (the discrete counterpart of the LQ system):
 // states s < S, actions a < A, P(s'|s, a) as one sparse S×S row-stochastic matrix per action,
 // costs c(s, a), start distribution p(s_0) and discount γ ∈ (0, 1). Immutable: validated once.
+//
+// Terminal states end an episode on arrival: s_T is observed, no action is taken there and no
+// cost is paid, so an episode has T ≤ N + 1 costs. A terminal state must be absorbing at zero
+// cost (P(τ|τ, a) = 1, c(τ, a) = 0 for every a), so the MDP means the same whether a sampler
+// stops at τ or runs on: J and ∇J are those of the absorbing chain, while the trajectory's Fisher
+// matrix counts only the steps taken (an action at τ would add its score's noise, not its
+// information).
 #ifndef NATGRAD_MODEL_FINITE_MDP_H_
 #define NATGRAD_MODEL_FINITE_MDP_H_
 
@@ -20,9 +27,10 @@ class FiniteMdp {
   // @throws std::invalid_argument naming the field and the rule when: there are no states or
   //   actions; a transition matrix is not S×S, has a negative or non-finite entry, or a row
   //   that does not sum to 1 (to 1e-10); costs are not S×A or not finite; the start
-  //   distribution has the wrong size, a negative entry or does not sum to 1; γ ∉ (0, 1).
+  //   distribution has the wrong size, a negative entry or does not sum to 1; γ ∉ (0, 1); a
+  //   terminal state is out of [0, S), repeated, not absorbing or of non-zero cost.
   FiniteMdp(std::vector<Transitions> transitions, Eigen::MatrixXd costs, Eigen::VectorXd start,
-            double gamma);
+            double gamma, std::vector<Eigen::Index> terminal = {});
 
   Eigen::Index state_count() const { return costs_.rows(); }
   Eigen::Index action_count() const { return costs_.cols(); }
@@ -30,12 +38,19 @@ class FiniteMdp {
   const Eigen::MatrixXd& costs() const { return costs_; }
   const Eigen::VectorXd& start() const { return start_; }
   double gamma() const { return gamma_; }
+  // The terminal states in increasing order, and whether s is one (O(1)).
+  const std::vector<Eigen::Index>& terminal_states() const { return terminal_states_; }
+  bool terminal(Eigen::Index s) const { return is_terminal_[static_cast<std::size_t>(s)]; }
 
  private:
+  void RequireTerminalStates();  // and fills is_terminal_
+
   std::vector<Transitions> transitions_;
   Eigen::MatrixXd costs_;
   Eigen::VectorXd start_;
   double gamma_;
+  std::vector<Eigen::Index> terminal_states_;
+  std::vector<bool> is_terminal_;  // S entries
 };
 
 // The Gibbs (softmax) policy π(a|s) ∝ exp(θᵀφ(s, a)) over state-action features; row

@@ -61,15 +61,14 @@ EpisodeScores MdpSampler::SampleEpisode(int horizon, double gamma, RandomEngine&
     throw std::invalid_argument("an MDP episode needs horizon N >= 0, got " +
                                 std::to_string(horizon));
   }
-  EpisodeScores e{.scores = Eigen::MatrixXd(policy_.ParameterCount(), horizon + 1),
-                  .discounted_costs = Eigen::VectorXd(horizon + 1),
-                  .start_features = {}};  // tabular e_{s_0} would cost S entries an episode
+  Eigen::MatrixXd scores(policy_.ParameterCount(), horizon + 1);
+  Eigen::VectorXd discounted_costs(horizon + 1);
   Eigen::Index s = StartState(engine);
-  double discount = 1.0;
-  for (int t = 0; t <= horizon; ++t, discount *= gamma) {
+  int steps = 0;
+  for (double discount = 1.0; steps <= horizon && !mdp_.terminal(s); ++steps, discount *= gamma) {
     const MdpTransition tr = Step(s, engine);
-    e.scores.col(t) = policy_.Score(tr.state, tr.action);
-    e.discounted_costs(t) = discount * tr.cost;
+    scores.col(steps) = policy_.Score(tr.state, tr.action);
+    discounted_costs(steps) = discount * tr.cost;
     if (path) {
       path->states.push_back(Index(tr.state));
       path->actions.push_back(Index(tr.action));
@@ -78,7 +77,10 @@ EpisodeScores MdpSampler::SampleEpisode(int horizon, double gamma, RandomEngine&
     s = tr.next_state;
   }
   if (path) path->states.push_back(Index(s));
-  return e;
+  // Tabular e_{s_0} as start features would cost S entries an episode: none.
+  return {.scores = scores.leftCols(steps),
+          .discounted_costs = discounted_costs.head(steps),
+          .start_features = {}};
 }
 
 }  // namespace natgrad

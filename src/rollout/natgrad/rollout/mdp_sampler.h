@@ -28,9 +28,10 @@ class MdpSampler {
 
   Eigen::Index StartState(RandomEngine& engine) const;
   MdpTransition Step(Eigen::Index state, RandomEngine& engine) const;
-  // Costs c_0 … c_N from s_0 ~ p(s_0), scored for the estimators with discount γ. With `path`,
-  // the same draws are also kept as states s_0 … s_{N+1}, actions and undiscounted costs, each
-  // state and action index as a 1-vector. @throws std::invalid_argument if N < 0.
+  // Costs c_0 … c_{T−1} from s_0 ~ p(s_0), scored for the estimators with discount γ: T = N + 1,
+  // or T ≤ N the step at which the episode reaches a terminal state s_T (T = 0 if s_0 is one).
+  // With `path`, the same draws are also kept as states s_0 … s_T, actions and undiscounted
+  // costs, each state and action index as a 1-vector. @throws std::invalid_argument if N < 0.
   EpisodeScores SampleEpisode(int horizon, double gamma, RandomEngine& engine,
                               Episode* path = nullptr) const;
 
