@@ -3,7 +3,8 @@
 # of the build directory (the tests put python/ on PYTHONPATH); `cmake --install` puts it in
 # the interpreter's site-packages under the install prefix (component `python`).
 set(NATGRAD_PYTHON_SOURCES bindings/module.cc bindings/model.cc bindings/references.cc
-    bindings/batch_arrays.cc bindings/problems.cc bindings/cases.cc bindings/harness.cc)
+    bindings/batch_arrays.cc bindings/problems.cc bindings/cases.cc bindings/harness.cc
+    bindings/python_mdp_policy.cc)
 if(TARGET natgrad_verify_reaching)
   list(APPEND NATGRAD_PYTHON_SOURCES bindings/reaching.cc)
 endif()

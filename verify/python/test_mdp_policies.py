@@ -1,8 +1,12 @@
 """Finite-MDP references and problems for a policy of the user's own: a TabularMdpPolicy of
-natgrad's Gibbs policy has the Gibbs policy's references; a PyTorch network read by autograd
-(natgrad.mdp_policy_from_torch) has the gradient that central differences of its own J give
-(its parameters moved in the module itself, an independent route); bad tables are refused
-with the rule they broke."""
+natgrad's Gibbs policy has the Gibbs policy's references; so has the Gibbs policy written as a
+Python subclass of MdpPolicy (evaluated on demand), whose problem draws the Gibbs policy's
+episodes and gets its verdict, also once the subclass's instance is out of Python's hands; a
+PyTorch network read by autograd (natgrad.mdp_policy_from_torch) has the gradient that central
+differences of its own J give (its parameters moved in the module itself, an independent
+route); bad tables and bad returns are refused with the rule they broke."""
+import gc
+
 import numpy as np
 import pytest
 
@@ -60,6 +64,80 @@ def test_a_restricted_policy_has_the_selected_entries_of_the_full_gradient():
     assert natgrad.Problem.episodic_mdp(mdp, part, 4).labels == ["theta[0]", "theta[1]"]
     with pytest.raises(ValueError, match=r"free parameter index 4 must lie in \[0, 4\)"):
         natgrad.restricted_mdp_policy(gibbs, [4])
+
+
+class NumpySoftmax(natgrad.MdpPolicy):
+    """The Gibbs policy pi(a|s) proportional to exp(theta' phi(s, a)) in NumPy, evaluated on
+    demand: a user's own class, not natgrad's."""
+
+    def __init__(self, states, actions, features, theta):
+        super().__init__(states, actions, len(theta))
+        self.actions, self.features, self.theta = actions, features, theta
+
+    def block(self, s):
+        return self.features[s * self.actions:(s + 1) * self.actions]  # (A, d)
+
+    def probabilities(self, s):
+        logits = self.block(s) @ self.theta
+        p = np.exp(logits - logits.max())
+        return p / p.sum()
+
+    def scores(self, s):
+        phi = self.block(s)
+        return (phi - self.probabilities(s) @ phi).T  # (d, A)
+
+
+def test_a_policy_written_in_python_has_the_gibbs_policys_references_and_verdicts():
+    mdp, rng = random_mdp()
+    features, theta = rng.standard_normal((18, 4)), rng.standard_normal(4)
+    gibbs = natgrad.GibbsPolicy(6, 3, features, theta)
+    mine = NumpySoftmax(6, 3, features, theta)
+    assert (mine.state_count, mine.action_count, mine.parameter_count) == (6, 3, 4)
+    for make in (lambda p: natgrad.FiniteMdpReference(mdp, p),
+                 lambda p: natgrad.EpisodicMdpReference(mdp, p, 5)):
+        assert_close(make(mine).gradient, make(gibbs).gradient, TABULATED_TOLERANCE)
+        assert_close(make(mine).fisher, make(gibbs).fisher, TABULATED_TOLERANCE)
+    # The problem holds the only reference to its policy: the Python methods must stay.
+    problem = natgrad.Problem.episodic_mdp(mdp, NumpySoftmax(6, 3, features, theta), 5)
+    part = natgrad.restricted_mdp_policy(NumpySoftmax(6, 3, features, theta), [2])
+    gc.collect()
+    gibbs_problem = natgrad.Problem.episodic_mdp(mdp, gibbs, 5)
+    ours, theirs = problem.sample(50, seed=4), gibbs_problem.sample(50, seed=4)
+    assert (ours.states == theirs.states).all() and (ours.actions == theirs.actions).all()
+    assert_close(ours.scores, theirs.scores, TABULATED_TOLERANCE)
+    assert_close(natgrad.FiniteMdpReference(mdp, part).gradient,
+                 natgrad.FiniteMdpReference(mdp, gibbs).gradient[[2]], TABULATED_TOLERANCE)
+
+    def reinforce(batch):
+        return (batch.scores.sum(axis=1) * batch.discounted_costs.sum(axis=1)[:, None]).mean(0)
+
+    options = natgrad.VerdictOptions(relative_tolerance=0.3, seed=5)
+    report = natgrad.verify_unbiased(reinforce, problem, options)
+    assert report.verdict == natgrad.Verdict.PASS, str(report)
+    assert report.episodes == natgrad.verify_unbiased(reinforce, gibbs_problem, options).episodes
+
+
+def test_a_python_policys_bad_returns_are_refused_naming_the_state_and_the_shape():
+    mdp, rng = random_mdp()
+
+    class Short(NumpySoftmax):
+        def probabilities(self, s):
+            return np.full(2, 0.5)
+
+    class Silent(natgrad.MdpPolicy):
+        def probabilities(self, s):
+            return np.full(3, 1 / 3)
+
+    features = rng.standard_normal((18, 4))
+    with pytest.raises(ValueError, match=r"probabilities\(0\) must return an array of A "
+                                         r"probabilities, got \(2,\)"):
+        natgrad.FiniteMdpReference(mdp, Short(6, 3, features, np.zeros(4)))
+    with pytest.raises(ValueError, match=r"a Python MdpPolicy must define scores\(state\)"):
+        natgrad.FiniteMdpReference(mdp, Silent(6, 3, 4))
+    with pytest.raises(ValueError, match="MdpPolicy: parameters must be >= 1, got 0"):
+        Silent(6, 3, 0)
+    with pytest.raises(TypeError, match="policy: must be a natgrad.MdpPolicy"):
+        natgrad.Problem.episodic_mdp(mdp, "softmax", 5)
 
 
 def network(torch, seed=4):

@@ -23,6 +23,7 @@
 #include "natgrad/model/linear_quadratic_system.h"
 #include "natgrad/model/parameterised_gaussian_policy.h"
 #include "natgrad/model/tabular_mdp_policy.h"
+#include "python_mdp_policy.h"
 #include "real_arrays.h"
 
 namespace py = pybind11;
@@ -287,10 +288,17 @@ void BindMdpModel(py::module_& m) {
       .def_property_readonly("terminal_states", &FiniteMdp::terminal_states)
       .def("transition", &DenseTransition, py::arg("action"), "P(.|., a) as a dense S x S array.");
 
-  py::class_<MdpPolicy, std::shared_ptr<MdpPolicy>>(
+  py::class_<MdpPolicy, PythonMdpPolicy, std::shared_ptr<MdpPolicy>>(
       m, "MdpPolicy",
       "A differentiable policy pi_theta(a|s) on a finite MDP, in any parameterisation: what the "
-      "references, the sampler and the verdicts ask of it.")
+      "references, the sampler and the verdicts ask of it.\n"
+      "Subclass it in Python to evaluate a policy on demand, state by state: call\n"
+      "MdpPolicy.__init__(self, states, actions, parameters) and define probabilities(state) "
+      "-> (A,) and\nscores(state) -> (d, A), column a = grad_theta log pi(a|s). natgrad calls "
+      "them whenever it needs a state\n(the references once or N + 1 times a state, the "
+      "sampler at every step).")
+      .def(py::init<Eigen::Index, Eigen::Index, Eigen::Index>(), py::arg("states"),
+           py::arg("actions"), py::arg("parameters"))
       .def_property_readonly("parameter_count", &MdpPolicy::ParameterCount)
       .def_property_readonly("state_count", &MdpPolicy::state_count)
       .def_property_readonly("action_count", &MdpPolicy::action_count)
@@ -323,8 +331,9 @@ void BindMdpModel(py::module_& m) {
         "The numbers of any MdpPolicy at its theta, as a TabularMdpPolicy.");
   m.def(
       "restricted_mdp_policy",
-      [](std::shared_ptr<MdpPolicy> policy, std::vector<Eigen::Index> free) {
-        return std::const_pointer_cast<MdpPolicy>(Restricted(std::move(policy), std::move(free)));
+      [](py::object policy, std::vector<Eigen::Index> free) {
+        return std::const_pointer_cast<MdpPolicy>(
+            Restricted(HeldPolicy(std::move(policy)), std::move(free)));
       },
       py::arg("policy"), py::arg("free"),
       "The same policy with only theta[free] (in that order) left to vary, the rest frozen.");

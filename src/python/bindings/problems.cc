@@ -147,16 +147,16 @@ void BindProblems(py::module_& m) {
           "The same in the policy's own theta (labels 'theta[p]').")
       .def_static(
           "episodic_mdp",
-          [](const FiniteMdp& mdp, std::shared_ptr<MdpPolicy> policy, int horizon) {
-            return verify::Problem::EpisodicMdp(mdp, std::move(policy), horizon);
+          [](const FiniteMdp& mdp, py::object policy, int horizon) {
+            return verify::Problem::EpisodicMdp(mdp, HeldPolicy(std::move(policy)), horizon);
           },
           py::arg("mdp"), py::arg("policy"), py::arg("horizon"),
           "Episodes of costs c_0 ... c_N of any MdpPolicy (GibbsPolicy, TabularMdpPolicy): "
           "grad J_N, F_N, eNAC's limit.")
       .def_static(
           "discounted_mdp",
-          [](const FiniteMdp& mdp, std::shared_ptr<MdpPolicy> policy, int horizon) {
-            return verify::Problem::DiscountedMdp(mdp, std::move(policy), horizon);
+          [](const FiniteMdp& mdp, py::object policy, int horizon) {
+            return verify::Problem::DiscountedMdp(mdp, HeldPolicy(std::move(policy)), horizon);
           },
           py::arg("mdp"), py::arg("policy"), py::arg("horizon"),
           "The same episodes against the infinite horizon: grad J, F (eq. 18).")
