@@ -4,7 +4,7 @@ Python subclass of MdpPolicy (evaluated on demand), whose problem draws the Gibb
 episodes and gets its verdict, also once the subclass's instance is out of Python's hands; a
 PyTorch network read by autograd (natgrad.mdp_policy_from_torch) has the gradient that central
 differences of its own J give (its parameters moved in the module itself, an independent
-route); bad tables and bad returns are refused with the rule they broke."""
+route), and evaluated on demand (natgrad.TorchMdpPolicy) the tabulated one's references; bad tables and bad returns are refused with the rule they broke."""
 import gc
 
 import numpy as np
@@ -173,6 +173,26 @@ def test_a_torch_policys_gradient_is_the_derivative_of_its_cost():
     ref = natgrad.FiniteMdpReference(mdp, policy)
     assert_close(ref.J, cost(theta), 1e-12)
     assert_close(ref.gradient, differences, DIFFERENCE_TOLERANCE)
+
+
+def test_a_torch_policy_evaluated_on_demand_is_the_tabulated_one():
+    torch = pytest.importorskip("torch")
+    mdp, rng = random_mdp()
+    features = rng.standard_normal((6, 2))
+    net = network(torch)
+    table = natgrad.mdp_policy_from_torch(net, features)
+    on_demand = natgrad.TorchMdpPolicy(net, features)
+    assert isinstance(on_demand, natgrad.MdpPolicy)
+    assert on_demand.parameter_count == table.parameter_count == 21
+    for s in range(6):
+        assert_close(on_demand.probabilities(s), table.probabilities(s), TABULATED_TOLERANCE)
+        assert_close(on_demand.scores(s), table.scores(s), TABULATED_TOLERANCE)
+    for make in (lambda p: natgrad.FiniteMdpReference(mdp, p),
+                 lambda p: natgrad.EpisodicMdpReference(mdp, p, 4)):
+        assert_close(make(on_demand).gradient, make(table).gradient, TABULATED_TOLERANCE)
+        assert_close(make(on_demand).fisher, make(table).fisher, TABULATED_TOLERANCE)
+    with pytest.raises(ValueError, match="features must be 2-D"):
+        natgrad.TorchMdpPolicy(net, np.zeros(2))
 
 
 def test_the_torch_reader_leaves_the_module_as_it_was():

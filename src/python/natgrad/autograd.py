@@ -13,8 +13,10 @@ A policy on a finite MDP as natgrad's TabularMdpPolicy: ``module(features)`` ret
 logits (S x A) of pi(.|s) = softmax for the states' features (S x f), theta is the module's
 parameters in the order of ``module.parameters()`` (``parameters_to_vector``), and the
 Jacobian d pi(a|s)/d theta comes from ``torch.autograd.functional.jacobian`` in float64
-(docs/python.md, "Your own MDP policy").
+(docs/python.md, "Your own MDP policy"); or, for an MDP too large to tabulate, as a
+TorchMdpPolicy that natgrad evaluates state by state.
 """
+from ._natgrad import MdpPolicy
 
 
 def gaussian_policy_from_torch(policy_map, theta):
@@ -49,20 +51,14 @@ def gaussian_policy_from_torch(policy_map, theta):
                                        covariance_derivatives.detach().contiguous().numpy())
 
 
-def mdp_policy_from_torch(module, features):
-    """The TabularMdpPolicy of a PyTorch module of logits at its current parameters.
-
-    ``features`` is an array (S, f) of the states' inputs; ``module`` (a ``torch.nn.Module``)
-    maps it to logits (S, A). Evaluated on a float64 copy: the module itself is not changed.
-    Raises ValueError if features is not 2-D, the module has no parameters or its logits are
-    not (S, A), and as TabularMdpPolicy.
-    """
+def _torch_logits(module, features):
+    """(theta, logits) for a float64 copy of ``module``: ``logits(t, rows)`` are its logits for
+    ``features[rows]`` at parameters ``t`` (a 1-D tensor in the order of
+    ``parameters_to_vector``), differentiable in ``t``. The module itself is not changed."""
     import copy
 
     import torch
     from torch.nn.utils import parameters_to_vector, stateless
-
-    from ._natgrad import TabularMdpPolicy
 
     x = torch.as_tensor(features, dtype=torch.float64)
     if x.dim() != 2:
@@ -73,18 +69,69 @@ def mdp_policy_from_torch(module, features):
         raise ValueError("the module has no parameters: theta would be empty")
     theta = parameters_to_vector(network.parameters()).detach()
 
-    def probabilities(t):
+    def logits(t, rows):
         parameters, at = {}, 0
         for name, shape in shapes:
             count = shape.numel()
             parameters[name] = t[at:at + count].reshape(shape)
             at += count
-        logits = stateless.functional_call(network, parameters, (x,))
-        if logits.dim() != 2 or logits.shape[0] != x.shape[0]:
+        inputs = x[rows]
+        value = stateless.functional_call(network, parameters, (inputs,))
+        if value.dim() != 2 or value.shape[0] != inputs.shape[0]:
             raise ValueError(f"module(features) must return logits of shape (S, A) = "
-                             f"({x.shape[0]}, A), got {tuple(logits.shape)}")
-        return torch.softmax(logits, dim=1)
+                             f"({x.shape[0]}, A), got {tuple(value.shape)}")
+        return value
 
-    pi = probabilities(theta)
+    return theta, logits
+
+
+def mdp_policy_from_torch(module, features):
+    """The TabularMdpPolicy of a PyTorch module of logits at its current parameters.
+
+    ``features`` is an array (S, f) of the states' inputs; ``module`` (a ``torch.nn.Module``)
+    maps it to logits (S, A). Evaluated on a float64 copy: the module itself is not changed.
+    Raises ValueError if features is not 2-D, the module has no parameters or its logits are
+    not (S, A), and as TabularMdpPolicy.
+    """
+    import torch
+
+    from ._natgrad import TabularMdpPolicy
+
+    theta, logits = _torch_logits(module, features)
+
+    def probabilities(t):
+        return torch.softmax(logits(t, slice(None)), dim=1)
+
     jacobian = torch.autograd.functional.jacobian(probabilities, theta, vectorize=True)
-    return TabularMdpPolicy(pi.detach().numpy(), jacobian.detach().contiguous().numpy())
+    return TabularMdpPolicy(probabilities(theta).detach().numpy(),
+                            jacobian.detach().contiguous().numpy())
+
+
+class TorchMdpPolicy(MdpPolicy):
+    """A PyTorch module of logits as a policy evaluated on demand, state by state.
+
+    The same policy as ``mdp_policy_from_torch(module, features)`` without its table of
+    S*A*(d + 1) numbers: a state's scores come from one Jacobian of log pi(.|s) by autograd
+    (float64, a copy of the module) whenever natgrad asks for them, so it serves MDPs too
+    large to tabulate at the cost of autograd calls (docs/benchmarks.md). Raises as
+    mdp_policy_from_torch.
+    """
+
+    def __init__(self, module, features):
+        theta, logits = _torch_logits(module, features)
+        super().__init__(len(features), logits(theta, slice(0, 1)).shape[1], theta.numel())
+        self._theta, self._logits = theta, logits
+
+    def probabilities(self, state):
+        import torch
+
+        with torch.no_grad():
+            return torch.softmax(self._logits(self._theta, slice(state, state + 1))[0], 0).numpy()
+
+    def scores(self, state):
+        import torch
+
+        rows = slice(state, state + 1)
+        jacobian = torch.autograd.functional.jacobian(  # (A, d): d log pi(a|s) / d theta
+            lambda t: torch.log_softmax(self._logits(t, rows)[0], 0), self._theta, vectorize=True)
+        return jacobian.T.contiguous().numpy()
