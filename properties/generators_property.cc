@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest-spi.h>
@@ -87,10 +88,16 @@ RC_GTEST_PROP(Generators, LqCasesAreValidAsDocumented, ()) {
 
 RC_GTEST_PROP(Generators, MdpCasesAreValidAsDocumented, ()) {
   const auto kind = *rc::gen::element(HorizonKind::kFinite, HorizonKind::kDiscounted);
-  const MdpCaseOptions options{.kind = kind, .max_states = 8, .max_branching = 2};
+  const MdpCaseOptions options{
+      .kind = kind, .max_states = 8, .max_branching = 2, .max_terminal = 2};
   const MdpCase c = *GenMdpCase(options);
   const Eigen::Index S = c.mdp.state_count(), A = c.mdp.action_count();
   RC_ASSERT(S >= 1 && S <= 8 && A >= 2 && A <= 3);
+  const std::vector<Eigen::Index>& terminal = c.mdp.terminal_states();
+  RC_ASSERT(static_cast<Eigen::Index>(terminal.size()) <= std::min<Eigen::Index>(2, S - 1));
+  for (std::size_t k = 0; k < terminal.size(); ++k) {
+    RC_ASSERT(terminal[k] == S - static_cast<Eigen::Index>(terminal.size() - k));
+  }
   for (Eigen::Index a = 0; a < A; ++a) {
     for (Eigen::Index s = 0; s < S; ++s) RC_ASSERT(c.mdp.P(a).row(s).nonZeros() <= 2);
   }
@@ -108,6 +115,7 @@ RC_GTEST_PROP(Generators, MdpCasesAreValidAsDocumented, ()) {
   }
   RC_ASSERT(read.policy.features() == c.policy.features());
   RC_ASSERT(read.policy.theta() == c.policy.theta());
+  RC_ASSERT(read.mdp.terminal_states() == terminal);
 }
 
 RC_GTEST_PROP(Generators, ReachingCasesAreValidAsDocumented, ()) {

@@ -38,6 +38,16 @@ def test_mdp_cases_are_valid(case):
         assert logits.max() - logits.min() <= 1.5 + 1e-9
 
 
+@settings(max_examples=30)
+@given(case=mdp_cases(max_terminal=2))
+def test_mdp_cases_with_terminal_states_end_their_episodes_there(case):
+    S, terminal = case.mdp.state_count, case.mdp.terminal_states
+    assert terminal == list(range(S - len(terminal), S)) and len(terminal) <= min(2, S - 1)
+    batch = case.problem().sample(20, seed=case.seed)
+    ended = batch.lengths < case.horizon + 1
+    assert np.isin(batch.final_states[ended], terminal).all()
+
+
 def test_lq_shrinks_to_the_simplest_case():
     case = find(lq_cases(), lambda c: True)
     s = case.system

@@ -129,30 +129,37 @@ def lq_cases(draw, kind=HorizonKind.FINITE, max_state_dim=4, max_action_dim=2, m
 @st.composite
 def mdp_cases(draw, kind=HorizonKind.FINITE, max_states=6, max_actions=3, max_features=3,
               max_branching=3, min_horizon=1, max_horizon=10, gammas=(0.9, 0.5, 0.95),
-              max_logit_spread=2.0, truncation=1e-4):
+              max_logit_spread=2.0, truncation=1e-4, max_terminal=0):
     """MdpCase of S <= max_states states, 2 <= A <= max_actions actions, k <= max_features
     features, each (s, a) with <= max_branching successors, min_horizon <= N <= max_horizon
-    (FINITE; N = 0 only when asked for, as in lq_cases)."""
+    (FINITE; N = 0 only when asked for, as in lq_cases); the last T <= min(max_terminal, S - 1)
+    states terminal (absorbing at zero cost: episodes end there)."""
     finite = kind == HorizonKind.FINITE
     _require(max_states >= 1 and max_actions >= 2 and max_features >= 1 and max_branching >= 1,
              "max_states, max_features, max_branching: must be >= 1; max_actions >= 2")
     _require_horizons(min_horizon, max_horizon)
     _require(all(0 < g < 1 for g in gammas), f"gammas: must lie in (0, 1), got {list(gammas)}")
+    _require(max_terminal >= 0, f"max_terminal: must be >= 0, got {max_terminal}")
     S = draw(st.integers(1, max_states))
     A = draw(st.integers(2, max_actions))
     k = draw(st.integers(1, max_features))
     branching = draw(st.integers(1, max_branching))
     horizon = draw(st.integers(min_horizon, max_horizon)) if finite else 0
     gamma = draw(st.sampled_from(gammas))
+    terminal = draw(st.integers(0, min(max_terminal, S - 1))) if max_terminal > 0 else 0
 
     P = np.zeros((A, S, S))
     for a in range(A):
         for s in range(S):
+            if s >= S - terminal:
+                P[a, s, s] = 1.0  # absorbing
+                continue
             successors = [(draw(st.integers(0, S - 1)), _weight(draw)) for _ in range(branching)]
             total = sum(w for _, w in successors)
             for next_state, w in successors:
                 P[a, s, next_state] += w / total  # repeated successors add up
     costs = _grid(draw, S, A) + np.arange(A)
+    costs[S - terminal:] = 0.0
     start = np.array([_weight(draw) for _ in range(S)])
     start /= start.sum()
     features = _grid(draw, S * A, k)
@@ -162,7 +169,7 @@ def mdp_cases(draw, kind=HorizonKind.FINITE, max_states=6, max_actions=3, max_fe
     spread = (logits.max(axis=1) - logits.min(axis=1)).max()
     if spread > max_logit_spread:
         theta *= max_logit_spread / spread
-    mdp = FiniteMdp(P, costs, start, gamma)
+    mdp = FiniteMdp(P, costs, start, gamma, terminal=list(range(S - terminal, S)))
     policy = GibbsPolicy(S, A, features, theta)
     seed = _seed(draw)
     make = lambda N: MdpCase(mdp, policy, N, kind, seed)  # noqa: E731

@@ -112,6 +112,7 @@ void MdpCaseOptions::Validate() const {
   ValidateGammas(gammas, false);
   RequireOptionPositive("max_logit_spread", max_logit_spread);
   RequireOptionIn("truncation", truncation, 0.0, 0.1, Bounds::kOpenBelow);
+  RequireOptionAtLeast("max_terminal", max_terminal, 0);
 }
 
 rc::Gen<LqCase> GenLqCase(const LqCaseOptions& options) {
@@ -161,11 +162,19 @@ rc::Gen<MdpCase> GenMdpCase(const MdpCaseOptions& options) {
     const int horizon =
         finite ? *rc::gen::inRange(options.min_horizon, options.max_horizon + 1) : 0;
     const double gamma = PickFirstShrinking(options.gammas);
+    const Eigen::Index terminal =
+        options.max_terminal > 0 ? *rc::gen::inRange<Eigen::Index>(
+                                       0, std::min<Eigen::Index>(options.max_terminal, S - 1) + 1)
+                                 : 0;
 
     std::vector<FiniteMdp::Transitions> P;
     for (Eigen::Index a = 0; a < A; ++a) {
       std::vector<Eigen::Triplet<double>> entries;
       for (Eigen::Index s = 0; s < S; ++s) {
+        if (s >= S - terminal) {
+          entries.emplace_back(s, s, 1.0);  // absorbing
+          continue;
+        }
         std::vector<std::pair<Eigen::Index, double>> successors;
         double total = 0.0;
         for (int b = 0; b < branching; ++b) {
@@ -180,6 +189,9 @@ rc::Gen<MdpCase> GenMdpCase(const MdpCaseOptions& options) {
     }
     Eigen::MatrixXd costs = PickGridMatrix(S, A);
     for (Eigen::Index a = 0; a < A; ++a) costs.col(a).array() += static_cast<double>(a);
+    costs.bottomRows(terminal).setZero();
+    std::vector<Eigen::Index> terminal_states;
+    for (Eigen::Index s = S - terminal; s < S; ++s) terminal_states.push_back(s);
     Eigen::VectorXd start(S);
     for (Eigen::Index s = 0; s < S; ++s) start(s) = PickWeight();
     start /= start.sum();
@@ -187,7 +199,7 @@ rc::Gen<MdpCase> GenMdpCase(const MdpCaseOptions& options) {
     for (Eigen::Index row = 0; row < S * A; ++row) features(row, 0) += static_cast<double>(row % A);
     Eigen::VectorXd theta = PickGridMatrix(k, 1);
     theta *= LogitSpreadScale(features * theta, A, options.max_logit_spread);
-    MdpCase c{.mdp = FiniteMdp(std::move(P), costs, start, gamma),
+    MdpCase c{.mdp = FiniteMdp(std::move(P), costs, start, gamma, std::move(terminal_states)),
               .policy = GibbsPolicy(S, A, std::move(features), theta),
               .horizon = horizon,
               .kind = options.kind,

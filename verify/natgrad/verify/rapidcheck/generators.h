@@ -20,7 +20,9 @@
 // batch means are then far from normal at any budget a property can spend, and a correct
 // estimator would fail Hotelling's T²). Shrinking: S towards 1, A towards 2,
 // k and the branching towards 1, successors towards state 0, weights towards equal, the
-// grid towards 0 (the uniform policy). Cases whose ∇J vanishes (no bias can be relative to
+// grid towards 0 (the uniform policy). With max_terminal > 0 the last T ∈ [0, min(max_terminal,
+// S − 1)] states are terminal (absorbing at zero cost, finite_mdp.h; T shrinks towards 0), so
+// that episodes end at varying lengths. Cases whose ∇J vanishes (no bias can be relative to
 // it) are not generated.
 //
 // For the truncating families (HorizonKind::kDiscounted) N is the first of ⌈ln ε/ln γ⌉,
@@ -73,10 +75,11 @@ struct MdpCaseOptions {
   std::vector<double> gammas = {0.9, 0.5, 0.95};  // each in (0, 1)
   double max_logit_spread = 2.0;
   double truncation = 1e-4;
+  int max_terminal = 0;  // terminal states ∈ [0, min(max_terminal, S − 1)], the last ones
 
   // @throws std::invalid_argument naming the field: max_states, max_features, max_branching
   //   ≥ 1, max_actions ≥ 2, 0 ≤ min_horizon ≤ max_horizon, γ ∈ (0, 1), max_logit_spread > 0,
-  //   ε ∈ (0, 0.1].
+  //   ε ∈ (0, 0.1], max_terminal ≥ 0.
   void Validate() const;
 };
 

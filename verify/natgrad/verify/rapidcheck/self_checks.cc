@@ -15,7 +15,7 @@ namespace natgrad::verify {
 namespace {
 
 // The statistical checks below share 1e-4.
-constexpr int kStatisticalChecks = 6;
+constexpr int kStatisticalChecks = 8;
 constexpr double kStatisticalRate = 1e-4 / kStatisticalChecks;
 // The truncating families' horizon: shift ≤ 1e-3‖∇J‖, 0.4 % of δ = 25 %.
 constexpr double kTruncation = 1e-3;
@@ -67,6 +67,7 @@ const LqCaseOptions kDiscountedLq{.kind = HorizonKind::kDiscounted,
                                   .truncation = kTruncation};
 const MdpCaseOptions kDiscountedMdp{
     .kind = HorizonKind::kDiscounted, .gammas = {0.5, 0.8}, .truncation = kTruncation};
+const MdpCaseOptions kTerminalMdp{.max_terminal = 2};
 
 }  // namespace
 
@@ -129,6 +130,16 @@ std::vector<SelfCheck> SelfChecks() {
        [](int cases) {
          RequireUnbiased(Gpomdp(PickBaseline()), *GenMdpCase(kDiscountedMdp),
                          SelfCheckVerdictOptions(cases));
+       }},
+      {"mdp-terminal", "GPOMDP (± optimal baseline) unbiased for ∇J_N on episodes that end",
+       [](int cases) {
+         RequireUnbiased(Gpomdp(PickBaseline()), *GenMdpCase(kTerminalMdp),
+                         SelfCheckVerdictOptions(cases));
+       }},
+      {"mdp-terminal", "E[ψψᵀ] of the steps taken = F_N on episodes that end",
+       [](int cases) {
+         RequireFisher(&TrajectoryScoreOuterProduct, *GenMdpCase(kTerminalMdp),
+                       SelfCheckVerdictOptions(cases));
        }},
   };
 }

@@ -20,7 +20,8 @@
 namespace natgrad::verify {
 
 struct SelfCheck {
-  std::string family;  // "lq-finite", "lq-discounted", "mdp-finite", "mdp-discounted"
+  std::string family;  // "lq-finite", "lq-discounted", "mdp-finite", "mdp-discounted",
+                       // "mdp-terminal"
   std::string claim;   // what the check asserts, one line
   // The property's body: draws its case and asserts, inside RapidCheck. `cases` is its case
   // count (the statistical checks split their rate over it).
