@@ -87,7 +87,7 @@ endfunction()
 natgrad_test_program(math
   UNITS matrix_checks regularised_solve fisher_solve sample_intervals sparse_lu sparse_solve
         stein_equation
-  LINK natgrad::rollout natgrad::verify)
+  LINK natgrad::rollout natgrad::verify SuiteSparse::UMFPACK)
 natgrad_test_program(model
   UNITS cart_pole linear_quadratic_system gaussian_linear_policy parameterised_gaussian_policy
         tabular_mdp_policy

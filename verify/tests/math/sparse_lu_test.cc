@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <umfpack.h>
 
 #include "natgrad/rollout/random_stream.h"
 #include "support/matrix_expect.h"
@@ -59,6 +60,36 @@ TEST(SparseLu, RefusesANonSquareMatrixAndAWrongRightHandSide) {
   const SparseLu lu(RandomSparse(5), "the test matrix");
   EXPECT_THROW(lu.Solve(Eigen::VectorXd::Ones(4)), std::invalid_argument);
   EXPECT_THROW(lu.SolveTransposed(Eigen::VectorXd::Ones(6)), std::invalid_argument);
+}
+
+// UMFPACK's 32-bit interface on the same matrix, solving M x = b: what SparseLu called before it
+// took the 64-bit one (which the 32-bit one's int workspace counts could not serve at 4·10⁶
+// gridworld states).
+Eigen::VectorXd Solve32(Eigen::SparseMatrix<double> M, const Eigen::VectorXd& b) {
+  M.makeCompressed();
+  const int n = static_cast<int>(M.rows());
+  void *symbolic = nullptr, *numeric = nullptr;
+  EXPECT_EQ(umfpack_di_symbolic(n, n, M.outerIndexPtr(), M.innerIndexPtr(), M.valuePtr(), &symbolic,
+                                nullptr, nullptr),
+            UMFPACK_OK);
+  EXPECT_EQ(umfpack_di_numeric(M.outerIndexPtr(), M.innerIndexPtr(), M.valuePtr(), symbolic,
+                               &numeric, nullptr, nullptr),
+            UMFPACK_OK);
+  Eigen::VectorXd x(n);
+  EXPECT_EQ(umfpack_di_solve(UMFPACK_A, M.outerIndexPtr(), M.innerIndexPtr(), M.valuePtr(),
+                             x.data(), b.data(), numeric, nullptr, nullptr),
+            UMFPACK_OK);
+  umfpack_di_free_symbolic(&symbolic);
+  umfpack_di_free_numeric(&numeric);
+  return x;
+}
+
+TEST(SparseLu, ItsSixtyFourBitIndicesGiveTheThirtyTwoBitInterfacesResults) {
+  const Eigen::SparseMatrix<double> M = RandomSparse(2000);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(2000, -1.0, 2.0);
+  // The two interfaces order some operations differently: equal to round-off (7e-18 here,
+  // bit for bit on the gridworld references of 900 and 9·10⁴ states).
+  EXPECT_MATRICES_NEAR(SparseLu(M, "random").Solve(b), Solve32(M, b), kRoundOff);
 }
 
 }  // namespace sparse_lu_test

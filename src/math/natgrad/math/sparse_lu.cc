@@ -7,6 +7,7 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include <SuiteSparse_config.h>
@@ -14,6 +15,9 @@
 
 namespace natgrad {
 namespace {
+
+static_assert(std::is_same_v<SuiteSparse_long, std::int64_t>,
+              "SparseLu's indices are UMFPACK's 64-bit SuiteSparse_long");
 
 // UMFPACK's factorisation of a 10⁶-state gridworld touches about 1.5 GB of fresh memory, and on
 // this machine's 4 KiB pages the page faults took half of its time. Blocks of 32 MiB and more
@@ -59,28 +63,28 @@ const bool kHugePageAllocatorInstalled = [] {
 }  // namespace
 
 void SparseLu::NumericDeleter::operator()(void* numeric) const {
-  umfpack_di_free_numeric(&numeric);
+  umfpack_dl_free_numeric(&numeric);
 }
 
-SparseLu::SparseLu(Eigen::SparseMatrix<double> M, std::string what)
-    : M_(std::move(M)), what_(std::move(what)) {
-  if (M_.rows() != M_.cols()) {
+SparseLu::SparseLu(Eigen::SparseMatrix<double> M, std::string what) : what_(std::move(what)) {
+  if (M.rows() != M.cols()) {
     throw std::invalid_argument("sparse LU of " + what_ + ": the matrix is " +
-                                std::to_string(M_.rows()) + "x" + std::to_string(M_.cols()) +
+                                std::to_string(M.rows()) + "x" + std::to_string(M.cols()) +
                                 ", not square");
   }
+  M_ = M;  // M's indices widened to 64 bits
   M_.makeCompressed();
-  const int n = static_cast<int>(M_.rows());
+  const auto n = static_cast<SuiteSparse_long>(M_.rows());
   void* symbolic = nullptr;
-  int status = umfpack_di_symbolic(n, n, M_.outerIndexPtr(), M_.innerIndexPtr(), M_.valuePtr(),
-                                   &symbolic, nullptr, nullptr);
-  if (status != UMFPACK_OK) Fail(what_, "symbolic analysis", status);
+  auto status = umfpack_dl_symbolic(n, n, M_.outerIndexPtr(), M_.innerIndexPtr(), M_.valuePtr(),
+                                    &symbolic, nullptr, nullptr);
+  if (status != UMFPACK_OK) Fail(what_, "symbolic analysis", static_cast<int>(status));
   void* numeric = nullptr;
-  status = umfpack_di_numeric(M_.outerIndexPtr(), M_.innerIndexPtr(), M_.valuePtr(), symbolic,
+  status = umfpack_dl_numeric(M_.outerIndexPtr(), M_.innerIndexPtr(), M_.valuePtr(), symbolic,
                               &numeric, nullptr, nullptr);
-  umfpack_di_free_symbolic(&symbolic);
+  umfpack_dl_free_symbolic(&symbolic);
   numeric_.reset(numeric);
-  if (status != UMFPACK_OK) Fail(what_, "factorisation", status);
+  if (status != UMFPACK_OK) Fail(what_, "factorisation", static_cast<int>(status));
 }
 
 Eigen::VectorXd SparseLu::SolveSystem(int system, const Eigen::VectorXd& b) const {
@@ -90,9 +94,10 @@ Eigen::VectorXd SparseLu::SolveSystem(int system, const Eigen::VectorXd& b) cons
                                 std::to_string(M_.rows()) + " rows");
   }
   Eigen::VectorXd x(b.size());
-  const int status = umfpack_di_solve(system, M_.outerIndexPtr(), M_.innerIndexPtr(), M_.valuePtr(),
-                                      x.data(), b.data(), numeric_.get(), nullptr, nullptr);
-  if (status != UMFPACK_OK) Fail(what_, "solve", status);
+  const auto status =
+      umfpack_dl_solve(system, M_.outerIndexPtr(), M_.innerIndexPtr(), M_.valuePtr(), x.data(),
+                       b.data(), numeric_.get(), nullptr, nullptr);
+  if (status != UMFPACK_OK) Fail(what_, "solve", static_cast<int>(status));
   return x;
 }
 
