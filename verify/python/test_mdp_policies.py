@@ -215,7 +215,7 @@ def test_tables_that_no_policy_could_be_are_refused():
     pi = np.array([[0.5, 0.5], [1.0, 0.0]])
     jacobian = np.array([[[0.1], [-0.1]], [[0.0], [0.0]]])
     assert natgrad.TabularMdpPolicy(pi, jacobian).parameter_count == 1
-    with pytest.raises(ValueError, match=r"pi\(\.\|s\) at state 1 must be >= 0 and sum to 1"):
+    with pytest.raises(ValueError, match=r"pi\(\.\|s\) at state 1 must be A = 2 numbers >= 0 "):
         natgrad.TabularMdpPolicy(np.array([[0.5, 0.5], [0.9, 0.0]]), jacobian)
     with pytest.raises(ValueError, match="must sum to 0 over the actions"):
         natgrad.TabularMdpPolicy(pi, np.array([[[0.1], [0.1]], [[0.0], [0.0]]]))

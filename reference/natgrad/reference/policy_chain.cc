@@ -1,11 +1,5 @@
 #include "natgrad/reference/policy_chain.h"
 
-#include <cmath>
-#include <stdexcept>
-#include <string>
-
-#include "natgrad/math/matrix_checks.h"
-
 namespace natgrad::reference {
 
 PolicyChain MakePolicyChain(const FiniteMdp& mdp, const MdpPolicy& policy) {
@@ -15,13 +9,7 @@ PolicyChain MakePolicyChain(const FiniteMdp& mdp, const MdpPolicy& policy) {
   chain.pi.resize(S, A);
   for (Eigen::Index s = 0; s < S; ++s) {
     const Eigen::VectorXd pi = policy.Probabilities(s);
-    if (pi.size() != A || !pi.allFinite() || pi.minCoeff() < 0.0 ||
-        std::abs(pi.sum() - 1.0) > kProbabilitySumTolerance) {
-      throw std::invalid_argument("the policy's pi(.|s) at state " + std::to_string(s) +
-                                  " must be A = " + std::to_string(A) +
-                                  " numbers >= 0 that sum to 1, got " +
-                                  FormatMatrix(pi.transpose()));
-    }
+    RequireDistribution(pi, A, s);
     chain.pi.row(s) = pi.transpose();
   }
   FiniteMdp::Transitions P(S, S);

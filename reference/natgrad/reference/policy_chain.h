@@ -17,12 +17,8 @@ struct PolicyChain {
   Eigen::VectorXd c;
 };
 
-// |Σ_a π(a|s) − 1| allowed.
-inline constexpr double kProbabilitySumTolerance = 1e-10;
-
-// @throws std::invalid_argument as RequirePolicyFits, or naming the state if the policy's
-//   π(·|s) is not A numbers ≥ 0 that sum to 1 (to kProbabilitySumTolerance): a user's class
-//   is checked here, once, for every reference.
+// @throws std::invalid_argument as RequirePolicyFits, or as RequireDistribution for a state's
+//   π(·|s) (mdp_policy.h): a user's class is checked here, once, for every reference.
 PolicyChain MakePolicyChain(const FiniteMdp& mdp, const MdpPolicy& policy);
 
 }  // namespace natgrad::reference

@@ -88,6 +88,10 @@ struct Entries {
   }
 };
 
+// The batch sizes where the options give none: a batch's moments are plain means, so one size
+// sees every bias.
+const std::vector<int> kDefaultBatchSizes = {10};
+
 // VerifyMean of the batch means of `accumulate(episode, sum)` (which adds one episode's
 // statistics to sum) against the entries, each to within δ times its scale; an episode is
 // first checked by `check(episode, first, index)`.
@@ -96,7 +100,7 @@ VerdictReport VerifyEpisodeMeans(
     const std::function<void(const Episode&, RandomSeed, std::size_t)>& check,
     const std::function<void(const Episode&, Eigen::VectorXd&)>& accumulate) {
   VerdictOptions o = options;
-  if (o.batch_sizes.empty()) o.batch_sizes = {10};
+  if (o.batch_sizes.empty()) o.batch_sizes = kDefaultBatchSizes;
   const auto d = static_cast<Eigen::Index>(entries.target.size());
   o.absolute_tolerance =
       o.relative_tolerance * Eigen::Map<const Eigen::VectorXd>(entries.scale.data(), d);
@@ -215,8 +219,9 @@ VerdictReport VerifyMdpSampler(const EpisodeDraw& draw, const FiniteMdp& mdp,
   // A frequency is tested only where the pilot is all but sure to see it vary: with
   // probability p in [least, 1 − least] an entry is the same in all n·M pilot episodes with
   // probability below e^(−20) (else it would count as a constant off its target: a fail).
-  const std::vector<int>& sizes = options.batch_sizes;
-  const int smallest = sizes.empty() ? 10 : *std::min_element(sizes.begin(), sizes.end());
+  const std::vector<int>& sizes =
+      options.batch_sizes.empty() ? kDefaultBatchSizes : options.batch_sizes;
+  const int smallest = *std::min_element(sizes.begin(), sizes.end());
   const double least = 20.0 / (static_cast<double>(options.pilot_batches) * smallest);
   const auto testable = [least](double p) { return p >= least && p <= 1.0 - least; };
 

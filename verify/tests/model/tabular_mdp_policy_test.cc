@@ -84,11 +84,11 @@ TEST(TabularMdpPolicy, RefusesWhatNoPolicyCouldBe) {
   Eigen::MatrixXd negative = pi;
   negative.row(0) << -0.1, 0.6, 0.5;
   EXPECT_EQ(refusal(negative, J),
-            "pi(.|s) at state 0 must be >= 0 and sum to 1, got [-0.1, 0.6, 0.5]");
+            "pi(.|s) at state 0 must be A = 3 numbers >= 0 that sum to 1, got [-0.1, 0.6, 0.5]");
   Eigen::MatrixXd short_row = pi;
   short_row(1, 1) = 0.39;
   EXPECT_EQ(refusal(short_row, J),
-            "pi(.|s) at state 1 must be >= 0 and sum to 1, got [0.6, 0.39, 0]");
+            "pi(.|s) at state 1 must be A = 3 numbers >= 0 that sum to 1, got [0.6, 0.39, 0]");
   Eigen::MatrixXd drifting = J;
   drifting(1, 1) += 1e-3;
   EXPECT_EQ(refusal(pi, drifting),

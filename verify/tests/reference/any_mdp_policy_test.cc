@@ -163,7 +163,7 @@ TEST(AnyMdpPolicy, AUsersPolicyWhoseProbabilitiesDoNotSumToOneIsRefused) {
   const Case c = NeuralCase();
   const OffByOnePercent broken(c.policy);
   const std::string refusal = testing::RefusalOf([&] { FiniteMdpReference(c.mdp, broken); });
-  EXPECT_EQ(refusal.rfind("the policy's pi(.|s) at state 2 must be A = 3 numbers >= 0 that sum "
+  EXPECT_EQ(refusal.rfind("pi(.|s) at state 2 must be A = 3 numbers >= 0 that sum "
                           "to 1, got [",
                           0),
             0U)

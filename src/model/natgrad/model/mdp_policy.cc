@@ -1,5 +1,6 @@
 #include "natgrad/model/mdp_policy.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -11,6 +12,15 @@ namespace natgrad {
 
 Eigen::VectorXd MdpPolicy::Score(Eigen::Index state, Eigen::Index action) const {
   return Scores(state).col(action);
+}
+
+void RequireDistribution(const Eigen::VectorXd& pi, Eigen::Index actions, Eigen::Index state) {
+  if (pi.size() != actions || !pi.allFinite() || pi.minCoeff() < 0.0 ||
+      std::abs(pi.sum() - 1.0) > kProbabilitySumTolerance) {
+    throw std::invalid_argument("pi(.|s) at state " + std::to_string(state) +
+                                " must be A = " + std::to_string(actions) +
+                                " numbers >= 0 that sum to 1, got " + FormatMatrix(pi.transpose()));
+  }
 }
 
 namespace {

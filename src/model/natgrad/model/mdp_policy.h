@@ -43,6 +43,13 @@ class MdpPolicy {
 //   actions.
 void RequirePolicyFits(const FiniteMdp& mdp, const MdpPolicy& policy);
 
+// |Σ_a π(a|s) − 1| allowed.
+inline constexpr double kProbabilitySumTolerance = 1e-10;
+// The rule of every π(·|s), a table's rows and a user's class alike: @throws
+//   std::invalid_argument naming the state unless `pi` is `actions` finite numbers ≥ 0 that sum
+//   to 1 (to kProbabilitySumTolerance).
+void RequireDistribution(const Eigen::VectorXd& pi, Eigen::Index actions, Eigen::Index state);
+
 // The same policy with only the parameters `free` (indices into θ, in the order given) left to
 // vary, the rest frozen: the rows of its scores at those indices. @throws std::invalid_argument
 // if the policy is null, `free` is empty, or an index is outside [0, d) or repeated.

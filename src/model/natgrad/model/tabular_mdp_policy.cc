@@ -32,12 +32,7 @@ TabularMdpPolicy::TabularMdpPolicy(Eigen::MatrixXd probabilities, Eigen::MatrixX
   RequireFinite("probabilities", probabilities_);
   RequireFinite("the Jacobian", jacobian_);
   for (Eigen::Index s = 0; s < S; ++s) {
-    const double sum = probabilities_.row(s).sum();
-    if (probabilities_.row(s).minCoeff() < 0.0 || std::abs(sum - 1.0) > kSumTolerance) {
-      throw std::invalid_argument("pi(.|s) at state " + std::to_string(s) +
-                                  " must be >= 0 and sum to 1, got " +
-                                  FormatMatrix(probabilities_.row(s)));
-    }
+    RequireDistribution(probabilities_.row(s).transpose(), A, s);
     const auto gradients = jacobian_.middleRows(s * A, A);
     const Eigen::RowVectorXd drift = gradients.colwise().sum();
     const Eigen::RowVectorXd scale = gradients.cwiseAbs().colwise().sum();

@@ -16,7 +16,7 @@ class TabularMdpPolicy final : public MdpPolicy {
  public:
   // @throws std::invalid_argument naming the entry and the rule it broke if: π is empty, or
   //   the Jacobian does not have S·A rows and ≥ 1 column; an entry is not finite; a
-  //   probability is < 0; a row of π does not sum to 1 (to kSumTolerance); a state's
+  //   row of π is not a distribution (RequireDistribution, mdp_policy.h); a state's
   //   Jacobian rows do not sum to 0 (to kSumTolerance times the sum of their magnitudes:
   //   Σ_a π(a|s) = 1 at every θ); or ∇_θ π(a|s) ≠ 0 where π(a|s) = 0 (a probability at its
   //   bound 0 is at a minimum, where a differentiable π has zero gradient; anything else

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <boost/random/uniform_01.hpp>
 
@@ -77,9 +78,13 @@ EpisodeScores MdpSampler::SampleEpisode(int horizon, double gamma, RandomEngine&
     s = tr.next_state;
   }
   if (path) path->states.push_back(Index(s));
+  if (steps <= horizon) {  // ended at a terminal state
+    scores.conservativeResize(Eigen::NoChange, steps);
+    discounted_costs.conservativeResize(steps);
+  }
   // Tabular e_{s_0} as start features would cost S entries an episode: none.
-  return {.scores = scores.leftCols(steps),
-          .discounted_costs = discounted_costs.head(steps),
+  return {.scores = std::move(scores),
+          .discounted_costs = std::move(discounted_costs),
           .start_features = {}};
 }
 
