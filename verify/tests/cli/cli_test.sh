@@ -134,6 +134,16 @@ expect 2 'start\[1\] = -0.5 must be a probability, finite and >= 0' reference md
 expect 2 'costs: rows must have A = 2 entries \(one per action\), got 3' reference mdp --model "/tmp/natgrad_cli_mdp.$$.costs"
 expect 0 '^J: 13.662867' reference mdp --model "/tmp/natgrad_cli_mdp.$$.bom" --fields J
 rm -f /tmp/natgrad_cli_mdp.$$.*
+# Terminal states: J of the example (checked against a dense solve on its two other states), and
+# a terminal state that is not absorbing refused by name.
+terminal="$source_dir/docs/examples/terminal_mdp.json"
+expect 0 '^J: 4.772159211' reference mdp --model "$terminal" --fields J
+python3 - "$terminal" "/tmp/natgrad_cli_terminal.$$" <<'PY'
+import json, sys
+json.dump(dict(json.load(open(sys.argv[1])), terminal=[1]), open(sys.argv[2], "w"))
+PY
+expect 2 'terminal state 1 must be absorbing: transitions\[0\] row 1 needs P\(s\|s, a\) = 1, got 0' reference mdp --model "/tmp/natgrad_cli_terminal.$$"
+rm -f /tmp/natgrad_cli_terminal.$$
 # A result that overflows double precision (J = 1.35e309) is refused by name, never printed as inf or null.
 printf '{"states": 1, "actions": 2, "gamma": 0.9, "transitions": [[0, 0, 0, 1], [0, 1, 0, 1]], "costs": [[1e308, 1.7e308]], "start": [1], "features": [[1], [0]]}' >/tmp/natgrad_cli_big.$$
 expect 2 'J: not finite: it overflows double precision' reference mdp --model /tmp/natgrad_cli_big.$$ --json
