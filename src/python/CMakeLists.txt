@@ -13,6 +13,7 @@ endif()
 # keeps and every build pays again.
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(natgrad_python MODULE ${NATGRAD_PYTHON_SOURCES})
+target_compile_definitions(natgrad_python PRIVATE NATGRAD_VERSION="${PROJECT_VERSION}")
 set(NATGRAD_PYTHON_PACKAGE_DIR "${PROJECT_BINARY_DIR}/python/natgrad")
 set_target_properties(natgrad_python PROPERTIES OUTPUT_NAME _natgrad
                       LIBRARY_OUTPUT_DIRECTORY "${NATGRAD_PYTHON_PACKAGE_DIR}")

@@ -36,7 +36,7 @@ def stub_api():
 def module_api():
     api = {}
     for name in dir(_natgrad):
-        if name.startswith("_"):
+        if name.startswith("_") and name != "__version__":
             continue
         value = getattr(_natgrad, name)
         if isinstance(value, type):
@@ -57,4 +57,5 @@ def test_the_stubs_name_the_module_exactly():
 
 
 def test_the_package_exports_the_module():
-    assert {n for n in dir(natgrad) if not n.startswith("_")} >= set(module_api())
+    assert {n for n in dir(natgrad) if not n.startswith("_")} >= set(module_api()) - {"__version__"}
+    assert natgrad.__version__ == _natgrad.__version__ and natgrad.__version__.count(".") == 2

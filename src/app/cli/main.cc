@@ -43,7 +43,27 @@ constexpr char kUsage[] =
     "  learn cartpole   the paper's cart-pole experiment with one learning method\n"
     "  learn arm        eNAC or episodic REINFORCE on motor primitives of the humanoid arm\n"
     "  report           the convergence report: the paper's figures as an HTML page\n"
-    "Run 'natgrad <command> --help' for the options.\n";
+    "  help [command]   this text, or a command's options\n"
+    "Run 'natgrad help <command>' (or 'natgrad <command> --help') for its options,\n"
+    "'natgrad --version' for the version.\n";
+
+bool AsksForHelp(const std::string& word) { return word == "--help" || word == "-h"; }
+
+// The usage of a group of two-word commands ("reference", "learn"): kUsage's lines of the
+// group; empty if `group` is none.
+std::string GroupUsage(const std::string& group) {
+  std::istringstream lines(kUsage);
+  std::string usage;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("  " + group + " ", 0) == 0 && line.size() > group.size() + 3 &&
+        line[group.size() + 3] != ' ') {
+      usage += line + "\n";
+    }
+  }
+  if (usage.empty()) return usage;
+  return "usage: natgrad " + group + " <command> [options]\ncommands:\n" + usage + "Run 'natgrad " +
+         group + " <command> --help' for the options.\n";
+}
 
 // libgomp starts as many threads as OMP_NUM_THREADS asks, and crashes when it cannot (100 000
 // segfaults in thread creation): natgrad refuses counts past 1 024 a level, beyond the hardware
@@ -70,8 +90,26 @@ int Run(const std::vector<std::string>& args, const natgrad::app::cli::Job& job)
     std::cerr << kUsage;
     return 2;
   }
-  if (args[0] == "--help" || args[0] == "-h") {
+  if (AsksForHelp(args[0]) || (args[0] == "help" && args.size() == 1)) {
     if (job.writes_output()) natgrad::WriteStandardOutput(kUsage);
+    return 0;
+  }
+  if (args[0] == "--version") {
+    if (job.writes_output()) natgrad::WriteStandardOutput("natgrad " NATGRAD_VERSION "\n");
+    return 0;
+  }
+  // `natgrad help <command>` is `natgrad <command> --help`.
+  const bool help = args[0] == "help";
+  std::vector<std::string> words(args.begin() + (help ? 1 : 0), args.end());
+  if (help) words.emplace_back("--help");
+  // A group's name alone, or with --help: its commands.
+  if (const std::string usage = GroupUsage(words[0]);
+      !usage.empty() && (words.size() == 1 || AsksForHelp(words[1]))) {
+    if (words.size() == 1) {  // a usage error: the usage goes to stderr
+      std::cerr << usage;
+      return 2;
+    }
+    if (job.writes_output()) natgrad::WriteStandardOutput(usage);
     return 0;
   }
   using Command = std::function<int(const std::vector<std::string>&, std::ostream&)>;
@@ -111,10 +149,10 @@ int Run(const std::vector<std::string>& args, const natgrad::app::cli::Job& job)
        natgrad::app::cli::kReportUsage, true}};
   for (const Entry& c : commands) {
     // A command is one word (name == nullptr) or two.
-    const std::size_t words = c.name ? 2 : 1;
-    if (args.size() < words || args[0] != c.group || (c.name && args[1] != c.name)) continue;
-    const std::vector<std::string> rest(args.begin() + words, args.end());
-    if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
+    const std::size_t length = c.name ? 2 : 1;
+    if (words.size() < length || words[0] != c.group || (c.name && words[1] != c.name)) continue;
+    const std::vector<std::string> rest(words.begin() + length, words.end());
+    if (!rest.empty() && AsksForHelp(rest[0])) {
       if (job.writes_output()) natgrad::WriteStandardOutput(c.usage);
       return 0;
     }
@@ -129,8 +167,10 @@ int Run(const std::vector<std::string>& args, const natgrad::app::cli::Job& job)
     if (job.writes_output()) natgrad::WriteStandardOutput(out.str());
     return code;
   }
-  throw std::invalid_argument("unknown command '" + args[0] +
-                              (args.size() > 1 ? " " + args[1] : "") + "' (see natgrad --help)");
+  throw std::invalid_argument(
+      "unknown command '" + words[0] +
+      (words.size() > 1 && !(help && words.size() == 2) ? " " + words[1] : "") +
+      "' (see natgrad --help)");
 }
 
 }  // namespace

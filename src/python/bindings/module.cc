@@ -28,6 +28,7 @@ PYBIND11_MODULE(_natgrad, m) {
       "natgrad: exact references and verdicts with power for policy-gradient estimators\n"
       "(Peters, Vijayakumar & Schaal, Reinforcement Learning for Humanoid Robotics).\n\n"
       "C++ std::invalid_argument becomes ValueError with the same message.";
+  m.attr("__version__") = NATGRAD_VERSION;  // the CMake project's version
   natgrad::SetInterruptionPoll(&PollPythonSignals);
   natgrad::python::BindModel(m);
   natgrad::python::BindReferences(m);

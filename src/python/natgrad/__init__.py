@@ -7,5 +7,6 @@ samplers of seeded batches that see the same episodes as natgrad's C++ streams, 
 per batch and return pass, fail or inconclusive with the power to see a bias of delta.
 """
 from ._natgrad import *  # noqa: F401,F403
+from ._natgrad import __version__  # noqa: F401
 from .autograd import (TorchMdpPolicy, gaussian_policy_from_torch,  # noqa: F401
                        mdp_policy_from_torch)

@@ -6,6 +6,8 @@ from typing import Callable, List, Optional, Sequence, Tuple, Union
 import numpy as np
 import numpy.typing as npt
 
+__version__: str
+
 Array = npt.NDArray[np.float64]
 ArrayLike = npt.ArrayLike
 

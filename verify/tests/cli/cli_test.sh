@@ -119,6 +119,15 @@ expect 2 "--seed: must be an integer in \\[0, 18446744073709551615\\], got '-1'"
 expect 2 "--seed: must be an integer in \\[0, 18446744073709551615\\], got '-2'" learn cartpole --method nac --seed -2
 expect 2 "--seed: must be an integer in \\[0, 18446744073709551615\\], got '18446744073709551616'" report --seed 18446744073709551616
 
+# The version, and help at every level: `help CMD` is `CMD --help`; a group alone is a usage error.
+expect 0 '^natgrad [0-9]+\.[0-9]+\.[0-9]+$' --version
+expect 0 'reference mdp +exact references' reference --help
+expect 0 'learn arm +eNAC' help learn
+expect 0 'usage: natgrad reference lq' help reference lq
+expect 0 'usage:.*natgrad check' help check
+expect 2 'usage: natgrad reference <command>' reference
+expect 2 "unknown command 'foo'" help foo
+
 mdp="$source_dir/docs/examples/two_state_mdp.json"
 expect 0 '"J": 13.662867' reference mdp --model "$mdp" --json
 # Messages name the rule that is broken: a negative start probability (its sum is 1), a costs
