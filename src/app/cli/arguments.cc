@@ -23,14 +23,21 @@ double ParseNumber(const std::string& flag, const std::string& text) {
   return v;
 }
 
+// Digits, or a number that is an integer exactly ("1e6", "2.5e3": up to 2⁵³, where every
+// integer is a double).
 long long ParseInteger(const std::string& flag, const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
+  if (!text.empty() && end == text.c_str() + text.size() && errno != ERANGE) return v;
+  constexpr double kLargestExact = 9007199254740992.0;  // 2⁵³
+  errno = 0;
+  const double number = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(number) ||
+      number != std::trunc(number) || std::abs(number) > kLargestExact) {
     throw std::invalid_argument(flag + ": must be an integer, got '" + text + "'");
   }
-  return v;
+  return static_cast<long long>(number);
 }
 
 // The items of "v1,v2,...", each parsed by `parse`; `kind` names them in the refusal of an
@@ -54,11 +61,20 @@ auto ParseList(const std::string& flag, const std::string& text, const char* kin
 Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::string>& valued,
                      const std::set<std::string>& switches) {
   for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& flag = args[i];
+    // --flag=VALUE is --flag VALUE.
+    const std::size_t equals = args[i].rfind("--", 0) == 0 ? args[i].find('=') : std::string::npos;
+    const std::string flag = args[i].substr(0, equals);
     if (values_.count(flag)) throw std::invalid_argument(flag + ": given more than once");
     if (switches.count(flag)) {
+      if (equals != std::string::npos) {
+        throw std::invalid_argument(flag + ": takes no value, got '" + args[i] + "'");
+      }
       values_[flag] = "";
     } else if (valued.count(flag)) {
+      if (equals != std::string::npos) {
+        values_[flag] = args[i].substr(equals + 1);
+        continue;
+      }
       if (i + 1 >= args.size()) throw std::invalid_argument(flag + ": needs a value");
       values_[flag] = args[++i];
     } else {

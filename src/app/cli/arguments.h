@@ -1,5 +1,6 @@
-// Command-line argument parsing for the natgrad program: --flag VALUE pairs and bare --flags,
-// with values parsed strictly. Every error is a std::invalid_argument naming the flag, the
+// Command-line argument parsing for the natgrad program: --flag VALUE (or --flag=VALUE) pairs
+// and bare --flags, with values parsed strictly (an integer may be written as an exact number,
+// "1e6"). Every error is a std::invalid_argument naming the flag, the
 // value and the rule; main() turns it into exit code 2.
 #ifndef NATGRAD_APP_CLI_ARGUMENTS_H_
 #define NATGRAD_APP_CLI_ARGUMENTS_H_
@@ -20,7 +21,7 @@ class Arguments {
  public:
   // Splits `args` into flags; `valued` take a value, `switches` take none.
   // @throws std::invalid_argument for an unknown flag, a repeated flag, a missing value or a
-  //   positional argument.
+  //   positional argument, or a value given to a switch (--json=1).
   Arguments(const std::vector<std::string>& args, const std::set<std::string>& valued,
             const std::set<std::string>& switches);
 

@@ -127,6 +127,11 @@ expect 0 'usage: natgrad reference lq' help reference lq
 expect 0 'usage:.*natgrad check' help check
 expect 2 'usage: natgrad reference <command>' reference
 expect 2 "unknown command 'foo'" help foo
+# --flag=value is --flag value; an integer may be an exact number (1e3), not a fraction.
+expect 0 '^J: 48.83064199' reference lq --gamma=0.9 --fields=J
+expect 2 "^natgrad: --json: takes no value, got '--json=1'" reference lq --json=1
+expect 2 "^natgrad: --max-episodes: must be an integer, got '2.5'" check --estimator gpomdp --horizon 5 --max-episodes 2.5
+expect 2 "^natgrad: --max-episodes: must be an integer, got '1e300'" check --estimator gpomdp --horizon 5 --max-episodes=1e300
 
 mdp="$source_dir/docs/examples/two_state_mdp.json"
 expect 0 '"J": 13.662867' reference mdp --model "$mdp" --json
