@@ -2,7 +2,9 @@
 through the bindings: argument order, theta's layout, row-major arrays) to 1e-12 on generated
 problems, and checked against routes of their own in NumPy (dense solves, finite differences,
 the Riccati equation's residual, E_u[Q(x, u)] = V(x))."""
+import errno
 import json
+import pathlib
 
 import numpy as np
 import pytest
@@ -186,5 +188,11 @@ def test_bad_input_raises_value_error_with_the_library_message():
         natgrad.FiniteMdp(np.ones((2, 2)), np.ones((2, 2)), [0.5, 0.5], 0.9)
     with pytest.raises(ValueError, match="row 0"):
         natgrad.FiniteMdp(np.full((1, 2, 2), 0.4), np.ones((2, 1)), [0.5, 0.5], 0.9)
-    with pytest.raises(ValueError, match="no such file|cannot open|No such"):
+    with pytest.raises(FileNotFoundError) as missing:
         natgrad.read_system_file("/nonexistent/system.json")
+    assert missing.value.errno == errno.ENOENT
+    assert missing.value.filename == "/nonexistent/system.json"
+    with pytest.raises(FileNotFoundError):
+        natgrad.read_mdp_file(pathlib.Path("/nonexistent/mdp.json"))
+    with pytest.raises(TypeError, match="os.PathLike"):
+        natgrad.read_mdp_file(3)

@@ -17,7 +17,7 @@ def lq_problem():
 
 @pytest.fixture(scope="module")
 def mdp_problem():
-    mdp, gibbs = natgrad.read_mdp_file(str(DOCS_EXAMPLES / "two_state_mdp.json"))
+    mdp, gibbs = natgrad.read_mdp_file(DOCS_EXAMPLES / "two_state_mdp.json")
     return natgrad.Problem.episodic_mdp(mdp, gibbs, 4), mdp
 
 

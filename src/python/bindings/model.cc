@@ -4,11 +4,14 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cerrno>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -112,6 +115,19 @@ TabularMdpPolicy TabularPolicy(Matrix probabilities, const CArray& jacobian) {
   const Eigen::Map<const RowMajor> rows(jacobian.data(), jacobian.shape(0) * jacobian.shape(1),
                                         jacobian.shape(2));
   return TabularMdpPolicy(std::move(probabilities), Matrix(rows));
+}
+
+// A path as Python gives it (str, bytes, pathlib.Path: os.fsdecode), refused as open() refuses
+// one that names nothing: FileNotFoundError with errno ENOENT and the path.
+std::string ExistingPath(const py::object& path) {
+  const std::string text = py::module_::import("os").attr("fsdecode")(path).cast<std::string>();
+  std::error_code error;
+  if (!std::filesystem::exists(text, error) && !error) {
+    errno = ENOENT;
+    PyErr_SetFromErrnoWithFilenameObject(PyExc_OSError, path.ptr());
+    throw py::error_already_set();
+  }
+  return text;
 }
 
 std::string SystemFileText(const LinearQuadraticSystem& system, double sigma_min) {
@@ -255,11 +271,14 @@ void BindLqModel(py::module_& m) {
 
   m.def(
       "read_system_file",
-      [](const std::string& path) {
-        SystemFile file = ReadSystemFile(path);
+      [](const py::object& path) {
+        SystemFile file = ReadSystemFile(ExistingPath(path));
         return std::make_pair(file.system, file.sigma_min);
       },
-      py::arg("path"), "(system, sigma_min) of an LQ system file (docs/system-file.md).");
+      py::arg("path"),
+      "(system, sigma_min) of an LQ system file (docs/system-file.md); path a str or "
+      "os.PathLike.\nFileNotFoundError if it names nothing, ValueError naming the field and the "
+      "rule for a bad file.");
   m.def("system_file_text", &SystemFileText, py::arg("system"), py::arg("sigma_min"),
         "The system file that read_system_file takes back bit for bit.");
 }
@@ -340,11 +359,14 @@ void BindMdpModel(py::module_& m) {
 
   m.def(
       "read_mdp_file",
-      [](const std::string& path) {
-        MdpFile file = ReadMdpFile(path);
+      [](const py::object& path) {
+        MdpFile file = ReadMdpFile(ExistingPath(path));
         return std::make_pair(file.mdp, file.policy);
       },
-      py::arg("path"), "(mdp, policy) of a finite-MDP file (docs/mdp-file.md).");
+      py::arg("path"),
+      "(mdp, policy) of a finite-MDP file (docs/mdp-file.md); path a str or os.PathLike.\n"
+      "FileNotFoundError if it names nothing, ValueError naming the field and the rule for a "
+      "bad file.");
   m.def("mdp_file_text", &MdpFileText, py::arg("mdp"), py::arg("policy"),
         "The MDP file that read_mdp_file takes back bit for bit.");
 }
