@@ -195,3 +195,20 @@ def test_an_estimator_returning_complex_numbers_is_refused():
     # The control: the same estimate as float64 is taken (and its bias judged: a fail).
     report = natgrad.verify_unbiased(lambda batch: imaginary_estimate(batch).real, problem)
     assert report.verdict == natgrad.Verdict.FAIL
+
+
+@pytest.mark.parametrize("field, value, rule", [
+    ("relative_tolerance", -1.0, "relative_tolerance: must be finite and > 0, got -1"),
+    ("false_failure_rate", 0.0, r"false_failure_rate: must lie in \[1e-15, 1\), got 0"),
+    ("pilot_batches", 1, "pilot_batches: must be >= 2, got 1"),
+    ("max_episodes", 0, r"max_episodes: must lie in \[1, 1e12\], got 0"),
+    ("batch_sizes", [2, 0], "batch_sizes: every size must be >= 1, got 0"),
+])
+def test_verdict_options_are_checked_when_made_and_when_set(field, value, rule):
+    with pytest.raises(ValueError, match=rule):
+        natgrad.VerdictOptions(**{field: value})
+    options = natgrad.VerdictOptions()
+    before = getattr(options, field)
+    with pytest.raises(ValueError, match=rule):
+        setattr(options, field, value)
+    assert getattr(options, field) == before  # left as it was

@@ -128,6 +128,27 @@ VerdictReport WithoutGil(const Check& check) {
   return check();
 }
 
+// The checks of VerdictOptions that need no problem (an absolute tolerance's length is the
+// problem's to check).
+void ValidateAlone(const VerdictOptions& options) {
+  options.Validate(options.absolute_tolerance.size());
+}
+
+// A field of VerdictOptions whose setter refuses a value the options' checks refuse, leaving
+// the options as they were.
+template <typename Field>
+void BindValidated(py::class_<VerdictOptions>& options, const char* name,
+                   Field VerdictOptions::*field) {
+  options.def_property(
+      name, [field](const VerdictOptions& o) { return o.*field; },
+      [field](VerdictOptions& o, Field value) {
+        VerdictOptions changed = o;
+        changed.*field = std::move(value);
+        ValidateAlone(changed);
+        o = std::move(changed);
+      });
+}
+
 void BindOptions(py::module_& m) {
   py::enum_<verify::Stopping>(m, "Stopping",
                               "SEQUENTIAL: anytime-valid looks, stopping once decided (the "
@@ -135,30 +156,34 @@ void BindOptions(py::module_& m) {
       .value("SEQUENTIAL", verify::Stopping::kSequential)
       .value("FIXED_SIZE", verify::Stopping::kFixedSize);
   const VerdictOptions defaults;
-  py::class_<VerdictOptions>(
+  py::class_<VerdictOptions> options(
       m, "VerdictOptions",
       "delta (relative_tolerance, or absolute_tolerance per component), alpha "
       "(false_failure_rate: P(fail) of an unbiased estimator),\nbeta (false_pass_rate: P(pass) "
       "of a bias beyond delta), the batch sizes tested each on its own, the pilot, the "
-      "episode budget, the seed, the stopping design and whether to use the control variates.")
+      "episode budget, the seed, the stopping design and whether to use the control variates.\n"
+      "Checked when made and when a field is set: ValueError naming the field and the rule.");
+  options
       .def(py::init([](double relative_tolerance, Eigen::VectorXd absolute_tolerance,
                        double false_failure_rate, double false_pass_rate,
                        std::vector<int> batch_sizes, int pilot_batches, long long max_episodes,
                        std::uint64_t seed, verify::Stopping stopping, bool control_variates,
                        double max_seconds,
                        std::function<void(const verify::VerdictProgress&)> progress) {
-             return VerdictOptions{relative_tolerance,
-                                   std::move(absolute_tolerance),
-                                   false_failure_rate,
-                                   false_pass_rate,
-                                   std::move(batch_sizes),
-                                   pilot_batches,
-                                   max_episodes,
-                                   seed,
-                                   stopping,
-                                   control_variates,
-                                   max_seconds,
-                                   std::move(progress)};
+             VerdictOptions made{relative_tolerance,
+                                 std::move(absolute_tolerance),
+                                 false_failure_rate,
+                                 false_pass_rate,
+                                 std::move(batch_sizes),
+                                 pilot_batches,
+                                 max_episodes,
+                                 seed,
+                                 stopping,
+                                 control_variates,
+                                 max_seconds,
+                                 std::move(progress)};
+             ValidateAlone(made);
+             return made;
            }),
            py::kw_only(), py::arg("relative_tolerance") = defaults.relative_tolerance,
            py::arg("absolute_tolerance") = Eigen::VectorXd(),
@@ -170,18 +195,18 @@ void BindOptions(py::module_& m) {
            py::arg("stopping") = defaults.stopping,
            py::arg("control_variates") = defaults.control_variates,
            py::arg("max_seconds") = defaults.max_seconds, py::arg("progress") = py::none())
-      .def_readwrite("relative_tolerance", &VerdictOptions::relative_tolerance)
-      .def_readwrite("absolute_tolerance", &VerdictOptions::absolute_tolerance)
-      .def_readwrite("false_failure_rate", &VerdictOptions::false_failure_rate)
-      .def_readwrite("false_pass_rate", &VerdictOptions::false_pass_rate)
-      .def_readwrite("batch_sizes", &VerdictOptions::batch_sizes)
-      .def_readwrite("pilot_batches", &VerdictOptions::pilot_batches)
-      .def_readwrite("max_episodes", &VerdictOptions::max_episodes)
-      .def_readwrite("seed", &VerdictOptions::seed)
-      .def_readwrite("stopping", &VerdictOptions::stopping)
-      .def_readwrite("control_variates", &VerdictOptions::control_variates)
-      .def_readwrite("max_seconds", &VerdictOptions::max_seconds)
       .def_readwrite("progress", &VerdictOptions::progress);
+  BindValidated(options, "relative_tolerance", &VerdictOptions::relative_tolerance);
+  BindValidated(options, "absolute_tolerance", &VerdictOptions::absolute_tolerance);
+  BindValidated(options, "false_failure_rate", &VerdictOptions::false_failure_rate);
+  BindValidated(options, "false_pass_rate", &VerdictOptions::false_pass_rate);
+  BindValidated(options, "batch_sizes", &VerdictOptions::batch_sizes);
+  BindValidated(options, "pilot_batches", &VerdictOptions::pilot_batches);
+  BindValidated(options, "max_episodes", &VerdictOptions::max_episodes);
+  BindValidated(options, "seed", &VerdictOptions::seed);
+  BindValidated(options, "stopping", &VerdictOptions::stopping);
+  BindValidated(options, "control_variates", &VerdictOptions::control_variates);
+  BindValidated(options, "max_seconds", &VerdictOptions::max_seconds);
 
   py::class_<verify::VerdictProgress>(
       m, "VerdictProgress",
