@@ -38,7 +38,7 @@ function(natgrad_python_test name label)
 endfunction()
 set(files)
 foreach(file mdp_policies misuse parameterisations references sampler_check samplers strategies
-             stubs terminal_states)
+             stubs terminal_states objects)
   natgrad_python_test(${file} fast "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py"
                       ${NATGRAD_PYTHON_SIZES})
   list(APPEND files "${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py")

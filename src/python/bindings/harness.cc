@@ -16,6 +16,7 @@
 
 #include "batch_arrays.h"
 #include "bindings.h"
+#include "natgrad/math/exact_number.h"
 #include "natgrad/verify/repeated_verdicts.h"
 #include "natgrad/verify/sampler_check.h"
 #include "natgrad/verify/verdict.h"
@@ -207,6 +208,54 @@ void BindOptions(py::module_& m) {
   BindValidated(options, "stopping", &VerdictOptions::stopping);
   BindValidated(options, "control_variates", &VerdictOptions::control_variates);
   BindValidated(options, "max_seconds", &VerdictOptions::max_seconds);
+  // Pickled without a progress callback (a callable need not pickle): refused with one.
+  options.def(py::pickle(
+      [](const VerdictOptions& o) {
+        if (o.progress) {
+          throw py::type_error(
+              "VerdictOptions with a progress callback cannot be pickled: set "
+              "progress = None first");
+        }
+        return py::make_tuple(o.relative_tolerance, o.absolute_tolerance, o.false_failure_rate,
+                              o.false_pass_rate, o.batch_sizes, o.pilot_batches, o.max_episodes,
+                              o.seed, o.stopping, o.control_variates, o.max_seconds);
+      },
+      [](const py::tuple& t) {
+        if (t.size() != 11) throw std::invalid_argument("a pickled VerdictOptions has 11 fields");
+        VerdictOptions o;
+        o.relative_tolerance = t[0].cast<double>();
+        o.absolute_tolerance = t[1].cast<Eigen::VectorXd>();
+        o.false_failure_rate = t[2].cast<double>();
+        o.false_pass_rate = t[3].cast<double>();
+        o.batch_sizes = t[4].cast<std::vector<int>>();
+        o.pilot_batches = t[5].cast<int>();
+        o.max_episodes = t[6].cast<long long>();
+        o.seed = t[7].cast<std::uint64_t>();
+        o.stopping = t[8].cast<verify::Stopping>();
+        o.control_variates = t[9].cast<bool>();
+        o.max_seconds = t[10].cast<double>();
+        ValidateAlone(o);
+        return o;
+      }));
+  options.def("__repr__", [](const VerdictOptions& o) {
+    std::string sizes;
+    for (const int m : o.batch_sizes) sizes += (sizes.empty() ? "" : ", ") + std::to_string(m);
+    std::string absolute;
+    for (Eigen::Index k = 0; k < o.absolute_tolerance.size(); ++k) {
+      absolute += (k ? ", " : "") + FormatExactNumber(o.absolute_tolerance(k));
+    }
+    return "VerdictOptions(relative_tolerance=" + FormatExactNumber(o.relative_tolerance) +
+           (absolute.empty() ? std::string() : ", absolute_tolerance=[" + absolute + "]") +
+           ", false_failure_rate=" + FormatExactNumber(o.false_failure_rate) +
+           ", false_pass_rate=" + FormatExactNumber(o.false_pass_rate) + ", batch_sizes=[" + sizes +
+           "], pilot_batches=" + std::to_string(o.pilot_batches) +
+           ", max_episodes=" + std::to_string(o.max_episodes) + ", seed=" + std::to_string(o.seed) +
+           ", stopping=Stopping." +
+           (o.stopping == verify::Stopping::kSequential ? "SEQUENTIAL" : "FIXED_SIZE") +
+           ", control_variates=" + (o.control_variates ? "True" : "False") +
+           ", max_seconds=" + FormatExactNumber(o.max_seconds) +
+           (o.progress ? ", progress=<callback>)" : ")");
+  });
 
   py::class_<verify::VerdictProgress>(
       m, "VerdictProgress",

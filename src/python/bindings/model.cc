@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -117,6 +118,43 @@ TabularMdpPolicy TabularPolicy(Matrix probabilities, const CArray& jacobian) {
   return TabularMdpPolicy(std::move(probabilities), Matrix(rows));
 }
 
+// A finite MDP's picklable state: per action its non-zero transitions as (rows, columns,
+// probabilities), then costs, start, gamma and the terminal states.
+py::tuple MdpState(const FiniteMdp& mdp) {
+  py::list transitions;
+  for (Eigen::Index a = 0; a < mdp.action_count(); ++a) {
+    std::vector<Eigen::Index> rows, columns;
+    std::vector<double> values;
+    for (Eigen::Index s = 0; s < mdp.P(a).outerSize(); ++s) {
+      for (FiniteMdp::Transitions::InnerIterator it(mdp.P(a), s); it; ++it) {
+        rows.push_back(s);
+        columns.push_back(it.col());
+        values.push_back(it.value());
+      }
+    }
+    transitions.append(py::make_tuple(rows, columns, values));
+  }
+  return py::make_tuple(transitions, mdp.costs(), mdp.start(), mdp.gamma(), mdp.terminal_states());
+}
+
+FiniteMdp MdpFromState(const py::tuple& state) {
+  if (state.size() != 5) throw std::invalid_argument("a pickled FiniteMdp has 5 fields");
+  const auto costs = state[1].cast<Matrix>();
+  std::vector<FiniteMdp::Transitions> transitions;
+  for (const py::handle action : state[0].cast<py::list>()) {
+    const auto [rows, columns, values] = action.cast<
+        std::tuple<std::vector<Eigen::Index>, std::vector<Eigen::Index>, std::vector<double>>>();
+    std::vector<Eigen::Triplet<double>> entries;
+    for (std::size_t k = 0; k < values.size(); ++k)
+      entries.emplace_back(rows[k], columns[k], values[k]);
+    FiniteMdp::Transitions P(costs.rows(), costs.rows());
+    P.setFromTriplets(entries.begin(), entries.end());
+    transitions.push_back(std::move(P));
+  }
+  return FiniteMdp(std::move(transitions), costs, state[2].cast<Vector>(), state[3].cast<double>(),
+                   state[4].cast<std::vector<Eigen::Index>>());
+}
+
 // A path as Python gives it (str, bytes, pathlib.Path: os.fsdecode), refused as open() refuses
 // one that names nothing: FileNotFoundError with errno ENOENT and the path.
 std::string ExistingPath(const py::object& path) {
@@ -164,7 +202,23 @@ void BindLqModel(py::module_& m) {
       .def_property_readonly("action_dim", &LinearQuadraticSystem::action_dim)
       .def("cost", &SystemCost, py::arg("x"), py::arg("u"), "x'Qx + u'Ru.")
       .def("with_gamma", &LinearQuadraticSystem::WithGamma, py::arg("gamma"))
-      .def("with_transition_noise", &LinearQuadraticSystem::WithTransitionNoise, py::arg("SigmaT"));
+      .def("with_transition_noise", &LinearQuadraticSystem::WithTransitionNoise, py::arg("SigmaT"))
+      .def(py::pickle(
+          [](const LinearQuadraticSystem& s) {
+            return py::make_tuple(s.A(), s.B(), s.Q(), s.R(), s.Sigma0(), s.SigmaT(), s.mu0(),
+                                  s.gamma());
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 8) throw std::invalid_argument("a pickled LqSystem has 8 fields");
+            return LinearQuadraticSystem(
+                t[0].cast<Matrix>(), t[1].cast<Matrix>(), t[2].cast<Matrix>(), t[3].cast<Matrix>(),
+                t[4].cast<Matrix>(), t[5].cast<Matrix>(), t[6].cast<Vector>(), t[7].cast<double>());
+          }))
+      .def("__repr__", [](const LinearQuadraticSystem& s) {
+        return "<natgrad.LqSystem: n = " + std::to_string(s.state_dim()) +
+               ", m = " + std::to_string(s.action_dim()) + ", gamma = " + FormatNumber(s.gamma()) +
+               ">";
+      });
 
   m.def("cart_pole", &CartPole, py::arg("gamma") = kCartPoleDefaultGamma,
         "The paper's cart-pole (section 4.1) linearised at 60 Hz: state (x, x', alpha, alpha').");
@@ -192,7 +246,24 @@ void BindLqModel(py::module_& m) {
            "grad_theta log pi(u|x): e_i x_j / sigma_i^2 for K_ij, (e_i^2/sigma_i^3 - "
            "1/sigma_i) sigma_i' for eta_i, e = u - Kx.")
       .def("point_fisher", &GaussianLinearPolicy::PointFisher, py::arg("x"),
-           "F(theta, x) of eq. 19: blocks xx'/sigma_i^2 and 2 (sigma_i'/sigma_i)^2.");
+           "F(theta, x) of eq. 19: blocks xx'/sigma_i^2 and 2 (sigma_i'/sigma_i)^2.")
+      .def(py::pickle(
+          [](const GaussianLinearPolicy& p) {
+            return py::make_tuple(p.K(), p.eta(), p.sigma_min());
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 3) {
+              throw std::invalid_argument("a pickled GaussianLinearPolicy has 3 fields");
+            }
+            return GaussianLinearPolicy(t[0].cast<Matrix>(), t[1].cast<Vector>(),
+                                        t[2].cast<double>());
+          }))
+      .def("__repr__", [](const GaussianLinearPolicy& p) {
+        return "<natgrad.GaussianLinearPolicy: n = " + std::to_string(p.state_dim()) +
+               ", m = " + std::to_string(p.action_dim()) +
+               ", sigma_min = " + FormatNumber(p.sigma_min()) +
+               ", theta = " + FormatMatrix(p.Theta().transpose()) + ">";
+      });
   py::class_<ParameterisedGaussianPolicy>(
       m, "ParameterisedGaussianPolicy",
       "u ~ N(K x, Sigma) in a parameterisation of your own, theta -> (K(theta), Sigma(theta)), "
@@ -305,7 +376,18 @@ void BindMdpModel(py::module_& m) {
       .def_property_readonly("start", &FiniteMdp::start)
       .def_property_readonly("gamma", &FiniteMdp::gamma)
       .def_property_readonly("terminal_states", &FiniteMdp::terminal_states)
-      .def("transition", &DenseTransition, py::arg("action"), "P(.|., a) as a dense S x S array.");
+      .def("transition", &DenseTransition, py::arg("action"), "P(.|., a) as a dense S x S array.")
+      .def(py::pickle(&MdpState, &MdpFromState))
+      .def("__repr__", [](const FiniteMdp& mdp) {
+        std::string terminal;
+        for (const Eigen::Index s : mdp.terminal_states()) {
+          terminal += (terminal.empty() ? "" : ", ") + std::to_string(s);
+        }
+        return "<natgrad.FiniteMdp: " + std::to_string(mdp.state_count()) + " states, " +
+               std::to_string(mdp.action_count()) +
+               " actions, gamma = " + FormatNumber(mdp.gamma()) +
+               (terminal.empty() ? std::string() : ", terminal [" + terminal + "]") + ">";
+      });
 
   py::class_<MdpPolicy, PythonMdpPolicy, std::shared_ptr<MdpPolicy>>(
       m, "MdpPolicy",
@@ -333,7 +415,21 @@ void BindMdpModel(py::module_& m) {
            py::arg("actions"), py::arg("features"), py::arg("theta"))
       .def_property_readonly("theta", &GibbsPolicy::theta)
       .def_property_readonly("features", &GibbsPolicy::features)
-      .def("with_theta", &GibbsPolicy::WithTheta, py::arg("theta"));
+      .def("with_theta", &GibbsPolicy::WithTheta, py::arg("theta"))
+      .def(py::pickle(
+          [](const GibbsPolicy& p) {
+            return py::make_tuple(p.state_count(), p.action_count(), p.features(), p.theta());
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 4) throw std::invalid_argument("a pickled GibbsPolicy has 4 fields");
+            return GibbsPolicy(t[0].cast<Eigen::Index>(), t[1].cast<Eigen::Index>(),
+                               t[2].cast<Matrix>(), t[3].cast<Vector>());
+          }))
+      .def("__repr__", [](const GibbsPolicy& p) {
+        return "<natgrad.GibbsPolicy: " + std::to_string(p.state_count()) + " states, " +
+               std::to_string(p.action_count()) +
+               " actions, theta = " + FormatMatrix(p.theta().transpose()) + ">";
+      });
 
   py::class_<TabularMdpPolicy, MdpPolicy, std::shared_ptr<TabularMdpPolicy>>(
       m, "TabularMdpPolicy",
