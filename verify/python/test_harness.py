@@ -30,9 +30,17 @@ def run_example(program):
 
 def test_numpy_example_prints_the_reports_of_the_cpp_example():
     """The same estimator in NumPy and in C++ (docs/examples/custom_estimator), the same seed:
-    the same episodes reach both, so the reports agree to the last printed digit and batch."""
+    the same episodes reach both, so the reports agree to the last printed digit and batch; each
+    says how to replay it in its own language."""
     python = run_example([sys.executable, str(PYTHON_EXAMPLES / "reinforce_numpy.py")])
-    assert python == run_example([os.environ["NATGRAD_CUSTOM_ESTIMATOR"]])
+    cpp = run_example([os.environ["NATGRAD_CUSTOM_ESTIMATOR"]])
+
+    def without_replay(report):
+        return [line for line in report.splitlines() if not line.startswith("replay: ")]
+
+    assert without_replay(python) == without_replay(cpp)
+    assert "replay: natgrad.VerdictOptions(seed=" in python and "VerdictOptions::seed" not in python
+    assert "replay: VerdictOptions::seed = " in cpp
 
 
 def test_torch_example_passes_and_its_planted_bug_fails():

@@ -59,3 +59,5 @@ def test_the_stubs_name_the_module_exactly():
 def test_the_package_exports_the_module():
     assert {n for n in dir(natgrad) if not n.startswith("_")} >= set(module_api()) - {"__version__"}
     assert natgrad.__version__ == _natgrad.__version__ and natgrad.__version__.count(".") == 2
+    assert set(natgrad.__all__) >= set(module_api()) - {"__version__"}
+    assert all(hasattr(natgrad, name) for name in natgrad.__all__)

@@ -302,9 +302,11 @@ void BindReport(py::module_& m) {
       .def_readonly("bias_bound", &SizeVerdict::bias_bound)
       .def_readonly("detectable_bias", &SizeVerdict::detectable_bias);
 
-  py::class_<VerdictReport>(m, "VerdictReport",
-                            "pass, fail or inconclusive, with the reason, each size's test and "
-                            "how to replay it; str() prints it as the C++ Describe().")
+  py::class_<VerdictReport>(
+      m, "VerdictReport",
+      "pass, fail or inconclusive, with the reason, each size's test and "
+      "how to replay it; str() prints it as the C++ Describe(), the replay line in Python's "
+      "terms.")
       .def_readonly("verdict", &VerdictReport::verdict)
       .def_readonly("reason", &VerdictReport::reason)
       .def_readonly("statistic", &VerdictReport::statistic)
@@ -317,7 +319,11 @@ void BindReport(py::module_& m) {
       .def_readonly("stopping", &VerdictReport::stopping)
       .def_readonly("control_variates", &VerdictReport::control_variates)
       .def_property_readonly("passed", &VerdictReport::passed)
-      .def("__str__", &VerdictReport::Describe)
+      .def("__str__",
+           [](const VerdictReport& r) {
+             return r.Describe("replay: natgrad.VerdictOptions(seed=" + std::to_string(r.seed) +
+                               ", ...), the other options as they were");
+           })
       .def("__repr__", [](const VerdictReport& r) {
         return std::string("<natgrad.VerdictReport: ") + verify::VerdictName(r.verdict) + ">";
       });

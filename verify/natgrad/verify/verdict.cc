@@ -285,6 +285,11 @@ VerdictReport VerifyLimit(const BatchDraw& draw, const Eigen::VectorXd& limit,
 }
 
 std::string VerdictReport::Describe() const {
+  return Describe("replay: VerdictOptions::seed = " + std::to_string(seed) + " (NATGRAD_SEED=" +
+                  std::to_string(seed) + " where the seed comes from SeedFromEnvironment)");
+}
+
+std::string VerdictReport::Describe(const std::string& replay) const {
   std::ostringstream out;
   out.precision(4);
   out << "verdict: " << VerdictName(verdict) << " — " << reason << "\n";
@@ -368,8 +373,7 @@ std::string VerdictReport::Describe() const {
     }
     out << "\n";
   }
-  out << "replay: VerdictOptions::seed = " << seed << " (NATGRAD_SEED=" << seed
-      << " where the seed comes from SeedFromEnvironment)";
+  out << replay;
   return out.str();
 }
 

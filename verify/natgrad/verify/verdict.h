@@ -181,6 +181,9 @@ struct VerdictReport {
   // detectable bias,
   // the labelled z-scores (largest first, ties by index), and how to replay the run.
   [[nodiscard]] std::string Describe() const;
+  // The same with `replay`, how to replay the verdict in the caller's language (the Python
+  // bindings' "natgrad.VerdictOptions(seed=…)"), as its last line.
+  [[nodiscard]] std::string Describe(const std::string& replay) const;
 };
 
 // One batch estimate: the estimator applied to `episodes` episodes drawn from the random
