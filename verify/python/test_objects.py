@@ -51,3 +51,21 @@ def test_verdict_options_pickle_and_their_repr_makes_them_again():
     assert repr(options).endswith("progress=<callback>)")
     with pytest.raises(TypeError, match="progress callback cannot be pickled"):
         pickle.dumps(options)
+
+
+def test_a_verdicts_seed_is_an_int_none_or_a_generator():
+    assert VerdictOptions(seed=np.uint64(2**64 - 1)).seed == 2**64 - 1
+    # A seeded Generator gives one draw of 64 bits: the same seed every run.
+    drawn = VerdictOptions(seed=np.random.default_rng(3)).seed
+    assert drawn == VerdictOptions(seed=np.random.default_rng(3)).seed
+    assert drawn == int(np.random.default_rng(3).integers(0, 2**64, dtype=np.uint64))
+    # None: fresh bits (the report names them, so the verdict still replays).
+    assert VerdictOptions(seed=None).seed != VerdictOptions(seed=None).seed
+    options = VerdictOptions()
+    options.seed = np.random.default_rng(3)
+    assert options.seed == drawn
+    with pytest.raises(ValueError, match=r"seed: must lie in \[0, 2\*\*64\), got -1"):
+        VerdictOptions(seed=-1)
+    for wrong in (1.5, True, "7"):
+        with pytest.raises(TypeError, match="seed: must be an int in"):
+            VerdictOptions(seed=wrong)

@@ -129,6 +129,29 @@ VerdictReport WithoutGil(const Check& check) {
   return check();
 }
 
+// A verdict's seed from Python: an int in [0, 2^64) (NumPy's integers too); None, 64 fresh bits
+// from the operating system (the report names them, so the verdict still replays); a
+// numpy.random.Generator, one draw of 64 bits from it (a seeded Generator gives the same seed every
+// run).
+std::uint64_t SeedOf(const py::object& seed) {
+  const py::object limit = py::module_::import("builtins").attr("pow")(2, 64);
+  if (seed.is_none()) {
+    return py::module_::import("secrets").attr("randbits")(64).cast<std::uint64_t>();
+  }
+  if (py::isinstance(seed, py::module_::import("numpy.random").attr("Generator"))) {
+    return seed.attr("integers")(0, limit, py::arg("dtype") = "uint64").cast<std::uint64_t>();
+  }
+  if (!py::hasattr(seed, "__index__") || py::isinstance<py::bool_>(seed)) {  // ints, NumPy's
+    throw py::type_error(
+        "seed: must be an int in [0, 2**64), None or a numpy.random.Generator, got " +
+        std::string(py::str(py::type::of(seed))));
+  }
+  if (seed < py::int_(0) || seed >= limit) {
+    throw std::invalid_argument("seed: must lie in [0, 2**64), got " + std::string(py::str(seed)));
+  }
+  return seed.cast<std::uint64_t>();
+}
+
 // The checks of VerdictOptions that need no problem (an absolute tolerance's length is the
 // problem's to check).
 void ValidateAlone(const VerdictOptions& options) {
@@ -168,7 +191,7 @@ void BindOptions(py::module_& m) {
       .def(py::init([](double relative_tolerance, Eigen::VectorXd absolute_tolerance,
                        double false_failure_rate, double false_pass_rate,
                        std::vector<int> batch_sizes, int pilot_batches, long long max_episodes,
-                       std::uint64_t seed, verify::Stopping stopping, bool control_variates,
+                       const py::object& seed, verify::Stopping stopping, bool control_variates,
                        double max_seconds,
                        std::function<void(const verify::VerdictProgress&)> progress) {
              VerdictOptions made{relative_tolerance,
@@ -178,7 +201,7 @@ void BindOptions(py::module_& m) {
                                  std::move(batch_sizes),
                                  pilot_batches,
                                  max_episodes,
-                                 seed,
+                                 SeedOf(seed),
                                  stopping,
                                  control_variates,
                                  max_seconds,
@@ -192,8 +215,8 @@ void BindOptions(py::module_& m) {
            py::arg("false_pass_rate") = defaults.false_pass_rate,
            py::arg("batch_sizes") = defaults.batch_sizes,
            py::arg("pilot_batches") = defaults.pilot_batches,
-           py::arg("max_episodes") = defaults.max_episodes, py::arg("seed") = defaults.seed,
-           py::arg("stopping") = defaults.stopping,
+           py::arg("max_episodes") = defaults.max_episodes,
+           py::arg("seed") = py::int_(defaults.seed), py::arg("stopping") = defaults.stopping,
            py::arg("control_variates") = defaults.control_variates,
            py::arg("max_seconds") = defaults.max_seconds, py::arg("progress") = py::none())
       .def_readwrite("progress", &VerdictOptions::progress);
@@ -204,7 +227,9 @@ void BindOptions(py::module_& m) {
   BindValidated(options, "batch_sizes", &VerdictOptions::batch_sizes);
   BindValidated(options, "pilot_batches", &VerdictOptions::pilot_batches);
   BindValidated(options, "max_episodes", &VerdictOptions::max_episodes);
-  BindValidated(options, "seed", &VerdictOptions::seed);
+  options.def_property(
+      "seed", [](const VerdictOptions& o) { return o.seed; },
+      [](VerdictOptions& o, const py::object& seed) { o.seed = SeedOf(seed); });
   BindValidated(options, "stopping", &VerdictOptions::stopping);
   BindValidated(options, "control_variates", &VerdictOptions::control_variates);
   BindValidated(options, "max_seconds", &VerdictOptions::max_seconds);

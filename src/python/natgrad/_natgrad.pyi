@@ -371,7 +371,8 @@ class VerdictOptions:
                  absolute_tolerance: ArrayLike = ..., false_failure_rate: float = 1e-4,
                  false_pass_rate: float = 0.05, batch_sizes: Sequence[int] = (),
                  pilot_batches: int = 200, max_episodes: int = 4_000_000,
-                 seed: int = 1, stopping: Stopping = Stopping.SEQUENTIAL,
+                 seed: Union[int, None, np.random.Generator] = 1,
+                 stopping: Stopping = Stopping.SEQUENTIAL,
                  control_variates: bool = True, max_seconds: float = 0.0,
                  progress: Callable[[VerdictProgress], None] | None = None) -> None: ...
 
