@@ -33,6 +33,11 @@ struct RandomMdpOptions {
 // @throws std::invalid_argument as RandomMdpOptions::Validate.
 RandomMdp DrawRandomMdp(const RandomMdpOptions& options, RandomEngine& engine);
 
+// The same MDP with its last `count` states made terminal: their transitions self-loops, their
+// costs 0, every other state's as they were (the generators' terminal states).
+// @throws std::invalid_argument unless 0 ≤ count < S.
+FiniteMdp WithLastStatesTerminal(const FiniteMdp& mdp, Eigen::Index count);
+
 }  // namespace natgrad::verify
 
 #endif  // NATGRAD_VERIFY_RANDOM_MDP_H_

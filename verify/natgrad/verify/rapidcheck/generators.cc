@@ -12,6 +12,7 @@
 
 #include "natgrad/math/option_checks.h"
 #include "natgrad/math/stein_equation.h"
+#include "natgrad/verify/random_mdp.h"
 
 namespace natgrad::verify {
 namespace {
@@ -171,10 +172,6 @@ rc::Gen<MdpCase> GenMdpCase(const MdpCaseOptions& options) {
     for (Eigen::Index a = 0; a < A; ++a) {
       std::vector<Eigen::Triplet<double>> entries;
       for (Eigen::Index s = 0; s < S; ++s) {
-        if (s >= S - terminal) {
-          entries.emplace_back(s, s, 1.0);  // absorbing
-          continue;
-        }
         std::vector<std::pair<Eigen::Index, double>> successors;
         double total = 0.0;
         for (int b = 0; b < branching; ++b) {
@@ -189,9 +186,6 @@ rc::Gen<MdpCase> GenMdpCase(const MdpCaseOptions& options) {
     }
     Eigen::MatrixXd costs = PickGridMatrix(S, A);
     for (Eigen::Index a = 0; a < A; ++a) costs.col(a).array() += static_cast<double>(a);
-    costs.bottomRows(terminal).setZero();
-    std::vector<Eigen::Index> terminal_states;
-    for (Eigen::Index s = S - terminal; s < S; ++s) terminal_states.push_back(s);
     Eigen::VectorXd start(S);
     for (Eigen::Index s = 0; s < S; ++s) start(s) = PickWeight();
     start /= start.sum();
@@ -199,7 +193,7 @@ rc::Gen<MdpCase> GenMdpCase(const MdpCaseOptions& options) {
     for (Eigen::Index row = 0; row < S * A; ++row) features(row, 0) += static_cast<double>(row % A);
     Eigen::VectorXd theta = PickGridMatrix(k, 1);
     theta *= LogitSpreadScale(features * theta, A, options.max_logit_spread);
-    MdpCase c{.mdp = FiniteMdp(std::move(P), costs, start, gamma, std::move(terminal_states)),
+    MdpCase c{.mdp = WithLastStatesTerminal(FiniteMdp(std::move(P), costs, start, gamma), terminal),
               .policy = GibbsPolicy(S, A, std::move(features), theta),
               .horizon = horizon,
               .kind = options.kind,
